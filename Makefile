@@ -1,0 +1,49 @@
+# Top-level wrapper around CMake. `make test` and `make demo` work on a fresh
+# Debian 12 machine: they install the missing packages first.
+
+BUILD_DIR ?= build
+OUT_DIR   ?= out
+JOBS      ?= $(shell nproc)
+SHARED    ?= ../shared/data
+PYTHON    := /usr/bin/python3
+VSERVO    := $(BUILD_DIR)/src/apps/vservo
+
+DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeigen3-dev \
+                libapriltag-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all deps build test demo bench clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do \
+	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed$$' || echo $$p; \
+	  done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing missing packages:" $$missing; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	else \
+	  echo "all Debian packages present"; \
+	fi
+
+$(BUILD_DIR)/CMakeCache.txt:
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+demo: build
+	$(VSERVO) sweep --motion data/motions/fast.txt --points 1,3 --out $(OUT_DIR)/sweep-fast
+	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast
+
+bench: build
+	$(BUILD_DIR)/bench/vservo_microbench
+
+clean:
+	rm -rf $(BUILD_DIR) $(OUT_DIR)

@@ -1,0 +1,237 @@
+#include "apps/CommandLine.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+namespace vservo::cli {
+
+std::optional<double> parse_finite_double(const std::string &text)
+{
+  if (text.empty())
+    return std::nullopt;
+  char *end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    return std::nullopt;
+  return value;
+}
+
+std::vector<std::string> split_list(const std::string &text, char separator)
+{
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, separator))
+    parts.push_back(part);
+  return parts;
+}
+
+CommandLine::CommandLine(std::string command, std::string summary)
+    : command_(std::move(command)), summary_(std::move(summary))
+{
+}
+
+CommandLine &CommandLine::value(const std::string &name, const std::string &value_name, const std::string &help,
+                                std::optional<std::string> default_value, bool optional)
+{
+  order_.push_back(name);
+  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional};
+  return *this;
+}
+
+CommandLine &CommandLine::repeated(const std::string &name, const std::string &value_name, const std::string &help)
+{
+  order_.push_back(name);
+  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, false};
+  return *this;
+}
+
+CommandLine &CommandLine::flag(const std::string &name, const std::string &help)
+{
+  order_.push_back(name);
+  options_[name] = Option{Kind::flag, "", help, std::nullopt, true};
+  return *this;
+}
+
+CommandLine &CommandLine::positionals(const std::string &value_name, const std::string &help, std::size_t min_count)
+{
+  takes_positionals_ = true;
+  positional_name_ = value_name;
+  positional_help_ = help;
+  positional_min_ = min_count;
+  return *this;
+}
+
+const CommandLine::Option &CommandLine::declared(const std::string &name) const
+{
+  const auto it = options_.find(name);
+  if (it == options_.end())
+    throw std::logic_error("option --" + name + " was not declared for " + command_);
+  return it->second;
+}
+
+bool CommandLine::parse(const std::vector<std::string> &args)
+{
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string &arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << help();
+      return false;
+    }
+    // A negative number is a value, not an option (vservo fk takes joint angles).
+    const bool looks_like_option = arg.size() > 2 && arg.compare(0, 2, "--") == 0;
+    if (!looks_like_option) {
+      if (!takes_positionals_)
+        throw UsageError(command_ + ": unexpected argument '" + arg + "' (see vservo " + command_ + " --help)");
+      positional_values_.push_back(arg);
+      continue;
+    }
+    std::string name = arg.substr(2);
+    std::optional<std::string> inline_value;
+    if (const auto eq = name.find('='); eq != std::string::npos) {
+      inline_value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const auto it = options_.find(name);
+    if (it == options_.end())
+      throw UsageError(command_ + ": unknown option --" + name + " (see vservo " + command_ + " --help)");
+    const Option &option = it->second;
+    if (option.kind == Kind::flag) {
+      if (inline_value)
+        throw UsageError(command_ + ": --" + name + " takes no value");
+      values_[name].push_back("1");
+      continue;
+    }
+    if (!inline_value) {
+      if (i + 1 >= args.size())
+        throw UsageError(command_ + ": --" + name + " needs a value: " + option.value_name);
+      inline_value = args[++i];
+    }
+    if (option.kind == Kind::value && !values_[name].empty())
+      throw UsageError(command_ + ": --" + name + " given twice");
+    values_[name].push_back(*inline_value);
+  }
+  for (const auto &[name, option] : options_) {
+    const bool given = values_.count(name) != 0;
+    if (option.kind == Kind::value && !given && !option.default_value && !option.optional)
+      throw UsageError(command_ + ": missing --" + name + " " + option.value_name + " (" + option.help + ")");
+    if (option.kind == Kind::repeated && !given)
+      throw UsageError(command_ + ": missing --" + name + " " + option.value_name + " (" + option.help + ")");
+  }
+  if (positional_values_.size() < positional_min_)
+    throw UsageError(command_ + ": expected at least " + std::to_string(positional_min_) + " " + positional_name_ +
+                     " argument(s), got " + std::to_string(positional_values_.size()));
+  return true;
+}
+
+std::string CommandLine::help() const
+{
+  std::ostringstream out;
+  out << "usage: vservo " << command_;
+  for (const std::string &name : order_) {
+    const Option &option = options_.at(name);
+    const bool optional = option.kind == Kind::flag || option.default_value || option.optional;
+    out << ' ' << (optional ? "[" : "") << "--" << name;
+    if (option.kind != Kind::flag)
+      out << ' ' << option.value_name;
+    out << (optional ? "]" : "") << (option.kind == Kind::repeated ? "..." : "");
+  }
+  if (takes_positionals_)
+    out << ' ' << positional_name_ << "...";
+  out << "\n\n" << summary_ << "\n\noptions:\n";
+  for (const std::string &name : order_) {
+    const Option &option = options_.at(name);
+    std::string left = "  --" + name + (option.kind == Kind::flag ? "" : " " + option.value_name);
+    if (left.size() < 28)
+      left.resize(28, ' ');
+    else
+      left += "\n" + std::string(28, ' ');
+    out << left << option.help;
+    if (option.default_value)
+      out << " (default: " << *option.default_value << ")";
+    out << '\n';
+  }
+  if (takes_positionals_)
+    out << "  " << positional_name_ << std::string(positional_name_.size() < 26 ? 26 - positional_name_.size() : 1, ' ')
+        << positional_help_ << '\n';
+  out << "  --help                    print this help and exit\n";
+  return out.str();
+}
+
+bool CommandLine::has(const std::string &name) const
+{
+  const Option &option = declared(name);
+  return values_.count(name) != 0 || option.default_value.has_value();
+}
+
+bool CommandLine::flag_set(const std::string &name) const
+{
+  declared(name);
+  return values_.count(name) != 0;
+}
+
+std::string CommandLine::text(const std::string &name) const
+{
+  const Option &option = declared(name);
+  const auto it = values_.find(name);
+  if (it != values_.end())
+    return it->second.front();
+  if (option.default_value)
+    return *option.default_value;
+  throw UsageError(command_ + ": missing --" + name + " " + option.value_name);
+}
+
+std::vector<std::string> CommandLine::all(const std::string &name) const
+{
+  declared(name);
+  const auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+double CommandLine::number(const std::string &name) const
+{
+  const std::string raw = text(name);
+  const auto value = parse_finite_double(raw);
+  if (!value)
+    throw UsageError(command_ + ": --" + name + " expects a finite number (" + declared(name).help + "), got '" +
+                     raw + "'");
+  return *value;
+}
+
+double CommandLine::positive_number(const std::string &name) const
+{
+  const double value = number(name);
+  if (!(value > 0))
+    throw UsageError(command_ + ": --" + name + " must be > 0 (" + declared(name).help + "), got '" + text(name) +
+                     "'");
+  return value;
+}
+
+long CommandLine::integer(const std::string &name) const
+{
+  const std::string raw = text(name);
+  char *end = nullptr;
+  errno = 0;
+  const long value = std::strtol(raw.c_str(), &end, 10);
+  if (raw.empty() || end != raw.c_str() + raw.size() || errno == ERANGE)
+    throw UsageError(command_ + ": --" + name + " expects a whole number, got '" + raw + "'");
+  return value;
+}
+
+std::string CommandLine::choice(const std::string &name, const std::vector<std::string> &choices) const
+{
+  const std::string raw = text(name);
+  std::string listed;
+  for (const std::string &c : choices) {
+    if (c == raw)
+      return raw;
+    listed += (listed.empty() ? "" : ", ") + c;
+  }
+  throw UsageError(command_ + ": --" + name + " must be one of " + listed + ", got '" + raw + "'");
+}
+
+}  // namespace vservo::cli

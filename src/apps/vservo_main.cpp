@@ -1,0 +1,73 @@
+// vservo: the command line of the visual-servoing toolkit. One subcommand per job.
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/CommandLine.h"
+#include "apps/Commands.h"
+
+namespace {
+
+struct Command {
+  const char *name;
+  const char *summary;
+  int (*run)(const vservo::cli::Arguments &);
+};
+
+const std::vector<Command> &commands()
+{
+  static const std::vector<Command> table{
+      {"fk", "print the camera pose in world for seven joint angles", vservo::cli::run_fk},
+      {"track", "image-Jacobian tracking of marker points along a motion file", vservo::cli::run_track},
+      {"sweep", "tracking error against the time step dt, for several motions and point sets",
+       vservo::cli::run_sweep},
+      {"make-motion", "write the project's own marker motion files", vservo::cli::run_make_motion},
+  };
+  return table;
+}
+
+void print_usage(std::ostream &out)
+{
+  out << "usage: vservo COMMAND [OPTIONS]   (vservo COMMAND --help for its options)\n\ncommands:\n";
+  for (const Command &command : commands()) {
+    std::string name = command.name;
+    name.resize(14, ' ');
+    out << "  " << name << command.summary << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+  if (argc < 2) {
+    print_usage(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(std::cout);
+    return 0;
+  }
+  const vservo::cli::Arguments args(argv + 2, argv + argc);
+  for (const Command &command : commands()) {
+    if (name != command.name)
+      continue;
+    try {
+      return command.run(args);
+    } catch (const vservo::cli::UsageError &e) {
+      std::cerr << "vservo " << e.what() << '\n';
+      return 2;
+    } catch (const std::exception &e) {
+      std::cerr << "vservo " << name << ": error: " << e.what() << '\n';
+      return 1;
+    }
+  }
+  std::cerr << "vservo: unknown command '" << name << "'; commands:";
+  for (const Command &command : commands())
+    std::cerr << ' ' << command.name;
+  std::cerr << '\n';
+  return 2;
+}

@@ -1,0 +1,6 @@
+# Sources are listed by glob so each new file of this module is one file, not two edits.
+file(GLOB VSERVO_sim_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(vservo_sim STATIC ${VSERVO_sim_SOURCES})
+target_include_directories(vservo_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vservo_sim PUBLIC vservo_thirdparty vservo_features vservo_robot)
+vservo_configure_target(vservo_sim)
