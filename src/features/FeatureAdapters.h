@@ -1,0 +1,17 @@
+#pragma once
+// Conversions of detected points to the types ViSP's servoing works with.
+
+#include <vector>
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/visual_features/vpFeaturePoint.h>
+
+#include "features/MarkerDetection.h"
+
+namespace vservo {
+
+/// Each reference point as a vpFeaturePoint in normalised coordinates, with depth `Z`.
+std::vector<vpFeaturePoint> to_feature_points(const MarkerDetection &detection, const vpCameraParameters &camera,
+                                              double Z);
+
+}  // namespace vservo

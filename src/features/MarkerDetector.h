@@ -1,0 +1,38 @@
+#pragma once
+// The interface every marker detector implements: image in, MarkerDetection out.
+
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <visp3/core/vpImage.h>
+#include <visp3/core/vpRGBa.h>
+
+#include "features/MarkerDetection.h"
+
+namespace vservo {
+
+class MarkerDetector {
+public:
+  virtual ~MarkerDetector() = default;
+
+  /// The marker's name as used on the command line (color, thinline, ...).
+  virtual std::string name() const = 0;
+
+  /// Searches the whole frame. `image` is 8-bit BGR (CV_8UC3) or grey (CV_8UC1) of any size;
+  /// the detector never reports points outside the image or non-finite coordinates.
+  virtual MarkerDetection detect(const cv::Mat &image) = 0;
+
+  /// Tracking mode: uses the previous answer to search a region around it first and
+  /// falls back to the whole frame. The default searches the previous marker's bounding box
+  /// grown by `kTrackingMargin` and falls back to detect().
+  virtual MarkerDetection track(const cv::Mat &image, const MarkerDetection &previous);
+
+  MarkerDetection detect(const vpImage<vpRGBa> &image);
+
+protected:
+  /// How much the search region of track() extends beyond the previous marker, as a
+  /// fraction of the previous marker's size.
+  static constexpr double kTrackingMargin = 0.6;
+};
+
+}  // namespace vservo
