@@ -1,0 +1,34 @@
+#pragma once
+// The fixed facts of the simulated scene: camera, marker start pose, tracked points.
+
+#include <vector>
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpPoint.h>
+
+namespace vservo {
+
+constexpr int kImageWidth = 1024;
+constexpr int kImageHeight = 768;
+constexpr double kFocalLengthPx = 823.0;
+
+/// Pinhole camera without distortion: f = 823 px, principal point (512, 384).
+vpCameraParameters scene_camera();
+
+/// The marker frame's start pose in world: (-0.0315, -0.819, 1.649), RPY(0, 0, -90 deg).
+vpHomogeneousMatrix marker_start_pose();
+
+/// The background plane's pose in world: (-0.15, -2.1, 1.5), RPY(0, 180 deg, -90 deg).
+vpHomogeneousMatrix background_pose();
+
+/// Points tracked by the image-Jacobian experiment, in the marker frame (metres):
+/// 1 = the origin; 2 = the first two of 3; 3 = (0.15, 0.15, 0), (-0.15, 0.15, 0), (0.15, -0.15, 0).
+std::vector<vpPoint> tracked_marker_points(int count);
+
+/// Projects a point given in the camera frame to pixels; false when it lies behind the camera.
+bool project_to_pixel(const vpCameraParameters &camera, const vpColVector &point_in_camera, double &u, double &v);
+
+bool inside_image(double u, double v);
+
+}  // namespace vservo
