@@ -29,7 +29,6 @@ public:
 
   MarkerDetection detect(const vpImage<vpRGBa> &image);
 
-protected:
   /// How much the search region of track() extends beyond the previous marker, as a
   /// fraction of the previous marker's size.
   static constexpr double kTrackingMargin = 0.6;
