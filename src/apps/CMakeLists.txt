@@ -1,11 +1,11 @@
-add_library(vservo_cli STATIC CommandLine.cpp)
+add_library(vservo_cli STATIC CommandLine.cpp PlotScripts.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}"
+                                              VSERVO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 vservo_configure_target(vservo_cli)
 
 # The subcommands live one per file: cmd_<name>.cpp.
 file(GLOB VSERVO_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(vservo vservo_main.cpp ${VSERVO_COMMAND_SOURCES})
 target_link_libraries(vservo PRIVATE vservo_cli vservo_sim vservo_features vservo_robot)
-target_compile_definitions(vservo PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}"
-                                          VSERVO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 vservo_configure_target(vservo)

@@ -1,0 +1,33 @@
+#include "apps/PlotScripts.h"
+
+#include <cstdlib>
+#include <iostream>
+
+namespace vservo::cli {
+namespace {
+
+std::string shell_quoted(const std::string &text)
+{
+  std::string quoted = "'";
+  for (const char c : text)
+    quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+}  // namespace
+
+bool run_plot_script(const std::string &script, const std::vector<std::string> &args)
+{
+  std::string command = shell_quoted(VSERVO_PYTHON) + " " + shell_quoted(std::string(VSERVO_TOOLS_DIR) + "/" + script);
+  for (const std::string &arg : args)
+    command += " " + shell_quoted(arg);
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    std::cerr << "warning: plot script " << script << " failed (exit status " << status
+              << "); the CSV results are complete\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace vservo::cli
