@@ -1,5 +1,6 @@
-add_library(vservo_cli STATIC CommandLine.cpp PlotScripts.cpp)
+add_library(vservo_cli STATIC CommandLine.cpp PlotScripts.cpp TrackingArguments.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(vservo_cli PUBLIC vservo_sim)
 target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}"
                                               VSERVO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 vservo_configure_target(vservo_cli)

@@ -21,6 +21,7 @@ bool run_plot_script(const std::string &script, const std::vector<std::string> &
   std::string command = shell_quoted(VSERVO_PYTHON) + " " + shell_quoted(std::string(VSERVO_TOOLS_DIR) + "/" + script);
   for (const std::string &arg : args)
     command += " " + shell_quoted(arg);
+  std::cout.flush();  // keep our lines before the script's in a shared terminal or log
   const int status = std::system(command.c_str());
   if (status != 0) {
     std::cerr << "warning: plot script " << script << " failed (exit status " << status

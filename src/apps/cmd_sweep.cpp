@@ -1,2 +1,104 @@
+// vservo sweep: maximum tracking error against the time step dt.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/CommandLine.h"
 #include "apps/Commands.h"
-namespace vservo::cli { int run_sweep(const Arguments &) { return 1; } }
+#include "apps/PlotScripts.h"
+#include "apps/TrackingArguments.h"
+#include "sim/OutputFiles.h"
+#include "sim/TrackingLog.h"
+
+namespace vservo::cli {
+namespace {
+
+struct DtSchedule {
+  double from = 1.0;
+  double step = 0.05;
+  double min = 0.005;
+};
+
+/// dt values from `from` down in `step` to `step`; below it (in steps of step/10, down to
+/// `min`) the sweep goes on only while tracking holds.
+std::vector<double> coarse_dts(const DtSchedule &s)
+{
+  std::vector<double> dts;
+  for (int k = 0;; ++k) {
+    const double dt = std::round((s.from - k * s.step) * 1e9) / 1e9;
+    if (dt < s.step - 1e-12)
+      break;
+    dts.push_back(dt);
+  }
+  return dts;
+}
+
+void report(const TrackingSummary &s)
+{
+  std::fprintf(stderr, "  %-12s %d point(s)  dt %.3f s  max error %8.2f px  %s\n", s.motion.c_str(), s.points, s.dt,
+               s.max_err_px, s.tracked ? "tracked" : "LOST");
+}
+
+}  // namespace
+
+int run_sweep(const Arguments &args)
+{
+  CommandLine cl("sweep",
+                 "Runs the tracking experiment for dt = 1.00, 0.95, ..., 0.05 s and then below 0.05 s in\n"
+                 "steps of dt-step/10 until tracking is lost (a tracked point leaves the image) or dt-min\n"
+                 "is reached, for every motion and point count. Writes DIR/sweep.csv and DIR/sweep.png\n"
+                 "(maximum tracking error against dt per motion and point count).");
+  cl.repeated("motion", "FILE", "marker motion file (repeat for several)")
+      .value("points", "LIST", "point counts to run, comma-separated", "1,3")
+      .value("dt-from", "S", "largest time step", "1.0")
+      .value("dt-step", "S", "decrement of the time step", "0.05")
+      .value("dt-min", "S", "smallest time step tried below dt-step", "0.005")
+      .value("out", "DIR", "output directory (created when missing)");
+  declare_tracking_options(cl);
+  if (!cl.parse(args))
+    return 0;
+  const TrackingOptions base = tracking_options_from(cl);
+  DtSchedule schedule{cl.positive_number("dt-from"), cl.positive_number("dt-step"), cl.positive_number("dt-min")};
+  if (schedule.step > schedule.from)
+    throw UsageError("sweep: --dt-step must not exceed --dt-from");
+  std::vector<int> point_counts;
+  for (const std::string &p : split_list(cl.text("points")))
+    point_counts.push_back(parse_point_count("sweep", p));
+  const std::filesystem::path out_dir = cl.text("out");
+  prepare_output_directory(out_dir);
+  std::vector<MarkerMotion> motions;
+  for (const std::string &path : cl.all("motion"))
+    motions.push_back(load_motion_file(path));
+
+  std::vector<TrackingSummary> rows;
+  for (const MarkerMotion &motion : motions) {
+    for (const int points : point_counts) {
+      TrackingOptions options = base;
+      options.points = points;
+      for (const double dt : coarse_dts(schedule)) {
+        options.dt = dt;
+        rows.push_back(run_tracking(motion, options).summary);
+        report(rows.back());
+      }
+      const double fine_step = schedule.step / 10;
+      for (int k = 1; rows.back().tracked; ++k) {
+        options.dt = std::round((schedule.step - k * fine_step) * 1e9) / 1e9;
+        if (options.dt < schedule.min - 1e-12)
+          break;
+        rows.push_back(run_tracking(motion, options).summary);
+        report(rows.back());
+      }
+    }
+  }
+  AtomicTextFile sweep(out_dir / "sweep.csv");
+  write_sweep(sweep.stream(), rows);
+  sweep.commit();
+  run_plot_script("plot_sweep.py", {(out_dir / "sweep.csv").string(), (out_dir / "sweep.png").string()});
+  std::cout << "wrote " << (out_dir / "sweep.csv").string() << " (" << rows.size() << " runs) and "
+            << (out_dir / "sweep.png").string() << '\n';
+  return 0;
+}
+
+}  // namespace vservo::cli

@@ -1,2 +1,53 @@
+// vservo track: one image-Jacobian tracking run along a motion file.
+
+#include <filesystem>
+#include <iostream>
+
+#include "apps/CommandLine.h"
 #include "apps/Commands.h"
-namespace vservo::cli { int run_track(const Arguments &) { return 1; } }
+#include "apps/PlotScripts.h"
+#include "apps/TrackingArguments.h"
+#include "sim/OutputFiles.h"
+#include "sim/TrackingLog.h"
+
+namespace vservo::cli {
+
+int run_track(const Arguments &args)
+{
+  CommandLine cl("track", "Moves the marker along the motion file and lets the PA10 follow it with one\n"
+                          "image-Jacobian step per pose. Writes DIR/steps.csv, DIR/summary.csv and plots of the\n"
+                          "joints, the tool pose and the tracking error against time.");
+  cl.value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
+      .value("points", "1|3", "tracked points: 1 = marker origin, 3 = three plate corners (2 = two of them)")
+      .value("dt", "S", "time step per pose, seconds")
+      .value("out", "DIR", "output directory (created when missing)");
+  declare_tracking_options(cl);
+  if (!cl.parse(args))
+    return 0;
+  TrackingOptions options = tracking_options_from(cl);
+  options.points = parse_point_count("track", cl.text("points"));
+  options.dt = cl.positive_number("dt");
+  const std::filesystem::path out_dir = cl.text("out");
+  prepare_output_directory(out_dir);
+  const MarkerMotion motion = load_motion_file(cl.text("motion"));
+
+  const TrackingRun run = run_tracking(motion, options);
+  AtomicTextFile steps(out_dir / "steps.csv");
+  write_tracking_steps(steps.stream(), run.steps);
+  steps.commit();
+  AtomicTextFile summary(out_dir / "summary.csv");
+  write_tracking_summary(summary.stream(), {run.summary});
+  summary.commit();
+
+  const TrackingSummary &s = run.summary;
+  std::cout << "motion " << s.motion << ", " << s.points << " point(s), dt " << s.dt << " s: max error "
+            << s.max_err_px << " px, rms " << s.rms_err_px << " px, after the move max " << s.max_err_after_px
+            << " px, saturated steps " << s.saturated_steps << "/" << run.steps.size() << ", "
+            << (s.tracked ? "tracked" : "LOST (a point left the image)") << '\n';
+  run_plot_script("plot_tracking.py", {(out_dir / "steps.csv").string(), out_dir.string()});
+  std::cout << "wrote " << (out_dir / "steps.csv").string() << ", " << (out_dir / "summary.csv").string()
+            << " and plots in " << out_dir.string() << '\n';
+  return 0;
+}
+
+}  // namespace vservo::cli

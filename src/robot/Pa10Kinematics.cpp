@@ -27,9 +27,10 @@ vpHomogeneousMatrix world_T_camera(const Pa10Model &model, const JointVector &q)
   return model.world_T_base * forward_kinematics(model, q).base_T_camera;
 }
 
-vpMatrix camera_jacobian_base(const Pa10Model &model, const JointVector &q)
+namespace {
+
+vpMatrix camera_jacobian_base(const Pa10Frames &frames)
 {
-  const Pa10Frames frames = forward_kinematics(model, q);
   const vpTranslationVector camera_origin = frames.base_T_camera.getTranslationVector();
   vpMatrix J(6, kPa10Joints);
   for (int i = 0; i < kPa10Joints; ++i) {
@@ -44,6 +45,13 @@ vpMatrix camera_jacobian_base(const Pa10Model &model, const JointVector &q)
     }
   }
   return J;
+}
+
+}  // namespace
+
+vpMatrix camera_jacobian_base(const Pa10Model &model, const JointVector &q)
+{
+  return camera_jacobian_base(forward_kinematics(model, q));
 }
 
 vpMatrix base_to_camera_twist_rotation(const vpHomogeneousMatrix &base_T_camera)
@@ -62,7 +70,7 @@ vpMatrix base_to_camera_twist_rotation(const vpHomogeneousMatrix &base_T_camera)
 vpMatrix camera_jacobian_camera(const Pa10Model &model, const JointVector &q)
 {
   const Pa10Frames frames = forward_kinematics(model, q);
-  return base_to_camera_twist_rotation(frames.base_T_camera) * camera_jacobian_base(model, q);
+  return base_to_camera_twist_rotation(frames.base_T_camera) * camera_jacobian_base(frames);
 }
 
 }  // namespace vservo

@@ -1,0 +1,18 @@
+#pragma once
+// The options `vservo track` and `vservo sweep` share.
+
+#include "apps/CommandLine.h"
+#include "sim/TrackingExperiment.h"
+
+namespace vservo::cli {
+
+/// Declares --z, --true-depth, --limit and --damping.
+void declare_tracking_options(CommandLine &cl);
+
+/// Reads them back (dt and points are set by the caller).
+TrackingOptions tracking_options_from(const CommandLine &cl);
+
+/// "1", "2" or "3" -> the count; anything else is a UsageError naming `command`.
+int parse_point_count(const std::string &command, const std::string &text);
+
+}  // namespace vservo::cli

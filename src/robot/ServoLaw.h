@@ -1,0 +1,38 @@
+#pragma once
+// The image-Jacobian servo law: joint displacement from desired image displacements.
+
+#include <vector>
+
+#include <visp3/core/vpMatrix.h>
+
+#include "robot/Pa10Model.h"
+
+namespace vservo {
+
+/// One tracked point: where it is now (pixels relative to the principal point), its depth,
+/// and the displacement wanted for it (target - current, pixels).
+struct PointDisplacement {
+  double u = 0;
+  double v = 0;
+  double z = 0.5;
+  double du = 0;
+  double dv = 0;
+};
+
+/// Z(q) = J_image * S(q) * J(q): 2n x 7, maps joint displacements to pixel displacements.
+vpMatrix image_to_joint_jacobian(const Pa10Model &model, const JointVector &q,
+                                 const std::vector<PointDisplacement> &points, double focal_px);
+
+/// Least-norm solution dq = Z^T (Z Z^T)^-1 du (the Moore-Penrose pseudo-inverse, computed
+/// by SVD). Near a singularity 1/s of the smallest singular values would blow dq up, so
+/// singular values below lambda = `damping` are damped: 1/s becomes s / lambda^2, which
+/// meets 1/s at s = lambda and caps the gain at 1/lambda. Singular values above lambda are
+/// inverted exactly, so away from singularities this is the Moore-Penrose solution.
+/// With 1 or 2 points the 7 joints leave a null space; the least-norm answer moves none of it.
+JointVector image_jacobian_step(const Pa10Model &model, const JointVector &q,
+                                const std::vector<PointDisplacement> &points, double focal_px, double damping = 0);
+
+/// Damped least-norm solve of Z dq = du for any m x n matrix Z (see image_jacobian_step).
+vpColVector damped_least_norm_solve(const vpMatrix &Z, const vpColVector &du, double damping);
+
+}  // namespace vservo

@@ -1,0 +1,30 @@
+#pragma once
+// Keeping joint steps within the PA10's velocity and position limits.
+
+#include "robot/Pa10Model.h"
+
+namespace vservo {
+
+/// scale: the whole step is shrunk so the worst joint sits exactly at its velocity limit
+/// (the direction in joint space is kept). clamp: each joint is clipped on its own.
+enum class LimitMode { scale, clamp };
+
+struct LimitedStep {
+  JointVector dq{};
+  /// max_i |dq_i| / (dt * qd_max_i) of the step as requested (> 1 means it had to be limited).
+  double velocity_ratio_max = 0;
+  bool saturated = false;
+};
+
+/// max_i |dq_i| / (dt * velocity_max_i); dt must be > 0.
+double velocity_ratio_max(const JointVector &dq, double dt, const JointLimits &limits);
+
+/// The factor (<= 1) by which `dq` must be scaled to respect the velocity limits over dt.
+double velocity_limit_scale(const JointVector &dq, double dt, const JointLimits &limits);
+
+/// Applies the velocity limits over `dt`, then shortens joints that would leave their
+/// position range from `q` (they stop at the limit).
+LimitedStep limit_joint_step(const JointVector &q, const JointVector &dq, double dt, const JointLimits &limits,
+                             LimitMode mode);
+
+}  // namespace vservo

@@ -1,0 +1,83 @@
+#include "sim/MotionFile.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace vservo {
+namespace {
+
+std::runtime_error line_error(const std::string &source, std::size_t line, const std::string &what)
+{
+  return std::runtime_error(source + ":" + std::to_string(line) + ": " + what);
+}
+
+double parse_field(const std::string &field, const std::string &source, std::size_t line, int column)
+{
+  static const char *names[] = {"X", "Y", "Z", "Roll", "Pitch", "Yaw"};
+  char *end = nullptr;
+  errno = 0;
+  const double value = std::strtod(field.c_str(), &end);
+  if (end != field.c_str() + field.size() || field.empty() || errno == ERANGE)
+    throw line_error(source, line, std::string("column ") + std::to_string(column + 1) + " (" + names[column] +
+                                       "): expected a number, got '" + field + "'");
+  if (!std::isfinite(value))
+    throw line_error(source, line, std::string("column ") + std::to_string(column + 1) + " (" + names[column] +
+                                       "): expected a finite number, got '" + field + "'");
+  return value;
+}
+
+}  // namespace
+
+MarkerMotion parse_motion(std::istream &in, const std::string &source)
+{
+  MarkerMotion motion;
+  motion.name = std::filesystem::path(source).stem().string();
+  std::string text;
+  std::size_t line_number = 0;
+  while (std::getline(in, text)) {
+    ++line_number;
+    if (!text.empty() && text.back() == '\r')
+      text.pop_back();
+    std::istringstream fields(text);
+    std::vector<std::string> columns;
+    for (std::string field; fields >> field;)
+      columns.push_back(field);
+    if (columns.empty())
+      continue;
+    if (columns.size() != 6)
+      throw line_error(source, line_number,
+                       "expected 6 columns 'X Y Z Roll Pitch Yaw', got " + std::to_string(columns.size()));
+    XyzRpy pose{};
+    for (int c = 0; c < 6; ++c)
+      pose[c] = parse_field(columns[c], source, line_number, c);
+    motion.poses.push_back(pose);
+    motion.world_T_marker.push_back(pose_from_xyz_rpy(pose));
+  }
+  if (in.bad())
+    throw std::runtime_error(source + ": read error after line " + std::to_string(line_number));
+  if (motion.poses.empty())
+    throw std::runtime_error(source + ": no poses (expected lines 'X Y Z Roll Pitch Yaw')");
+  return motion;
+}
+
+MarkerMotion load_motion_file(const std::filesystem::path &path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot open motion file " + path.string());
+  return parse_motion(in, path.string());
+}
+
+void write_motion(std::ostream &out, const std::vector<XyzRpy> &poses)
+{
+  out << std::setprecision(17);
+  for (const XyzRpy &pose : poses)
+    out << pose[0] << ' ' << pose[1] << ' ' << pose[2] << ' ' << pose[3] << ' ' << pose[4] << ' ' << pose[5] << '\n';
+}
+
+}  // namespace vservo

@@ -1,0 +1,33 @@
+#pragma once
+// Marker motion files: one pose per line, `X Y Z Roll Pitch Yaw` (whitespace-separated;
+// metres and radians, R = Rz(roll) Ry(pitch) Rx(yaw)), the marker frame in world.
+
+#include <filesystem>
+#include <istream>
+#include <string>
+#include <vector>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include "robot/PoseConversion.h"
+
+namespace vservo {
+
+struct MarkerMotion {
+  std::string name;                 ///< file name without directory and extension
+  std::vector<XyzRpy> poses;        ///< as written in the file
+  std::vector<vpHomogeneousMatrix> world_T_marker;
+};
+
+/// Reads a motion file. Blank lines, trailing blanks and CRLF line endings are accepted; a
+/// line with another column count, a non-number, NaN or inf is an error "file:line: ...".
+/// An empty file is an error too.
+MarkerMotion load_motion_file(const std::filesystem::path &path);
+
+/// The same from a stream; `source` names it in error messages.
+MarkerMotion parse_motion(std::istream &in, const std::string &source);
+
+/// Writes poses in the format load_motion_file reads (full double precision).
+void write_motion(std::ostream &out, const std::vector<XyzRpy> &poses);
+
+}  // namespace vservo
