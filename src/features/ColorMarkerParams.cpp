@@ -1,0 +1,127 @@
+#include "features/ColorMarkerParams.h"
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace vservo {
+namespace {
+
+// One list of (name, field) pairs serves reading, validation messages and comparison, so a
+// new parameter is one line here.
+template <class Params, class Visitor>
+void for_each_field(Params &p, Visitor &&visit)
+{
+  visit("scan_step", p.scan_step);
+  visit("red_over_green", p.red_over_green);
+  visit("red_over_blue", p.red_over_blue);
+  visit("blue_over_green", p.blue_over_green);
+  visit("blue_over_red", p.blue_over_red);
+  visit("plate_green_over_red", p.plate_green_over_red);
+  visit("plate_green_over_blue", p.plate_green_over_blue);
+  visit("min_level", p.min_level);
+  visit("min_disc_area", p.min_disc_area);
+  visit("max_disc_area", p.max_disc_area);
+  visit("min_axis_ratio", p.min_axis_ratio);
+  visit("min_fill", p.min_fill);
+  visit("max_fill", p.max_fill);
+  visit("ring_scale", p.ring_scale);
+  visit("min_ring_plate_fraction", p.min_ring_plate_fraction);
+  visit("max_area_ratio", p.max_area_ratio);
+  visit("min_spacing_ratio", p.min_spacing_ratio);
+  visit("max_spacing_ratio", p.max_spacing_ratio);
+  visit("min_contrast", p.min_contrast);
+  visit("area_tolerance", p.area_tolerance);
+  visit("perspective_correction", p.perspective_correction);
+}
+
+void require(bool condition, const std::string &what)
+{
+  if (!condition)
+    throw std::invalid_argument(what);
+}
+
+void read_value(const cv::FileNode &node, const std::string &key, double &field)
+{
+  require(node.isReal() || node.isInt(), key + " must be a number");
+  field = node.real();
+}
+
+void read_value(const cv::FileNode &node, const std::string &key, int &field)
+{
+  require(node.isInt(), key + " must be an integer");
+  field = static_cast<int>(node);
+}
+
+void read_value(const cv::FileNode &node, const std::string &key, bool &field)
+{
+  require(node.isInt() && (static_cast<int>(node) == 0 || static_cast<int>(node) == 1),
+          key + " must be 0 or 1");
+  field = static_cast<int>(node) == 1;
+}
+
+}  // namespace
+
+void validate(const ColorMarkerParams &p)
+{
+  require(p.scan_step >= 1 && p.scan_step <= 16, "scan_step must be 1..16");
+  for (const double ratio : {p.red_over_green, p.red_over_blue, p.blue_over_green, p.blue_over_red,
+                             p.plate_green_over_red, p.plate_green_over_blue})
+    require(ratio >= 0.5 && ratio <= 10.0, "colour ratios must lie in 0.5..10");
+  require(p.min_level >= 0 && p.min_level < 255, "min_level must be 0..254");
+  require(p.min_disc_area >= 4.0 && p.min_disc_area < p.max_disc_area,
+          "min_disc_area must be >= 4 and below max_disc_area");
+  require(p.min_axis_ratio > 0.0 && p.min_axis_ratio <= 1.0, "min_axis_ratio must lie in (0, 1]");
+  require(p.min_fill > 0.0 && p.min_fill <= 1.0 && p.max_fill >= 1.0, "need 0 < min_fill <= 1 <= max_fill");
+  require(p.ring_scale > 1.05 && p.ring_scale < 1.95, "ring_scale must lie in (1.05, 1.95): between disc and next disc");
+  require(p.min_ring_plate_fraction > 0.0 && p.min_ring_plate_fraction <= 1.0,
+          "min_ring_plate_fraction must lie in (0, 1]");
+  require(p.max_area_ratio >= 1.0, "max_area_ratio must be >= 1");
+  require(p.min_spacing_ratio > 0.0 && p.min_spacing_ratio < p.max_spacing_ratio,
+          "need 0 < min_spacing_ratio < max_spacing_ratio");
+  require(p.min_contrast > 0.0, "min_contrast must be > 0");
+  require(p.area_tolerance > 0.0 && p.area_tolerance < 1.0, "area_tolerance must lie in (0, 1)");
+}
+
+ColorMarkerParams load_color_marker_params(const std::string &path)
+{
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error("colour-marker config " + path + ": no such file");
+  ColorMarkerParams params;
+  try {
+    const cv::FileStorage storage(path, cv::FileStorage::READ);
+    const cv::FileNode root = storage.root();
+    if (!root.isMap())
+      throw std::invalid_argument("expected a YAML map of parameter: value lines");
+    std::set<std::string> known;
+    for_each_field(params, [&](const char *key, auto &field) {
+      known.insert(key);
+      const cv::FileNode node = root[key];
+      if (!node.empty())
+        read_value(node, key, field);
+    });
+    for (const cv::FileNode &node : root)
+      if (!known.count(node.name()))
+        throw std::invalid_argument("unknown parameter '" + node.name() + "'");
+    validate(params);
+  } catch (const cv::Exception &e) {
+    throw std::runtime_error("colour-marker config " + path + ": not a valid OpenCV YAML file (it must start with "
+                             "%YAML:1.0): " + e.err);
+  } catch (const std::invalid_argument &e) {
+    throw std::runtime_error("colour-marker config " + path + ": " + e.what());
+  }
+  return params;
+}
+
+bool operator==(const ColorMarkerParams &a, const ColorMarkerParams &b)
+{
+  std::vector<double> values_a, values_b;
+  for_each_field(a, [&](const char *, const auto &field) { values_a.push_back(static_cast<double>(field)); });
+  for_each_field(b, [&](const char *, const auto &field) { values_b.push_back(static_cast<double>(field)); });
+  return values_a == values_b;
+}
+
+}  // namespace vservo
