@@ -1,0 +1,147 @@
+#include "sim/DetectionCsv.h"
+
+#include <fstream>
+#include <iomanip>
+#include <set>
+#include <stdexcept>
+
+#include "sim/CsvCells.h"
+
+namespace vservo {
+
+const char *const kDetectionHeader = "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y";
+
+namespace {
+
+constexpr std::size_t kColumns = 13;
+
+const char *status_cell(DetectionStatus status)
+{
+  switch (status) {
+  case DetectionStatus::found:
+    return "1";
+  case DetectionStatus::not_found:
+    return "0";
+  case DetectionStatus::unreadable:
+    return "unreadable";
+  }
+  return "0";
+}
+
+DetectionRecord parse_row(const std::vector<std::string> &cells, const std::filesystem::path &path, std::size_t line)
+{
+  const std::vector<std::string> names = csv::split_cells(kDetectionHeader);
+  if (cells.size() != kColumns)
+    csv::fail(path, line,
+              "expected " + std::to_string(kColumns) + " comma-separated cells (" + kDetectionHeader + "), got " +
+                  std::to_string(cells.size()));
+  DetectionRecord r;
+  r.frame = cells[0];
+  if (r.frame.empty())
+    csv::fail(path, line, "column 'frame' is empty; expected the frame's file name");
+  if (cells[1] == "1")
+    r.status = DetectionStatus::found;
+  else if (cells[1] == "0")
+    r.status = DetectionStatus::not_found;
+  else if (cells[1] == "unreadable")
+    r.status = DetectionStatus::unreadable;
+  else
+    csv::fail(path, line, "column 'found' must be 1, 0 or unreadable, got '" + cells[1] + "'");
+
+  if (r.status != DetectionStatus::unreadable) {
+    r.ms = csv::finite_number(cells[2]);
+    if (!r.ms)
+      csv::fail(path, line, "column 'ms' must be a finite number, got '" + cells[2] + "'");
+  } else if (!cells[2].empty()) {
+    csv::fail(path, line, "an unreadable frame has an empty 'ms' cell, got '" + cells[2] + "'");
+  }
+  for (std::size_t k = 3; k < kColumns; ++k) {
+    if (r.status != DetectionStatus::found) {
+      if (!cells[k].empty())
+        csv::fail(path, line, "column '" + names[k] + "' must be empty when found is " + cells[1]);
+      continue;
+    }
+    const std::optional<double> v = csv::finite_number(cells[k]);
+    if (!v)
+      csv::fail(path, line, "column '" + names[k] + "' must be a finite number when found=1, got '" + cells[k] + "'");
+    const std::size_t point = (k - 3) / 2, axis = (k - 3) % 2;
+    cv::Point2d &target = point == 0 ? r.center : r.points[point - 1];
+    (axis == 0 ? target.x : target.y) = *v;
+  }
+  return r;
+}
+
+}  // namespace
+
+void write_detection_row(std::ostream &out, const DetectionRecord &r)
+{
+  out << r.frame << ',' << status_cell(r.status) << ',';
+  if (r.ms)
+    out << std::fixed << std::setprecision(4) << *r.ms;
+  if (r.status == DetectionStatus::found) {
+    out << std::fixed << std::setprecision(4) << ',' << r.center.x << ',' << r.center.y;
+    for (const cv::Point2d &p : r.points)
+      out << ',' << p.x << ',' << p.y;
+  } else {
+    out << std::string(kColumns - 3, ',');
+  }
+  out.unsetf(std::ios::floatfield);
+  out << '\n';
+}
+
+std::vector<DetectionRecord> load_detections(const std::filesystem::path &path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot read detections " + path.string());
+  std::vector<DetectionRecord> records;
+  std::set<std::string> seen;
+  std::string line;
+  std::size_t number = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string text = csv::trimmed(line);
+    if (text.empty())
+      continue;
+    if (!header_seen) {
+      if (csv::split_cells(text) != csv::split_cells(kDetectionHeader))
+        csv::fail(path, number, std::string("expected the header line ") + kDetectionHeader);
+      header_seen = true;
+      continue;
+    }
+    DetectionRecord r = parse_row(csv::split_cells(text), path, number);
+    if (!seen.insert(r.frame).second)
+      csv::fail(path, number, "frame '" + r.frame + "' appears twice");
+    records.push_back(std::move(r));
+  }
+  if (!header_seen)
+    csv::fail(path, 1, std::string("empty file; expected the header line ") + kDetectionHeader);
+  return records;
+}
+
+void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &frames)
+{
+  out << "frame,visible,trusted,found,e1,e2,e3,e4,max_error,success,ms\n";
+  for (const FrameEvaluation &f : frames) {
+    out << f.frame << ',' << (f.visible ? 1 : 0) << ',' << (f.trusted ? 1 : 0) << ',' << status_cell(f.status);
+    out << std::fixed << std::setprecision(4);
+    if (f.errors) {
+      double worst = 0.0;
+      for (const double e : *f.errors) {
+        out << ',' << e;
+        worst = std::max(worst, e);
+      }
+      out << ',' << worst;
+    } else {
+      out << ",,,,,";
+    }
+    out << ',' << (f.success ? 1 : 0) << ',';
+    if (f.ms)
+      out << *f.ms;
+    out.unsetf(std::ios::floatfield);
+    out << '\n';
+  }
+}
+
+}  // namespace vservo

@@ -1,0 +1,26 @@
+#pragma once
+// The detections CSV: frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y. `found` is 1, 0 or
+// `unreadable`; the other cells are empty when nothing was found.
+
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include "sim/DetectionEvaluation.h"
+#include "sim/DetectionRecord.h"
+
+namespace vservo {
+
+extern const char *const kDetectionHeader;
+
+void write_detection_row(std::ostream &out, const DetectionRecord &record);
+
+/// Strict reader: exact header, 13 cells per row, found in {1, 0, unreadable}, numbers where
+/// the row says found. Accepts CRLF and blanks. Throws std::runtime_error "file:line: expected ...".
+std::vector<DetectionRecord> load_detections(const std::filesystem::path &path);
+
+/// DIR/per_frame.csv of `vservo eval`:
+/// frame,visible,trusted,found,e1,e2,e3,e4,max_error,success,ms (errors for trusted found frames).
+void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &frames);
+
+}  // namespace vservo
