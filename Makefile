@@ -13,7 +13,7 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test demo bench clean
+.PHONY: all deps build test demo sweep bench readme clean
 
 all: build
 
@@ -38,12 +38,29 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The course's motions are used when ../shared is there; the project's own always.
+MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/MarkerMotionMedium.txt \
+             $(SHARED)/motions/MarkerMotionFast.txt) data/motions/slow.txt data/motions/medium.txt data/motions/fast.txt
+
 demo: build
 	$(VSERVO) sweep --motion data/motions/fast.txt --points 1,3 --out $(OUT_DIR)/sweep-fast
-	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast
+	$(VSERVO) track --motion data/motions/fast.txt --points 1 --dt 1 --out $(OUT_DIR)/track-fast-1pt
+	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
+
+sweep: build
+	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep-all
 
 bench: build
-	$(BUILD_DIR)/bench/vservo_microbench
+	mkdir -p $(OUT_DIR)
+	$(BUILD_DIR)/bench/vservo_microbench --benchmark_min_time=0.2 | tee $(OUT_DIR)/microbench.txt
+
+# Re-runs what README.md's tables are made from, then refreshes its generated blocks.
+readme: sweep bench
+	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
+	cp $(OUT_DIR)/sweep-all/sweep.png docs/figures/sweep.png
+	cp $(OUT_DIR)/track-fast-3pt/joints.png docs/figures/track_fast_3pt_joints.png
+	cp $(OUT_DIR)/track-fast-3pt/tool_pose.png docs/figures/track_fast_3pt_tool_pose.png
+	$(PYTHON) tools/update_readme.py README.md
 
 clean:
 	rm -rf $(BUILD_DIR) $(OUT_DIR)

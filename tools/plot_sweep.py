@@ -23,23 +23,35 @@ def main():
     for row in read_rows(sys.argv[1]):
         curves[(row["motion"], row["points"])].append(
             (number(row["dt"]), number(row["max_err_px"]), row["tracked"] == "1"))
-    fig, ax = plt.subplots(figsize=(9, 5.5))
-    for (motion, points), values in sorted(curves.items()):
-        values.sort()
-        tracked = [(dt, e) for dt, e, ok in values if ok]
-        style = "-o" if points == "1" else "--s"
-        line, = ax.plot([v[0] for v in tracked], [v[1] for v in tracked], style, markersize=3,
-                        label=f"{motion}, {points} pt")
-        lost = [dt for dt, _, ok in values if not ok]
-        if lost:
-            ax.plot(lost, [1.0] * len(lost), "x", color=line.get_color(), transform=ax.get_xaxis_transform())
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("time step dt [s]")
-    ax.set_ylabel("max tracking error [px]")
-    ax.set_title("Image-Jacobian tracking: max error against dt (x at top: tracking lost)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize="x-small", ncol=2)
+    motions = sorted({motion for motion, _ in curves})
+    columns = min(3, len(motions))
+    rows = (len(motions) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.4 * rows), sharex=True, sharey=True,
+                             squeeze=False)
+    for ax, motion in zip(axes.flat, motions):
+        for points, color in (("1", "tab:blue"), ("2", "tab:green"), ("3", "tab:orange")):
+            values = sorted(curves.get((motion, points), []))
+            if not values:
+                continue
+            tracked = [(dt, e) for dt, e, ok in values if ok]
+            ax.plot([v[0] for v in tracked], [v[1] for v in tracked], "-o", markersize=3, color=color,
+                    label=f"{points} point{'s' if points != '1' else ''}")
+            lost = [dt for dt, _, ok in values if not ok]
+            if lost:
+                ax.plot(lost, [0.97] * len(lost), "x", color=color, markersize=8,
+                        transform=ax.get_xaxis_transform(), label=f"{points} pt: lost")
+        ax.set_title(motion, fontsize="medium")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize="x-small")
+    for ax in axes.flat[len(motions):]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("time step dt [s]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("max tracking error [px]")
+    fig.suptitle("Image-Jacobian tracking: max error against dt (x: tracking lost)")
     fig.tight_layout()
     fig.savefig(sys.argv[2], dpi=110)
     plt.close(fig)

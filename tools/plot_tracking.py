@@ -9,6 +9,7 @@ import os
 import sys
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -37,8 +38,9 @@ def plot_tool_pose(rows, t, path):
     top.set_ylabel("tool position [m]")
     top.legend(ncol=3, fontsize="small")
     for angle in ("roll", "pitch", "yaw"):
-        bottom.plot(t, column(rows, f"tool_{angle}"), label=angle)
-    bottom.set_ylabel("tool RPY [rad]")
+        # RPY angles wrap at +-pi; unwrapped, a turn through pi reads as the smooth motion it is.
+        bottom.plot(t, np.unwrap(column(rows, f"tool_{angle}")), label=angle)
+    bottom.set_ylabel("tool RPY [rad], unwrapped")
     bottom.set_xlabel("t [s]")
     bottom.legend(ncol=3, fontsize="small")
     for ax in (top, bottom):
