@@ -13,5 +13,7 @@ int run_fk(const Arguments &args);
 int run_track(const Arguments &args);
 int run_sweep(const Arguments &args);
 int run_make_motion(const Arguments &args);
+int run_detect(const Arguments &args);
+int run_eval(const Arguments &args);
 
 }  // namespace vservo::cli

@@ -24,6 +24,9 @@ const std::vector<Command> &commands()
       {"sweep", "tracking error against the time step dt, for several motions and point sets",
        vservo::cli::run_sweep},
       {"make-motion", "write the project's own marker motion files", vservo::cli::run_make_motion},
+      {"detect", "run a marker detector on images, directories or videos; one CSV row per frame",
+       vservo::cli::run_detect},
+      {"eval", "compare detections with a ground-truth CSV: success rate, point errors, runtime", vservo::cli::run_eval},
   };
   return table;
 }

@@ -1,0 +1,152 @@
+// vservo detect: runs a marker detector on images, directories of images or videos and
+// writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y).
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "apps/CommandLine.h"
+#include "apps/Commands.h"
+#include "features/DetectorFactory.h"
+#include "sim/DetectionCsv.h"
+#include "sim/DetectionEvaluation.h"
+#include "sim/FrameSource.h"
+#include "sim/OutputFiles.h"
+
+namespace vservo::cli {
+namespace {
+
+std::string joined(const std::vector<std::string> &names)
+{
+  std::string text;
+  for (const std::string &n : names)
+    text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+DetectionRecord to_record(const std::string &frame, const MarkerDetection &detection, double ms)
+{
+  DetectionRecord r;
+  r.frame = frame;
+  r.ms = ms;
+  r.status = detection.found ? DetectionStatus::found : DetectionStatus::not_found;
+  if (detection.found) {
+    r.center = cv::Point2d(detection.center.get_u(), detection.center.get_v());
+    for (std::size_t k = 0; k < 4 && k < detection.points.size(); ++k)
+      r.points[k] = cv::Point2d(detection.points[k].get_u(), detection.points[k].get_v());
+  }
+  return r;
+}
+
+/// The frame with the points numbered 1..4, the quadrilateral and the centre drawn on it.
+cv::Mat annotated(const cv::Mat &image, const DetectionRecord &r)
+{
+  cv::Mat out = image.clone();
+  const int shift = 4;  // sub-pixel drawing: coordinates in 1/16 px
+  const auto fixed = [](const cv::Point2d &p) { return cv::Point(cvRound(p.x * 16), cvRound(p.y * 16)); };
+  if (r.status != DetectionStatus::found) {
+    cv::putText(out, "not found", {20, 40}, cv::FONT_HERSHEY_SIMPLEX, 1.0, {0, 0, 255}, 2, cv::LINE_AA);
+    return out;
+  }
+  for (int k = 0; k < 4; ++k)
+    cv::line(out, fixed(r.points[k]), fixed(r.points[(k + 1) % 4]), {0, 255, 255}, 1, cv::LINE_AA, shift);
+  for (int k = 0; k < 4; ++k) {
+    cv::circle(out, fixed(r.points[k]), 6 * 16, {255, 0, 255}, 2, cv::LINE_AA, shift);
+    cv::putText(out, std::to_string(k + 1), cv::Point(r.points[k]) + cv::Point(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.8,
+                {255, 255, 255}, 2, cv::LINE_AA);
+  }
+  cv::drawMarker(out, cv::Point(r.center), {255, 255, 255}, cv::MARKER_CROSS, 14, 2);
+  return out;
+}
+
+void write_annotation(const std::filesystem::path &dir, const std::string &frame, const cv::Mat &image)
+{
+  // "a.png" stays a.png; a video frame "clip.avi#7" becomes clip.avi#7.png.
+  const std::filesystem::path name(frame);
+  const std::filesystem::path target = dir / ((is_image_file_name(name) ? name.stem().string() : frame) + ".png");
+  const std::filesystem::path partial = dir / (target.stem().string() + ".partial.png");
+  if (!cv::imwrite(partial.string(), image))
+    throw std::runtime_error("cannot write annotated frame " + partial.string());
+  std::filesystem::rename(partial, target);
+}
+
+}  // namespace
+
+int run_detect(const Arguments &args)
+{
+  CommandLine cl("detect",
+                 "Runs a marker detector on every frame of the inputs and writes one CSV row per frame:\n"
+                 "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y (points in the ground-truth order,\n"
+                 "pixels with (0,0) the centre of the top-left pixel; empty cells when not found; found =\n"
+                 "'unreadable' for a frame that could not be read). INPUT: image files, directories (their\n"
+                 "images in sorted order) or video files (frames named <video>#<index>, from 0).");
+  cl.value("marker", "NAME", "marker detector: " + joined(detector_names()))
+      .value("config", "FILE", "detector parameters (YAML, see data/config/<marker>.yml); default: built-in", std::nullopt,
+             true)
+      .flag("track", "tracking mode: search around the previous frame's result first")
+      .value("annotate", "DIR", "also write each frame with the detected points drawn to DIR", std::nullopt, true)
+      .value("out", "FILE.csv", "the detections CSV")
+      .positionals("INPUT", "image files, directories of images, video files", 1);
+  if (!cl.parse(args))
+    return 0;
+
+  const std::string marker = cl.choice("marker", detector_names());
+  std::unique_ptr<MarkerDetector> detector = make_detector(marker, cl.has("config") ? cl.text("config") : "");
+  FrameSource frames(cl.positional_values());
+  const std::filesystem::path out_path = cl.text("out");
+  prepare_output_directory(out_path.parent_path().empty() ? "." : out_path.parent_path());
+  std::filesystem::path annotate_dir;
+  if (cl.has("annotate")) {
+    annotate_dir = cl.text("annotate");
+    prepare_output_directory(annotate_dir);
+  }
+  const bool track = cl.flag_set("track");
+
+  AtomicTextFile csv(out_path);
+  csv.stream() << kDetectionHeader << '\n';
+  std::size_t count = 0, found = 0, unreadable = 0;
+  std::vector<double> times;
+  MarkerDetection previous;
+  auto last_progress = std::chrono::steady_clock::now();
+  while (std::optional<Frame> frame = frames.next()) {
+    ++count;
+    DetectionRecord record;
+    if (frame->image.empty()) {
+      ++unreadable;
+      record.frame = frame->name;
+      record.status = DetectionStatus::unreadable;
+      std::cerr << "detect: unreadable frame " << frame->name << ": " << frame->error << '\n';
+      previous = MarkerDetection::not_found();
+    } else {
+      const auto start = std::chrono::steady_clock::now();
+      const MarkerDetection detection = track ? detector->track(frame->image, previous) : detector->detect(frame->image);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      previous = detection;
+      times.push_back(ms);
+      found += detection.found ? 1 : 0;
+      record = to_record(frame->name, detection, ms);
+      if (!annotate_dir.empty())
+        write_annotation(annotate_dir, frame->name, annotated(frame->image, record));
+    }
+    write_detection_row(csv.stream(), record);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress > std::chrono::seconds(2)) {
+      std::cerr << "detect: " << count << " frames done, " << frames.expected_count() << " to go\n";
+      last_progress = now;
+    }
+  }
+  csv.commit();
+  const RuntimeStats runtime = runtime_stats(times);
+  std::cerr << "detect: " << count << " frames, " << found << " found, " << (count - found - unreadable)
+            << " not found, " << unreadable << " unreadable; median " << runtime.median << " ms per frame; wrote "
+            << out_path.string() << '\n';
+  return 0;
+}
+
+}  // namespace vservo::cli
