@@ -15,5 +15,6 @@ int run_sweep(const Arguments &args);
 int run_make_motion(const Arguments &args);
 int run_detect(const Arguments &args);
 int run_eval(const Arguments &args);
+int run_texture(const Arguments &args);
 
 }  // namespace vservo::cli

@@ -27,6 +27,7 @@ const std::vector<Command> &commands()
       {"detect", "run a marker detector on images, directories or videos; one CSV row per frame",
        vservo::cli::run_detect},
       {"eval", "compare detections with a ground-truth CSV: success rate, point errors, runtime", vservo::cli::run_eval},
+      {"texture", "write a marker's artwork (or the default background) as an image", vservo::cli::run_texture},
   };
   return table;
 }

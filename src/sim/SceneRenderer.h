@@ -1,0 +1,54 @@
+#pragma once
+// The simulated camera's view: the marker plate in front of a large background plane,
+// both rendered with ViSP's vpImageSimulator into 1024 x 768 at f = 823 px.
+
+#include <cstdint>
+
+#include <opencv2/core.hpp>
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpImage.h>
+#include <visp3/core/vpRGBa.h>
+#include <visp3/robot/vpImageSimulator.h>
+
+#include "sim/ImageDegradation.h"
+#include "sim/PlateGeometry.h"
+
+namespace vservo {
+
+/// The background plane's size (metres): from every camera pose of the project's and the
+/// course's motions it fills the view with a wide margin (the camera is ~1.8 m away).
+constexpr double kBackgroundWidthM = 6.0;
+constexpr double kBackgroundHeightM = 4.8;
+
+class SceneRenderer {
+public:
+  /// `marker_artwork` is stretched over the 0.25 m marker plate, `background` over the
+  /// background plane at background_pose().
+  SceneRenderer(const vpImage<vpRGBa> &marker_artwork, const vpImage<vpRGBa> &background,
+                const ImageDegradation &degradation = {});
+
+  /// The view of a camera at `world_T_camera` with the marker frame at `world_T_marker`.
+  /// `frame_index` selects the frame's sensor noise (when noise is enabled).
+  void render(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker,
+              vpImage<vpRGBa> &image, std::uint64_t frame_index = 0);
+  /// The same view as 8-bit BGR (what the detectors take).
+  cv::Mat render_bgr(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker,
+                     std::uint64_t frame_index = 0);
+
+  const Plate &marker_plate() const { return marker_plate_; }
+  const vpCameraParameters &camera() const { return camera_; }
+
+private:
+  void render_planes(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker,
+                     vpImage<vpRGBa> &image);
+
+  vpCameraParameters camera_;
+  Plate marker_plate_;
+  ImageDegradation degradation_;
+  vpImageSimulator marker_;
+  vpImageSimulator background_;
+  vpImage<vpRGBa> canvas_;  ///< one row and column larger than the view, reused
+};
+
+}  // namespace vservo

@@ -1,0 +1,303 @@
+// The renderer puts the marker where the exact projection says. Checked against
+// render-independent truth: the exact centroid of each projected disc (integrated through
+// the homography), AprilTag corners found by ViSP's detector, and the colour detector.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+#include <visp3/core/vpImageConvert.h>
+#include <visp3/detection/vpDetectorAprilTag.h>
+
+#include "features/DetectorFactory.h"
+#include "robot/Pa10Kinematics.h"
+#include "robot/PoseConversion.h"
+#include "sim/BackgroundTexture.h"
+#include "sim/MarkerTextures.h"
+#include "sim/PlateGeometry.h"
+#include "sim/Scene.h"
+#include "sim/SceneRenderer.h"
+
+namespace vservo {
+namespace {
+
+vpHomogeneousMatrix start_camera() { return world_T_camera(make_pa10_model(), pa10_start_configuration()); }
+
+// Marker poses seen from the start camera: the start pose, then tilted, rotated and shifted
+// versions of it (in the marker's own frame).
+std::vector<vpHomogeneousMatrix> test_marker_poses()
+{
+  const vpHomogeneousMatrix start = marker_start_pose();
+  return {start,
+          start * pose_from_xyz_rpy({0.0, 0.0, 0.0, deg_to_rad(30), 0.0, 0.0}),
+          start * pose_from_xyz_rpy({0.05, -0.03, 0.0, deg_to_rad(-20), deg_to_rad(35), deg_to_rad(10)}),
+          start * pose_from_xyz_rpy({0.0, -0.06, 0.05, deg_to_rad(60), deg_to_rad(-20), deg_to_rad(25)})};
+}
+
+// Every test pose shows the whole plate, so every reference point is visible.
+void expect_plate_in_view(const cv::Matx33d &H, const cv::Size &artwork)
+{
+  for (const cv::Point2d corner : {cv::Point2d(-0.5, -0.5), cv::Point2d(artwork.width - 0.5, -0.5),
+                                   cv::Point2d(artwork.width - 0.5, artwork.height - 0.5),
+                                   cv::Point2d(-0.5, artwork.height - 0.5)}) {
+    const cv::Vec3d q = H * cv::Vec3d(corner.x, corner.y, 1.0);
+    ASSERT_TRUE(inside_image(q[0] / q[2], q[1] / q[2])) << "test pose leaves the view: plate corner at " << q[0] / q[2] << ", " << q[1] / q[2];
+  }
+}
+
+// Image radius of a disc of radius r artwork pixels at artwork point c (upper bound).
+double projected_radius(const cv::Matx33d &H, const cv::Point2d &c, double r)
+{
+  double radius = 0;
+  const cv::Vec3d centre = H * cv::Vec3d(c.x, c.y, 1.0);
+  for (int k = 0; k < 16; ++k) {
+    const double phi = k * CV_PI / 8;
+    const cv::Vec3d q = H * cv::Vec3d(c.x + r * std::cos(phi), c.y + r * std::sin(phi), 1.0);
+    radius = std::max(radius, std::hypot(q[0] / q[2] - centre[0] / centre[2], q[1] / q[2] - centre[1] / centre[2]));
+  }
+  return radius;
+}
+
+cv::Point2d apply(const cv::Matx33d &H, const cv::Point2d &p)
+{
+  const cv::Vec3d q = H * cv::Vec3d(p.x, p.y, 1.0);
+  return {q[0] / q[2], q[1] / q[2]};
+}
+
+// The exact image-area centroid of the disc (centre c, radius r, artwork pixels) mapped by
+// H: integral of H(p) |det dH/dp| over the disc, by the midpoint rule on a fine polar grid.
+cv::Point2d projected_disc_centroid(const cv::Matx33d &H, const cv::Point2d &c, double r)
+{
+  constexpr int radial = 200, angular = 720;
+  cv::Point2d sum(0, 0);
+  double area = 0;
+  for (int i = 0; i < radial; ++i) {
+    const double rho = (i + 0.5) * r / radial;
+    for (int k = 0; k < angular; ++k) {
+      const double phi = (k + 0.5) * 2 * CV_PI / angular;
+      const cv::Point2d p(c.x + rho * std::cos(phi), c.y + rho * std::sin(phi));
+      const cv::Vec3d q = H * cv::Vec3d(p.x, p.y, 1.0);
+      // |det| of the homography's Jacobian at p: det(H) / w^3.
+      const double weight = std::abs(cv::determinant(H)) / std::pow(q[2], 3) * rho;
+      sum += weight * cv::Point2d(q[0] / q[2], q[1] / q[2]);
+      area += weight;
+    }
+  }
+  return sum / area;
+}
+
+// Coverage-weighted centroid of the pixels of one disc colour, near `seed`.
+cv::Point2d rendered_disc_centroid(const cv::Mat &bgr, bool red, const cv::Point2d &seed, double search_radius)
+{
+  cv::Point2d sum(0, 0);
+  double total = 0;
+  for (int y = std::max(0, int(seed.y - search_radius)); y < std::min(bgr.rows, int(seed.y + search_radius)); ++y) {
+    for (int x = std::max(0, int(seed.x - search_radius)); x < std::min(bgr.cols, int(seed.x + search_radius));
+         ++x) {
+      const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+      // The plate is pure green, discs pure red/blue: a plate/disc pixel is a mix of the two
+      // (disc + green = 255, third channel 0) whose disc channel is the coverage. Anything
+      // else is background.
+      const int disc = red ? p[2] : p[0], other = red ? p[0] : p[2];
+      if (other > 20 || std::abs(disc + p[1] - 255) > 20)
+        continue;
+      const double coverage = disc / 255.0;
+      sum += coverage * cv::Point2d(x, y);
+      total += coverage;
+    }
+  }
+  return total > 0 ? sum / total : cv::Point2d(-1, -1);
+}
+
+TEST(PlateGeometry, HomographyAgreesWithPointProjection)
+{
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  const Plate plate{cv::Size(250, 250), kMarkerPlateSizeM, kMarkerPlateSizeM};
+  const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
+  for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
+    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, plate);
+    for (const cv::Point2d &a : artwork.reference_points) {
+      cv::Point2d projected;
+      ASSERT_TRUE(project_plate_point(scene_camera(), camera_T_world * marker, plate_point(plate, a), projected));
+      const cv::Point2d through_h = apply(H, a);
+      EXPECT_NEAR(projected.x, through_h.x, 1e-9);
+      EXPECT_NEAR(projected.y, through_h.y, 1e-9);
+    }
+  }
+}
+
+TEST(PlateGeometry, ArtworkCentreIsMarkerOrigin)
+{
+  // Artwork (124.5, 124.5) is the middle of a 250 px artwork whose pixels span -0.5..249.5.
+  const Plate plate{cv::Size(250, 250), kMarkerPlateSizeM, kMarkerPlateSizeM};
+  const vpColVector centre = plate_point(plate, {124.5, 124.5});
+  EXPECT_NEAR(centre[0], 0.0, 1e-15);
+  EXPECT_NEAR(centre[1], 0.0, 1e-15);
+  const vpColVector corner = plate_point(plate, {-0.5, -0.5});
+  // The picture's top-left corner is at (-x, +y): see Plate.
+  EXPECT_NEAR(corner[0], -0.125, 1e-15);
+  EXPECT_NEAR(corner[1], 0.125, 1e-15);
+  // At q0 the marker origin projects to (563.86, 458.06) (issue 2 check value).
+  cv::Point2d origin;
+  ASSERT_TRUE(project_plate_point(scene_camera(), start_camera().inverse() * marker_start_pose(), centre, origin));
+  EXPECT_NEAR(origin.x, 563.86, 0.01);
+  EXPECT_NEAR(origin.y, 458.06, 0.01);
+}
+
+TEST(MarkerTextures, ColorDiscsHaveTheirAreaAndCentre)
+{
+  const vpImage<vpRGBa> art = draw_color_marker();
+  ASSERT_EQ(art.getWidth(), 250u);
+  ASSERT_EQ(art.getHeight(), 250u);
+  cv::Point2d sum(0, 0);
+  double area = 0;
+  for (unsigned i = 0; i < 125; ++i)
+    for (unsigned j = 0; j < 125; ++j) {
+      const double coverage = art[i][j].R / 255.0;  // only the red disc is in this quadrant
+      sum += coverage * cv::Point2d(j, i);
+      area += coverage;
+    }
+  EXPECT_NEAR(area, CV_PI * 35 * 35, 0.002 * CV_PI * 35 * 35);
+  EXPECT_NEAR(sum.x / area, 70.0, 0.01);
+  EXPECT_NEAR(sum.y / area, 71.5, 0.01);
+  EXPECT_EQ(art[177][175].B, 255);
+  EXPECT_EQ(art[5][5].G, 255);
+}
+
+TEST(MarkerTextures, LineMarkersHaveTheirLinesWhereTheGroundTruthSays)
+{
+  const vpImage<vpRGBa> thin = draw_thinline_marker();
+  // Row 124 crosses the three vertical lines: darkness-weighted centres of each.
+  for (const double x : {36.503, 71.72, 212.497}) {
+    double sum = 0, weight = 0;
+    for (int j = int(x) - 4; j <= int(x) + 4; ++j) {
+      const double dark = 1.0 - thin[124][j].G / 255.0;
+      sum += dark * j;
+      weight += dark;
+    }
+    EXPECT_NEAR(sum / weight, x, 0.03) << "line x = " << x;
+    EXPECT_NEAR(weight, 2.0, 0.05);
+  }
+  const vpImage<vpRGBa> thick = draw_thickline_marker();
+  double sum = 0, weight = 0;
+  for (int j = 25; j < 80; ++j) {
+    const double dark = 1.0 - thick[124][j].G / 255.0;
+    sum += dark * j;
+    weight += dark;
+  }
+  EXPECT_NEAR(sum / weight, (34.26 + 69.72) / 2, 0.02);
+  EXPECT_NEAR(weight, 69.72 - 34.26, 0.05);
+}
+
+TEST(SceneRenderer, BackgroundFillsTheStartView)
+{
+  SceneRenderer renderer(draw_color_marker(), draw_default_background());
+  const cv::Mat view = renderer.render_bgr(start_camera(), marker_start_pose());
+  ASSERT_EQ(view.cols, kImageWidth);
+  ASSERT_EQ(view.rows, kImageHeight);
+  cv::Mat grey;
+  cv::cvtColor(view, grey, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::countNonZero(grey == 0), 0) << "pixels not covered by the background plane";
+}
+
+TEST(SceneRenderer, DiscCentroidsMatchTheExactProjection)
+{
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  SceneRenderer renderer(artwork.image, draw_default_background());
+  const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
+  for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
+    const cv::Mat view = renderer.render_bgr(start_camera(), marker);
+    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, renderer.marker_plate());
+    expect_plate_in_view(H, renderer.marker_plate().artwork_size);
+    for (std::size_t k = 0; k < artwork.reference_points.size(); ++k) {
+      const cv::Point2d &centre = artwork.reference_points[k];
+      const cv::Point2d truth = projected_disc_centroid(H, centre, 35.0);
+      // Discs are 105 artwork px apart: a window 1.2 radii wide holds one disc only.
+      const cv::Point2d seen =
+          rendered_disc_centroid(view, k == 0, apply(H, centre), 1.2 * projected_radius(H, centre, 35.0));
+      EXPECT_LT(cv::norm(seen - truth), 0.1) << "disc " << k + 1 << " seen at " << seen << ", exact " << truth;
+    }
+  }
+}
+
+TEST(SceneRenderer, AprilTagCornersFoundWhereTheExactProjectionSays)
+{
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::apriltag);
+  SceneRenderer renderer(artwork.image, draw_default_background());
+  const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
+  vpDetectorAprilTag detector(vpDetectorAprilTag::TAG_36h11);
+  detector.setAprilTagQuadDecimate(1);
+  for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
+    vpImage<vpRGBa> view;
+    renderer.render(start_camera(), marker, view);
+    vpImage<unsigned char> grey;
+    vpImageConvert::convert(view, grey);
+    ASSERT_TRUE(detector.detect(grey));
+    ASSERT_EQ(detector.getNbObjects(), 1u);
+    const std::vector<vpImagePoint> corners = detector.getPolygon(0);
+    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, renderer.marker_plate());
+    expect_plate_in_view(H, renderer.marker_plate().artwork_size);
+    for (const cv::Point2d &a : artwork.reference_points) {
+      const cv::Point2d exact = apply(H, a);
+      cv::Point2d nearest(1e9, 1e9);
+      for (const vpImagePoint &c : corners) {
+        // The AprilTag library puts pixel centres at +0.5 (the top-left pixel spans 0..1);
+        // the project's convention has them at integers.
+        const cv::Point2d offset = cv::Point2d(c.get_u() - 0.5, c.get_v() - 0.5) - exact;
+        if (cv::norm(offset) < cv::norm(nearest))
+          nearest = offset;
+      }
+      EXPECT_LT(cv::norm(nearest), 0.5) << "tag corner at artwork " << a << " off by " << nearest;
+    }
+  }
+}
+
+TEST(SceneRenderer, ColorDetectorFindsRenderedDiscsAtTheExactProjection)
+{
+  const std::vector<std::string> names = detector_names();
+  if (std::find(names.begin(), names.end(), "color") == names.end())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  SceneRenderer renderer(artwork.image, draw_default_background());
+  const auto detector = make_detector("color");
+  const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
+  for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
+    const MarkerDetection found = detector->detect(renderer.render_bgr(start_camera(), marker));
+    ASSERT_TRUE(found.found);
+    ASSERT_EQ(found.points.size(), artwork.reference_points.size());
+    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, renderer.marker_plate());
+    for (std::size_t k = 0; k < artwork.reference_points.size(); ++k) {
+      const cv::Point2d exact = apply(H, artwork.reference_points[k]);
+      const cv::Point2d seen(found.points[k].get_u(), found.points[k].get_v());
+      EXPECT_LT(cv::norm(seen - exact), 0.5) << "p" << k + 1 << " detected at " << seen << ", exact " << exact;
+    }
+  }
+}
+
+TEST(ImageDegradation, GainBlurAndNoiseChangeTheImageRepeatably)
+{
+  cv::Mat flat(64, 64, CV_8UC3, cv::Scalar(100, 100, 100));
+  ImageDegradation degradation;
+  degradation.illumination_gain = 1.5;
+  cv::Mat brighter = flat.clone();
+  degrade_image(brighter, degradation, 0);
+  EXPECT_EQ(brighter.at<cv::Vec3b>(10, 10), cv::Vec3b(150, 150, 150));
+  degradation = {};
+  degradation.noise_sigma = 10;
+  cv::Mat a = flat.clone(), b = flat.clone(), c = flat.clone();
+  degrade_image(a, degradation, 3);
+  degrade_image(b, degradation, 3);
+  degrade_image(c, degradation, 4);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a, c, cv::NORM_INF), 0.0);
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(a, mean, deviation);
+  EXPECT_NEAR(deviation[0], 10.0, 1.0);
+  degradation.noise_sigma = -1;
+  EXPECT_THROW(degrade_image(a, degradation, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vservo
