@@ -53,6 +53,9 @@ sweep: build
 bench: build
 	mkdir -p $(OUT_DIR)
 	$(BUILD_DIR)/bench/vservo_microbench --benchmark_min_time=0.2 | tee $(OUT_DIR)/microbench.txt
+	@if [ -d $(SHARED)/real ]; then \
+	  $(BUILD_DIR)/bench/vservo_bench --real $(SHARED)/real | tee $(OUT_DIR)/bench_real.md; \
+	else echo "$(SHARED)/real not found: vservo_bench skipped"; fi
 
 # Re-runs what README.md's tables are made from, then refreshes its generated blocks.
 readme: sweep bench

@@ -5,3 +5,9 @@ if(VSERVO_MICROBENCH_SOURCES)
   target_link_libraries(vservo_microbench PRIVATE vservo_sim vservo_features vservo_robot benchmark::benchmark_main)
   vservo_configure_target(vservo_microbench)
 endif()
+
+# The detector tables on the real sequences (vservo_bench --real ../shared/data/real).
+add_executable(vservo_bench vservo_bench.cpp ClassicalColorBaseline.cpp)
+target_include_directories(vservo_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vservo_bench PRIVATE vservo_cli vservo_sim vservo_features)
+vservo_configure_target(vservo_bench)

@@ -30,20 +30,6 @@ std::string joined(const std::vector<std::string> &names)
   return text;
 }
 
-DetectionRecord to_record(const std::string &frame, const MarkerDetection &detection, double ms)
-{
-  DetectionRecord r;
-  r.frame = frame;
-  r.ms = ms;
-  r.status = detection.found ? DetectionStatus::found : DetectionStatus::not_found;
-  if (detection.found) {
-    r.center = cv::Point2d(detection.center.get_u(), detection.center.get_v());
-    for (std::size_t k = 0; k < 4 && k < detection.points.size(); ++k)
-      r.points[k] = cv::Point2d(detection.points[k].get_u(), detection.points[k].get_v());
-  }
-  return r;
-}
-
 /// The frame with the points numbered 1..4, the quadrilateral and the centre drawn on it.
 cv::Mat annotated(const cv::Mat &image, const DetectionRecord &r)
 {
@@ -130,7 +116,7 @@ int run_detect(const Arguments &args)
       previous = detection;
       times.push_back(ms);
       found += detection.found ? 1 : 0;
-      record = to_record(frame->name, detection, ms);
+      record = to_detection_record(frame->name, detection, ms);
       if (!annotate_dir.empty())
         write_annotation(annotate_dir, frame->name, annotated(frame->image, record));
     }

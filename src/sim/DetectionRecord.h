@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "features/MarkerDetection.h"
+
 namespace vservo {
 
 enum class DetectionStatus { found, not_found, unreadable };
@@ -20,5 +22,8 @@ struct DetectionRecord {
   cv::Point2d center;
   std::array<cv::Point2d, 4> points;
 };
+
+/// The record of a detector's answer for `frame` that took `ms`.
+DetectionRecord to_detection_record(const std::string &frame, const MarkerDetection &detection, double ms);
 
 }  // namespace vservo
