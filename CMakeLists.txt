@@ -14,6 +14,7 @@ option(VSERVO_WERROR "Treat warnings in vservo's own code as errors" ON)
 option(VSERVO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(VSERVO_BENCHMARKS "Build the benchmark binaries in bench/" ON)
 option(VSERVO_TESTS "Build the GoogleTest suite" ON)
+option(VSERVO_FUZZ "Build libFuzzer targets (needs clang; see `make fuzz`)" OFF)
 
 include(cmake/Dependencies.cmake)
 include(cmake/CompilerOptions.cmake)

@@ -13,7 +13,7 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test demo sweep bench readme clean
+.PHONY: all deps build test test-sanitize fuzz demo sweep bench readme clean
 
 all: build
 
@@ -41,6 +41,30 @@ test: build
 # The course's motions are used when ../shared is there; the project's own always.
 MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/MarkerMotionMedium.txt \
              $(SHARED)/motions/MarkerMotionFast.txt) data/motions/slow.txt data/motions/medium.txt data/motions/fast.txt
+
+# The whole suite built with -fsanitize=address,undefined (its own build directory).
+test-sanitize: deps
+	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF
+	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS)
+	cd $(BUILD_DIR)-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
+# (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := motion_file ground_truth detectors
+fuzz: deps
+	@command -v clang++ >/dev/null || { $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev; }
+	cmake -S . -B $(BUILD_DIR)-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DVSERVO_FUZZ=ON -DVSERVO_BENCHMARKS=OFF
+	cmake --build $(BUILD_DIR)-fuzz -j $(JOBS) $(addprefix --target fuzz_,$(FUZZ_TARGETS))
+	set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(BUILD_DIR)-fuzz/corpus-$$t; \
+	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
+	  $(BUILD_DIR)-fuzz/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=8192 \
+	    $(BUILD_DIR)-fuzz/corpus-$$t tests/fuzz/corpus/$$t; \
+	done
 
 demo: build
 	$(VSERVO) sweep --motion data/motions/fast.txt --points 1,3 --out $(OUT_DIR)/sweep-fast

@@ -11,3 +11,5 @@ target_compile_definitions(vservo_tests PRIVATE
 add_dependencies(vservo_tests vservo)
 vservo_configure_target(vservo_tests)
 gtest_discover_tests(vservo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+add_subdirectory(fuzz)

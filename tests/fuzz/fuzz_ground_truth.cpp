@@ -1,0 +1,37 @@
+// Fuzz target: the ground-truth CSV loader either rejects the file with an error or
+// returns rows whose numbers are all finite and whose flags are consistent.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <unistd.h>
+
+#include "FuzzTarget.h"
+#include "sim/GroundTruth.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+  // The loader reads files, so each input goes through one per-process scratch file.
+  static const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("vservo-fuzz-gt-" + std::to_string(::getpid()) + ".csv");
+  {
+    std::ofstream out(scratch, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(size));
+  }
+  try {
+    for (const vservo::GroundTruthFrame &row : vservo::load_ground_truth(scratch)) {
+      VSERVO_FUZZ_CHECK(!row.frame.empty());
+      VSERVO_FUZZ_CHECK(!row.trusted || (row.visible && row.geometry));
+      if (row.geometry) {
+        for (const cv::Point2d &p : row.geometry->points)
+          VSERVO_FUZZ_CHECK(std::isfinite(p.x) && std::isfinite(p.y));
+        VSERVO_FUZZ_CHECK(std::isfinite(row.geometry->center.x) && std::isfinite(row.geometry->center.y));
+      }
+    }
+  } catch (const std::runtime_error &) {
+  }
+  return 0;
+}
