@@ -2,25 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <vector>
 
-#include <opencv2/calib3d.hpp>
 
 namespace vservo::color_marker {
 namespace {
 
 double cross(const cv::Point2d &a, const cv::Point2d &b) { return a.x * b.y - a.y * b.x; }
 
+cv::Matx33d translation(const cv::Point2d &t) { return cv::Matx33d(1, 0, t.x, 0, 1, t.y, 0, 0, 1); }
+
+/// The exact four-point homography artwork -> image, solved as an 8x8 linear system in
+/// coordinates centred on each point set's mean: well conditioned, and a translated marker gives
+/// the translated answer to rounding (tracking mode relies on that; an iterative fit such as
+/// findHomography's stops after a data-dependent number of steps).
 std::optional<cv::Matx33d> homography(const std::array<cv::Point2d, 4> &image_points)
 {
-  const std::vector<cv::Point2d> from(kArtworkPoints.begin(), kArtworkPoints.end());
-  const std::vector<cv::Point2d> to(image_points.begin(), image_points.end());
-  // Method 0 (all points, least squares): with exactly four points the fit is exact.
-  const cv::Mat H = cv::findHomography(from, to, 0);
-  if (H.empty())
+  cv::Point2d image_mean(0, 0), artwork_mean(0, 0);
+  for (int k = 0; k < 4; ++k) {
+    image_mean += 0.25 * image_points[k];
+    artwork_mean += 0.25 * kArtworkPoints[k];
+  }
+  cv::Matx<double, 8, 8> A;
+  cv::Vec<double, 8> b;
+  for (int k = 0; k < 4; ++k) {
+    const cv::Point2d a = kArtworkPoints[k] - artwork_mean, i = image_points[k] - image_mean;
+    const double rows[2][8] = {{a.x, a.y, 1, 0, 0, 0, -i.x * a.x, -i.x * a.y}, {0, 0, 0, a.x, a.y, 1, -i.y * a.x, -i.y * a.y}};
+    for (int c = 0; c < 8; ++c) {
+      A(2 * k, c) = rows[0][c];
+      A(2 * k + 1, c) = rows[1][c];
+    }
+    b(2 * k) = i.x;
+    b(2 * k + 1) = i.y;
+  }
+  cv::Vec<double, 8> h;
+  if (!cv::solve(A, b, h, cv::DECOMP_LU))
     return std::nullopt;
-  return cv::Matx33d(H);
+  const cv::Matx33d centred(h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), 1.0);
+  cv::Matx33d H = translation(image_mean) * centred * translation(-artwork_mean);
+  if (std::abs(H(2, 2)) < 1e-12)
+    return std::nullopt;
+  return H * (1.0 / H(2, 2));
 }
 
 }  // namespace

@@ -1,0 +1,326 @@
+// The colour-marker detector against independent truth: colour classes of measured pixels,
+// synthetic frames warped through a known homography, and the real frames' ground truth.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "SharedData.h"
+#include "features/ColorMarkerDetector.h"
+#include "features/ColorMarkerLayout.h"
+#include "features/ColorSegmentation.h"
+#include "features/DetectorFactory.h"
+#include "sim/GroundTruth.h"
+
+namespace vservo {
+namespace {
+
+namespace cm = color_marker;
+
+const cv::Vec3b kPlate(79, 105, 70), kRed(30, 48, 130), kBlue(60, 31, 27), kFoam(120, 180, 200);  // BGR
+
+cv::Vec3b scaled(const cv::Vec3b &bgr, double factor)
+{
+  return cv::Vec3b(cv::saturate_cast<uchar>(bgr[0] * factor), cv::saturate_cast<uchar>(bgr[1] * factor),
+                   cv::saturate_cast<uchar>(bgr[2] * factor));
+}
+
+/// Marker 1's artwork: plate and the printed circles (radius kDiscRadius at kArtworkPoints),
+/// anti-aliased by drawing at 16x and averaging down, so each pixel holds its exact coverage.
+cv::Mat color_artwork(int size = 250)
+{
+  const int s = 16;
+  cv::Mat big(size * s, size * s, CV_8UC3, kPlate);
+  for (int k = 0; k < 4; ++k) {
+    // Artwork pixel centres are integers: pixel (0,0) spans [-0.5, 0.5], hence the +0.5.
+    const cv::Point2d c = (cm::kArtworkPoints[k] + cv::Point2d(0.5, 0.5)) * s;
+    cv::circle(big, cv::Point(cvRound(c.x * 16), cvRound(c.y * 16)), cvRound(cm::kDiscRadius * s * 16),
+               k == 0 ? kRed : kBlue, cv::FILLED, cv::LINE_8, 4);
+  }
+  cv::Mat art;
+  cv::resize(big, art, cv::Size(size, size), 0, 0, cv::INTER_AREA);
+  return art;
+}
+
+/// The artwork warped into a 1024x768 frame of foam colour through H (artwork -> image).
+cv::Mat render(const cv::Mat &artwork, const cv::Matx33d &H)
+{
+  cv::Mat frame(768, 1024, CV_8UC3, kFoam);
+  cv::warpPerspective(artwork, frame, cv::Mat(H), frame.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+  return frame;
+}
+
+/// A homography of a plate seen obliquely: artwork scaled by `scale`, rotated by `degrees`
+/// about its centre, with perspective terms, centred near (cx, cy).
+cv::Matx33d view(double degrees, double scale, double px, double py, double cx = 512, double cy = 384)
+{
+  const double a = degrees * CV_PI / 180.0;
+  const cv::Matx33d to_centre(1, 0, -124.5, 0, 1, -124.5, 0, 0, 1);
+  const cv::Matx33d rotate(std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1);
+  const cv::Matx33d perspective(1, 0, 0, 0, 1, 0, px, py, 1);
+  const cv::Matx33d place(scale, 0, cx, 0, scale, cy, 0, 0, 1);
+  cv::Matx33d H = place * perspective * rotate * to_centre;
+  return H * (1.0 / H(2, 2));
+}
+
+double max_error(const MarkerDetection &d, const cv::Matx33d &H)
+{
+  double worst = 0;
+  for (int k = 0; k < 4; ++k) {
+    const cv::Point2d truth = cm::apply(H, cm::kArtworkPoints[k]);
+    worst = std::max(worst, std::hypot(d.points[k].get_u() - truth.x, d.points[k].get_v() - truth.y));
+  }
+  return worst;
+}
+
+TEST(ColorSegmentation, ClassesAreRatiosSoBrightnessDoesNotChangeThem)
+{
+  const ColorClassifier classify{ColorMarkerParams{}};
+  for (const double factor : {0.6, 1.0, 1.6}) {
+    EXPECT_EQ(classify(scaled(kPlate, factor)), ColorClass::plate) << factor;
+    EXPECT_EQ(classify(scaled(kRed, factor)), ColorClass::red) << factor;
+    EXPECT_EQ(classify(scaled(kBlue, factor)), ColorClass::blue) << factor;
+    EXPECT_EQ(classify(scaled(kFoam, factor)), ColorClass::other) << factor;
+  }
+  // The brightest plate of the hard sequence is nearly cyan (G/B = 1.07), still plate.
+  EXPECT_EQ(classify(cv::Vec3b(161, 173, 113)), ColorClass::plate);
+  EXPECT_EQ(classify(cv::Vec3b(8, 6, 14)), ColorClass::other) << "too dark to have a colour";
+  EXPECT_EQ(classify(cv::Vec3b(128, 128, 128)), ColorClass::other) << "grey";
+}
+
+TEST(ColorSegmentation, KeepsOnlyDiscsSurroundedByThePlate)
+{
+  cv::Mat frame(400, 600, CV_8UC3, kFoam);
+  cv::rectangle(frame, cv::Rect(50, 50, 250, 250), kPlate, cv::FILLED);
+  cv::circle(frame, {120, 120}, 35, kRed, cv::FILLED);
+  cv::circle(frame, {230, 120}, 35, kBlue, cv::FILLED);
+  cv::circle(frame, {450, 200}, 35, kRed, cv::FILLED);          // a red thing off the plate
+  cv::rectangle(frame, cv::Rect(80, 220, 150, 8), kBlue, cv::FILLED);  // a blue line on it: far too thin
+  const std::vector<DiscBlob> blobs = find_disc_blobs(frame, ColorMarkerParams{});
+  ASSERT_EQ(blobs.size(), 2u);
+  for (const DiscBlob &b : blobs) {
+    const cv::Point2d expected = b.color == DiscColor::red ? cv::Point2d(120, 120) : cv::Point2d(230, 120);
+    EXPECT_LT(cv::norm(b.centre - expected), 2.0);
+    EXPECT_NEAR(b.area, CV_PI * 35 * 35, 0.1 * CV_PI * 35 * 35);
+  }
+}
+
+TEST(ColorMarkerOrder, AllFourRotationsStartAtRedAndTurnClockwise)
+{
+  // A square in image coordinates listed clockwise on screen: TL, TR, BR, BL.
+  const std::array<cv::Point2d, 4> square{cv::Point2d(100, 100), cv::Point2d(200, 100), cv::Point2d(200, 200),
+                                          cv::Point2d(100, 200)};
+  for (int red = 0; red < 4; ++red) {
+    // Shuffle the input so the order comes from geometry, not from the listing.
+    const std::array<int, 4> listing{(red + 2) % 4, red, (red + 3) % 4, (red + 1) % 4};
+    std::array<cv::Point2d, 4> shuffled;
+    for (int k = 0; k < 4; ++k)
+      shuffled[k] = square[listing[k]];
+    const auto order = cm::clockwise_order(shuffled, 1);  // listing[1] is the red corner
+    ASSERT_TRUE(order) << red;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_EQ(shuffled[(*order)[k]], square[(red + k) % 4]) << "rotation " << red << " point p" << k + 1;
+  }
+}
+
+TEST(ColorMarkerOrder, AMirroredListingIsNeverReturnedAndNonConvexLayoutsAreRejected)
+{
+  // Listed counter-clockwise (the mirror image's order): the result is still clockwise, so
+  // p2 is the corner that follows red clockwise, never the mirrored one.
+  const std::array<cv::Point2d, 4> counter_clockwise{cv::Point2d(100, 100), cv::Point2d(100, 200),
+                                                     cv::Point2d(200, 200), cv::Point2d(200, 100)};
+  const auto order = cm::clockwise_order(counter_clockwise, 0);
+  ASSERT_TRUE(order);
+  EXPECT_EQ((*order), (std::array<int, 4>{0, 3, 2, 1}));
+  // A bow-tie cannot be ordered into a mirrored quadrilateral either: the angular order untangles it.
+  // Layouts no plate seen from the front produces: one disc inside the others' triangle, collinear discs.
+  EXPECT_FALSE(cm::clockwise_order({cv::Point2d(100, 100), cv::Point2d(300, 100), cv::Point2d(200, 300),
+                                    cv::Point2d(200, 160)},
+                                   0));
+  EXPECT_FALSE(cm::clockwise_order({cv::Point2d(0, 0), cv::Point2d(100, 0), cv::Point2d(200, 0), cv::Point2d(100, 1)},
+                                   0));
+}
+
+TEST(ColorMarkerDetector, FindsAllFourRotationsWithRedAsP1)
+{
+  const cv::Mat artwork = color_artwork();
+  ColorMarkerDetector detector;
+  for (const double degrees : {0.0, 90.0, 180.0, 270.0, 33.0}) {
+    const cv::Matx33d H = view(degrees, 1.4, 2e-4, -1e-4);
+    const MarkerDetection d = detector.detect(render(artwork, H));
+    ASSERT_TRUE(d.found) << degrees;
+    EXPECT_LT(max_error(d, H), 0.1) << degrees;
+    ASSERT_TRUE(d.artwork_to_image);
+  }
+}
+
+TEST(ColorMarkerDetector, AMirroredPlateComesOutClockwiseAsARotatedOne)
+{
+  // The colour layout is symmetric about the red-p3 diagonal, so a mirrored plate looks like a
+  // rotated one; what must hold is that the answer is in the clockwise reference order.
+  cv::Mat mirrored;
+  cv::flip(color_artwork(), mirrored, 1);
+  const MarkerDetection d = ColorMarkerDetector().detect(render(mirrored, view(10, 1.3, 1e-4, 1e-4)));
+  ASSERT_TRUE(d.found);
+  const auto at = [&](int k) { return cv::Point2d(d.points[k].get_u(), d.points[k].get_v()); };
+  for (int k = 0; k < 4; ++k) {
+    const cv::Point2d a = at((k + 1) % 4) - at(k), b = at((k + 2) % 4) - at((k + 1) % 4);
+    EXPECT_GT(a.x * b.y - a.y * b.x, 0.0) << "turn at p" << (k + 2) % 4 + 1 << " is not clockwise";
+  }
+}
+
+TEST(ColorMarkerDetector, PerspectiveCorrectionGivesProjectedCircleCentres)
+{
+  // Strong perspective: disc centroids are ~0.5-1 px from the projected centres.
+  const cv::Matx33d H = view(20, 1.6, 1.6e-3, 0.9e-3, 480, 380);
+  const cv::Mat frame = render(color_artwork(), H);
+  ColorMarkerParams uncorrected;
+  uncorrected.perspective_correction = false;
+  const MarkerDetection raw = ColorMarkerDetector(uncorrected).detect(frame);
+  const MarkerDetection corrected = ColorMarkerDetector().detect(frame);
+  ASSERT_TRUE(raw.found);
+  ASSERT_TRUE(corrected.found);
+  EXPECT_GT(max_error(raw, H), 0.3) << "the test view is not oblique enough to show the bias";
+  EXPECT_LT(max_error(corrected, H), 0.08);
+}
+
+TEST(ColorMarkerDetector, TrackingModeGivesTheFullFrameResult)
+{
+  const cv::Mat artwork = color_artwork();
+  ColorMarkerDetector detector;
+  const cv::Mat first = render(artwork, view(15, 1.3, 2e-4, 1e-4, 500, 380));
+  const cv::Mat second = render(artwork, view(18, 1.3, 2e-4, 1e-4, 517, 371));
+  const MarkerDetection previous = detector.detect(first);
+  ASSERT_TRUE(previous.found);
+  const MarkerDetection full = detector.detect(second);
+  const MarkerDetection tracked = detector.track(second, previous);
+  ASSERT_TRUE(full.found);
+  ASSERT_TRUE(tracked.found);
+  // Equal to rounding: the region's result is shifted back into frame coordinates.
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(tracked.points[k].get_u(), full.points[k].get_u(), 1e-9);
+    EXPECT_NEAR(tracked.points[k].get_v(), full.points[k].get_v(), 1e-9);
+  }
+  // Lost marker (previous far away): the fall-back to the full frame finds it.
+  MarkerDetection elsewhere = previous;
+  for (vpImagePoint &p : elsewhere.points)
+    p.set_u(p.get_u() - 380);
+  elsewhere.center.set_u(elsewhere.center.get_u() - 380);
+  const MarkerDetection recovered = detector.track(second, elsewhere);
+  ASSERT_TRUE(recovered.found);
+  EXPECT_NEAR(recovered.points[0].get_u(), full.points[0].get_u(), 1e-9);
+}
+
+TEST(ColorMarkerDetector, NothingToFindIsNotFound)
+{
+  ColorMarkerDetector detector;
+  EXPECT_FALSE(detector.detect(cv::Mat(768, 1024, CV_8UC3, kFoam)).found);
+  EXPECT_FALSE(detector.detect(cv::Mat(768, 1024, CV_8UC1, cv::Scalar(90))).found) << "grey image";
+  EXPECT_FALSE(detector.detect(cv::Mat(5, 5, CV_8UC3, kPlate)).found);
+  // Three discs only (one hidden by foam colour).
+  cv::Mat frame = render(color_artwork(), view(0, 1.4, 0, 0));
+  const cv::Point2d hidden = cm::apply(view(0, 1.4, 0, 0), cm::kArtworkPoints[2]);
+  cv::circle(frame, cv::Point(hidden), 60, kPlate, cv::FILLED);
+  EXPECT_FALSE(detector.detect(frame).found);
+}
+
+TEST(ColorMarkerParams, ShippedYamlHoldsTheDefaults)
+{
+  EXPECT_TRUE(load_color_marker_params((test::source_dir() / "data/config/color.yml").string()) == ColorMarkerParams{});
+}
+
+std::string write_temp(const std::string &name, const std::string &text)
+{
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+void expect_error_mentions(const std::string &path, const std::string &what)
+{
+  try {
+    load_color_marker_params(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(ColorMarkerParams, BadFilesAreReportedByNameAndKey)
+{
+  const std::string partial = write_temp("vservo_color_partial.yml", "%YAML:1.0\nscan_step: 2\n");
+  const ColorMarkerParams p = load_color_marker_params(partial);
+  EXPECT_EQ(p.scan_step, 2);
+  EXPECT_EQ(p.ring_scale, ColorMarkerParams{}.ring_scale);
+  expect_error_mentions(write_temp("vservo_color_typo.yml", "%YAML:1.0\nscan_stpe: 2\n"), "scan_stpe");
+  expect_error_mentions(write_temp("vservo_color_text.yml", "%YAML:1.0\nring_scale: wide\n"), "ring_scale");
+  expect_error_mentions(write_temp("vservo_color_range.yml", "%YAML:1.0\nscan_step: 0\n"), "scan_step");
+  expect_error_mentions(write_temp("vservo_color_syntax.yml", "scan_step: [\n"), "YAML");
+  expect_error_mentions("/nonexistent/color.yml", "no such file");
+  EXPECT_THROW(make_detector("color", "/nonexistent/color.yml"), std::runtime_error);
+}
+
+// Real frames: a few of each colour sequence against the ground truth, and frames of the other
+// markers, which must not produce a detection.
+TEST(ColorMarkerRealFrames, MatchTheGroundTruth)
+{
+  VSERVO_REQUIRE_SHARED("real/marker_color_hard");
+  VSERVO_REQUIRE_SHARED("real/marker_color");
+  const auto real = test::shared_data_dir() / "real";
+  ColorMarkerDetector detector;
+  for (const std::string sequence : {"marker_color", "marker_color_hard"}) {
+    for (const GroundTruthFrame &truth : load_ground_truth(real / "ground_truth" / (sequence + ".csv"))) {
+      const std::string frame = truth.frame;
+      if (frame != "marker_color_01.png" && frame != "marker_color_23.png" && frame != "marker_color_hard_21.png" &&
+          frame != "marker_color_hard_49.png")
+        continue;
+      ASSERT_TRUE(truth.trusted && truth.geometry);
+      const MarkerDetection d = detector.detect(cv::imread((real / sequence / frame).string()));
+      ASSERT_TRUE(d.found) << frame;
+      for (int k = 0; k < 4; ++k)
+        EXPECT_LT(std::hypot(d.points[k].get_u() - truth.geometry->points[k].x,
+                             d.points[k].get_v() - truth.geometry->points[k].y),
+                  0.3)
+            << frame << " p" << k + 1;
+    }
+  }
+}
+
+TEST(ColorMarkerRealFrames, TrackingFromThePreviousFrameGivesTheFullFrameResult)
+{
+  VSERVO_REQUIRE_SHARED("real/marker_color_hard");
+  const auto dir = test::shared_data_dir() / "real/marker_color_hard";
+  ColorMarkerDetector detector;
+  const MarkerDetection previous = detector.detect(cv::imread((dir / "marker_color_hard_19.png").string()));
+  const cv::Mat frame = cv::imread((dir / "marker_color_hard_21.png").string());
+  const MarkerDetection full = detector.detect(frame), tracked = detector.track(frame, previous);
+  ASSERT_TRUE(full.found && tracked.found);
+  // Equal to rounding: the region's result is shifted back into frame coordinates.
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(tracked.points[k].get_u(), full.points[k].get_u(), 1e-9);
+    EXPECT_NEAR(tracked.points[k].get_v(), full.points[k].get_v(), 1e-9);
+  }
+}
+
+TEST(ColorMarkerRealFrames, NoDetectionOnTheOtherMarkers)
+{
+  VSERVO_REQUIRE_SHARED("real/marker_corny_hard");
+  const auto real = test::shared_data_dir() / "real";
+  ColorMarkerDetector detector;
+  for (const char *frame : {"marker_corny_hard/marker_corny_hard_21.png", "marker_thinline_hard/marker_thinline_hard_01.png",
+                            "marker_thickline/marker_thickline_01.png", "marker_thickline_hard/marker_thickline_hard_25.png"}) {
+    const cv::Mat image = cv::imread((real / frame).string());
+    ASSERT_FALSE(image.empty()) << frame;
+    EXPECT_FALSE(detector.detect(image).found) << frame;
+  }
+}
+
+}  // namespace
+}  // namespace vservo
