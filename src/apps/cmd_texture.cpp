@@ -22,7 +22,8 @@ int run_texture(const Arguments &args)
   CommandLine cl("texture", "Writes the artwork the simulator puts on the marker plate (250 x 250 px at 1 mm per\n"
                             "pixel, drawn by vservo) or, for 'background', the default background texture.");
   cl.value("marker", names + "background", "what to write")
-      .value("texture", "IMG", "for --marker texture: the picture (default: visp-images-data Klimt)", "", true)
+      .value("texture", "IMG", "for --marker texture: the picture (default: visp-images-data Klimt)", std::nullopt,
+             true)
       .value("out", "FILE", "output image; the extension selects the format (.png, .ppm, .jpg)");
   if (!cl.parse(args))
     return 0;
@@ -33,7 +34,7 @@ int run_texture(const Arguments &args)
   prepare_output_directory(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
 
   const vpImage<vpRGBa> image =
-      what == "background" ? draw_default_background() : make_marker_artwork(parse_marker_kind(what), cl.text("texture")).image;
+      what == "background" ? draw_default_background() : make_marker_artwork(parse_marker_kind(what), cl.has("texture") ? cl.text("texture") : "").image;
   // Written under a temporary name with the same extension (it selects the format), then
   // renamed: an interrupted run never leaves a truncated image under the final name.
   const std::filesystem::path partial = out.parent_path() / ("." + out.stem().string() + ".partial" + out.extension().string());

@@ -28,6 +28,7 @@ const std::vector<Command> &commands()
        vservo::cli::run_detect},
       {"eval", "compare detections with a ground-truth CSV: success rate, point errors, runtime", vservo::cli::run_eval},
       {"texture", "write a marker's artwork (or the default background) as an image", vservo::cli::run_texture},
+      {"servo", "closed-loop visual servoing in simulation: render, detect, servo", vservo::cli::run_servo},
   };
   return table;
 }

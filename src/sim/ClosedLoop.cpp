@@ -1,0 +1,302 @@
+#include "sim/ClosedLoop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "robot/Pa10Kinematics.h"
+#include "robot/ServoLaw.h"
+#include "sim/PlateGeometry.h"
+#include "sim/Scene.h"
+
+namespace vservo {
+namespace {
+
+constexpr int kCentreIndex = 4;
+
+void check_options(const ClosedLoopOptions &o)
+{
+  servo_point_indices(o.points);
+  if (!(o.dt > 0) || !std::isfinite(o.dt))
+    throw std::invalid_argument("closed loop: dt must be > 0 s, got " + std::to_string(o.dt));
+  if (!(o.tau >= 0) || !(o.tau < o.dt))
+    throw std::invalid_argument("closed loop: tau must satisfy 0 <= tau < dt (the arm moves during dt - tau), got tau " +
+                                std::to_string(o.tau) + " s, dt " + std::to_string(o.dt) + " s");
+  if (!(o.lost_decay >= 0 && o.lost_decay < 1))
+    throw std::invalid_argument("closed loop: lost-marker decay must be in [0, 1), got " + std::to_string(o.lost_decay));
+  if (!(o.z > 0) || !(o.lost_px > 0) || !(o.damping >= 0) || !(o.joint_limit_gain >= 0))
+    throw std::invalid_argument("closed loop: z, lost_px must be > 0 and damping, joint-limit gain >= 0");
+}
+
+cv::Point2d to_point(const vpImagePoint &p) { return {p.get_u(), p.get_v()}; }
+
+// p1..p4 then c, in artwork pixels.
+std::vector<cv::Point2d> artwork_points(const MarkerArtwork &artwork)
+{
+  std::vector<cv::Point2d> points = artwork.reference_points;
+  points.push_back(artwork.center);
+  return points;
+}
+
+std::vector<cv::Point2d> used_detected(const MarkerDetection &d, const std::vector<int> &indices)
+{
+  std::vector<cv::Point2d> points;
+  for (const int i : indices)
+    points.push_back(i == kCentreIndex ? to_point(d.center) : to_point(d.points.at(static_cast<std::size_t>(i))));
+  return points;
+}
+
+// Exact pixel positions of the used points; false when one is behind the camera.
+bool exact_projections(const vpHomogeneousMatrix &camera_T_marker, const Plate &plate,
+                       const std::vector<cv::Point2d> &art, const std::vector<int> &indices,
+                       std::vector<cv::Point2d> &pixels)
+{
+  pixels.clear();
+  bool in_front = true;
+  for (const int i : indices) {
+    cv::Point2d p;
+    in_front = project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, art[i]), p) && in_front;
+    pixels.push_back(p);
+  }
+  return in_front;
+}
+
+double max_distance(const std::vector<cv::Point2d> &a, const std::vector<cv::Point2d> &b)
+{
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, cv::norm(a[i] - b[i]));
+  return worst;
+}
+
+bool valid_detection(const MarkerDetection &d) { return d.found && d.points.size() == 4; }
+
+double joint_margin(const JointVector &q, const JointLimits &limits, int &joint)
+{
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kPa10Joints; ++i) {
+    const double range = limits.position_max[i] - limits.position_min[i];
+    const double margin = std::min(q[i] - limits.position_min[i], limits.position_max[i] - q[i]) / range;
+    if (margin < smallest) {
+      smallest = margin;
+      joint = i + 1;
+    }
+  }
+  return smallest;
+}
+
+vpColVector to_col(const JointVector &q)
+{
+  vpColVector c(kPa10Joints);
+  for (int i = 0; i < kPa10Joints; ++i)
+    c[i] = q[i];
+  return c;
+}
+
+// Joint-limit avoidance as a projected gradient: h(q) = 1/2 sum ((q_i - mid_i) / half_range_i)^2
+// is descended inside the null space of Z, so the image points do not feel it (to first order).
+vpColVector joint_limit_step(const vpMatrix &Z, const JointVector &q, const JointLimits &limits, double gain,
+                             double move_time)
+{
+  vpColVector gradient(kPa10Joints);
+  for (int i = 0; i < kPa10Joints; ++i) {
+    const double mid = 0.5 * (limits.position_max[i] + limits.position_min[i]);
+    const double half = 0.5 * (limits.position_max[i] - limits.position_min[i]);
+    gradient[i] = (q[i] - mid) / (half * half);
+  }
+  vpMatrix identity;
+  identity.eye(kPa10Joints);
+  const vpMatrix null_projector = identity - Z.pseudoInverse() * Z;
+  return -gain * move_time * (null_projector * gradient);
+}
+
+}  // namespace
+
+std::vector<std::string> prediction_names() { return {"none", "ff"}; }
+
+Prediction parse_prediction(const std::string &name)
+{
+  if (name == "none")
+    return Prediction::none;
+  if (name == "ff")
+    return Prediction::feed_forward;
+  throw std::invalid_argument("unknown prediction '" + name + "'; valid: none, ff");
+}
+
+std::string prediction_name(Prediction prediction) { return prediction == Prediction::none ? "none" : "ff"; }
+
+std::vector<int> servo_point_indices(int points)
+{
+  switch (points) {
+  case 1:
+    return {kCentreIndex};
+  case 2:
+    return {0, 2};
+  case 3:
+    return {0, 1, 3};
+  default:
+    throw std::invalid_argument("number of servoed points must be 1, 2 or 3, got " + std::to_string(points));
+  }
+}
+
+ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &artwork, SceneRenderer &renderer,
+                              MarkerDetector &detector, const ClosedLoopOptions &options,
+                              const LoopObserver &observer)
+{
+  check_options(options);
+  if (motion.world_T_marker.empty())
+    throw std::invalid_argument("motion '" + motion.name + "' has no poses");
+  const Pa10Model model = make_pa10_model();
+  const std::vector<int> indices = servo_point_indices(options.points);
+  const std::vector<cv::Point2d> art = artwork_points(artwork);
+  const Plate &plate = renderer.marker_plate();
+  const double move_time = options.dt - options.tau;
+  const double focal = scene_camera().get_px();
+  const cv::Point2d principal(scene_camera().get_u0(), scene_camera().get_v0());
+
+  ClosedLoopRun run;
+  ClosedLoopSummary &summary = run.summary;
+  summary.marker = detector.name();
+  summary.motion = motion.name;
+  summary.dt = options.dt;
+  summary.tau = options.tau;
+  summary.predict = prediction_name(options.predict);
+  summary.points = options.points;
+  summary.joint_limit_avoidance = options.joint_limit_avoidance;
+
+  JointVector q = pa10_start_configuration();
+  std::vector<cv::Point2d> targets, exact_targets;
+  MarkerDetection previous;
+  // For the feed-forward: the previous frame's detected points and the image motion its step
+  // was predicted to cause (Z dq), valid only after a frame with the marker found.
+  std::vector<cv::Point2d> previous_points;
+  vpColVector previous_arm_motion;
+  JointVector last_dq{};
+  double sum_sq = 0, detect_ms_sum = 0;
+
+  for (std::size_t k = 0; k < motion.world_T_marker.size(); ++k) {
+    const vpHomogeneousMatrix world_T_camera_k = world_T_camera(model, q);
+    const vpHomogeneousMatrix camera_T_marker = world_T_camera_k.inverse() * motion.world_T_marker[k];
+    const cv::Mat image = renderer.render_bgr(world_T_camera_k, motion.world_T_marker[k], k);
+
+    const auto start = std::chrono::steady_clock::now();
+    const MarkerDetection detection = valid_detection(previous) ? detector.track(image, previous) : detector.detect(image);
+    const double detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const bool found = valid_detection(detection);
+    previous = found ? detection : MarkerDetection::not_found();
+
+    std::vector<cv::Point2d> exact;
+    const bool in_front = exact_projections(camera_T_marker, plate, art, indices, exact);
+    if (k == 0) {
+      if (!found)
+        throw std::runtime_error("the " + detector.name() + " marker is not found in the first frame (q0, first pose of " +
+                                 motion.name + "): no targets");
+      targets = used_detected(detection, indices);
+      exact_targets = exact;
+    }
+    const std::vector<cv::Point2d> detected = found ? used_detected(detection, indices) : std::vector<cv::Point2d>{};
+
+    ClosedLoopStep step;
+    step.step = static_cast<int>(k);
+    step.t = k * options.dt;
+    step.found = found;
+    step.detect_ms = detect_ms;
+    step.q = q;
+    step.err_max_px = in_front ? max_distance(exact, exact_targets) : std::numeric_limits<double>::infinity();
+    step.det_err_max_px = found ? max_distance(detected, exact) : std::numeric_limits<double>::quiet_NaN();
+    step.in_view = in_front && std::all_of(exact.begin(), exact.end(),
+                                           [](const cv::Point2d &p) { return inside_image(p.x, p.y); });
+
+    JointVector dq{};
+    if (found) {
+      std::vector<PointDisplacement> displacements;
+      for (std::size_t i = 0; i < detected.size(); ++i) {
+        const cv::Point2d rel = detected[i] - principal;
+        cv::Point2d wanted = targets[i] - detected[i];
+        if (options.predict == Prediction::feed_forward && !previous_points.empty()) {
+          // The marker's own image motion over the last step, assumed to continue over the next.
+          const cv::Point2d seen = detected[i] - previous_points[i];
+          const cv::Point2d by_arm(previous_arm_motion[2 * i], previous_arm_motion[2 * i + 1]);
+          wanted -= seen - by_arm;
+        }
+        displacements.push_back({rel.x, rel.y, options.z, wanted.x, wanted.y});
+      }
+      const vpMatrix Z = image_to_joint_jacobian(model, q, displacements, focal);
+      vpColVector du(static_cast<unsigned>(2 * displacements.size()));
+      for (std::size_t i = 0; i < displacements.size(); ++i) {
+        du[2 * i] = displacements[i].du;
+        du[2 * i + 1] = displacements[i].dv;
+      }
+      vpColVector step_q = damped_least_norm_solve(Z, du, options.damping);
+      if (options.joint_limit_avoidance)
+        step_q += joint_limit_step(Z, q, model.limits, options.joint_limit_gain, move_time);
+      for (int i = 0; i < kPa10Joints; ++i)
+        dq[i] = step_q[i];
+      const LimitedStep limited = limit_joint_step(q, dq, move_time, model.limits, options.limit);
+      dq = limited.dq;
+      step.saturated = limited.saturated;
+      previous_points = detected;
+      previous_arm_motion = Z * to_col(dq);
+    } else {
+      // Keep the last command's direction, decaying to rest; the prediction restarts once found.
+      for (int i = 0; i < kPa10Joints; ++i)
+        dq[i] = options.lost_decay * last_dq[i];
+      dq = limit_joint_step(q, dq, move_time, model.limits, options.limit).dq;
+      previous_points.clear();
+      ++summary.lost_frames;
+    }
+
+    for (int i = 0; i < kPa10Joints; ++i)
+      step.qd[i] = dq[i] / move_time;
+    step.velocity_ratio = velocity_ratio_max(dq, move_time, model.limits);
+    int nearest_limit_joint = 0;
+    step.joint_margin = joint_margin(q, model.limits, nearest_limit_joint);
+    if (step.joint_margin < summary.min_joint_margin) {
+      summary.min_joint_margin = step.joint_margin;
+      summary.min_margin_joint = nearest_limit_joint;
+    }
+    run.steps.push_back(step);
+
+    if (observer)
+      observer(LoopFrame{step.step, image, detection, detected, targets, exact});
+
+    summary.max_err_px = std::max(summary.max_err_px, step.err_max_px);
+    sum_sq += step.err_max_px * step.err_max_px;
+    detect_ms_sum += detect_ms;
+    summary.max_velocity_ratio = std::max(summary.max_velocity_ratio, step.velocity_ratio);
+    if (!step.in_view || !found || step.err_max_px > options.lost_px)
+      summary.tracked = false;
+
+    for (int i = 0; i < kPa10Joints; ++i)
+      q[i] += dq[i];
+    last_dq = dq;
+  }
+  summary.rms_err_px = std::sqrt(sum_sq / run.steps.size());
+  summary.mean_detect_ms = detect_ms_sum / run.steps.size();
+  return run;
+}
+
+double measure_detection_time(const MarkerMotion &motion, SceneRenderer &renderer, MarkerDetector &detector,
+                              int frames)
+{
+  if (motion.world_T_marker.empty() || frames < 1)
+    throw std::invalid_argument("measuring the detection time needs at least one pose and one frame");
+  const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), pa10_start_configuration());
+  std::vector<cv::Mat> images;
+  for (int k = 0; k < frames; ++k)
+    images.push_back(
+        renderer.render_bgr(camera, motion.world_T_marker[static_cast<std::size_t>(k) % motion.world_T_marker.size()]));
+  MarkerDetection previous = detector.detect(images.front());  // warm-up: caches, allocations
+  double total = 0;
+  for (const cv::Mat &image : images) {
+    const auto start = std::chrono::steady_clock::now();
+    const MarkerDetection d = previous.found ? detector.track(image, previous) : detector.detect(image);
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    previous = d;
+  }
+  return total / frames;
+}
+
+}  // namespace vservo

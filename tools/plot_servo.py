@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Plots of one `vservo servo` run: tracking error, joints scaled to their limits and joint
+velocities scaled to their limits, against time.
+
+usage: plot_servo.py STEPS.csv JOINT_LIMITS.csv OUT_DIR
+writes OUT_DIR/error.png, OUT_DIR/joints.png, OUT_DIR/velocities.png
+"""
+
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from vservo_csv import column, number, read_rows  # noqa: E402
+
+
+def plot_error(rows, t, path):
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.plot(t, column(rows, "err_max_px"), label="true tracking error (exact projection vs target)")
+    ax.plot(t, column(rows, "det_err_max_px"), label="detector error (detected vs exact)")
+    lost = [ti for ti, r in zip(t, rows) if r["found"] == "0"]
+    if lost:
+        ax.plot(lost, [0] * len(lost), "rx", label="marker not found")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("worst point [px]")
+    ax.set_title("Closed-loop tracking error")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_scaled(rows, t, limits, prefix, limit_of, ylabel, title, path):
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for j, limit in enumerate(limits, start=1):
+        ax.plot(t, [v / limit_of(limit, v) for v in column(rows, f"{prefix}{j}")], label=f"joint {j}")
+    for bound in (-1, 1):
+        ax.axhline(bound, color="red", linewidth=0.8, linestyle="--")
+    ax.set_ylim(-1.1, 1.1)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(ncol=7, fontsize="small", loc="lower center")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    rows = read_rows(sys.argv[1])
+    limits = read_rows(sys.argv[2])
+    out_dir = sys.argv[3]
+    t = column(rows, "t")
+    plot_error(rows, t, os.path.join(out_dir, "error.png"))
+    # Position limits are not symmetric in general: scale each side by its own bound.
+    plot_scaled(rows, t, limits, "q",
+                lambda lim, v: number(lim["q_max"]) if v >= 0 else -number(lim["q_min"]),
+                "q / limit", "Joint positions scaled to their limits", os.path.join(out_dir, "joints.png"))
+    plot_scaled(rows, t, limits, "qd", lambda lim, v: number(lim["qd_max"]),
+                "qd / limit", "Joint velocities scaled to their limits", os.path.join(out_dir, "velocities.png"))
+
+
+if __name__ == "__main__":
+    main()
