@@ -296,16 +296,24 @@ TEST(ColorMarkerRealFrames, MatchTheGroundTruth)
 TEST(ColorMarkerRealFrames, TrackingFromThePreviousFrameGivesTheFullFrameResult)
 {
   VSERVO_REQUIRE_SHARED("real/marker_color_hard");
-  const auto dir = test::shared_data_dir() / "real/marker_color_hard";
+  VSERVO_REQUIRE_SHARED("real/marker_color");
   ColorMarkerDetector detector;
-  const MarkerDetection previous = detector.detect(cv::imread((dir / "marker_color_hard_19.png").string()));
-  const cv::Mat frame = cv::imread((dir / "marker_color_hard_21.png").string());
-  const MarkerDetection full = detector.detect(frame), tracked = detector.track(frame, previous);
-  ASSERT_TRUE(full.found && tracked.found);
-  // Equal to rounding: the region's result is shifted back into frame coordinates.
-  for (int k = 0; k < 4; ++k) {
-    EXPECT_NEAR(tracked.points[k].get_u(), full.points[k].get_u(), 1e-9);
-    EXPECT_NEAR(tracked.points[k].get_v(), full.points[k].get_v(), 1e-9);
+  for (const std::string sequence : {"marker_color", "marker_color_hard"}) {
+    std::vector<std::filesystem::path> frames;
+    for (const auto &entry : std::filesystem::directory_iterator(test::shared_data_dir() / "real" / sequence))
+      frames.push_back(entry.path());
+    std::sort(frames.begin(), frames.end());
+    MarkerDetection previous;
+    for (const auto &path : frames) {
+      const cv::Mat frame = cv::imread(path.string());
+      const MarkerDetection full = detector.detect(frame), tracked = detector.track(frame, previous);
+      ASSERT_EQ(full.found, tracked.found) << path;
+      for (std::size_t k = 0; k < full.points.size(); ++k) {
+        EXPECT_NEAR(tracked.points[k].get_u(), full.points[k].get_u(), 1e-9) << path;
+        EXPECT_NEAR(tracked.points[k].get_v(), full.points[k].get_v(), 1e-9) << path;
+      }
+      previous = tracked;
+    }
   }
 }
 

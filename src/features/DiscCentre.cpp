@@ -83,8 +83,14 @@ std::optional<PlatePlane> fit_plate_plane(const Samples &ring, const cv::Point2d
 std::optional<DiscBlob> weighted_centroid(const cv::Mat &image, const DiscBlob &blob, double margin,
                                           const ColorMarkerParams &params)
 {
-  const std::optional<PlatePlane> plate =
-      fit_plate_plane(sample_green(image, ellipse_ring(blob, params.ring_scale, 32)), blob.centre);
+  // The whole ring must lie in the image: a plate level fitted to part of it would bias the
+  // disc, and requiring it makes a search region that cuts the ring fail (then tracking falls
+  // back to the whole frame) instead of answering slightly differently from the full frame.
+  const std::vector<cv::Point2d> ring = ellipse_ring(blob, params.ring_scale, 32);
+  const Samples ring_samples = sample_green(image, ring);
+  if (ring_samples.level.size() != ring.size())
+    return std::nullopt;
+  const std::optional<PlatePlane> plate = fit_plate_plane(ring_samples, blob.centre);
   if (!plate)
     return std::nullopt;
   std::vector<cv::Point2d> inner = ellipse_ring(blob, 0.5, 12);
