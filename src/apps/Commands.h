@@ -16,6 +16,8 @@ int run_make_motion(const Arguments &args);
 int run_detect(const Arguments &args);
 int run_eval(const Arguments &args);
 int run_texture(const Arguments &args);
+int run_synth(const Arguments &args);
+int run_sensitivity(const Arguments &args);
 int run_servo(const Arguments &args);
 
 }  // namespace vservo::cli

@@ -28,6 +28,9 @@ const std::vector<Command> &commands()
        vservo::cli::run_detect},
       {"eval", "compare detections with a ground-truth CSV: success rate, point errors, runtime", vservo::cli::run_eval},
       {"texture", "write a marker's artwork (or the default background) as an image", vservo::cli::run_texture},
+      {"synth", "render a synthetic marker sequence from a spec, with its exact ground truth", vservo::cli::run_synth},
+      {"sensitivity", "detector success, error and runtime against one factor at a time, rendered with exact truth",
+       vservo::cli::run_sensitivity},
       {"servo", "closed-loop visual servoing in simulation: render, detect, servo", vservo::cli::run_servo},
   };
   return table;

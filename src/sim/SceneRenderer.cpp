@@ -39,10 +39,16 @@ void SceneRenderer::render_planes(const vpHomogeneousMatrix &world_T_camera,
 {
   // vpImageSimulator never fills the last row and column of its target (its region of
   // interest stops one short): render one larger and crop.
-  canvas_.resize(kImageHeight + 1, kImageWidth + 1);
   const vpHomogeneousMatrix camera_T_world = world_T_camera.inverse();
-  background_.setCameraPosition(camera_T_world * background_pose());
-  background_.getImage(canvas_, camera_);
+  // The background only depends on the camera: a camera that has not moved (the synthetic
+  // sequences' fixed camera, a loop at rest) reuses the last background view.
+  if (!background_camera_ || !(*background_camera_ == world_T_camera)) {
+    background_view_.resize(kImageHeight + 1, kImageWidth + 1);
+    background_.setCameraPosition(camera_T_world * background_pose());
+    background_.getImage(background_view_, camera_);
+    background_camera_ = world_T_camera;
+  }
+  canvas_ = background_view_;
   // The marker is always in front of the background: drawn last, it needs no z-buffer.
   marker_.setCameraPosition(camera_T_world * world_T_marker);
   marker_.getImage(canvas_, camera_);

@@ -3,6 +3,7 @@
 // both rendered with ViSP's vpImageSimulator into 1024 x 768 at f = 823 px.
 
 #include <cstdint>
+#include <optional>
 
 #include <opencv2/core.hpp>
 #include <visp3/core/vpCameraParameters.h>
@@ -49,6 +50,8 @@ private:
   vpImageSimulator marker_;
   vpImageSimulator background_;
   vpImage<vpRGBa> canvas_;  ///< one row and column larger than the view, reused
+  vpImage<vpRGBa> background_view_;                   ///< the background alone, as canvas_
+  std::optional<vpHomogeneousMatrix> background_camera_;  ///< the camera background_view_ was rendered for
 };
 
 }  // namespace vservo

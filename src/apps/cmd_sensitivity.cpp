@@ -1,0 +1,180 @@
+// vservo sensitivity: one factor at a time from the nominal view, for one marker or all,
+// with the success rate, point errors and runtime per setting, plots and the "stops
+// working at" table.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/CommandLine.h"
+#include "apps/Commands.h"
+#include "apps/PlotScripts.h"
+#include "features/DetectorFactory.h"
+#include "sim/BackgroundTexture.h"
+#include "sim/MarkerTextures.h"
+#include "sim/OutputFiles.h"
+#include "sim/SensitivityReport.h"
+#include "sim/SensitivitySweep.h"
+#include "sim/SyntheticScene.h"
+
+namespace vservo::cli {
+namespace {
+
+std::string joined(const std::vector<std::string> &names)
+{
+  std::string text;
+  for (const std::string &n : names)
+    text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
+std::vector<std::string> factor_names()
+{
+  std::vector<std::string> names;
+  for (const SensitivityFactor &f : sensitivity_factors())
+    names.push_back(f.name);
+  return names;
+}
+
+std::vector<SensitivityFactor> selected_factors(const CommandLine &cl)
+{
+  std::vector<SensitivityFactor> factors;
+  if (!cl.has("factors"))
+    factors = sensitivity_factors();
+  else
+    for (const std::string &name : split_list(cl.text("factors"))) {
+      try {
+        factors.push_back(sensitivity_factor(name));
+      } catch (const std::invalid_argument &e) {
+        throw UsageError(std::string("sensitivity: --factors: ") + e.what());
+      }
+    }
+  if (cl.has("values")) {
+    if (factors.size() != 1)
+      throw UsageError("sensitivity: --values needs exactly one factor in --factors");
+    std::vector<double> values;
+    for (const std::string &text : split_list(cl.text("values"))) {
+      const std::optional<double> v = parse_finite_double(text);
+      if (!v)
+        throw UsageError("sensitivity: --values: expected numbers separated by commas, got '" + text + "'");
+      values.push_back(*v);
+    }
+    // The nominal always runs too: the table's walk starts there.
+    bool has_nominal = false;
+    for (const double v : values)
+      has_nominal = has_nominal || v == factors[0].nominal;
+    if (!has_nominal)
+      values.insert(values.begin(), factors[0].nominal);
+    factors[0].values = values;
+  }
+  return factors;
+}
+
+// The markers to run: those with a detector; each must have a project artwork.
+std::vector<std::string> selected_markers(const std::string &choice)
+{
+  std::vector<std::string> markers;
+  for (const std::string &name : detector_names()) {
+    if (choice != "all" && name != choice)
+      continue;
+    parse_marker_kind(name);  // throws naming the valid artworks when a detector has none
+    markers.push_back(name);
+  }
+  return markers;
+}
+
+std::unique_ptr<MarkerDetector> detector_for(const std::string &marker, const std::string &texture)
+{
+  // The texture detector needs the picture the plate shows as its reference.
+  if (marker == "texture" && !texture.empty())
+    return make_detector(marker, "", {{"reference", texture}});
+  return make_detector(marker);
+}
+
+}  // namespace
+
+int run_sensitivity(const Arguments &args)
+{
+  CommandLine cl("sensitivity",
+                 "Varies one factor at a time from the nominal view (marker 0.5 m ahead, fronto-parallel, centred,\n"
+                 "no degradation), renders SAMPLES jittered views per setting with their exact ground truth and\n"
+                 "runs the detector (full-frame mode). Writes DIR/sensitivity.csv\n"
+                 "(marker,factor,value,samples,success_rate,median_err_px,p95_err_px,median_ms; success = found\n"
+                 "with every point within the tolerance; figures over the samples whose reference points are in\n"
+                 "view), DIR/stops_working_at.md (per factor and marker: the first value, walking away from the\n"
+                 "nominal, where success < 90 %) and one plot per factor, DIR/<factor>.png, plus DIR/overview.png.\n"
+                 "Factors: " + joined(factor_names()) + ".");
+  cl.value("marker", "NAME|all", "marker detector (" + joined(detector_names()) + ") or all of them")
+      .value("texture", "IMG", "picture of the texture marker (with all: of the texture marker only)", "", true)
+      .value("background", "IMG", "background texture (default: the project's own)", "", true)
+      .value("samples", "N", "jittered samples per setting", "5")
+      .value("factors", "LIST", "comma-separated factors to run (default: all)", std::nullopt, true)
+      .value("values", "LIST", "values to sweep instead of the built-in ones (one factor only)", std::nullopt, true)
+      .value("seed", "N", "seed of the jitter and noise", "1")
+      .value("tolerance", "PX", "largest point error of a success, pixels", "5")
+      .value("out", "DIR", "output directory");
+  if (!cl.parse(args))
+    return 0;
+  std::vector<std::string> choices = detector_names();
+  choices.push_back("all");
+  const std::string choice = cl.choice("marker", choices);
+  SensitivityOptions options;
+  options.factors = selected_factors(cl);
+  const long samples = cl.integer("samples");
+  if (samples < 1 || samples > 1000)
+    throw UsageError("sensitivity: --samples must be 1..1000, got " + std::to_string(samples));
+  options.samples = static_cast<int>(samples);
+  const long seed = cl.integer("seed");
+  if (seed < 0)
+    throw UsageError("sensitivity: --seed must be >= 0");
+  options.seed = static_cast<std::uint64_t>(seed);
+  options.tolerance_px = cl.positive_number("tolerance");
+  const std::filesystem::path dir = cl.text("out");
+  prepare_output_directory(dir);
+
+  const std::vector<std::string> markers = selected_markers(choice);
+  const vpImage<vpRGBa> background = load_background(cl.text("background"));
+  std::size_t settings = 0;
+  for (const SensitivityFactor &f : options.factors)
+    settings += f.values.size();
+  std::vector<SensitivityRow> rows;
+  for (const std::string &marker : markers) {
+    const bool own_texture = choice != "all" || marker == "texture";
+    const std::string texture = own_texture ? cl.text("texture") : "";
+    SyntheticScene scene(make_marker_artwork(parse_marker_kind(marker), texture), background);
+    const std::unique_ptr<MarkerDetector> detector = detector_for(marker, texture);
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t done = 0;
+    std::string last_factor;
+    const std::vector<SensitivityRow> marker_rows =
+        run_sensitivity(scene, *detector, marker, options, [&](const SensitivityRow &row) {
+          ++done;
+          if (row.factor != last_factor || done == settings) {
+            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fprintf(stderr, "sensitivity: %s: %s (setting %zu / %zu, %.1f s)\n", marker.c_str(),
+                         row.factor.c_str(), done, settings, s);
+            last_factor = row.factor;
+          }
+        });
+    rows.insert(rows.end(), marker_rows.begin(), marker_rows.end());
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "sensitivity: %s: %zu settings in %.1f s\n", marker.c_str(), settings, s);
+  }
+
+  AtomicTextFile csv(dir / "sensitivity.csv");
+  write_sensitivity_csv(csv.stream(), rows);
+  csv.commit();
+  AtomicTextFile table(dir / "stops_working_at.md");
+  write_stops_working_markdown(table.stream(), options.factors, markers, rows);
+  table.commit();
+  run_plot_script("plot_sensitivity.py", {(dir / "sensitivity.csv").string(), dir.string()});
+  std::cout << "wrote " << (dir / "sensitivity.csv").string() << ", " << (dir / "stops_working_at.md").string()
+            << " and plots in " << dir.string() << '\n';
+  return 0;
+}
+
+}  // namespace vservo::cli

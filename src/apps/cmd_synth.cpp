@@ -1,0 +1,105 @@
+// vservo synth: renders a synthetic marker sequence from a spec (data/sequences/*.yml) with
+// its exact ground truth in the format of the real sequences.
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "apps/CommandLine.h"
+#include "apps/Commands.h"
+#include "sim/BackgroundTexture.h"
+#include "sim/GroundTruth.h"
+#include "sim/MarkerTextures.h"
+#include "sim/OutputFiles.h"
+#include "sim/SequenceLog.h"
+#include "sim/SequencePlan.h"
+#include "sim/SequenceSpec.h"
+#include "sim/SyntheticScene.h"
+
+namespace vservo::cli {
+namespace {
+
+void write_png(const std::filesystem::path &path, const cv::Mat &image)
+{
+  // Under a temporary name, then renamed: an interrupted run leaves no truncated frame.
+  const std::filesystem::path partial = path.parent_path() / ("." + path.stem().string() + ".partial.png");
+  if (!cv::imwrite(partial.string(), image))
+    throw std::runtime_error("cannot write frame " + partial.string());
+  std::filesystem::rename(partial, path);
+}
+
+}  // namespace
+
+int run_synth(const Arguments &args)
+{
+  std::string markers;
+  for (const std::string &n : marker_kind_names())
+    markers += (markers.empty() ? "" : "|") + n;
+  CommandLine cl("synth",
+                 "Renders the synthetic sequence a spec describes (data/sequences/*.yml; format in\n"
+                 "data/sequences/README.md): 1024 x 768 PNG frames DIR/<spec name>_NNN.png, their exact ground\n"
+                 "truth DIR/ground_truth.csv in the format of ../shared/data/real/ground_truth/ (trusted = visible,\n"
+                 "H exact, ecc empty) and DIR/conditions.csv (each frame's view and imaging conditions).\n"
+                 "The same spec always gives the same frames, byte for byte.");
+  cl.value("marker", markers, "marker artwork (the project's own; its reference points define the ground truth)")
+      .value("spec", "FILE.yml", "sequence spec")
+      .value("texture", "IMG", "marker artwork instead of the project's own (reference points scaled to its size)", "",
+             true)
+      .value("background", "IMG", "background texture instead of the spec's", "", true)
+      .value("frames", "N", "render only the first N frames of the sequence (the same frames as a full run)",
+             std::nullopt, true)
+      .value("out", "DIR", "output directory");
+  if (!cl.parse(args))
+    return 0;
+  const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
+  const std::filesystem::path spec_path = cl.text("spec");
+  const SequenceSpec spec = load_sequence_spec(spec_path);
+  const std::filesystem::path dir = cl.text("out");
+  prepare_output_directory(dir);
+
+  SyntheticScene scene(make_marker_artwork(kind, cl.text("texture")),
+                       cl.text("background").empty() ? sequence_background(spec, spec_path.parent_path())
+                                                      : load_background(cl.text("background")));
+  std::vector<PlannedFrame> plan = plan_sequence(spec, scene, spec_path.stem().string());
+  if (cl.has("frames")) {
+    const long first = cl.integer("frames");
+    if (first < 1)
+      throw UsageError("synth: --frames must be >= 1, got " + std::to_string(first));
+    plan.resize(std::min(plan.size(), static_cast<std::size_t>(first)));
+  }
+
+  std::vector<GroundTruthFrame> truth;
+  AtomicTextFile conditions(dir / "conditions.csv");
+  conditions.stream() << kSequenceConditionsHeader << '\n';
+  std::size_t visible = 0, occluded = 0, out_of_view = 0;
+  auto last_progress = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    const SyntheticFrame frame = scene.render(plan[k].view, plan[k].conditions, k, plan[k].name);
+    write_png(dir / plan[k].name, frame.image);
+    write_conditions_row(conditions.stream(), plan[k], frame.truth);
+    truth.push_back(frame.truth);
+    visible += frame.truth.visible ? 1 : 0;
+    occluded += plan[k].occluded ? 1 : 0;
+    out_of_view += plan[k].out_of_view ? 1 : 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress > std::chrono::seconds(2) || k + 1 == plan.size()) {
+      std::cerr << "synth: " << k + 1 << " / " << plan.size() << " frames rendered\n";
+      last_progress = now;
+    }
+  }
+  AtomicTextFile gt(dir / "ground_truth.csv");
+  write_ground_truth(gt.stream(), truth);
+  gt.commit();
+  conditions.commit();
+  std::cerr << "synth: " << plan.size() << " frames of " << marker_kind_name(kind) << " (" << visible << " visible, "
+            << occluded << " occluded, " << out_of_view << " moved onto the border) in " << dir.string()
+            << "; ground truth " << (dir / "ground_truth.csv").string() << '\n';
+  return 0;
+}
+
+}  // namespace vservo::cli

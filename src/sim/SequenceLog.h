@@ -1,0 +1,17 @@
+#pragma once
+// DIR/conditions.csv of `vservo synth`: what each synthetic frame shows, beside its ground truth.
+// frame,visible,u_px,v_px,distance_m,roll_deg,tilt_x_deg,tilt_y_deg,gain,gradient,gamma,
+// blur_sigma_px,motion_blur_px,noise_sigma,jpeg_quality,occluded,out_of_view
+
+#include <ostream>
+
+#include "sim/GroundTruth.h"
+#include "sim/SequencePlan.h"
+
+namespace vservo {
+
+extern const char *const kSequenceConditionsHeader;
+
+void write_conditions_row(std::ostream &out, const PlannedFrame &frame, const GroundTruthFrame &truth);
+
+}  // namespace vservo
