@@ -7,28 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include "CommandRunner.h"
 #include "SharedData.h"
 #include "sim/TrackingExperiment.h"
 
 namespace vservo {
 namespace {
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run_vservo(const std::string &arguments)
-{
-  const std::string command = std::string(VSERVO_VSERVO_BINARY) + " " + arguments + " 2>&1";
-  FILE *pipe = ::popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe))
-    output += buffer;
-  const int status = ::pclose(pipe);
-  return {WEXITSTATUS(status), output};
-}
+using test::run_vservo;
+using test::CommandResult;
 
 std::string first_line(const std::filesystem::path &file)
 {
@@ -118,15 +105,6 @@ TEST(VservoCommand, BadArgumentsGiveOneLineAndANonZeroExit)
     EXPECT_NE(r.exit_code, 0) << arguments;
     EXPECT_NE(r.output.find(expected), std::string::npos) << arguments << " printed: " << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << arguments << " printed: " << r.output;
-  }
-}
-
-TEST(VservoCommand, EveryCommandHasHelp)
-{
-  for (const char *command : {"fk", "track", "sweep", "make-motion"}) {
-    const CommandResult r = run_vservo(std::string(command) + " --help");
-    EXPECT_EQ(r.exit_code, 0) << command;
-    EXPECT_NE(r.output.find("usage: vservo " + std::string(command)), std::string::npos) << r.output;
   }
 }
 

@@ -1,0 +1,28 @@
+#pragma once
+// Runs the vservo binary from tests and captures what it prints.
+
+#include <cstdio>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace vservo::test {
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  ///< stdout and stderr together
+};
+
+inline CommandResult run_vservo(const std::string &arguments)
+{
+  const std::string command = std::string(VSERVO_VSERVO_BINARY) + " " + arguments + " 2>&1 </dev/null";
+  FILE *pipe = ::popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (pipe && std::fgets(buffer, sizeof buffer, pipe))
+    output += buffer;
+  const int status = pipe ? ::pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+}  // namespace vservo::test
