@@ -1,0 +1,32 @@
+%YAML:1.0
+# Line-grid detector, marker 2a (thin lines) (vservo detect --marker thinline --config FILE).
+# These are the compiled-in defaults (src/features/LineGridParams.h explains each one);
+# a key left out keeps its default. The same values serve every real sequence.
+# Lengths are in full-resolution image pixels unless the name says otherwise.
+
+# Coarse search: black-hat (dark stripes) on the frame downsampled 2^level times.
+search_level: 2
+blackhat_kernel: 5
+wide_search_level: 0
+wide_blackhat_kernel: 11
+blackhat_threshold: 14.0
+min_line_length: 96.0
+max_line_gap: 16.0
+max_lines: 24
+max_wide_lines: 16
+min_crossing_angle_deg: 20.0
+min_side: 40.0
+
+# Appearance test of each hypothesis (and of the refined result).
+verify_window: 3.0
+min_stripe_contrast: 0.25
+max_unexpected_dark_run: 1.5
+
+# Sub-pixel refinement of the four reference stripes.
+edge_search: 4.0
+final_edge_search: 1.5
+edge_search_width_share: 0.25
+profile_spacing: 2.0
+min_edge_gradient: 4.0
+min_profile_fraction: 0.4
+max_refinement_shift: 16.0
