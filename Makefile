@@ -88,6 +88,7 @@ readme: sweep bench
 	cp $(OUT_DIR)/track-fast-3pt/joints.png docs/figures/track_fast_3pt_joints.png
 	cp $(OUT_DIR)/track-fast-3pt/tool_pose.png docs/figures/track_fast_3pt_tool_pose.png
 	$(PYTHON) tools/update_readme.py README.md
+	$(PYTHON) tools/update_readme.py docs/FILES.md
 
 clean:
 	rm -rf $(BUILD_DIR) $(OUT_DIR)

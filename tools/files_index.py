@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""Markdown list of the project's files, each with the one-line description its own
+header comment (C++) or docstring (Python) gives; files without one are listed as such.
+
+usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current directory)
+"""
+
+import os
+import subprocess
+import sys
+
+FOLDERS = [
+    ("src/features", "marker detectors: image in, ordered reference points out"),
+    ("src/robot", "PA10 model, kinematics, servo law, velocity limits"),
+    ("src/sim", "scene, rendering, motion files, experiments, loops, CSV logs"),
+    ("src/apps", "the vservo command line and the demo executables"),
+    ("bench", "benchmark binaries"),
+    ("tests", "GoogleTest suite"),
+    ("tests/fuzz", "fuzz targets and their replay driver"),
+    ("tools", "plotting and report scripts (run with /usr/bin/python3)"),
+    ("cmake", "build options and dependency lookup"),
+]
+
+
+def description(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            lines = [l.strip() for l in f.readlines()[:30]]
+    except (OSError, UnicodeDecodeError):
+        return ""
+    if path.endswith(".py"):
+        for i, line in enumerate(lines):
+            if line.startswith('"""'):
+                text = line.strip('"').strip()
+                return text or (lines[i + 1] if i + 1 < len(lines) else "")
+        return ""
+    block = []
+    for line in lines:
+        if line.startswith("#") and not line.startswith("# "):
+            if block:
+                break
+            continue  # preprocessor lines
+        if line.startswith("//") or line.startswith("# "):
+            block.append(line.lstrip("/# ").strip())
+        elif block or line:
+            break
+    text = " ".join(block)
+    end = text.find(". ")
+    return text[: end + 1] if end >= 0 else text  # the first sentence
+
+
+def tracked_files(root):
+    out = subprocess.run(["git", "ls-files"], cwd=root, capture_output=True, text=True, check=True).stdout
+    return out.split()
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else "."
+    files = tracked_files(root)
+    for folder, summary in FOLDERS:
+        members = sorted(f for f in files if os.path.dirname(f) == folder)
+        if not members:
+            continue
+        print(f"**{folder}/** — {summary}\n")
+        # A header and its implementation are one entry, described by the header.
+        stems = {}
+        for f in members:
+            stem, ext = os.path.splitext(f)
+            key = stem if ext in (".h", ".cpp") else f
+            stems.setdefault(key, []).append(f)
+        for key in sorted(stems):
+            group = sorted(stems[key], key=lambda f: not f.endswith(".h"))
+            text = next((d for d in (description(os.path.join(root, f)) for f in group) if d), "")
+            names = ", ".join(f"`{os.path.basename(f)}`" for f in group)
+            print(f"- {names}" + (f": {text}" if text else ""))
+        print()
+
+
+if __name__ == "__main__":
+    main()
