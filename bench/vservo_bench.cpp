@@ -15,7 +15,9 @@
 #include <opencv2/core.hpp>
 
 #include "ClassicalColorBaseline.h"
+#include "ClassicalLineBaseline.h"
 #include "apps/CommandLine.h"
+#include "features/ColorMarkerDetector.h"
 #include "features/DetectorFactory.h"
 #include "sim/DetectionEvaluation.h"
 #include "sim/FrameSource.h"
@@ -55,7 +57,9 @@ bool shows_marker(const std::string &sequence, const std::string &detector)
 using Baseline = std::function<MarkerDetection(const cv::Mat &)>;
 const std::map<std::string, Baseline> &baselines()
 {
-  static const std::map<std::string, Baseline> table{{"color", vservo::bench::classical_color_detect}};
+  static const std::map<std::string, Baseline> table{{"color", vservo::bench::classical_color_detect},
+                                                     {"thinline", vservo::bench::classical_line_detect},
+                                                     {"thickline", vservo::bench::classical_line_detect}};
   return table;
 }
 
@@ -91,6 +95,8 @@ struct SequenceRun {
   std::vector<double> baseline_ms;
 };
 
+/// Runs `detector` (and `baseline`) on every frame; `repeats` timed runs each (1 when only the
+/// answers matter).
 SequenceRun run_sequence(vservo::MarkerDetector &detector, const Baseline *baseline, const Sequence &sequence,
                          int repeats)
 {
@@ -103,8 +109,8 @@ SequenceRun run_sequence(vservo::MarkerDetector &detector, const Baseline *basel
       run.records.push_back({frame->name, vservo::DetectionStatus::unreadable, std::nullopt, {}, {}});
       continue;
     }
-    MarkerDetection detection = detector.detect(frame->image);
-    const double ms = median_ms([&] { detection = detector.detect(frame->image); }, repeats);
+    MarkerDetection detection;
+    const double ms = median_ms([&] { detection = detector.detect(frame->image); }, std::max(repeats, 1));
     run.records.push_back(vservo::to_detection_record(frame->name, detection, ms));
     if (baseline)
       run.baseline_ms.push_back(median_ms([&] { (*baseline)(frame->image); }, repeats));
@@ -119,20 +125,19 @@ std::string fixed(double value, int digits)
   return text;
 }
 
-void print_marker_table(const std::string &detector_name, const std::vector<Sequence> &sequences, int repeats)
+/// One table: `detector` (registered as `detector_name`) on the sequences of its marker, timed
+/// against `baseline` when given.
+void print_marker_table(const std::string &title, const std::string &detector_name, vservo::MarkerDetector &detector,
+                        const Baseline *baseline_fn, const std::vector<Sequence> &sequences, int repeats)
 {
-  std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(detector_name);
-  const auto baseline = baselines().find(detector_name);
-  const Baseline *baseline_fn = baseline == baselines().end() ? nullptr : &baseline->second;
-
-  std::cout << "\n### Marker `" << detector_name << "`\n\n"
+  std::cout << "\n" << title << "\n\n"
             << "| sequence | frames | success | median err px | max err px | mean ± std ms | median ms | baseline ms | "
                "speed ratio |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Sequence &sequence : sequences) {
     if (!shows_marker(sequence.name, detector_name))
       continue;
     std::cerr << "vservo_bench: " << detector_name << " on " << sequence.name << '\n';
-    const SequenceRun run = run_sequence(*detector, baseline_fn, sequence, repeats);
+    const SequenceRun run = run_sequence(detector, baseline_fn, sequence, repeats);
     const vservo::EvaluationSummary s =
         vservo::evaluate(run.records, vservo::load_ground_truth(sequence.ground_truth), 5.0).summary;
     const bool errors = s.point_error.count > 0;
@@ -149,10 +154,9 @@ void print_marker_table(const std::string &detector_name, const std::vector<Sequ
   }
 }
 
-void print_false_positives(const std::vector<std::string> &detectors, const std::vector<Sequence> &sequences,
-                           int repeats)
+void print_false_positives(const std::vector<std::string> &detectors, const std::vector<Sequence> &sequences)
 {
-  std::cout << "\n### False positives on the other markers' sequences\n\n| detector | sequence | frames | found |\n"
+  std::cout << "\n**False positives on the other markers' sequences**\n\n| detector | sequence | frames | found |\n"
                "|---|---|---|---|\n";
   for (const std::string &name : detectors) {
     std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(name);
@@ -160,7 +164,7 @@ void print_false_positives(const std::vector<std::string> &detectors, const std:
       if (shows_marker(sequence.name, name))
         continue;
       std::cerr << "vservo_bench: " << name << " on " << sequence.name << " (false positives)\n";
-      const SequenceRun run = run_sequence(*detector, nullptr, sequence, repeats);
+      const SequenceRun run = run_sequence(*detector, nullptr, sequence, 1);
       const auto found = std::count_if(run.records.begin(), run.records.end(), [](const vservo::DetectionRecord &r) {
         return r.status == vservo::DetectionStatus::found;
       });
@@ -180,7 +184,8 @@ int main(int argc, char **argv)
                  "against the classical baseline on the same frames. Prints Markdown tables per marker, then\n"
                  "the false positives of each detector on the other markers' sequences.");
   cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real")
-      .value("repeats", "N", "timed runs per frame (the median is reported)", "7");
+      .value("repeats", "N", "timed runs per frame (the median is reported)", "7")
+      .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one");
   try {
     if (!cl.parse(std::vector<std::string>(argv + 1, argv + argc)))
       return 0;
@@ -196,11 +201,33 @@ int main(int argc, char **argv)
 
     // One core: the figures are per-core costs, comparable between machines and methods.
     cv::setNumThreads(1);
-    const std::vector<std::string> detectors = vservo::detector_names();
-    std::cout << "## vservo_bench --real " << real.string() << " (repeats " << repeats << ", one core)\n";
-    for (const std::string &name : detectors)
-      print_marker_table(name, sequences, static_cast<int>(repeats));
-    print_false_positives(detectors, sequences, static_cast<int>(repeats));
+    std::vector<std::string> detectors = vservo::detector_names();
+    if (!cl.all("marker").empty()) {
+      for (const std::string &name : cl.all("marker"))
+        if (std::find(detectors.begin(), detectors.end(), name) == detectors.end())
+          throw vservo::cli::UsageError("vservo_bench: unknown --marker '" + name + "'");
+      detectors = cl.all("marker");
+    }
+    std::cout << "`vservo_bench --real " << real.string() << "`: " << repeats
+              << " timed runs per frame on one core, a frame's time is their median; success = every point within "
+                 "5 px on a trusted frame.\n";
+    for (const std::string &name : detectors) {
+      const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(name);
+      const auto baseline = baselines().find(name);
+      print_marker_table("**Marker `" + name + "`**", name, *detector,
+                         baseline == baselines().end() ? nullptr : &baseline->second, sequences,
+                         static_cast<int>(repeats));
+    }
+    if (std::find(detectors.begin(), detectors.end(), "color") != detectors.end()) {
+      // What the colour marker's perspective correction buys and costs: the same detector
+      // reporting the disc centroids themselves.
+      vservo::ColorMarkerParams uncorrected;
+      uncorrected.perspective_correction = false;
+      vservo::ColorMarkerDetector centroids_only(uncorrected);
+      print_marker_table("**Marker `color` without perspective correction** (points = disc centroids)", "color",
+                         centroids_only, nullptr, sequences, static_cast<int>(repeats));
+    }
+    print_false_positives(detectors, sequences);
     return 0;
   } catch (const vservo::cli::UsageError &e) {
     std::cerr << e.what() << '\n';

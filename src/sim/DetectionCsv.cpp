@@ -1,8 +1,6 @@
 #include "sim/DetectionCsv.h"
 
-#include <fstream>
 #include <iomanip>
-#include <set>
 #include <stdexcept>
 
 #include "sim/CsvCells.h"
@@ -91,32 +89,10 @@ void write_detection_row(std::ostream &out, const DetectionRecord &r)
 
 std::vector<DetectionRecord> load_detections(const std::filesystem::path &path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw std::runtime_error("cannot read detections " + path.string());
   std::vector<DetectionRecord> records;
-  std::set<std::string> seen;
-  std::string line;
-  std::size_t number = 0;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string text = csv::trimmed(line);
-    if (text.empty())
-      continue;
-    if (!header_seen) {
-      if (csv::split_cells(text) != csv::split_cells(kDetectionHeader))
-        csv::fail(path, number, std::string("expected the header line ") + kDetectionHeader);
-      header_seen = true;
-      continue;
-    }
-    DetectionRecord r = parse_row(csv::split_cells(text), path, number);
-    if (!seen.insert(r.frame).second)
-      csv::fail(path, number, "frame '" + r.frame + "' appears twice");
-    records.push_back(std::move(r));
-  }
-  if (!header_seen)
-    csv::fail(path, 1, std::string("empty file; expected the header line ") + kDetectionHeader);
+  csv::read_table(path, "detections", kDetectionHeader, [&](const std::vector<std::string> &cells, std::size_t line) {
+    records.push_back(parse_row(cells, path, line));
+  });
   return records;
 }
 

@@ -1,8 +1,6 @@
 #include "sim/GroundTruth.h"
 
-#include <fstream>
 #include <iomanip>
-#include <set>
 #include <stdexcept>
 
 #include "sim/CsvCells.h"
@@ -86,36 +84,10 @@ GroundTruthFrame parse_row(const std::vector<std::string> &cells, const RowParse
 
 std::vector<GroundTruthFrame> load_ground_truth(const std::filesystem::path &path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw std::runtime_error("cannot read ground truth " + path.string());
   std::vector<GroundTruthFrame> frames;
-  std::set<std::string> seen;
-  std::string line;
-  std::size_t number = 0;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string text = csv::trimmed(line);
-    if (text.empty())
-      continue;
-    const RowParser parser(path, number);
-    if (!header_seen) {
-      const std::vector<std::string> cells = csv::split_cells(text);
-      if (cells != header_names())
-        parser.fail(std::string("expected the header line ") + kGroundTruthHeader);
-      header_seen = true;
-      continue;
-    }
-    GroundTruthFrame row = parse_row(csv::split_cells(text), parser);
-    if (!seen.insert(row.frame).second)
-      parser.fail("frame '" + row.frame + "' appears twice");
-    frames.push_back(std::move(row));
-  }
-  if (in.bad())
-    throw std::runtime_error("read error on ground truth " + path.string());
-  if (!header_seen)
-    throw std::runtime_error(path.string() + ":1: empty file; expected the header line " + kGroundTruthHeader);
+  csv::read_table(path, "ground truth", kGroundTruthHeader, [&](const std::vector<std::string> &cells, std::size_t line) {
+    frames.push_back(parse_row(cells, RowParser(path, line)));
+  });
   return frames;
 }
 
