@@ -12,14 +12,22 @@ cv::Point2d stripe_point(const Stripe &stripe, double across, double along)
 
 StripeSection stripe_section(const cv::Matx33d &H, const Stripe &stripe, double along)
 {
+  const auto image_of = [&](double across, double at) { return apply_homography(H, stripe_point(stripe, across, at)); };
   StripeSection s;
-  s.center = apply_homography(H, stripe_point(stripe, 0.0, along));
-  const cv::Point2d tangent =
-      apply_homography(H, stripe_point(stripe, 0.0, along + 1.0)) - apply_homography(H, stripe_point(stripe, 0.0, along - 1.0));
+  s.center = image_of(0.0, along);
+  const cv::Point2d tangent = image_of(0.0, along + 1.0) - image_of(0.0, along - 1.0);
   const double norm = std::hypot(tangent.x, tangent.y);
   s.normal = norm > 0.0 ? cv::Point2d(-tangent.y / norm, tangent.x / norm) : cv::Point2d(1.0, 0.0);
-  s.left = (apply_homography(H, stripe_point(stripe, -0.5 * stripe.width, along)) - s.center).dot(s.normal);
-  s.right = (apply_homography(H, stripe_point(stripe, 0.5 * stripe.width, along)) - s.center).dot(s.normal);
+  // Where the cut centre + u * normal meets each edge's image line: under perspective the
+  // edges are not parallel to the centreline, so this differs from the edge point at `along`.
+  const auto edge_offset = [&](double across) {
+    const cv::Point2d e = image_of(across, along), d = image_of(across, along + 1.0) - image_of(across, along - 1.0);
+    const double denominator = s.normal.x * d.y - s.normal.y * d.x;
+    const cv::Point2d r = e - s.center;
+    return std::abs(denominator) > 1e-12 ? (r.x * d.y - r.y * d.x) / denominator : r.dot(s.normal);
+  };
+  s.left = edge_offset(-0.5 * stripe.width);
+  s.right = edge_offset(0.5 * stripe.width);
   if (s.left > s.right)
     std::swap(s.left, s.right);
   return s;

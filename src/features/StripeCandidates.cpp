@@ -369,8 +369,11 @@ std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const L
     for (const StripeCandidate &candidate : found) {
       if (stripes.size() == limit)
         break;
-      if (std::none_of(stripes.begin(), stripes.end(),
-                       [&](const StripeCandidate &kept) { return duplicate_of(kept, candidate); }))
+      // A wide stripe may coincide with a thin candidate (a foreshortened bar passes both
+      // searches): only candidates of the same search are duplicates.
+      if (std::none_of(stripes.begin(), stripes.end(), [&](const StripeCandidate &kept) {
+            return kept.wide == candidate.wide && duplicate_of(kept, candidate);
+          }))
         stripes.push_back(candidate);
     }
   };
