@@ -2,6 +2,7 @@
 // crashes and never reports a point that is non-finite or outside the image.
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <random>
 
@@ -116,6 +117,11 @@ TEST(DetectorRobustness, RandomAndAdversarialImagesGiveSaneAnswers)
       expect_sane(answer_of([&] { return detector->detect(grey); }, what + " (grey)"), grey, what + " (grey)");
     }
   }
+  std::cout << "checked " << 2 * trials << " random and adversarial images (1x1 to 320x240, colour and grey) on "
+            << detectors.size() << " detectors:";
+  for (const auto &detector : detectors)
+    std::cout << ' ' << detector->name();
+  std::cout << '\n';
 }
 
 TEST(DetectorRobustness, ExtremeSizesFrom1x1To4000x3000)

@@ -1,5 +1,6 @@
 // The image Jacobian and the least-norm servo law, each against an independent formulation.
 
+#include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -168,6 +169,42 @@ TEST(ServoLaw, DampingBoundsTheStepOfASingularJacobian)
   EXPECT_NEAR(a[0], 0.2, 1e-12);
   EXPECT_NEAR(a[1], -0.25, 1e-12);
   EXPECT_NEAR(a[2], 0.0, 1e-12);
+}
+
+TEST(ServoLaw, FiniteAndBoundedOnRandomAndSingularConfigurations)
+{
+  const Pa10Model model = make_pa10_model();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double damping = 1.0;
+  int singular = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    JointVector q{};
+    for (int i = 0; i < kPa10Joints; ++i)
+      q[i] = model.limits.position_min[i] + (model.limits.position_max[i] - model.limits.position_min[i]) * unit(rng);
+    if (trial % 4 == 0) {  // the PA10's singularities: stretched elbow, aligned wrist axes
+      q[3] = 0;
+      q[5] = (trial % 8 == 0) ? 0 : q[5];
+      ++singular;
+    }
+    std::vector<PointDisplacement> points(1 + rng() % 3);
+    double du_norm2 = 0;
+    for (PointDisplacement &p : points) {
+      p = {unit(rng) * 1000 - 500, unit(rng) * 760 - 380, 0.05 + 2 * unit(rng), unit(rng) * 200 - 100,
+           unit(rng) * 200 - 100};
+      du_norm2 += p.du * p.du + p.dv * p.dv;
+    }
+    const JointVector dq = image_jacobian_step(model, q, points, kF, damping);
+    double dq_norm2 = 0;
+    for (const double d : dq) {
+      ASSERT_TRUE(std::isfinite(d)) << "trial " << trial;
+      dq_norm2 += d * d;
+    }
+    // Every singular value's gain is at most 1 / damping.
+    ASSERT_LE(std::sqrt(dq_norm2), std::sqrt(du_norm2) / damping * (1 + 1e-9)) << "trial " << trial;
+  }
+  std::cout << "checked 10000 random configurations (" << singular
+            << " on singularities) with 1-3 random points: every servo step finite, gain <= 1/damping\n";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Velocity and position limits: property tests over random states and steps.
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -48,6 +49,8 @@ TEST_P(VelocityLimitProperty, NeverExceedsVelocityOrPositionLimits)
     }
     ASSERT_NEAR(step.velocity_ratio_max, velocity_ratio_max(c.dq, c.dt, limits), 1e-15);
   }
+  std::cout << "checked 10000 random states and steps (" << (GetParam() == LimitMode::scale ? "scale" : "clamp")
+            << " mode), " << saturated << " of them limited: no velocity or position limit exceeded\n";
   // The property must have been exercised on both sides of the limit.
   EXPECT_GT(saturated, 1000);
   EXPECT_LT(saturated, 9000);
