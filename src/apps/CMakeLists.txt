@@ -10,3 +10,14 @@ file(GLOB VSERVO_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c
 add_executable(vservo vservo_main.cpp ${VSERVO_COMMAND_SOURCES})
 target_link_libraries(vservo PRIVATE vservo_cli vservo_sim vservo_features vservo_robot)
 vservo_configure_target(vservo)
+
+# Per-marker closed-loop demos vservo-demo-<marker> (`vservo servo` with the demo's choices).
+# A marker is listed once its detector is registered in features/DetectorFactory.cpp.
+set(VSERVO_DEMO_MARKERS color thinline thickline texture)
+foreach(marker IN LISTS VSERVO_DEMO_MARKERS)
+  add_executable(vservo-demo-${marker} demo_servo.cpp cmd_servo.cpp)
+  target_compile_definitions(vservo-demo-${marker} PRIVATE VSERVO_DEMO_MARKER="${marker}"
+                                                           VSERVO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_link_libraries(vservo-demo-${marker} PRIVATE vservo_cli vservo_sim vservo_features vservo_robot)
+  vservo_configure_target(vservo-demo-${marker})
+endforeach()

@@ -166,7 +166,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   summary.points = options.points;
   summary.joint_limit_avoidance = options.joint_limit_avoidance;
 
-  JointVector q = pa10_start_configuration();
+  JointVector q = options.start_q;
   std::vector<cv::Point2d> targets, exact_targets;
   MarkerDetection previous;
   // For the feed-forward: the previous frame's detected points and the image motion its step

@@ -51,6 +51,7 @@ struct ClosedLoopOptions {
   double damping = 30.0;
   double lost_decay = 0.5;  ///< per frame without the marker the last step shrinks by this factor
   double lost_px = 200;     ///< a true error above this counts as tracking lost
+  JointVector start_q = pa10_start_configuration();  ///< the arm's configuration at step 0
 };
 
 /// The reference points used for `points` (indices into p1..p4 = 0..3, c = 4).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 
 #include "sim/Scene.h"
@@ -23,15 +24,12 @@ SceneRenderer::SceneRenderer(const vpImage<vpRGBa> &marker_artwork, const vpImag
     : camera_(scene_camera()),
       marker_plate_{cv::Size(static_cast<int>(marker_artwork.getWidth()), static_cast<int>(marker_artwork.getHeight())),
                     kMarkerPlateSizeM, kMarkerPlateSizeM},
-      degradation_(degradation), marker_(vpImageSimulator::COLORED), background_(vpImageSimulator::COLORED)
+      degradation_(degradation), marker_(vpImageSimulator::COLORED),
+      background_plate_{cv::Size(static_cast<int>(background.getWidth()), static_cast<int>(background.getHeight())),
+                        kBackgroundWidthM, kBackgroundHeightM}
 {
   init_simulator(marker_, marker_artwork, marker_plate_);
-  const Plate background_plate{
-      cv::Size(static_cast<int>(background.getWidth()), static_cast<int>(background.getHeight())), kBackgroundWidthM,
-      kBackgroundHeightM};
-  init_simulator(background_, background, background_plate);
-  // Where neither plane is seen the view is black, never the previous frame.
-  background_.setCleanPreviousImage(true, vpColor::black);
+  vpImageConvert::convert(background, background_bgr_);
 }
 
 void SceneRenderer::render_planes(const vpHomogeneousMatrix &world_T_camera,
@@ -39,16 +37,13 @@ void SceneRenderer::render_planes(const vpHomogeneousMatrix &world_T_camera,
 {
   // vpImageSimulator never fills the last row and column of its target (its region of
   // interest stops one short): render one larger and crop.
+  const cv::Size canvas_size(kImageWidth + 1, kImageHeight + 1);
   const vpHomogeneousMatrix camera_T_world = world_T_camera.inverse();
-  // The background only depends on the camera: a camera that has not moved (the synthetic
-  // sequences' fixed camera, a loop at rest) reuses the last background view.
-  if (!background_camera_ || !(*background_camera_ == world_T_camera)) {
-    background_view_.resize(kImageHeight + 1, kImageWidth + 1);
-    background_.setCameraPosition(camera_T_world * background_pose());
-    background_.getImage(background_view_, camera_);
-    background_camera_ = world_T_camera;
-  }
-  canvas_ = background_view_;
+  // Where the background plane is not seen the view is black.
+  cv::warpPerspective(background_bgr_, canvas_bgr_,
+                      artwork_to_image(camera_, camera_T_world * background_pose(), background_plate_), canvas_size,
+                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
+  vpImageConvert::convert(canvas_bgr_, canvas_);
   // The marker is always in front of the background: drawn last, it needs no z-buffer.
   marker_.setCameraPosition(camera_T_world * world_T_marker);
   marker_.getImage(canvas_, camera_);

@@ -1,6 +1,9 @@
 #pragma once
-// The simulated camera's view: the marker plate in front of a large background plane,
-// both rendered with ViSP's vpImageSimulator into 1024 x 768 at f = 823 px.
+// The simulated camera's view: the marker plate, rendered with ViSP's vpImageSimulator, in
+// front of a large background plane, into 1024 x 768 at f = 823 px. The background is one
+// plane seen whole, so it is drawn through its exact homography with cv::warpPerspective
+// (the same perspective-correct bilinear mapping, 4x faster than vpImageSimulator's per-pixel
+// ray casting over the full frame).
 
 #include <cstdint>
 #include <optional>
@@ -48,8 +51,10 @@ private:
   Plate marker_plate_;
   ImageDegradation degradation_;
   vpImageSimulator marker_;
-  vpImageSimulator background_;
-  vpImage<vpRGBa> canvas_;  ///< one row and column larger than the view, reused
+  cv::Mat background_bgr_;
+  Plate background_plate_;
+  cv::Mat canvas_bgr_;      ///< one row and column larger than the view, reused
+  vpImage<vpRGBa> canvas_;
   vpImage<vpRGBa> background_view_;                   ///< the background alone, as canvas_
   std::optional<vpHomogeneousMatrix> background_camera_;  ///< the camera background_view_ was rendered for
 };

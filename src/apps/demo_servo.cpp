@@ -1,0 +1,53 @@
+// vservo-demo-<marker>: the closed loop for one marker on the project's fast motion, with
+// tau measured on this machine and dt chosen from it (`vservo servo --dt auto --tau auto`),
+// the feed-forward delay compensation, a video, and a ViSP window when DISPLAY is set.
+// Writes out/demo-<marker>/ under the current directory. Extra arguments are passed on to
+// `vservo servo` (e.g. --predict none, --points 2).
+
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "apps/CommandLine.h"
+#include "apps/Commands.h"
+
+int main(int argc, char **argv)
+{
+  const std::string marker = VSERVO_DEMO_MARKER;
+  const std::string out = "out/demo-" + marker;
+  const std::vector<std::string> extra(argv + 1, argv + argc);
+  if (!extra.empty() && (extra.front() == "--help" || extra.front() == "-h")) {
+    std::cout << "usage: vservo-demo-" << marker << " [vservo servo options]\n\n"
+              << "Runs `vservo servo --marker " << marker << " --motion " << VSERVO_DATA_DIR
+              << "/motions/fast.txt --dt auto --tau auto --predict ff --video " << out << "/loop.avi --display --out "
+              << out << "` (options given here override these).\n";
+    return 0;
+  }
+  // The demo's choices as (option, value) pairs; an option given on the command line replaces its pair.
+  const std::vector<std::pair<std::string, std::string>> defaults{
+      {"--marker", marker},  {"--motion", std::string(VSERVO_DATA_DIR) + "/motions/fast.txt"},
+      {"--dt", "auto"},      {"--tau", "auto"},
+      {"--predict", "ff"},   {"--video", out + "/loop.avi"},
+      {"--display", ""},     {"--out", out}};
+  std::vector<std::string> args;
+  for (const auto &[option, value] : defaults) {
+    if (std::find(extra.begin(), extra.end(), option) != extra.end())
+      continue;
+    args.push_back(option);
+    if (!value.empty())
+      args.push_back(value);
+  }
+  args.insert(args.end(), extra.begin(), extra.end());
+  try {
+    return vservo::cli::run_servo(args);
+  } catch (const vservo::cli::UsageError &e) {
+    std::cerr << "vservo-demo-" << marker << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception &e) {
+    std::cerr << "vservo-demo-" << marker << ": error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,204 @@
+// The closed loop: deterministic for a fixed tau, lost-marker handling without jumps,
+// velocity and joint limits respected, and the feed-forward beating the plain loop.
+
+#include <cmath>
+#include <memory>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "features/DetectorFactory.h"
+#include "robot/Pa10Kinematics.h"
+#include "robot/Pa10Model.h"
+#include "robot/PoseConversion.h"
+#include "sim/BackgroundTexture.h"
+#include "sim/ClosedLoop.h"
+#include "sim/MarkerTextures.h"
+#include "sim/MotionFile.h"
+#include "sim/Scene.h"
+#include "SharedData.h"
+
+namespace vservo {
+namespace {
+
+// The colour detector, blind on chosen frames (counted from 0 in call order).
+class BlindFramesDetector : public MarkerDetector {
+public:
+  explicit BlindFramesDetector(std::set<int> blind) : inner_(make_detector("color")), blind_(std::move(blind)) {}
+  std::string name() const override { return "color"; }
+  MarkerDetection detect(const cv::Mat &image) override
+  {
+    return blind_.count(frame_++) ? MarkerDetection::not_found() : inner_->detect(image);
+  }
+  MarkerDetection track(const cv::Mat &image, const MarkerDetection &) override { return detect(image); }
+
+private:
+  std::unique_ptr<MarkerDetector> inner_;
+  std::set<int> blind_;
+  int frame_ = 0;
+};
+
+// The marker translating at constant velocity (world metres per step) from its start pose.
+MarkerMotion straight_motion(const cv::Vec3d &per_step, int steps)
+{
+  MarkerMotion motion;
+  motion.name = "straight";
+  const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
+  for (int k = 0; k < steps; ++k) {
+    XyzRpy pose = start;
+    for (int i = 0; i < 3; ++i)
+      pose[i] += k * per_step[i];
+    motion.poses.push_back(pose);
+    motion.world_T_marker.push_back(pose_from_xyz_rpy(pose));
+  }
+  return motion;
+}
+
+struct Scene {
+  MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  SceneRenderer renderer{artwork.image, draw_default_background()};
+};
+
+ClosedLoopRun run(Scene &scene, MarkerDetector &detector, const MarkerMotion &motion, const ClosedLoopOptions &options)
+{
+  return run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);
+}
+
+bool has_color_detector()
+{
+  const std::vector<std::string> names = detector_names();
+  return std::find(names.begin(), names.end(), "color") != names.end();
+}
+
+TEST(ClosedLoop, DeterministicForFixedTau)
+{
+  if (!has_color_detector())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  Scene scene;
+  const MarkerMotion motion = straight_motion({0.01, 0.0, 0.005}, 12);
+  ClosedLoopOptions options;
+  options.dt = 0.1;
+  options.tau = 0.02;
+  options.predict = Prediction::feed_forward;
+  const auto first_detector = make_detector("color");
+  const auto second_detector = make_detector("color");
+  const ClosedLoopRun a = run(scene, *first_detector, motion, options);
+  const ClosedLoopRun b = run(scene, *second_detector, motion, options);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    EXPECT_EQ(a.steps[k].found, b.steps[k].found);
+    EXPECT_EQ(a.steps[k].err_max_px, b.steps[k].err_max_px) << "step " << k;
+    EXPECT_EQ(a.steps[k].q, b.steps[k].q) << "step " << k;
+    EXPECT_EQ(a.steps[k].qd, b.steps[k].qd) << "step " << k;
+  }
+  // The arm did move: the run is not trivially repeatable.
+  EXPECT_GT(std::abs(a.steps.back().q[0] - a.steps.front().q[0]) + std::abs(a.steps.back().q[1] - a.steps.front().q[1]),
+            1e-3);
+}
+
+TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
+{
+  if (!has_color_detector())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  Scene scene;
+  const MarkerMotion motion = straight_motion({0.01, 0.0, 0.0}, 20);
+  BlindFramesDetector detector({6, 7, 8, 9});
+  ClosedLoopOptions options;
+  options.dt = 0.1;
+  options.tau = 0.01;
+  const ClosedLoopRun result = run(scene, detector, motion, options);
+  EXPECT_EQ(result.summary.lost_frames, 4);
+  EXPECT_FALSE(result.summary.tracked);
+  const auto norm = [](const JointVector &v) {
+    double s = 0;
+    for (const double x : v)
+      s += x * x;
+    return std::sqrt(s);
+  };
+  for (int k = 6; k <= 9; ++k) {
+    const ClosedLoopStep &lost = result.steps[k], &before = result.steps[k - 1];
+    EXPECT_FALSE(lost.found);
+    // Same direction as the last command, shrinking by the decay factor: no jump.
+    EXPECT_NEAR(norm(lost.qd), options.lost_decay * norm(before.qd), 1e-9 * (1 + norm(before.qd))) << "step " << k;
+    for (int i = 0; i < kPa10Joints; ++i)
+      EXPECT_NEAR(lost.qd[i], options.lost_decay * before.qd[i], 1e-12) << "step " << k << " joint " << i + 1;
+  }
+  // Found again, the loop catches up: the error falls back to what it was before the loss.
+  EXPECT_TRUE(result.steps[10].found);
+  EXPECT_GT(result.steps[10].err_max_px, result.steps[5].err_max_px);
+  EXPECT_LT(result.steps.back().err_max_px, 1.1 * result.steps[5].err_max_px);
+}
+
+TEST(ClosedLoop, VelocityAndJointLimitsHold)
+{
+  if (!has_color_detector())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  Scene scene;
+  // The elbow (joint 4) starts 0.02 rad from its limit, the marker 0.5 m ahead of the camera
+  // (facing it: its z axis towards the camera, as in the scene)
+  // comes towards it 2.5 cm per step: backing off folds the elbow into its limit, and the
+  // steps saturate the joint rates.
+  ClosedLoopOptions options;
+  options.dt = 0.05;
+  options.tau = 0.02;
+  options.joint_limit_avoidance = false;
+  const JointLimits limits = make_pa10_model().limits;
+  options.start_q[3] = limits.position_max[3] - 0.02;
+  const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), options.start_q);
+  MarkerMotion motion;
+  motion.name = "approach";
+  for (int k = 0; k < 30; ++k)
+    motion.world_T_marker.push_back(camera * vpHomogeneousMatrix(0, 0, 0.5 - 0.025 * std::min(k, 10), M_PI, 0, 0));
+  const auto detector = make_detector("color");
+  const ClosedLoopRun result = run(scene, *detector, motion, options);
+  bool saturated = false;
+  for (const ClosedLoopStep &s : result.steps) {
+    saturated = saturated || s.saturated;
+    for (int i = 0; i < kPa10Joints; ++i) {
+      EXPECT_LE(std::abs(s.qd[i]), limits.velocity_max[i] * (1 + 1e-9)) << "step " << s.step << " joint " << i + 1;
+      EXPECT_GE(s.q[i], limits.position_min[i] - 1e-12) << "step " << s.step << " joint " << i + 1;
+      EXPECT_LE(s.q[i], limits.position_max[i] + 1e-12) << "step " << s.step << " joint " << i + 1;
+    }
+  }
+  EXPECT_TRUE(saturated) << "the test motion should push the velocity limits";
+  // Joint 4 is driven to within 0.1 % of its range from the limit, never beyond it.
+  EXPECT_LT(result.summary.min_joint_margin, 1e-3) << "the test motion should press joint 4 against its limit";
+  EXPECT_EQ(result.summary.min_margin_joint, 4);
+  EXPECT_LE(result.summary.max_velocity_ratio, 1 + 1e-9);
+}
+
+TEST(ClosedLoop, RejectsTauNotBelowDt)
+{
+  if (!has_color_detector())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  Scene scene;
+  const auto detector = make_detector("color");
+  ClosedLoopOptions options;
+  options.dt = 0.05;
+  options.tau = 0.05;
+  EXPECT_THROW(run(scene, *detector, straight_motion({0, 0, 0}, 2), options), std::invalid_argument);
+}
+
+TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
+{
+  if (!has_color_detector())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  Scene scene;
+  const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 25);
+  ClosedLoopOptions options;
+  options.dt = 0.1;
+  options.tau = 0.01;
+  const auto detector = make_detector("color");
+  const ClosedLoopRun plain = run(scene, *detector, motion, options);
+  options.predict = Prediction::feed_forward;
+  const ClosedLoopRun ff = run(scene, *detector, motion, options);
+  EXPECT_TRUE(plain.summary.tracked);
+  EXPECT_TRUE(ff.summary.tracked);
+  // Constant velocity: after the unavoidable first step the prediction removes most of the
+  // lag (what remains comes from the constant-depth Jacobian's model error).
+  EXPECT_LT(ff.steps.back().err_max_px, 0.2 * plain.steps.back().err_max_px);
+  EXPECT_LT(ff.summary.rms_err_px, 0.5 * plain.summary.rms_err_px);
+}
+
+}  // namespace
+}  // namespace vservo
