@@ -13,7 +13,7 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test test-sanitize fuzz demo sweep bench readme clean
+.PHONY: all deps build test test-sanitize fuzz demo sweep sensitivity bench readme clean
 
 all: build
 
@@ -75,7 +75,25 @@ demo: build
 sweep: build
 	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep-all
 
-bench: build
+# Synthetic sequences: every spec of data/sequences rendered, then detected and evaluated
+# when its marker has a detector; then the sensitivity sweep of every detector.
+SEQUENCE_SPECS := $(sort $(wildcard data/sequences/*_easy.yml data/sequences/*_hard.yml))
+sensitivity: build
+	@set -e; detectors=" $$($(VSERVO) sensitivity --list-markers | tr '\n' ' ')"; \
+	for spec in $(SEQUENCE_SPECS); do \
+	  name=$$(basename $$spec .yml); marker=$${name%_*}; dir=$(OUT_DIR)/synth/$$name; \
+	  echo "== $$name"; \
+	  $(VSERVO) synth --marker $$marker --spec $$spec --out $$dir/frames; \
+	  case "$$detectors" in \
+	    *" $$marker "*) \
+	      $(VSERVO) detect --marker $$marker --out $$dir/detections.csv $$dir/frames; \
+	      $(VSERVO) eval --detections $$dir/detections.csv --gt $$dir/frames/ground_truth.csv --out $$dir/eval;; \
+	    *) echo "no '$$marker' detector: $$name rendered, not evaluated";; \
+	  esac; \
+	done
+	$(VSERVO) sensitivity --marker all --out $(OUT_DIR)/sensitivity
+
+bench: build sensitivity
 	mkdir -p $(OUT_DIR)
 	$(BUILD_DIR)/bench/vservo_microbench --benchmark_min_time=0.2 | tee $(OUT_DIR)/microbench.txt
 	@if [ -d $(SHARED)/real ]; then \
@@ -88,6 +106,8 @@ readme: sweep bench
 	cp $(OUT_DIR)/sweep-all/sweep.png docs/figures/sweep.png
 	cp $(OUT_DIR)/track-fast-3pt/joints.png docs/figures/track_fast_3pt_joints.png
 	cp $(OUT_DIR)/track-fast-3pt/tool_pose.png docs/figures/track_fast_3pt_tool_pose.png
+	cp $(OUT_DIR)/sensitivity/overview.png docs/figures/sensitivity_overview.png
+	cp $(OUT_DIR)/sensitivity/tilt_x_deg.png docs/figures/sensitivity_tilt_x_deg.png
 	$(PYTHON) tools/update_readme.py README.md
 	$(PYTHON) tools/update_readme.py docs/FILES.md
 

@@ -108,7 +108,9 @@ int run_sensitivity(const Arguments &args)
                  "view), DIR/stops_working_at.md (per factor and marker: the first value, walking away from the\n"
                  "nominal, where success < 90 %) and one plot per factor, DIR/<factor>.png, plus DIR/overview.png.\n"
                  "Factors: " + joined(factor_names()) + ".");
-  cl.value("marker", "NAME|all", "marker detector (" + joined(detector_names()) + ") or all of them")
+  cl.value("marker", "NAME|all", "marker detector (" + joined(detector_names()) + ") or all of them", std::nullopt,
+           true)
+      .flag("list-markers", "print the markers `all` runs, one per line, and exit")
       .value("texture", "IMG", "picture of the texture marker (with all: of the texture marker only)", "", true)
       .value("background", "IMG", "background texture (default: the project's own)", "", true)
       .value("samples", "N", "jittered samples per setting", "5")
@@ -116,9 +118,16 @@ int run_sensitivity(const Arguments &args)
       .value("values", "LIST", "values to sweep instead of the built-in ones (one factor only)", std::nullopt, true)
       .value("seed", "N", "seed of the jitter and noise", "1")
       .value("tolerance", "PX", "largest point error of a success, pixels", "5")
-      .value("out", "DIR", "output directory");
+      .value("out", "DIR", "output directory", std::nullopt, true);
   if (!cl.parse(args))
     return 0;
+  if (cl.flag_set("list-markers")) {
+    for (const std::string &marker : selected_markers("all"))
+      std::cout << marker << '\n';
+    return 0;
+  }
+  if (!cl.has("marker") || !cl.has("out"))
+    throw UsageError("sensitivity: --marker and --out are required (see vservo sensitivity --help)");
   std::vector<std::string> choices = detector_names();
   choices.push_back("all");
   const std::string choice = cl.choice("marker", choices);

@@ -10,9 +10,9 @@ namespace vservo {
 namespace {
 
 // The grid over which the plate (0.25 m at 0.5 m: 412 px across) stays entirely in view with
-// a 15 px margin, jitter included.
-const std::vector<double> kGridU{222, 318.67, 415.33, 512, 608.67, 705.33, 802};
-const std::vector<double> kGridV{222, 303, 384, 465, 546};
+// a 30 px margin, so that the jitter (up to ~15 px at a corner) never takes a corner out.
+const std::vector<double> kGridU{236, 328, 420, 512, 604, 696, 788};
+const std::vector<double> kGridV{236, 310, 384, 458, 532};
 
 std::vector<double> steps(double from, double to, double step)
 {
