@@ -1,6 +1,10 @@
 # Top-level wrapper around CMake. `make test` and `make demo` work on a fresh
 # Debian 12 machine: they install the missing packages first.
 
+# bash with pipefail: a failing command piped into tee still fails the target.
+SHELL := /bin/bash
+.SHELLFLAGS := -o pipefail -c
+
 BUILD_DIR ?= build
 OUT_DIR   ?= out
 JOBS      ?= $(shell nproc)
@@ -13,7 +17,7 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test test-sanitize fuzz demo sweep sensitivity bench readme clean
+.PHONY: all deps build test test-sanitize fuzz reliability demo sweep sensitivity bench readme clean
 
 all: build
 
@@ -59,12 +63,27 @@ fuzz: deps
 	cmake -S . -B $(BUILD_DIR)-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DVSERVO_FUZZ=ON -DVSERVO_BENCHMARKS=OFF
 	cmake --build $(BUILD_DIR)-fuzz -j $(JOBS) $(addprefix --target fuzz_,$(FUZZ_TARGETS))
+	mkdir -p $(OUT_DIR) && rm -f $(OUT_DIR)/fuzz.txt.partial
 	set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(BUILD_DIR)-fuzz/corpus-$$t; \
 	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
 	  $(BUILD_DIR)-fuzz/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=8192 \
-	    $(BUILD_DIR)-fuzz/corpus-$$t tests/fuzz/corpus/$$t; \
-	done
+	    $(BUILD_DIR)-fuzz/corpus-$$t tests/fuzz/corpus/$$t > $(BUILD_DIR)-fuzz/fuzz_$$t.log 2>&1 \
+	    || { tail -40 $(BUILD_DIR)-fuzz/fuzz_$$t.log; exit 1; }; \
+	  grep -E '^Done' $(BUILD_DIR)-fuzz/fuzz_$$t.log; \
+	  echo "libFuzzer $$t: $$(grep -E '^Done' $(BUILD_DIR)-fuzz/fuzz_$$t.log), no crash" >> $(OUT_DIR)/fuzz.txt.partial; \
+	done; mv $(OUT_DIR)/fuzz.txt.partial $(OUT_DIR)/fuzz.txt
+
+# The figures of README's Reliability section: what the property tests checked and a
+# longer replay of every fuzz target.
+RELIABILITY_RUNS ?= 20000
+reliability: build
+	mkdir -p $(OUT_DIR)
+	{ $(BUILD_DIR)/tests/vservo_tests \
+	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*' | grep '^checked'; \
+	  for t in $(FUZZ_TARGETS); do \
+	    $(BUILD_DIR)/tests/fuzz/replay_$$t --runs $(RELIABILITY_RUNS) --max-len 8192 tests/fuzz/corpus/$$t; \
+	  done; } | tee $(OUT_DIR)/reliability.txt
 
 demo: build
 	$(VSERVO) sweep --motion data/motions/fast.txt --points 1,3 --out $(OUT_DIR)/sweep-fast

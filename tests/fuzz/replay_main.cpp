@@ -98,6 +98,7 @@ int main(int argc, char **argv)
     const Bytes input = mutate(corpus[static_cast<std::size_t>(run) % corpus.size()], rng, max_len);
     LLVMFuzzerTestOneInput(input.data(), input.size());
   }
-  std::cout << argv[0] << ": " << corpus.size() << " corpus inputs and " << runs << " mutations, no failure\n";
+  std::cout << std::filesystem::path(argv[0]).filename().string() << ": " << corpus.size() << " corpus inputs and "
+            << runs << " mutations, no failure\n";
   return 0;
 }
