@@ -13,6 +13,7 @@
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
+#include "apps/DetectorOptions.h"
 #include "features/DetectorFactory.h"
 #include "sim/DetectionCsv.h"
 #include "sim/DetectionEvaluation.h"
@@ -79,11 +80,13 @@ int run_detect(const Arguments &args)
       .value("annotate", "DIR", "also write each frame with the detected points drawn to DIR", std::nullopt, true)
       .value("out", "FILE.csv", "the detections CSV")
       .positionals("INPUT", "image files, directories of images, video files", 1);
+  declare_detector_parameter_options(cl);
   if (!cl.parse(args))
     return 0;
 
   const std::string marker = cl.choice("marker", detector_names());
-  std::unique_ptr<MarkerDetector> detector = make_detector(marker, cl.has("config") ? cl.text("config") : "");
+  std::unique_ptr<MarkerDetector> detector =
+      make_detector(marker, cl.has("config") ? cl.text("config") : "", detector_parameter_overrides(cl));
   FrameSource frames(cl.positional_values());
   const std::filesystem::path out_path = cl.text("out");
   prepare_output_directory(out_path.parent_path().empty() ? "." : out_path.parent_path());

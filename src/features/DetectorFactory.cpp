@@ -3,17 +3,22 @@
 #include <stdexcept>
 
 #include "features/ColorMarkerDetector.h"
-#include "features/LineGridDetector.h"
+#include "features/TextureMarkerDetector.h"
 
 namespace vservo {
 
-std::vector<std::string> detector_names() { return {"color", "thinline", "thickline"}; }
+std::vector<std::string> detector_names() { return {"color", "texture"}; }
 
-std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std::string &config_path)
+std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std::string &config_path,
+                                              const ParameterOverrides &overrides)
 {
-  if (name == "thinline" || name == "thickline")
-    return std::make_unique<LineGridDetector>(name == "thinline" ? thin_line_marker() : thick_line_marker(),
-                                              load_line_grid_params(config_path, default_line_grid_params(name)));
+  if (name == "texture") {
+    const TextureMarkerParams params = load_texture_marker_params(config_path, overrides);
+    return std::make_unique<TextureMarkerDetector>(
+        read_texture_reference(params.reference.empty() ? default_texture_reference() : params.reference), params);
+  }
+  if (!overrides.empty())
+    throw std::invalid_argument("marker '" + name + "' has no parameter '" + overrides.begin()->first + "'");
   if (name == "color")
     return std::make_unique<ColorMarkerDetector>(config_path.empty() ? ColorMarkerParams{}
                                                                       : load_color_marker_params(config_path));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "features/MarkerDetector.h"
+#include "features/ParameterFile.h"
 
 namespace vservo {
 
@@ -13,7 +14,10 @@ namespace vservo {
 std::vector<std::string> detector_names();
 
 /// `config_path` is the detector's YAML parameter file; empty means the compiled-in defaults.
+/// `overrides` replace parameters by name after the file (command-line settings such as
+/// {"reference", IMG} for texture); a detector without such a parameter throws.
 /// Throws std::invalid_argument for an unknown name (the message lists the valid ones).
-std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std::string &config_path = "");
+std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std::string &config_path = "",
+                                              const ParameterOverrides &overrides = {});
 
 }  // namespace vservo
