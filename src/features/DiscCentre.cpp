@@ -1,7 +1,6 @@
 #include "features/DiscCentre.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <vector>
 
@@ -79,8 +78,17 @@ std::optional<PlatePlane> fit_plate_plane(const Samples &ring, const cv::Point2d
   return plane;
 }
 
-/// One pass of the weighted centroid within the blob's ellipse grown by `margin` pixels.
-std::optional<DiscBlob> weighted_centroid(const cv::Mat &image, const DiscBlob &blob, double margin,
+/// Membership of a pixel of green level `level` where the plate has level `plate`: 0 at the
+/// plate, 1 from the full level on.
+inline float disc_weight(uchar level, float plate, float scale)
+{
+  return std::min(std::max((1.0f - static_cast<float>(level) / plate) * scale, 0.0f), 1.0f);
+}
+
+/// One pass of the weighted centroid within the blob's ellipse grown by `margin` pixels, over
+/// every `row_step`-th row counted from the row of the blob's centre (so that a shifted image
+/// sees the same rows).
+std::optional<DiscBlob> weighted_centroid(const cv::Mat &image, const DiscBlob &blob, double margin, int row_step,
                                           const ColorMarkerParams &params)
 {
   // The whole ring must lie in the image: a plate level fitted to part of it would bias the
@@ -126,7 +134,9 @@ std::optional<DiscBlob> weighted_centroid(const cv::Mat &image, const DiscBlob &
   const float scale = plate_centre / static_cast<float>(plate_centre - full_level);
   const float slope_x = static_cast<float>(plate->coefficients[1]);
   double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-  for (int y = y0; y <= y1; ++y) {
+  const int anchor = static_cast<int>(std::floor(blob.centre.y));
+  const int first_row = y0 + ((anchor - y0) % row_step + row_step) % row_step;
+  for (int y = first_row; y <= y1; y += row_step) {
     const double dy = y - blob.centre.y;
     // The row's span inside the ellipse: a dx^2 + 2 b dy dx + c dy^2 <= limit.
     const double a = inverse(0, 0), b = inverse(0, 1) * dy;
@@ -139,14 +149,32 @@ std::optional<DiscBlob> weighted_centroid(const cv::Mat &image, const DiscBlob &
     const uchar *green = image.ptr<uchar>(y) + kChannel;
     const float dx0 = static_cast<float>(xa - blob.centre.x);
     const float plate0 = static_cast<float>(plate->at(0, dy));
-    float rw = 0, rx = 0, rxx = 0;
-    for (int x = xa; x <= xb; ++x) {
+    // Eight partial sums per row: one running float sum may not be reordered, eight
+    // independent ones fill SIMD lanes. Lane = (x - xa) % 8, so a shifted image sums alike.
+    constexpr int kLanes = 8;
+    float lane_w[kLanes] = {}, lane_x[kLanes] = {}, lane_xx[kLanes] = {};
+    int x = xa;
+    for (; x + kLanes - 1 <= xb; x += kLanes) {
+      for (int l = 0; l < kLanes; ++l) {
+        const float dx = dx0 + static_cast<float>(x + l - xa);
+        const float w = disc_weight(green[3 * (x + l)], plate0 + slope_x * dx, scale);
+        lane_w[l] += w;
+        lane_x[l] += w * dx;
+        lane_xx[l] += w * dx * dx;
+      }
+    }
+    for (int l = 0; x <= xb; ++x, ++l) {
       const float dx = dx0 + static_cast<float>(x - xa);
-      const float level = static_cast<float>(green[3 * x]);
-      const float w = std::min(std::max((1.0f - level / (plate0 + slope_x * dx)) * scale, 0.0f), 1.0f);
-      rw += w;
-      rx += w * dx;
-      rxx += w * dx * dx;
+      const float w = disc_weight(green[3 * x], plate0 + slope_x * dx, scale);
+      lane_w[l] += w;
+      lane_x[l] += w * dx;
+      lane_xx[l] += w * dx * dx;
+    }
+    float rw = 0, rx = 0, rxx = 0;
+    for (int l = 0; l < kLanes; ++l) {
+      rw += lane_w[l];
+      rx += lane_x[l];
+      rxx += lane_xx[l];
     }
     sw += rw;
     sx += rx;
@@ -155,6 +183,12 @@ std::optional<DiscBlob> weighted_centroid(const cv::Mat &image, const DiscBlob &
     sxy += rx * dy;
     syy += rw * dy * dy;
   }
+  sw *= row_step;
+  sx *= row_step;
+  sy *= row_step;
+  sxx *= row_step;
+  sxy *= row_step;
+  syy *= row_step;
   if (sw < params.min_disc_area * 0.5)
     return std::nullopt;
   const double mx = sx / sw, my = sy / sw;
@@ -169,15 +203,12 @@ std::optional<DiscBlob> weighted_centroid(const cv::Mat &image, const DiscBlob &
 
 std::optional<DiscBlob> refine_disc(const cv::Mat &image, const DiscBlob &coarse, const ColorMarkerParams &params)
 {
-  // First pass with room for the coarse grid's error, then a tight one that sees the whole
-  // blurred edge and little plate.
-  const std::array<double, 2> margins{params.scan_step + 3.0, 3.0};
-  std::optional<DiscBlob> blob = coarse;
-  for (const double margin : margins) {
-    blob = weighted_centroid(image, *blob, margin, params);
-    if (!blob)
-      return std::nullopt;
-  }
+  // First pass with room for the coarse grid's error, on every second row: it only has to
+  // place the second pass, a tight one on every pixel that sees the whole blurred edge and
+  // little plate.
+  std::optional<DiscBlob> blob = weighted_centroid(image, coarse, params.scan_step + 3.0, 2, params);
+  if (blob)
+    blob = weighted_centroid(image, *blob, 3.0, 1, params);
   return blob;
 }
 
