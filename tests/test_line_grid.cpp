@@ -231,7 +231,7 @@ TEST(StripeRefinement, CentrelineMatchesTheHomographyForThinLinesAndTheBar)
     for (int index = 0; index < static_cast<int>(m.stripes.size()); ++index) {
       // Started from a homography 2 px off, as the coarse search leaves it.
       const cv::Matx33d off = cv::Matx33d(1, 0, 1.5, 0, 1, -1.3, 0, 0, 1) * H;
-      const std::optional<ImageLine> line = refine_stripe(sampler, m, index, off, params.edge_search, params);
+      const std::optional<ImageLine> line = refine_stripe(sampler, m, index, off, params.edge_search, params.profile_spacing, params);
       ASSERT_TRUE(line.has_value()) << index;
       for (const double along : {40.0, 210.0}) {
         const cv::Point2d p = apply_homography(H, stripe_point(m.stripes[index], 0.0, along));

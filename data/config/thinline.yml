@@ -12,7 +12,7 @@ wide_blackhat_kernel: 11
 blackhat_threshold: 14.0
 min_line_length: 96.0
 max_line_gap: 16.0
-max_lines: 24
+max_lines: 32
 max_wide_lines: 16
 min_crossing_angle_deg: 20.0
 min_side: 40.0

@@ -48,7 +48,10 @@ StripeLevels stripe_levels(const GreySampler &image, const LineGridMarker &marke
     if (!image.inside(left_plate) || !image.inside(right_plate))
       continue;
     double dark = 255.0;
-    for (double u = s.left - window; u <= s.right + window; u += kProfileStep)
+    // A thin stripe lies somewhere in the window around its predicted centre; a wide one
+    // covers the window, so the window's darkest grey is the stripe's either way.
+    const double dark_reach = window + std::min(0.5 * (s.right - s.left), 1.0);
+    for (double u = -dark_reach; u <= dark_reach; u += kProfileStep)
       dark = std::min(dark, image.at(s.center + u * s.normal));
     const double plate = std::min(image.at(left_plate), image.at(right_plate));
     contrasts.push_back((plate - dark) / std::max(plate, 1.0));

@@ -84,7 +84,7 @@ std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &gr
 
 std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refinement_pass(const GreySampler &sampler,
                                                                            const cv::Matx33d &H, double search,
-                                                                           double width_share) const
+                                                                           double width_share, double spacing) const
 {
   std::array<ImageLine, 4> lines;
   for (int k = 0; k < 4; ++k) {
@@ -93,7 +93,7 @@ std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refinement_pass(cons
     const cv::Point2d middle = marker_.center();
     const double width = stripe.width * local_scale(H, stripe_point(stripe, 0.0, stripe.vertical ? middle.y : middle.x));
     const std::optional<ImageLine> line =
-        refine_stripe(sampler, marker_, index, H, search + width_share * width, params_);
+        refine_stripe(sampler, marker_, index, H, search + width_share * width, spacing, params_);
     if (!line)
       return std::nullopt;
     lines[k] = *line;
@@ -114,11 +114,13 @@ std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refined_points(const
                                                                           const cv::Matx33d &H) const
 {
   const std::array<cv::Point2d, 4> artwork = marker_.reference_points();
-  const std::optional<std::array<cv::Point2d, 4>> first = refinement_pass(sampler, H, params_.edge_search, params_.edge_search_width_share);
+  // The first pass only has to bring the lines within final_edge_search: half the cuts do.
+  const std::optional<std::array<cv::Point2d, 4>> first = refinement_pass(
+      sampler, H, params_.edge_search, params_.edge_search_width_share, 2.0 * params_.profile_spacing);
   if (!first)
     return std::nullopt;
   const std::optional<std::array<cv::Point2d, 4>> second =
-      refinement_pass(sampler, homography(artwork, *first), params_.final_edge_search, 0.0);
+      refinement_pass(sampler, homography(artwork, *first), params_.final_edge_search, 0.0, params_.profile_spacing);
   if (!second)
     return std::nullopt;
   for (int k = 0; k < 4; ++k)

@@ -39,9 +39,10 @@ private:
   /// Sub-pixel reference points from a homography good to about params_.edge_search px.
   std::optional<std::array<cv::Point2d, 4>> refined_points(const GreySampler &sampler, const cv::Matx33d &H) const;
   /// One refinement pass: the four reference stripes refined, intersected. Each edge is
-  /// searched within `search` + `width_share` times the stripe's predicted width.
+  /// searched within `search` + `width_share` times the stripe's predicted width, on cuts
+  /// `spacing` px apart.
   std::optional<std::array<cv::Point2d, 4>> refinement_pass(const GreySampler &sampler, const cv::Matx33d &H,
-                                                           double search, double width_share) const;
+                                                           double search, double width_share, double spacing) const;
 
   LineGridMarker marker_;
   LineGridParams params_;

@@ -28,7 +28,7 @@ struct LineGridParams {
   /// Longest interruption of a stripe's support (blur, glare).
   double max_line_gap = 16.0;
   /// At most this many thin and wide stripe candidates (the longest) enter the hypotheses.
-  int max_lines = 24;
+  int max_lines = 32;
   int max_wide_lines = 16;
   /// Smallest angle between the two line families in the image (perspective shrinks the 90 deg).
   double min_crossing_angle_deg = 20.0;

@@ -362,9 +362,12 @@ std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const L
 {
   CV_Assert(grey.type() == CV_8UC1);
   std::vector<StripeCandidate> stripes;
-  const auto add_longest = [&](std::vector<StripeCandidate> found, std::size_t count) {
-    std::stable_sort(found.begin(), found.end(),
-                     [](const StripeCandidate &a, const StripeCandidate &b) { return a.length() > b.length(); });
+  // Strongest first: length times contrast, so that a long band of background between two
+  // objects ranks below the marker's black-on-white stripes.
+  const auto add_strongest = [&](std::vector<StripeCandidate> found, std::size_t count) {
+    std::stable_sort(found.begin(), found.end(), [](const StripeCandidate &a, const StripeCandidate &b) {
+      return a.length() * a.contrast > b.length() * b.contrast;
+    });
     const std::size_t limit = stripes.size() + count;
     for (const StripeCandidate &candidate : found) {
       if (stripes.size() == limit)
@@ -377,11 +380,11 @@ std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const L
         stripes.push_back(candidate);
     }
   };
-  add_longest(stripes_at_level(grey, params.search_level, params.blackhat_kernel, false, 2 * params.max_lines, params),
+  add_strongest(stripes_at_level(grey, params.search_level, params.blackhat_kernel, false, 2 * params.max_lines, params),
               params.max_lines);
   if (params.wide_search_level > 0)
-    add_longest(stripes_at_level(grey, params.wide_search_level, params.wide_blackhat_kernel, true,
-                                 2 * params.max_wide_lines, params),
+    add_strongest(stripes_at_level(grey, params.wide_search_level, params.wide_blackhat_kernel, true,
+                                 4 * params.max_wide_lines, params),
                 params.max_wide_lines);
   return stripes;
 }

@@ -123,7 +123,8 @@ std::vector<cv::Point2f> near_line(const std::vector<cv::Point2f> &points, const
 }  // namespace
 
 std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridMarker &marker, int index,
-                                       const cv::Matx33d &H, double search, const LineGridParams &params)
+                                       const cv::Matx33d &H, double search, double spacing,
+                                       const LineGridParams &params)
 {
   const Stripe &stripe = marker.stripes[index];
   double begin = 0.0, end = 0.0;
@@ -132,7 +133,7 @@ std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridM
   end = std::min(end + kBeyondCorners, marker.line_end - kBorderClearance);
   const double image_length = cv::norm(apply_homography(H, stripe_point(stripe, 0.0, end)) -
                                        apply_homography(H, stripe_point(stripe, 0.0, begin)));
-  const int cuts = std::max(2, static_cast<int>(image_length / params.profile_spacing));
+  const int cuts = std::max(2, static_cast<int>(image_length / spacing));
 
   std::vector<cv::Point2f> midpoints;
   std::vector<double> scratch;

@@ -19,10 +19,11 @@ namespace vservo {
 using ImageLine = cv::Vec3d;
 
 /// The centreline of `marker.stripes[index]`, searched within `search` image px of where the
-/// homography puts each edge. nullopt when fewer than params.min_profile_fraction of the cuts
-/// find both edges.
+/// homography puts each edge, from cuts `spacing` image px apart. nullopt when fewer than
+/// params.min_profile_fraction of the cuts find both edges.
 std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridMarker &marker, int index,
-                                       const cv::Matx33d &artwork_to_image, double search, const LineGridParams &params);
+                                       const cv::Matx33d &artwork_to_image, double search, double spacing,
+                                       const LineGridParams &params);
 
 /// The intersection of two image lines; nullopt when they are (nearly) parallel.
 std::optional<cv::Point2d> intersect(const ImageLine &a, const ImageLine &b);
