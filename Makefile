@@ -80,7 +80,8 @@ RELIABILITY_RUNS ?= 20000
 reliability: build
 	mkdir -p $(OUT_DIR)
 	{ $(BUILD_DIR)/tests/vservo_tests \
-	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*' | grep '^checked'; \
+	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:Soak.*' \
+	    | grep '^checked'; \
 	  for t in $(FUZZ_TARGETS); do \
 	    $(BUILD_DIR)/tests/fuzz/replay_$$t --runs $(RELIABILITY_RUNS) --max-len 8192 tests/fuzz/corpus/$$t; \
 	  done; } | tee $(OUT_DIR)/reliability.txt

@@ -4,12 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "robot/Pa10Kinematics.h"
-#include "robot/ServoLaw.h"
 #include "sim/PlateGeometry.h"
 #include "sim/Scene.h"
+#include "sim/ServoController.h"
 
 namespace vservo {
 namespace {
@@ -87,31 +88,6 @@ double joint_margin(const JointVector &q, const JointLimits &limits, int &joint)
   return smallest;
 }
 
-vpColVector to_col(const JointVector &q)
-{
-  vpColVector c(kPa10Joints);
-  for (int i = 0; i < kPa10Joints; ++i)
-    c[i] = q[i];
-  return c;
-}
-
-// Joint-limit avoidance as a projected gradient: h(q) = 1/2 sum ((q_i - mid_i) / half_range_i)^2
-// is descended inside the null space of Z, so the image points do not feel it (to first order).
-vpColVector joint_limit_step(const vpMatrix &Z, const JointVector &q, const JointLimits &limits, double gain,
-                             double move_time)
-{
-  vpColVector gradient(kPa10Joints);
-  for (int i = 0; i < kPa10Joints; ++i) {
-    const double mid = 0.5 * (limits.position_max[i] + limits.position_min[i]);
-    const double half = 0.5 * (limits.position_max[i] - limits.position_min[i]);
-    gradient[i] = (q[i] - mid) / (half * half);
-  }
-  vpMatrix identity;
-  identity.eye(kPa10Joints);
-  const vpMatrix null_projector = identity - Z.pseudoInverse() * Z;
-  return -gain * move_time * (null_projector * gradient);
-}
-
 }  // namespace
 
 std::vector<std::string> prediction_names() { return {"none", "ff"}; }
@@ -153,8 +129,6 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   const std::vector<cv::Point2d> art = artwork_points(artwork);
   const Plate &plate = renderer.marker_plate();
   const double move_time = options.dt - options.tau;
-  const double focal = scene_camera().get_px();
-  const cv::Point2d principal(scene_camera().get_u0(), scene_camera().get_v0());
 
   ClosedLoopRun run;
   ClosedLoopSummary &summary = run.summary;
@@ -169,11 +143,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   JointVector q = options.start_q;
   std::vector<cv::Point2d> targets, exact_targets;
   MarkerDetection previous;
-  // For the feed-forward: the previous frame's detected points and the image motion its step
-  // was predicted to cause (Z dq), valid only after a frame with the marker found.
-  std::vector<cv::Point2d> previous_points;
-  vpColVector previous_arm_motion;
-  JointVector last_dq{};
+  std::optional<ServoController> controller;  // made once the first frame gives the targets
   double sum_sq = 0, detect_ms_sum = 0;
 
   for (std::size_t k = 0; k < motion.world_T_marker.size(); ++k) {
@@ -195,6 +165,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                                  motion.name + "): no targets");
       targets = used_detected(detection, indices);
       exact_targets = exact;
+      controller.emplace(options, targets);
     }
     const std::vector<cv::Point2d> detected = found ? used_detected(detection, indices) : std::vector<cv::Point2d>{};
 
@@ -209,44 +180,10 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     step.in_view = in_front && std::all_of(exact.begin(), exact.end(),
                                            [](const cv::Point2d &p) { return inside_image(p.x, p.y); });
 
-    JointVector dq{};
-    if (found) {
-      std::vector<PointDisplacement> displacements;
-      for (std::size_t i = 0; i < detected.size(); ++i) {
-        const cv::Point2d rel = detected[i] - principal;
-        cv::Point2d wanted = targets[i] - detected[i];
-        if (options.predict == Prediction::feed_forward && !previous_points.empty()) {
-          // The marker's own image motion over the last step, assumed to continue over the next.
-          const cv::Point2d seen = detected[i] - previous_points[i];
-          const cv::Point2d by_arm(previous_arm_motion[2 * i], previous_arm_motion[2 * i + 1]);
-          wanted -= seen - by_arm;
-        }
-        displacements.push_back({rel.x, rel.y, options.z, wanted.x, wanted.y});
-      }
-      const vpMatrix Z = image_to_joint_jacobian(model, q, displacements, focal);
-      vpColVector du(static_cast<unsigned>(2 * displacements.size()));
-      for (std::size_t i = 0; i < displacements.size(); ++i) {
-        du[2 * i] = displacements[i].du;
-        du[2 * i + 1] = displacements[i].dv;
-      }
-      vpColVector step_q = damped_least_norm_solve(Z, du, options.damping);
-      if (options.joint_limit_avoidance)
-        step_q += joint_limit_step(Z, q, model.limits, options.joint_limit_gain, move_time);
-      for (int i = 0; i < kPa10Joints; ++i)
-        dq[i] = step_q[i];
-      const LimitedStep limited = limit_joint_step(q, dq, move_time, model.limits, options.limit);
-      dq = limited.dq;
-      step.saturated = limited.saturated;
-      previous_points = detected;
-      previous_arm_motion = Z * to_col(dq);
-    } else {
-      // Keep the last command's direction, decaying to rest; the prediction restarts once found.
-      for (int i = 0; i < kPa10Joints; ++i)
-        dq[i] = options.lost_decay * last_dq[i];
-      dq = limit_joint_step(q, dq, move_time, model.limits, options.limit).dq;
-      previous_points.clear();
-      ++summary.lost_frames;
-    }
+    const ServoCommand command = found ? controller->found(q, detected) : controller->lost(q);
+    const JointVector &dq = command.dq;
+    step.saturated = command.saturated;
+    summary.lost_frames += found ? 0 : 1;
 
     for (int i = 0; i < kPa10Joints; ++i)
       step.qd[i] = dq[i] / move_time;
@@ -271,7 +208,6 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
 
     for (int i = 0; i < kPa10Joints; ++i)
       q[i] += dq[i];
-    last_dq = dq;
   }
   summary.rms_err_px = std::sqrt(sum_sq / run.steps.size());
   summary.mean_detect_ms = detect_ms_sum / run.steps.size();
