@@ -1,24 +1,15 @@
 #include "apps/CommandLine.h"
 
 #include <cerrno>
-#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
 
+#include "sim/CsvCells.h"
+
 namespace vservo::cli {
 
-std::optional<double> parse_finite_double(const std::string &text)
-{
-  if (text.empty())
-    return std::nullopt;
-  char *end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
-    return std::nullopt;
-  return value;
-}
+std::optional<double> parse_finite_double(const std::string &text) { return csv::finite_number(text); }
 
 std::vector<std::string> split_list(const std::string &text, char separator)
 {
