@@ -267,6 +267,17 @@ TEST(ColorMarkerParams, BadFilesAreReportedByNameAndKey)
   EXPECT_THROW(make_detector("color", "/nonexistent/color.yml"), std::runtime_error);
 }
 
+TEST(ColorMarkerParams, CommandLineOverridesReplaceFileValues)
+{
+  const std::string file = write_temp("vservo_color_override.yml", "%YAML:1.0\nscan_step: 2\nring_scale: 1.5\n");
+  const ColorMarkerParams p = load_color_marker_params(file, {{"scan_step", "3"}});
+  EXPECT_EQ(p.scan_step, 3);
+  EXPECT_EQ(p.ring_scale, 1.5);
+  EXPECT_THROW(load_color_marker_params("", {{"scan_step", "x"}}), std::runtime_error);
+  EXPECT_THROW(make_detector("color", "", {{"no_such_parameter", "1"}}), std::runtime_error);
+  EXPECT_EQ(load_color_marker_params("") == ColorMarkerParams{}, true);
+}
+
 // Real frames: a few of each colour sequence against the ground truth, and frames of the other
 // markers, which must not produce a detection.
 TEST(ColorMarkerRealFrames, MatchTheGroundTruth)

@@ -1,17 +1,15 @@
 #include "features/ColorMarkerParams.h"
 
-#include <filesystem>
-#include <set>
 #include <stdexcept>
 #include <vector>
 
-#include <opencv2/core.hpp>
+#include "features/ParameterFile.h"
 
 namespace vservo {
 namespace {
 
-// One list of (name, field) pairs serves reading, validation messages and comparison, so a
-// new parameter is one line here.
+// One list of (name, field) pairs serves reading (ParameterFile.h) and comparison, so a new
+// parameter is one line here.
 template <class Params, class Visitor>
 void for_each_field(Params &p, Visitor &&visit)
 {
@@ -44,24 +42,7 @@ void require(bool condition, const std::string &what)
     throw std::invalid_argument(what);
 }
 
-void read_value(const cv::FileNode &node, const std::string &key, double &field)
-{
-  require(node.isReal() || node.isInt(), key + " must be a number");
-  field = node.real();
-}
-
-void read_value(const cv::FileNode &node, const std::string &key, int &field)
-{
-  require(node.isInt(), key + " must be an integer");
-  field = static_cast<int>(node);
-}
-
-void read_value(const cv::FileNode &node, const std::string &key, bool &field)
-{
-  require(node.isInt() && (static_cast<int>(node) == 0 || static_cast<int>(node) == 1),
-          key + " must be 0 or 1");
-  field = static_cast<int>(node) == 1;
-}
+const auto kVisitAll = [](auto &params, auto &&visit) { for_each_field(params, visit); };
 
 }  // namespace
 
@@ -86,32 +67,17 @@ void validate(const ColorMarkerParams &p)
   require(p.area_tolerance > 0.0 && p.area_tolerance < 1.0, "area_tolerance must lie in (0, 1)");
 }
 
-ColorMarkerParams load_color_marker_params(const std::string &path)
+ColorMarkerParams load_color_marker_params(const std::string &path, const ParameterOverrides &overrides)
 {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error("colour-marker config " + path + ": no such file");
   ColorMarkerParams params;
+  if (!path.empty())
+    read_parameter_file(path, "colour-marker config", params, kVisitAll);
   try {
-    const cv::FileStorage storage(path, cv::FileStorage::READ);
-    const cv::FileNode root = storage.root();
-    if (!root.isMap())
-      throw std::invalid_argument("expected a YAML map of parameter: value lines");
-    std::set<std::string> known;
-    for_each_field(params, [&](const char *key, auto &field) {
-      known.insert(key);
-      const cv::FileNode node = root[key];
-      if (!node.empty())
-        read_value(node, key, field);
-    });
-    for (const cv::FileNode &node : root)
-      if (!known.count(node.name()))
-        throw std::invalid_argument("unknown parameter '" + node.name() + "'");
+    apply_overrides(overrides, "the colour marker", params, kVisitAll);
     validate(params);
-  } catch (const cv::Exception &e) {
-    throw std::runtime_error("colour-marker config " + path + ": not a valid OpenCV YAML file (it must start with "
-                             "%YAML:1.0): " + e.err);
   } catch (const std::invalid_argument &e) {
-    throw std::runtime_error("colour-marker config " + path + ": " + e.what());
+    throw std::runtime_error((path.empty() ? std::string("colour marker") : "colour-marker config " + path) + ": " +
+                             e.what());
   }
   return params;
 }

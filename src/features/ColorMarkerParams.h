@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "features/ParameterFile.h"
+
 namespace vservo {
 
 struct ColorMarkerParams {
@@ -54,10 +56,10 @@ struct ColorMarkerParams {
   bool perspective_correction = true;
 };
 
-/// Reads a YAML file written for cv::FileStorage. Keys not in the file keep their defaults;
-/// an unknown key, a non-numeric value or a value out of range throws std::runtime_error
-/// naming the file and the key.
-ColorMarkerParams load_color_marker_params(const std::string &path);
+/// The defaults, replaced by the keys of the YAML file `path` (cv::FileStorage; empty path: no
+/// file), then by `overrides` ({"scan_step", "2"}). An unknown key, a value of the wrong type or
+/// out of range throws std::runtime_error naming the file and the key.
+ColorMarkerParams load_color_marker_params(const std::string &path, const ParameterOverrides &overrides = {});
 
 /// Field-by-field equality (used to check that the shipped YAML matches the defaults).
 bool operator==(const ColorMarkerParams &a, const ColorMarkerParams &b);

@@ -17,11 +17,10 @@ std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std
     return std::make_unique<TextureMarkerDetector>(
         read_texture_reference(params.reference.empty() ? default_texture_reference() : params.reference), params);
   }
+  if (name == "color")
+    return std::make_unique<ColorMarkerDetector>(load_color_marker_params(config_path, overrides));
   if (!overrides.empty())
     throw std::invalid_argument("marker '" + name + "' has no parameter '" + overrides.begin()->first + "'");
-  if (name == "color")
-    return std::make_unique<ColorMarkerDetector>(config_path.empty() ? ColorMarkerParams{}
-                                                                      : load_color_marker_params(config_path));
   std::string valid;
   for (const std::string &n : detector_names())
     valid += (valid.empty() ? "" : ", ") + n;
