@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+"""Markdown reference of the vservo command line, from the binary's own --help texts.
+
+usage: cli_reference.py VSERVO_BINARY
+"""
+
+import subprocess
+import sys
+
+
+def help_text(binary, *args):
+    result = subprocess.run([binary, *args, "--help"], capture_output=True, text=True)
+    if result.returncode != 0:
+        sys.exit(f"cli_reference: {' '.join([binary, *args, '--help'])} failed: {result.stderr.strip()}")
+    return result.stdout.rstrip("\n")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    binary = sys.argv[1]
+    overview = help_text(binary)
+    commands = []
+    listing = False
+    for line in overview.splitlines():
+        if line == "commands:":
+            listing = True
+        elif listing and line.startswith("  "):
+            commands.append(line.split()[0])
+    print("```\n" + overview + "\n```\n")
+    for command in commands:
+        print(f"#### `vservo {command}`\n\n```\n{help_text(binary, command)}\n```\n")
+
+
+if __name__ == "__main__":
+    main()
