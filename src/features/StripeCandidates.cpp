@@ -305,9 +305,10 @@ double side_contrast(const cv::Mat &grey, const StripeCandidate &line)
 std::vector<StripeCandidate> stripes_at_level(const cv::Mat &grey, int level, int kernel, bool wide,
                                               std::size_t max_peaks, const LineGridParams &params)
 {
-  const cv::Mat small = downsampled(grey, level);
-  if (small.cols <= kernel || small.rows <= kernel)
+  // Too small an image has no room for a stripe at this level (and would downsample to nothing).
+  if ((grey.cols >> level) <= kernel || (grey.rows >> level) <= kernel)
     return {};
+  const cv::Mat small = downsampled(grey, level);
   const SearchImages images = search_images(small, kernel, params.blackhat_threshold);
   const double scale = 1 << level;
   const double min_length = params.min_line_length / scale, max_gap = params.max_line_gap / scale;
