@@ -81,9 +81,9 @@ def main():
     for ax in list(axes.flat)[len(factors):]:
         ax.axis("off")
     handles, labels = axes.flat[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="upper center", ncol=len(labels))
-    fig.suptitle("Success rate against each factor (one at a time from the nominal view)", y=0.995)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    fig.suptitle("Success rate against each factor (one at a time from the nominal view; dashed: 90 %)", y=0.995)
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.97), ncol=len(labels))
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
     fig.savefig(os.path.join(out_dir, "overview.png"), dpi=90)
     plt.close(fig)
 

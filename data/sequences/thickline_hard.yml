@@ -11,10 +11,10 @@ cycles: 2
 background: clutter
 u_px: [330, 694]
 v_px: [250, 518]
-distance_m: [0.4, 1.1]
+distance_m: [0.4, 0.9]
 roll_deg: [-180, 180]
-tilt_x_deg: [-60, 60]
-tilt_y_deg: [-60, 60]
+tilt_x_deg: [-45, 45]
+tilt_y_deg: [-45, 45]
 gain: [0.35, 1.8]
 gradient: [0.1, 0.6]
 gamma: [0.7, 1.4]

@@ -6,7 +6,6 @@
 // ray casting over the full frame).
 
 #include <cstdint>
-#include <optional>
 
 #include <opencv2/core.hpp>
 #include <visp3/core/vpCameraParameters.h>
@@ -55,8 +54,6 @@ private:
   Plate background_plate_;
   cv::Mat canvas_bgr_;      ///< one row and column larger than the view, reused
   vpImage<vpRGBa> canvas_;
-  vpImage<vpRGBa> background_view_;                   ///< the background alone, as canvas_
-  std::optional<vpHomogeneousMatrix> background_camera_;  ///< the camera background_view_ was rendered for
 };
 
 }  // namespace vservo
