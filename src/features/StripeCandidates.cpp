@@ -385,7 +385,7 @@ std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const L
               params.max_lines);
   if (params.wide_search_level > 0)
     add_strongest(stripes_at_level(grey, params.wide_search_level, params.wide_blackhat_kernel, true,
-                                 4 * params.max_wide_lines, params),
+                                 3 * params.max_wide_lines, params),
                 params.max_wide_lines);
   return stripes;
 }
