@@ -88,6 +88,7 @@ int run_servo(const Arguments &args)
       .value("predict", "none|ff", "delay compensation beyond dt - tau: ff = feed-forward of the marker's image motion",
              "none")
       .value("joint-limit-avoidance", "on|off", "null-space gradient keeping the joints away from their limits", "on")
+      .value("joint-limit-gain", "RAD2_PER_S", "gain of the joint-limit avoidance gradient", "0.5")
       .value("limit", "scale|clamp", "velocity limiting: scale the whole step or clamp joints one by one", "scale")
       .value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
       .value("damping", "PX_PER_RAD",
@@ -110,6 +111,9 @@ int run_servo(const Arguments &args)
   options.points = std::stoi(points);
   options.predict = parse_prediction(cl.choice("predict", prediction_names()));
   options.joint_limit_avoidance = cl.choice("joint-limit-avoidance", {"on", "off"}) == "on";
+  options.joint_limit_gain = cl.number("joint-limit-gain");
+  if (options.joint_limit_gain < 0)
+    throw UsageError("servo: --joint-limit-gain must be >= 0, got '" + cl.text("joint-limit-gain") + "'");
   options.limit = cl.choice("limit", {"scale", "clamp"}) == "scale" ? LimitMode::scale : LimitMode::clamp;
   options.z = cl.positive_number("z");
   options.damping = cl.number("damping");

@@ -1,12 +1,11 @@
 #include "sim/BackgroundTexture.h"
 
 #include <algorithm>
-#include <filesystem>
-#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
-#include <visp3/io/vpImageIo.h>
+
+#include "sim/ImageFile.h"
 
 namespace vservo {
 namespace {
@@ -50,17 +49,7 @@ vpImage<vpRGBa> load_background(const std::string &path)
 {
   if (path.empty())
     return draw_default_background();
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error("background image '" + path + "' does not exist or is not a file");
-  vpImage<vpRGBa> image;
-  try {
-    vpImageIo::read(image, path);
-  } catch (const vpException &e) {
-    throw std::runtime_error("cannot read background image '" + path + "': " + e.getStringMessage());
-  }
-  if (image.getWidth() < 2 || image.getHeight() < 2)
-    throw std::runtime_error("background image '" + path + "' is smaller than 2 x 2 pixels");
-  return image;
+  return read_colour_image(path, "background image");
 }
 
 }  // namespace vservo

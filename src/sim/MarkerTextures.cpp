@@ -1,15 +1,15 @@
 #include "sim/MarkerTextures.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <functional>
-#include <algorithm>
 #include <stdexcept>
 
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
-#include <visp3/io/vpImageIo.h>
+
+#include "sim/ImageFile.h"
 
 namespace vservo {
 namespace {
@@ -120,21 +120,6 @@ std::array<cv::Point2d, 4> reference_points_250(MarkerKind kind)
   throw std::logic_error("unhandled marker kind");
 }
 
-vpImage<vpRGBa> read_artwork(const std::string &path)
-{
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error("marker texture '" + path + "' does not exist or is not a file");
-  vpImage<vpRGBa> image;
-  try {
-    vpImageIo::read(image, path);
-  } catch (const vpException &e) {
-    throw std::runtime_error("cannot read marker texture '" + path + "': " + e.getStringMessage());
-  }
-  if (image.getWidth() < 2 || image.getHeight() < 2)
-    throw std::runtime_error("marker texture '" + path + "' is smaller than 2 x 2 pixels");
-  return image;
-}
-
 }  // namespace
 
 std::vector<std::string> marker_kind_names() { return {"color", "thinline", "thickline", "texture", "apriltag"}; }
@@ -232,7 +217,7 @@ MarkerArtwork with_reference_points(MarkerKind kind, vpImage<vpRGBa> image)
 MarkerArtwork make_marker_artwork(MarkerKind kind, const std::string &texture_path)
 {
   if (!texture_path.empty())
-    return with_reference_points(kind, read_artwork(texture_path));
+    return with_reference_points(kind, read_colour_image(texture_path, "marker texture"));
   switch (kind) {
   case MarkerKind::color:
     return with_reference_points(kind, draw_color_marker());
@@ -243,7 +228,7 @@ MarkerArtwork make_marker_artwork(MarkerKind kind, const std::string &texture_pa
   case MarkerKind::apriltag:
     return with_reference_points(kind, draw_apriltag_marker());
   case MarkerKind::texture:
-    return with_reference_points(kind, read_artwork(default_texture_path()));
+    return with_reference_points(kind, read_colour_image(default_texture_path(), "marker texture"));
   }
   throw std::logic_error("unhandled marker kind");
 }

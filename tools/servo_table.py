@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+"""Markdown table of `vservo servo` runs: one row per run directory (its summary.csv and limits.csv).
+
+usage: servo_table.py RUN_DIR [RUN_DIR ...]
+"""
+
+import os
+import sys
+
+from vservo_csv import number, read_rows  # noqa: E402
+
+HEADER = ("| marker | motion | dt [s] | tau [ms] | predict | points | max err [px] | rms err [px] | lost frames "
+          "| tracked | max qd/limit | min joint margin |")
+
+
+def row(run_dir):
+    summary = read_rows(os.path.join(run_dir, "summary.csv"))[0]
+    limits = read_rows(os.path.join(run_dir, "limits.csv"))[0]
+    return (f"| {summary['marker']} | {summary['motion']} | {number(summary['dt']):.2f} "
+            f"| {1e3 * number(summary['tau']):.1f} | {summary['predict']} | {summary['points']} "
+            f"| {number(summary['max_err_px']):.1f} | {number(summary['rms_err_px']):.1f} | {summary['lost_frames']} "
+            f"| {'yes' if summary['tracked'] == '1' else 'no'} | {number(limits['max_velocity_ratio']):.3f} "
+            f"| {100 * number(limits['min_joint_margin']):.1f} % (joint {limits['min_margin_joint']}) |")
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    print(HEADER)
+    print("|" + "---|" * (HEADER.count("|") - 1))
+    for run_dir in sys.argv[1:]:
+        print(row(run_dir))
+
+
+if __name__ == "__main__":
+    main()
