@@ -3,11 +3,12 @@
 #include <stdexcept>
 
 #include "features/ColorMarkerDetector.h"
+#include "features/LineGridDetector.h"
 #include "features/TextureMarkerDetector.h"
 
 namespace vservo {
 
-std::vector<std::string> detector_names() { return {"color", "texture"}; }
+std::vector<std::string> detector_names() { return {"color", "texture", "thinline", "thickline"}; }
 
 std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std::string &config_path,
                                               const ParameterOverrides &overrides)
@@ -17,6 +18,9 @@ std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std
     return std::make_unique<TextureMarkerDetector>(
         read_texture_reference(params.reference.empty() ? default_texture_reference() : params.reference), params);
   }
+  if (name == "thinline" || name == "thickline")
+    return std::make_unique<LineGridDetector>(name == "thinline" ? thin_line_marker() : thick_line_marker(),
+                                              load_line_grid_params(config_path, default_line_grid_params(name), overrides));
   if (name == "color")
     return std::make_unique<ColorMarkerDetector>(load_color_marker_params(config_path, overrides));
   if (!overrides.empty())
