@@ -21,6 +21,14 @@ std::vector<std::string> split_list(const std::string &text, char separator)
   return parts;
 }
 
+std::string join_list(const std::vector<std::string> &items, const std::string &separator)
+{
+  std::string text;
+  for (const std::string &item : items)
+    text += (text.empty() ? "" : separator) + item;
+  return text;
+}
+
 CommandLine::CommandLine(std::string command, std::string summary)
     : command_(std::move(command)), summary_(std::move(summary))
 {

@@ -80,4 +80,7 @@ std::optional<double> parse_finite_double(const std::string &text);
 /// Splits "1,3" into {"1", "3"}.
 std::vector<std::string> split_list(const std::string &text, char separator = ',');
 
+/// Joins {"color", "texture"} into "color, texture" (for help texts and error messages).
+std::string join_list(const std::vector<std::string> &items, const std::string &separator = ", ");
+
 }  // namespace vservo::cli

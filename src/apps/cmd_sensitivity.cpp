@@ -24,14 +24,6 @@
 namespace vservo::cli {
 namespace {
 
-std::string joined(const std::vector<std::string> &names)
-{
-  std::string text;
-  for (const std::string &n : names)
-    text += (text.empty() ? "" : ", ") + n;
-  return text;
-}
-
 std::vector<std::string> factor_names()
 {
   std::vector<std::string> names;
@@ -107,8 +99,9 @@ int run_sensitivity(const Arguments &args)
                  "with every point within the tolerance; figures over the samples whose reference points are in\n"
                  "view), DIR/stops_working_at.md (per factor and marker: the first value, walking away from the\n"
                  "nominal, where success < 90 %) and one plot per factor, DIR/<factor>.png, plus DIR/overview.png.\n"
-                 "Factors: " + joined(factor_names()) + ".");
-  cl.value("marker", "NAME|all", "marker detector (" + joined(detector_names()) + ") or all of them", std::nullopt,
+                 "Factors: " + join_list(factor_names()) + ".\n"
+                 "--marker and --out are required, except with --list-markers.");
+  cl.value("marker", "NAME|all", "marker detector (" + join_list(detector_names()) + ") or all of them", std::nullopt,
            true)
       .flag("list-markers", "print the markers `all` runs, one per line, and exit")
       .value("texture", "IMG", "picture of the texture marker (with all: of the texture marker only)", "", true)

@@ -37,9 +37,7 @@ void write_png(const std::filesystem::path &path, const cv::Mat &image)
 
 int run_synth(const Arguments &args)
 {
-  std::string markers;
-  for (const std::string &n : marker_kind_names())
-    markers += (markers.empty() ? "" : "|") + n;
+  const std::string markers = join_list(marker_kind_names(), "|");
   CommandLine cl("synth",
                  "Renders the synthetic sequence a spec describes (data/sequences/*.yml; format in\n"
                  "data/sequences/README.md): 1024 x 768 PNG frames DIR/<spec name>_NNN.png, their exact ground\n"
