@@ -7,7 +7,8 @@ if(VSERVO_MICROBENCH_SOURCES)
 endif()
 
 # The detector tables on the real sequences (vservo_bench --real ../shared/data/real).
-add_executable(vservo_bench vservo_bench.cpp ClassicalColorBaseline.cpp ClassicalLineBaseline.cpp)
+add_executable(vservo_bench vservo_bench.cpp ClassicalColorBaseline.cpp ClassicalLineBaseline.cpp TextureBaseline.cpp
+                            TextureBench.cpp AprilTagBench.cpp)
 target_include_directories(vservo_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vservo_bench PRIVATE vservo_cli vservo_sim vservo_features)
 vservo_configure_target(vservo_bench)

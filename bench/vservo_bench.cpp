@@ -14,11 +14,15 @@
 
 #include <opencv2/core.hpp>
 
+#include "AprilTagBench.h"
 #include "ClassicalColorBaseline.h"
 #include "ClassicalLineBaseline.h"
+#include "TextureBaseline.h"
+#include "TextureBench.h"
 #include "apps/CommandLine.h"
 #include "features/ColorMarkerDetector.h"
 #include "features/DetectorFactory.h"
+#include "features/TextureMarkerDetector.h"
 #include "sim/DetectionEvaluation.h"
 #include "sim/FrameSource.h"
 #include "sim/GroundTruth.h"
@@ -154,12 +158,14 @@ void print_marker_table(const std::string &title, const std::string &detector_na
   }
 }
 
-void print_false_positives(const std::vector<std::string> &detectors, const std::vector<Sequence> &sequences)
+void print_false_positives(const std::vector<std::string> &detectors, const std::vector<Sequence> &sequences,
+                           const std::map<std::string, vservo::ParameterOverrides> &overrides)
 {
   std::cout << "\n**False positives on the other markers' sequences**\n\n| detector | sequence | frames | found |\n"
                "|---|---|---|---|\n";
   for (const std::string &name : detectors) {
-    std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(name);
+    std::unique_ptr<vservo::MarkerDetector> detector =
+        vservo::make_detector(name, "", overrides.count(name) ? overrides.at(name) : vservo::ParameterOverrides{});
     for (const Sequence &sequence : sequences) {
       if (shows_marker(sequence.name, name))
         continue;
@@ -185,7 +191,8 @@ int main(int argc, char **argv)
                  "the false positives of each detector on the other markers' sequences.");
   cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real")
       .value("repeats", "N", "timed runs per frame (the median is reported)", "7")
-      .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one");
+      .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one")
+      .value("reference", "IMG", "the texture marker's artwork; default: DIR/../markers/Marker3.ppm", std::nullopt, true);
   try {
     if (!cl.parse(std::vector<std::string>(argv + 1, argv + argc)))
       return 0;
@@ -211,12 +218,30 @@ int main(int argc, char **argv)
     std::cout << "`vservo_bench --real " << real.string() << "`: " << repeats
               << " timed runs per frame on one core, a frame's time is their median; success = every point within "
                  "5 px on a trusted frame.\n";
+    // The texture marker's artwork is third-party data: read from the shared folder by path.
+    const std::string reference =
+        cl.has("reference") ? cl.text("reference") : (real.parent_path() / "markers" / "Marker3.ppm").string();
+    const std::map<std::string, vservo::ParameterOverrides> overrides{{"texture", {{"reference", reference}}}};
     for (const std::string &name : detectors) {
-      const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(name);
+      const vservo::ParameterOverrides options = overrides.count(name) ? overrides.at(name) : vservo::ParameterOverrides{};
+      const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(name, "", options);
       const auto baseline = baselines().find(name);
+      const Baseline texture_baseline =
+          name == "texture" ? vservo::bench::classical_texture_baseline(vservo::read_texture_reference(reference)) : nullptr;
       print_marker_table("**Marker `" + name + "`**", name, *detector,
-                         baseline == baselines().end() ? nullptr : &baseline->second, sequences,
-                         static_cast<int>(repeats));
+                         name == "texture"                 ? &texture_baseline
+                         : baseline == baselines().end() ? nullptr
+                                                         : &baseline->second,
+                         sequences, static_cast<int>(repeats));
+      if (name == "texture") {
+        for (const Sequence &sequence : sequences)
+          if (shows_marker(sequence.name, name))
+            vservo::bench::print_tracking_rows(*detector, sequence.name, sequence.frames, sequence.ground_truth,
+                                               static_cast<int>(repeats));
+        vservo::bench::print_feature_comparison(reference, real, static_cast<int>(repeats));
+      }
+      if (name == "apriltag")
+        vservo::bench::print_apriltag_benchmark(static_cast<int>(repeats));
     }
     if (std::find(detectors.begin(), detectors.end(), "color") != detectors.end()) {
       // What the colour marker's perspective correction buys and costs: the same detector
@@ -227,7 +252,7 @@ int main(int argc, char **argv)
       print_marker_table("**Marker `color` without perspective correction** (points = disc centroids)", "color",
                          centroids_only, nullptr, sequences, static_cast<int>(repeats));
     }
-    print_false_positives(detectors, sequences);
+    print_false_positives(detectors, sequences, overrides);
     return 0;
   } catch (const vservo::cli::UsageError &e) {
     std::cerr << e.what() << '\n';

@@ -2,13 +2,14 @@
 
 #include <stdexcept>
 
+#include "features/AprilTagMarkerDetector.h"
 #include "features/ColorMarkerDetector.h"
 #include "features/LineGridDetector.h"
 #include "features/TextureMarkerDetector.h"
 
 namespace vservo {
 
-std::vector<std::string> detector_names() { return {"color", "texture", "thinline", "thickline"}; }
+std::vector<std::string> detector_names() { return {"color", "texture", "apriltag", "thinline", "thickline"}; }
 
 std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std::string &config_path,
                                               const ParameterOverrides &overrides)
@@ -23,6 +24,8 @@ std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std
                                               load_line_grid_params(config_path, default_line_grid_params(name), overrides));
   if (name == "color")
     return std::make_unique<ColorMarkerDetector>(load_color_marker_params(config_path, overrides));
+  if (name == "apriltag")
+    return std::make_unique<AprilTagMarkerDetector>(load_apriltag_params(config_path, overrides));
   if (!overrides.empty())
     throw std::invalid_argument("marker '" + name + "' has no parameter '" + overrides.begin()->first + "'");
   std::string valid;
