@@ -10,7 +10,7 @@
 namespace vservo::bench {
 
 /// Two rows for one sequence: tracking mode as `vservo detect --track` runs it (each frame
-/// from the previous frame's answer; the real sequences jump by 50-770 px between frames, so
+/// from the previous frame's answer; the real sequences jump by tens to hundreds of pixels, so
 /// most frames fall back to full detection), and a small-motion tracking step (each frame
 /// from its own full-frame detection moved by 10 px: the cost when the marker moved little,
 /// as in the closed loop).
