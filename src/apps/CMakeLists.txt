@@ -13,7 +13,7 @@ vservo_configure_target(vservo)
 
 # Per-marker closed-loop demos vservo-demo-<marker> (`vservo servo` with the demo's choices).
 # A marker is listed once its detector is registered in features/DetectorFactory.cpp.
-set(VSERVO_DEMO_MARKERS color thinline thickline texture)
+set(VSERVO_DEMO_MARKERS color thinline thickline texture apriltag)
 foreach(marker IN LISTS VSERVO_DEMO_MARKERS)
   add_executable(vservo-demo-${marker} demo_servo.cpp cmd_servo.cpp)
   target_compile_definitions(vservo-demo-${marker} PRIVATE VSERVO_DEMO_MARKER="${marker}"

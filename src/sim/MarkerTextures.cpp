@@ -112,8 +112,10 @@ std::array<cv::Point2d, 4> reference_points_250(MarkerKind kind)
   case MarkerKind::thickline:
     return kThicklineCorners;
   case MarkerKind::apriltag:
-    return {cv::Point2d(kTagBlackFrom, kTagBlackFrom), cv::Point2d(kTagBlackTo, kTagBlackFrom),
-            cv::Point2d(kTagBlackTo, kTagBlackTo), cv::Point2d(kTagBlackFrom, kTagBlackTo)};
+    // The apriltag library's corner order (AprilTagMarkerDetector.h): for the tag upright,
+    // bottom-left, bottom-right, top-right, top-left.
+    return {cv::Point2d(kTagBlackFrom, kTagBlackTo), cv::Point2d(kTagBlackTo, kTagBlackTo),
+            cv::Point2d(kTagBlackTo, kTagBlackFrom), cv::Point2d(kTagBlackFrom, kTagBlackFrom)};
   case MarkerKind::texture:
     return {cv::Point2d(0, 0), cv::Point2d(250, 0), cv::Point2d(250, 250), cv::Point2d(0, 250)};
   }

@@ -40,7 +40,9 @@ vpImage<vpRGBa> draw_color_marker();
 vpImage<vpRGBa> draw_thinline_marker();
 /// Black bar x = 34.26..69.72, lines 6.95 px wide at x = 212.54, y = 36.46 and 212.54, on white.
 vpImage<vpRGBa> draw_thickline_marker();
-/// AprilTag 36h11 `id` from the apriltag library, black square from 24.5 to 224.5 px.
+/// AprilTag 36h11 `id` from the apriltag library, black square from 24.5 to 224.5 px; its
+/// reference points are the black square's corners in the library's order (bottom-left,
+/// bottom-right, top-right, top-left for the upright tag).
 vpImage<vpRGBa> draw_apriltag_marker(int id = 0);
 
 /// The textured marker's default picture, read at run time from visp-images-data.
