@@ -51,27 +51,10 @@ void validate(const AprilTagParams &p)
 
 AprilTagParams load_apriltag_params(const std::string &path, const ParameterOverrides &overrides)
 {
-  AprilTagParams params;
-  if (!path.empty())
-    read_parameter_file(path, "AprilTag config", params, kVisitAll);
-  try {
-    apply_overrides(overrides, "the apriltag marker", params, kVisitAll);
-    validate(params);
-  } catch (const std::invalid_argument &e) {
-    throw std::runtime_error((path.empty() ? std::string("apriltag marker") : "AprilTag config " + path) + ": " +
-                             e.what());
-  }
-  return params;
+  return load_parameters(AprilTagParams{}, path, "AprilTag config", "apriltag marker", overrides, kVisitAll,
+                         [](const AprilTagParams &p) { validate(p); });
 }
 
-bool operator==(const AprilTagParams &a, const AprilTagParams &b)
-{
-  std::ostringstream text_a, text_b;
-  text_a.precision(17);
-  text_b.precision(17);
-  for_each_field(a, [&](const char *key, const auto &field) { text_a << key << '=' << field << ';'; });
-  for_each_field(b, [&](const char *key, const auto &field) { text_b << key << '=' << field << ';'; });
-  return text_a.str() == text_b.str();
-}
+bool operator==(const AprilTagParams &a, const AprilTagParams &b) { return same_parameters(a, b, kVisitAll); }
 
 }  // namespace vservo

@@ -69,25 +69,10 @@ void validate(const ColorMarkerParams &p)
 
 ColorMarkerParams load_color_marker_params(const std::string &path, const ParameterOverrides &overrides)
 {
-  ColorMarkerParams params;
-  if (!path.empty())
-    read_parameter_file(path, "colour-marker config", params, kVisitAll);
-  try {
-    apply_overrides(overrides, "the colour marker", params, kVisitAll);
-    validate(params);
-  } catch (const std::invalid_argument &e) {
-    throw std::runtime_error((path.empty() ? std::string("colour marker") : "colour-marker config " + path) + ": " +
-                             e.what());
-  }
-  return params;
+  return load_parameters(ColorMarkerParams{}, path, "colour-marker config", "colour marker", overrides, kVisitAll,
+                         [](const ColorMarkerParams &p) { validate(p); });
 }
 
-bool operator==(const ColorMarkerParams &a, const ColorMarkerParams &b)
-{
-  std::vector<double> values_a, values_b;
-  for_each_field(a, [&](const char *, const auto &field) { values_a.push_back(static_cast<double>(field)); });
-  for_each_field(b, [&](const char *, const auto &field) { values_b.push_back(static_cast<double>(field)); });
-  return values_a == values_b;
-}
+bool operator==(const ColorMarkerParams &a, const ColorMarkerParams &b) { return same_parameters(a, b, kVisitAll); }
 
 }  // namespace vservo

@@ -40,6 +40,8 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("max_refinement_shift", p.max_refinement_shift);
 }
 
+const auto kVisitAll = [](auto &params, auto &&visit) { for_each_field(params, visit); };
+
 }  // namespace
 
 LineGridParams default_line_grid_params(const std::string &marker_name)
@@ -87,26 +89,10 @@ void validate(const LineGridParams &p)
 LineGridParams load_line_grid_params(const std::string &path, const LineGridParams &defaults,
                                      const ParameterOverrides &overrides)
 {
-  const auto visit_all = [](auto &params, auto &&visit) { for_each_field(params, visit); };
-  LineGridParams params = defaults;
-  if (!path.empty())
-    read_parameter_file(path, "line-grid config", params, visit_all);
-  try {
-    apply_overrides(overrides, "the line-grid marker", params, visit_all);
-    validate(params);
-  } catch (const std::invalid_argument &e) {
-    throw std::runtime_error((path.empty() ? std::string("line-grid marker") : "line-grid config " + path) + ": " +
-                             e.what());
-  }
-  return params;
+  return load_parameters(defaults, path, "line-grid config", "line-grid marker", overrides, kVisitAll,
+                         [](const LineGridParams &p) { validate(p); });
 }
 
-bool operator==(const LineGridParams &a, const LineGridParams &b)
-{
-  std::vector<double> values_a, values_b;
-  for_each_field(a, [&](const char *, const auto &field) { values_a.push_back(static_cast<double>(field)); });
-  for_each_field(b, [&](const char *, const auto &field) { values_b.push_back(static_cast<double>(field)); });
-  return values_a == values_b;
-}
+bool operator==(const LineGridParams &a, const LineGridParams &b) { return same_parameters(a, b, kVisitAll); }
 
 }  // namespace vservo

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -81,6 +82,37 @@ void apply_overrides(const ParameterOverrides &overrides, const std::string &wha
   for (const auto &[key, value] : overrides)
     if (!used.count(key))
       throw std::invalid_argument(what + " has no parameter '" + key + "'");
+}
+
+/// The one way a detector's parameters are made: `params` (the defaults), then the file at
+/// `path` when given, then the command-line `overrides`, then `validate` (which throws
+/// std::invalid_argument). Errors are std::runtime_error naming the file, or `marker` (e.g.
+/// "colour marker") without one; `config` names the file's role ("colour-marker config").
+template <class Params, class ForEachField, class Validate>
+Params load_parameters(Params params, const std::string &path, const std::string &config, const std::string &marker,
+                       const ParameterOverrides &overrides, ForEachField for_each_field, Validate validate)
+{
+  if (!path.empty())
+    read_parameter_file(path, config, params, for_each_field);
+  try {
+    apply_overrides(overrides, "the " + marker, params, for_each_field);
+    validate(params);
+  } catch (const std::invalid_argument &e) {
+    throw std::runtime_error((path.empty() ? marker : config + " " + path) + ": " + e.what());
+  }
+  return params;
+}
+
+/// Field-by-field equality of two parameter structs (numbers at full precision).
+template <class Params, class ForEachField>
+bool same_parameters(const Params &a, const Params &b, ForEachField for_each_field)
+{
+  std::ostringstream text_a, text_b;
+  text_a.precision(17);
+  text_b.precision(17);
+  for_each_field(a, [&](const char *key, const auto &field) { text_a << key << '=' << field << ';'; });
+  for_each_field(b, [&](const char *key, const auto &field) { text_b << key << '=' << field << ';'; });
+  return text_a.str() == text_b.str();
 }
 
 }  // namespace vservo

@@ -61,27 +61,10 @@ void validate(const TextureMarkerParams &p)
 
 TextureMarkerParams load_texture_marker_params(const std::string &path, const ParameterOverrides &overrides)
 {
-  TextureMarkerParams params;
-  if (!path.empty())
-    read_parameter_file(path, "texture-marker config", params, kVisitAll);
-  try {
-    apply_overrides(overrides, "the texture marker", params, kVisitAll);
-    validate(params);
-  } catch (const std::invalid_argument &e) {
-    throw std::runtime_error((path.empty() ? std::string("texture marker") : "texture-marker config " + path) + ": " +
-                             e.what());
-  }
-  return params;
+  return load_parameters(TextureMarkerParams{}, path, "texture-marker config", "texture marker", overrides, kVisitAll,
+                         [](const TextureMarkerParams &p) { validate(p); });
 }
 
-bool operator==(const TextureMarkerParams &a, const TextureMarkerParams &b)
-{
-  std::ostringstream text_a, text_b;
-  text_a.precision(17);
-  text_b.precision(17);
-  for_each_field(a, [&](const char *key, const auto &field) { text_a << key << '=' << field << ';'; });
-  for_each_field(b, [&](const char *key, const auto &field) { text_b << key << '=' << field << ';'; });
-  return text_a.str() == text_b.str();
-}
+bool operator==(const TextureMarkerParams &a, const TextureMarkerParams &b) { return same_parameters(a, b, kVisitAll); }
 
 }  // namespace vservo
