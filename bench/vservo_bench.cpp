@@ -1,5 +1,6 @@
 // vservo_bench: every registered detector on every real sequence, evaluated against the ground
-// truth, timed on one core against the classical baseline; Markdown tables on stdout.
+// truth, timed on one core against the classical baseline; Markdown tables on stdout (and CSV
+// files with --csv).
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@
 #include "sim/DetectionEvaluation.h"
 #include "sim/FrameSource.h"
 #include "sim/GroundTruth.h"
+#include "sim/OutputFiles.h"
 
 namespace {
 
@@ -129,40 +132,81 @@ std::string fixed(double value, int digits)
   return text;
 }
 
-/// One table: `detector` (registered as `detector_name`) on the sequences of its marker, timed
-/// against `baseline` when given.
-void print_marker_table(const std::string &title, const std::string &detector_name, vservo::MarkerDetector &detector,
-                        const Baseline *baseline_fn, const std::vector<Sequence> &sequences, int repeats)
+/// One row of a marker table: a detector on one sequence, with its baseline's median time.
+struct MarkerRow {
+  std::string sequence;
+  vservo::EvaluationSummary summary;
+  std::optional<double> baseline_ms;
+};
+
+/// `detector` (registered as `detector_name`) on the sequences of its marker, timed against
+/// `baseline` when given.
+std::vector<MarkerRow> measure_marker(const std::string &detector_name, vservo::MarkerDetector &detector,
+                                      const Baseline *baseline_fn, const std::vector<Sequence> &sequences, int repeats)
 {
-  std::cout << "\n" << title << "\n\n"
-            << "| sequence | frames | success | median err px | max err px | mean ± std ms | median ms | baseline ms | "
-               "speed ratio |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<MarkerRow> rows;
   for (const Sequence &sequence : sequences) {
     if (!shows_marker(sequence.name, detector_name))
       continue;
     std::cerr << "vservo_bench: " << detector_name << " on " << sequence.name << '\n';
     const SequenceRun run = run_sequence(detector, baseline_fn, sequence, repeats);
-    const vservo::EvaluationSummary s =
-        vservo::evaluate(run.records, vservo::load_ground_truth(sequence.ground_truth), 5.0).summary;
+    MarkerRow row{sequence.name, vservo::evaluate(run.records, vservo::load_ground_truth(sequence.ground_truth), 5.0).summary,
+                  std::nullopt};
+    if (!run.baseline_ms.empty())
+      row.baseline_ms = vservo::percentile(run.baseline_ms, 50.0);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void print_marker_table(const std::string &title, const std::vector<MarkerRow> &rows)
+{
+  std::cout << "\n" << title << "\n\n"
+            << "| sequence | frames | success | median err px | max err px | mean ± std ms | median ms | baseline ms | "
+               "speed ratio |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const MarkerRow &row : rows) {
+    const vservo::EvaluationSummary &s = row.summary;
     const bool errors = s.point_error.count > 0;
-    std::cout << "| " << sequence.name << " | " << s.frames << " | " << s.successes << "/" << s.trusted << " | "
+    std::cout << "| " << row.sequence << " | " << s.frames << " | " << s.successes << "/" << s.trusted << " | "
               << (errors ? fixed(s.point_error.median, 3) : "-") << " | " << (errors ? fixed(s.point_error.max, 3) : "-")
               << " | " << fixed(s.runtime.mean, 3) << " ± " << fixed(s.runtime.std, 3) << " | "
               << fixed(s.runtime.median, 3) << " | ";
-    if (!run.baseline_ms.empty()) {
-      const double base = vservo::percentile(run.baseline_ms, 50.0);
-      std::cout << fixed(base, 2) << " | " << fixed(base / s.runtime.median, 1) << "× |\n";
-    } else {
+    if (row.baseline_ms)
+      std::cout << fixed(*row.baseline_ms, 2) << " | " << fixed(*row.baseline_ms / s.runtime.median, 1) << "× |\n";
+    else
       std::cout << "- | - |\n";
-    }
   }
 }
 
-void print_false_positives(const std::vector<std::string> &detectors, const std::vector<Sequence> &sequences,
-                           const std::map<std::string, vservo::ParameterOverrides> &overrides)
+/// The rows of every marker table, for `--csv`: `variant` tells the plain detector ("") from
+/// a variant of it measured for comparison.
+void write_marker_csv(std::ostream &out, const std::string &detector, const std::string &variant,
+                      const std::vector<MarkerRow> &rows)
 {
-  std::cout << "\n**False positives on the other markers' sequences**\n\n| detector | sequence | frames | found |\n"
-               "|---|---|---|---|\n";
+  for (const MarkerRow &row : rows) {
+    const vservo::EvaluationSummary &s = row.summary;
+    const bool errors = s.point_error.count > 0;
+    out << detector << ',' << variant << ',' << row.sequence << ',' << s.frames << ',' << s.trusted << ','
+        << s.successes << ',' << (errors ? fixed(s.point_error.median, 4) : "") << ','
+        << (errors ? fixed(s.point_error.max, 4) : "") << ',' << fixed(s.runtime.mean, 4) << ','
+        << fixed(s.runtime.std, 4) << ',' << fixed(s.runtime.median, 4) << ','
+        << (row.baseline_ms ? fixed(*row.baseline_ms, 4) : "") << ','
+        << (row.baseline_ms ? fixed(*row.baseline_ms / s.runtime.median, 3) : "") << '\n';
+  }
+}
+
+struct FalsePositiveRow {
+  std::string detector;
+  std::string sequence;
+  std::size_t frames;
+  long found;
+};
+
+std::vector<FalsePositiveRow> measure_false_positives(const std::vector<std::string> &detectors,
+                                                      const std::vector<Sequence> &sequences,
+                                                      const std::map<std::string, vservo::ParameterOverrides> &overrides)
+{
+  std::vector<FalsePositiveRow> rows;
   for (const std::string &name : detectors) {
     std::unique_ptr<vservo::MarkerDetector> detector =
         vservo::make_detector(name, "", overrides.count(name) ? overrides.at(name) : vservo::ParameterOverrides{});
@@ -174,9 +218,18 @@ void print_false_positives(const std::vector<std::string> &detectors, const std:
       const auto found = std::count_if(run.records.begin(), run.records.end(), [](const vservo::DetectionRecord &r) {
         return r.status == vservo::DetectionStatus::found;
       });
-      std::cout << "| " << name << " | " << sequence.name << " | " << run.records.size() << " | " << found << " |\n";
+      rows.push_back({name, sequence.name, run.records.size(), static_cast<long>(found)});
     }
   }
+  return rows;
+}
+
+void print_false_positives(const std::vector<FalsePositiveRow> &rows)
+{
+  std::cout << "\n**False positives on the other markers' sequences**\n\n| detector | sequence | frames | found |\n"
+               "|---|---|---|---|\n";
+  for (const FalsePositiveRow &row : rows)
+    std::cout << "| " << row.detector << " | " << row.sequence << " | " << row.frames << " | " << row.found << " |\n";
 }
 
 }  // namespace
@@ -191,8 +244,10 @@ int main(int argc, char **argv)
                  "the false positives of each detector on the other markers' sequences.");
   cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real")
       .value("repeats", "N", "timed runs per frame (the median is reported)", "7")
-      .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one")
-      .value("reference", "IMG", "the texture marker's artwork; default: DIR/../markers/Marker3.ppm", std::nullopt, true);
+      .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one", true)
+      .value("reference", "IMG", "the texture marker's artwork; default: DIR/../markers/Marker3.ppm", std::nullopt, true)
+      .value("csv", "DIR", "also write the marker tables to DIR/detection.csv and the false positives to "
+             "DIR/false_positives.csv", std::nullopt, true);
   try {
     if (!cl.parse(std::vector<std::string>(argv + 1, argv + argc)))
       return 0;
@@ -202,6 +257,16 @@ int main(int argc, char **argv)
     const fs::path real = cl.text("real");
     if (!fs::is_directory(real))
       throw std::runtime_error("--real " + real.string() + ": not a directory");
+    std::optional<vservo::AtomicTextFile> detection_csv;
+    std::optional<vservo::AtomicTextFile> false_positive_csv;
+    if (cl.has("csv")) {
+      vservo::prepare_output_directory(cl.text("csv"));
+      detection_csv.emplace(fs::path(cl.text("csv")) / "detection.csv");
+      detection_csv->stream() << "detector,variant,sequence,frames,trusted,success,median_err_px,max_err_px,mean_ms,"
+                                 "std_ms,median_ms,baseline_ms,speed_ratio\n";
+      false_positive_csv.emplace(fs::path(cl.text("csv")) / "false_positives.csv");
+      false_positive_csv->stream() << "detector,sequence,frames,found\n";
+    }
     const std::vector<Sequence> sequences = find_sequences(real);
     if (sequences.empty())
       throw std::runtime_error("no sequence folder with a ground_truth/<sequence>.csv in " + real.string());
@@ -228,11 +293,14 @@ int main(int argc, char **argv)
       const auto baseline = baselines().find(name);
       const Baseline texture_baseline =
           name == "texture" ? vservo::bench::classical_texture_baseline(vservo::read_texture_reference(reference)) : nullptr;
-      print_marker_table("**Marker `" + name + "`**", name, *detector,
-                         name == "texture"                 ? &texture_baseline
-                         : baseline == baselines().end() ? nullptr
-                                                         : &baseline->second,
-                         sequences, static_cast<int>(repeats));
+      const std::vector<MarkerRow> rows = measure_marker(name, *detector,
+                                                         name == "texture"                 ? &texture_baseline
+                                                         : baseline == baselines().end() ? nullptr
+                                                                                         : &baseline->second,
+                                                         sequences, static_cast<int>(repeats));
+      print_marker_table("**Marker `" + name + "`**", rows);
+      if (detection_csv)
+        write_marker_csv(detection_csv->stream(), name, "", rows);
       if (name == "texture") {
         for (const Sequence &sequence : sequences)
           if (shows_marker(sequence.name, name))
@@ -249,10 +317,21 @@ int main(int argc, char **argv)
       vservo::ColorMarkerParams uncorrected;
       uncorrected.perspective_correction = false;
       vservo::ColorMarkerDetector centroids_only(uncorrected);
-      print_marker_table("**Marker `color` without perspective correction** (points = disc centroids)", "color",
-                         centroids_only, nullptr, sequences, static_cast<int>(repeats));
+      const std::vector<MarkerRow> rows =
+          measure_marker("color", centroids_only, nullptr, sequences, static_cast<int>(repeats));
+      print_marker_table("**Marker `color` without perspective correction** (points = disc centroids)", rows);
+      if (detection_csv)
+        write_marker_csv(detection_csv->stream(), "color", "centroids", rows);
     }
-    print_false_positives(detectors, sequences, overrides);
+    const std::vector<FalsePositiveRow> false_positives = measure_false_positives(detectors, sequences, overrides);
+    print_false_positives(false_positives);
+    if (detection_csv) {
+      for (const FalsePositiveRow &row : false_positives)
+        false_positive_csv->stream() << row.detector << ',' << row.sequence << ',' << row.frames << ',' << row.found
+                                     << '\n';
+      detection_csv->commit();
+      false_positive_csv->commit();
+    }
     return 0;
   } catch (const vservo::cli::UsageError &e) {
     std::cerr << e.what() << '\n';

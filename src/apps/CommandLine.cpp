@@ -42,10 +42,11 @@ CommandLine &CommandLine::value(const std::string &name, const std::string &valu
   return *this;
 }
 
-CommandLine &CommandLine::repeated(const std::string &name, const std::string &value_name, const std::string &help)
+CommandLine &CommandLine::repeated(const std::string &name, const std::string &value_name, const std::string &help,
+                                   bool optional)
 {
   order_.push_back(name);
-  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, false};
+  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional};
   return *this;
 }
 
@@ -118,7 +119,7 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     const bool given = values_.count(name) != 0;
     if (option.kind == Kind::value && !given && !option.default_value && !option.optional)
       throw UsageError(command_ + ": missing --" + name + " " + option.value_name + " (" + option.help + ")");
-    if (option.kind == Kind::repeated && !given)
+    if (option.kind == Kind::repeated && !given && !option.optional)
       throw UsageError(command_ + ": missing --" + name + " " + option.value_name + " (" + option.help + ")");
   }
   if (positional_values_.size() < positional_min_)

@@ -24,8 +24,10 @@ public:
   /// unless `optional` is set.
   CommandLine &value(const std::string &name, const std::string &value_name, const std::string &help,
                      std::optional<std::string> default_value = std::nullopt, bool optional = false);
-  /// An option that may be given several times: `--name A --name B`.
-  CommandLine &repeated(const std::string &name, const std::string &value_name, const std::string &help);
+  /// An option that may be given several times: `--name A --name B`; required (at least once)
+  /// unless `optional` is set.
+  CommandLine &repeated(const std::string &name, const std::string &value_name, const std::string &help,
+                        bool optional = false);
   /// A switch without value: `--name`.
   CommandLine &flag(const std::string &name, const std::string &help);
   /// Positional arguments (a name for the help text; at least `min_count` of them).

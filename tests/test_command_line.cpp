@@ -1,0 +1,47 @@
+// The option parser every command and benchmark binary uses.
+#include "apps/CommandLine.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using vservo::cli::CommandLine;
+using vservo::cli::UsageError;
+
+CommandLine markers_command(bool optional)
+{
+  CommandLine cl("test", "a command with a repeated option");
+  cl.repeated("marker", "NAME", "a marker", optional).value("dt", "S", "time step", "0.05");
+  return cl;
+}
+
+TEST(CommandLine, RequiredRepeatedOptionMustBeGiven)
+{
+  CommandLine cl = markers_command(false);
+  EXPECT_THROW(cl.parse({}), UsageError);
+}
+
+TEST(CommandLine, OptionalRepeatedOptionMayBeAbsent)
+{
+  CommandLine cl = markers_command(true);
+  ASSERT_TRUE(cl.parse({}));
+  EXPECT_TRUE(cl.all("marker").empty());
+  EXPECT_EQ(cl.text("dt"), "0.05");
+  EXPECT_NE(cl.help().find("[--marker NAME]..."), std::string::npos);
+}
+
+TEST(CommandLine, RepeatedOptionKeepsEveryValueInOrder)
+{
+  CommandLine cl = markers_command(true);
+  ASSERT_TRUE(cl.parse({"--marker", "color", "--marker=texture", "--dt", "0.1"}));
+  EXPECT_EQ(cl.all("marker"), (std::vector<std::string>{"color", "texture"}));
+  EXPECT_DOUBLE_EQ(cl.number("dt"), 0.1);
+}
+
+TEST(CommandLine, SingleValueOptionGivenTwiceIsAnError)
+{
+  CommandLine cl = markers_command(true);
+  EXPECT_THROW(cl.parse({"--dt", "0.1", "--dt", "0.2"}), UsageError);
+}
+
+}  // namespace
