@@ -57,8 +57,8 @@ int run_eval(const Arguments &args)
   CommandLine cl("eval",
                  "Compares detections (vservo detect --out) with a ground-truth CSV over the frames present in\n"
                  "both. Success: a trusted frame found with every point within the tolerance. Frames with\n"
-                 "visible=0 are reported apart. Writes DIR/summary.txt, DIR/per_frame.csv and plots of the\n"
-                 "error and runtime per frame (DIR/errors.png, DIR/runtime.png).");
+                 "visible=0 are reported apart. Writes DIR/summary.txt, DIR/summary.csv, DIR/per_frame.csv and\n"
+                 "plots of the error and runtime per frame (DIR/errors.png, DIR/runtime.png).");
   cl.value("detections", "FILE.csv", "detections CSV written by vservo detect")
       .value("gt", "GT.csv", "ground-truth CSV (format: ../shared/data/real/ground_truth/README.md)")
       .value("tolerance", "PX", "largest point error of a success, pixels", "5")
@@ -80,11 +80,15 @@ int run_eval(const Arguments &args)
   AtomicTextFile summary(dir / "summary.txt");
   summary.stream() << "detections: " << cl.text("detections") << "\nground truth: " << cl.text("gt") << '\n' << text;
   summary.commit();
+  AtomicTextFile summary_csv(dir / "summary.csv");
+  write_summary_csv(summary_csv.stream(), evaluation.summary);
+  summary_csv.commit();
   AtomicTextFile per_frame(dir / "per_frame.csv");
   write_per_frame_csv(per_frame.stream(), evaluation.frames);
   per_frame.commit();
   run_plot_script("plot_eval.py", {(dir / "per_frame.csv").string(), dir.string(), formatted("%g", tolerance)});
-  std::cerr << "eval: wrote " << (dir / "summary.txt").string() << ", " << (dir / "per_frame.csv").string()
+  std::cerr << "eval: wrote " << (dir / "summary.txt").string() << ", " << (dir / "summary.csv").string() << ", "
+            << (dir / "per_frame.csv").string()
             << " and plots in " << dir.string() << '\n';
   return 0;
 }

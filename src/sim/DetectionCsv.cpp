@@ -120,4 +120,23 @@ void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &
   }
 }
 
+void write_summary_csv(std::ostream &out, const EvaluationSummary &s)
+{
+  out << "frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,"
+         "median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms\n";
+  out << s.frames << ',' << s.visible << ',' << s.trusted << ',' << s.successes << ',';
+  out << std::fixed << std::setprecision(4) << s.success_rate() << ',';
+  out << s.trusted_found << ',' << s.invisible_found << ',' << s.invisible_not_found << ',' << s.unreadable;
+  if (s.point_error.count > 0)
+    out << ',' << s.point_error.median << ',' << s.point_error.p95 << ',' << s.point_error.max;
+  else
+    out << ",,,";
+  if (s.runtime.count > 0)
+    out << ',' << s.runtime.mean << ',' << s.runtime.std << ',' << s.runtime.median;
+  else
+    out << ",,,";
+  out.unsetf(std::ios::floatfield);
+  out << '\n';
+}
+
 }  // namespace vservo

@@ -23,4 +23,9 @@ std::vector<DetectionRecord> load_detections(const std::filesystem::path &path);
 /// frame,visible,trusted,found,e1,e2,e3,e4,max_error,success,ms (errors for trusted found frames).
 void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &frames);
 
+/// DIR/summary.csv of `vservo eval`, one row:
+/// frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,
+/// median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms (empty cells when undefined).
+void write_summary_csv(std::ostream &out, const EvaluationSummary &summary);
+
 }  // namespace vservo
