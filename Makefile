@@ -17,7 +17,8 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test test-sanitize fuzz reliability demo sweep sensitivity bench readme clean
+.PHONY: all deps build test test-sanitize fuzz reliability demo sweep sensitivity run-sensitivity bench readme \
+        report report-detection report-tracking report-loop clean
 
 all: build
 
@@ -99,6 +100,10 @@ sweep: build
 # when its marker has a detector; then the sensitivity sweep of every detector.
 SEQUENCE_SPECS := $(sort $(wildcard data/sequences/*_easy.yml data/sequences/*_hard.yml))
 sensitivity: build
+	$(MAKE) --no-print-directory run-sensitivity
+
+# The same without the build step (make report runs it beside other experiments).
+run-sensitivity:
 	@set -e; detectors=" $$($(VSERVO) sensitivity --list-markers | tr '\n' ' ')"; \
 	for spec in $(SEQUENCE_SPECS); do \
 	  name=$$(basename $$spec .yml); marker=$${name%_*}; dir=$(OUT_DIR)/synth/$$name; \
@@ -111,7 +116,7 @@ sensitivity: build
 	    *) echo "no '$$marker' detector: $$name rendered, not evaluated";; \
 	  esac; \
 	done
-	$(VSERVO) sensitivity --marker all --out $(OUT_DIR)/sensitivity
+	$(VSERVO) sensitivity --marker all $(SENSITIVITY_OPTIONS) --out $(OUT_DIR)/sensitivity
 
 bench: build sensitivity
 	mkdir -p $(OUT_DIR)
@@ -130,6 +135,72 @@ readme: sweep bench
 	cp $(OUT_DIR)/sensitivity/tilt_x_deg.png docs/figures/sensitivity_tilt_x_deg.png
 	$(PYTHON) tools/update_readme.py README.md
 	$(PYTHON) tools/update_readme.py docs/FILES.md
+
+# The report: every experiment into $(REPORT_DATA), then docs/report/*.md filled from what the run
+# wrote (tools/make_report.py) and checked (tools/check_report.py). The four experiment groups are
+# independent and run two at a time, one per core.
+REPORT_DIR  ?= $(OUT_DIR)/report
+REPORT_DATA := $(REPORT_DIR)/data
+REPORT_MAKE := $(MAKE) --no-print-directory OUT_DIR=$(REPORT_DATA)
+LOOP_MARKERS := color thinline thickline texture apriltag
+report: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_tests
+	rm -rf $(REPORT_DIR) && mkdir -p $(REPORT_DATA)
+	$(REPORT_MAKE) -j2 report-detection report-tracking report-loop run-sensitivity SENSITIVITY_OPTIONS="--samples 3"
+	$(PYTHON) tools/synthetic_table.py $(REPORT_DATA)/synth > $(REPORT_DATA)/synth/table.md
+	tail -n +2 docs/FILES.md > $(REPORT_DATA)/FILES.md
+	$(PYTHON) tools/make_report.py --data $(REPORT_DATA) --templates docs/report --out $(REPORT_DIR)/REPORT.md \
+	  --words 2000-4000
+	$(PYTHON) tools/check_report.py $(REPORT_DIR)/REPORT.md
+
+# Real sequences when $(SHARED)/real exists: the benchmark tables (CSV) and each sequence detected and
+# evaluated frame by frame. Without them the report's detection section uses the synthetic sequences.
+report-detection:
+	@set -e; if [ -d $(SHARED)/real ]; then \
+	  mkdir -p $(OUT_DIR)/detection; \
+	  $(BUILD_DIR)/bench/vservo_bench --real $(SHARED)/real --repeats 3 --csv $(OUT_DIR)/detection \
+	    > $(OUT_DIR)/detection/bench.md; \
+	  for dir in $(SHARED)/real/marker_*/; do \
+	    seq=$$(basename $$dir); \
+	    options=; case $$seq in marker_color*) m=color;; marker_thinline*) m=thinline;; marker_thickline*) m=thickline;; \
+	      marker_corny*) m=texture; options="--reference $(SHARED)/markers/Marker3.ppm";; \
+	      *) echo "$$seq: no detector for this sequence"; continue;; esac; \
+	    $(VSERVO) detect --marker $$m $$options --out $(OUT_DIR)/detection/$$seq.csv $$dir 2> /dev/null; \
+	    $(VSERVO) eval --detections $(OUT_DIR)/detection/$$seq.csv --gt $(SHARED)/real/ground_truth/$$seq.csv \
+	      --out $(OUT_DIR)/detection/$$seq > /dev/null; \
+	  done; \
+	  $(PYTHON) tools/plot_frame_errors.py $(OUT_DIR)/detection $(OUT_DIR)/detection/frame_errors.png; \
+	else echo "$(SHARED)/real not found: the report's detection section uses the synthetic sequences"; fi
+
+# Image-Jacobian tracking: the dt sweep over every motion, two runs for the joint and pose plots, and
+# the checks of the kinematics and the servo law from the test suite.
+report-tracking:
+	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep
+	$(PYTHON) tools/sweep_table.py $(OUT_DIR)/sweep/sweep.csv > $(OUT_DIR)/sweep/table.md
+	$(VSERVO) track --motion data/motions/fast.txt --points 1 --dt 1 --out $(OUT_DIR)/track-fast-1pt
+	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
+	$(BUILD_DIR)/tests/vservo_tests --gtest_brief=1 --gtest_output=json:$(OUT_DIR)/verification.json \
+	  --gtest_filter='Pa10Kinematics.*:PoseConversion.*:ImageJacobian.*:ServoLaw.*:*VelocityLimit*:TrackingExperiment.*' \
+	  > /dev/null
+	$(PYTHON) tools/gtest_table.py $(OUT_DIR)/verification.json $(OUT_DIR)/verification.csv
+
+# Closed loop: every marker on the fast motions and the colour marker on every motion (dt and tau
+# measured, feed-forward), and the simple against the feed-forward compensation at the same dt and
+# tau on the fast motions.
+FAST_MOTIONS := $(filter %Fast.txt %fast.txt,$(MOTIONS))
+report-loop:
+	@set -e; for run in $(foreach m,$(LOOP_MARKERS),$(addprefix $(m):,$(FAST_MOTIONS))) \
+	    $(addprefix color:,$(filter-out $(FAST_MOTIONS),$(MOTIONS))); do \
+	  m=$${run%%:*}; f=$${run#*:}; dir=$(OUT_DIR)/loop/$$m-$$(basename $$f .txt); \
+	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict ff --out $$dir > /dev/null; \
+	  echo "loop: $$dir"; \
+	done
+	@set -e; for f in $(FAST_MOTIONS); do for p in none ff; do \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p \
+	    --out $(OUT_DIR)/compare/color-$$(basename $$f .txt)-$$p > /dev/null; \
+	done; done
+	$(PYTHON) tools/collect_runs.py $(OUT_DIR)/loop/runs.csv $(OUT_DIR)/loop/*/
+	$(PYTHON) tools/collect_runs.py --compare $(OUT_DIR)/compare/runs.csv $(OUT_DIR)/compare/*/
 
 clean:
 	rm -rf $(BUILD_DIR) $(OUT_DIR)

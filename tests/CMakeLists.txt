@@ -12,4 +12,8 @@ add_dependencies(vservo_tests vservo)
 vservo_configure_target(vservo_tests)
 gtest_discover_tests(vservo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The report generator and checker (Python, Debian's interpreter).
+add_test(NAME report_tools
+  COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
+
 add_subdirectory(fuzz)

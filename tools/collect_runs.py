@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""One CSV of several `vservo servo` runs: each run directory's summary.csv and limits.csv.
+
+usage: collect_runs.py [--compare] OUT.csv RUN_DIR [RUN_DIR ...]
+Columns: run,marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,
+joint_limit_avoidance,min_joint_margin,min_margin_joint,max_velocity_ratio,mean_detect_ms.
+With --compare, also OUT-with-"_compare" (e.g. runs_compare.csv): for every marker, motion, dt
+and tau run with both --predict none and ff, the RMS errors, their ratio none/ff and the
+largest velocity ratio of the two runs.
+"""
+
+import csv
+import os
+import sys
+
+from vservo_csv import number, read_rows
+
+SUMMARY = ["marker", "motion", "dt", "tau", "predict", "points", "max_err_px", "rms_err_px", "lost_frames", "tracked"]
+LIMITS = ["joint_limit_avoidance", "min_joint_margin", "min_margin_joint", "max_velocity_ratio", "mean_detect_ms"]
+
+
+def run_row(run_dir):
+    summary = read_rows(os.path.join(run_dir, "summary.csv"))[0]
+    limits = read_rows(os.path.join(run_dir, "limits.csv"))[0]
+    row = {"run": os.path.basename(os.path.normpath(run_dir))}
+    row.update({k: summary[k] for k in SUMMARY})
+    row.update({k: limits[k] for k in LIMITS})
+    return row
+
+
+def comparisons(rows):
+    by_key = {}
+    for row in rows:
+        by_key.setdefault((row["marker"], row["motion"], row["dt"], row["tau"], row["points"]), {})[row["predict"]] = row
+    for (marker, motion, dt, tau, points), runs in by_key.items():
+        if "none" in runs and "ff" in runs:
+            none, ff = number(runs["none"]["rms_err_px"]), number(runs["ff"]["rms_err_px"])
+            yield {"marker": marker, "motion": motion, "dt": dt, "tau": tau, "points": points,
+                   "rms_none_px": f"{none:.4f}", "rms_ff_px": f"{ff:.4f}", "ratio": f"{none / ff:.4f}",
+                   "max_velocity_ratio": f"{max(number(r['max_velocity_ratio']) for r in runs.values()):.4f}"}
+
+
+def write(path, rows, fields):
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def main():
+    args = sys.argv[1:]
+    compare = bool(args) and args[0] == "--compare"
+    if compare:
+        args = args[1:]
+    if len(args) < 2:
+        sys.exit(__doc__)
+    out, run_dirs = args[0], args[1:]
+    rows = [run_row(d) for d in run_dirs]
+    write(out, rows, ["run"] + SUMMARY + LIMITS)
+    if compare:
+        pairs = list(comparisons(rows))
+        if not pairs:
+            sys.exit("collect_runs: --compare found no pair of none/ff runs with the same marker, motion, dt and tau")
+        write(os.path.splitext(out)[0] + "_compare.csv", pairs, list(pairs[0]))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""CSV of a GoogleTest run from its JSON output (--gtest_output=json:FILE).
+
+usage: gtest_table.py RESULTS.json OUT.csv
+Columns: suite,test,result,time_ms (result: passed, failed or skipped). Exits 1 when a test
+failed, after writing the file, so a broken check never reaches the report silently.
+"""
+
+import csv
+import json
+import sys
+
+
+def result_of(test):
+    if test.get("failures"):
+        return "failed"
+    if test.get("result") == "SKIPPED" or test.get("status") == "NOTRUN":
+        return "skipped"
+    return "passed"
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    with open(sys.argv[1]) as f:
+        results = json.load(f)
+    rows = []
+    for suite in results["testsuites"]:
+        for test in suite["testsuite"]:
+            rows.append([suite["name"], test["name"], result_of(test), float(test["time"].rstrip("s")) * 1e3])
+    with open(sys.argv[2], "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["suite", "test", "result", "time_ms"])
+        writer.writerows(rows)
+    failed = [f"{s}.{t}" for s, t, r, _ in rows if r == "failed"]
+    if failed:
+        sys.exit(f"gtest_table: failed: {', '.join(failed)}")
+
+
+if __name__ == "__main__":
+    main()
