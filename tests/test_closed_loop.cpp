@@ -1,6 +1,7 @@
 // The closed loop: deterministic for a fixed tau, lost-marker handling without jumps,
 // velocity and joint limits respected, and the feed-forward beating the plain loop.
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -142,6 +143,9 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
   options.dt = 0.05;
   options.tau = 0.02;
   options.joint_limit_avoidance = false;
+  // Equal joint weights: the least-norm step backs off with the elbow, into its limit (the
+  // velocity-weighted one backs off with the other joints and leaves the elbow near its start).
+  options.velocity_weighted = false;
   const JointLimits limits = make_pa10_model().limits;
   options.start_q[3] = limits.position_max[3] - 0.02;
   const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), options.start_q);
@@ -198,6 +202,31 @@ TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
   // lag (what remains comes from the constant-depth Jacobian's model error).
   EXPECT_LT(ff.steps.back().err_max_px, 0.2 * plain.steps.back().err_max_px);
   EXPECT_LT(ff.summary.rms_err_px, 0.5 * plain.summary.rms_err_px);
+}
+
+// The project's medium motion turns the marker by 0.6 rad roll, then pitches it at 0.47 rad/s.
+// Least-norm steps in unscaled radians gave much of the camera's rotation to the base joint
+// (the slowest): it saturated, the loop lagged the tag's tilt, and from step 101 on the
+// tag's fourth corner (not servoed) was out of the image, so the AprilTag detector lost it.
+// With the steps weighted by the velocity limits the loop holds the tag to the motion's end.
+TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
+{
+  const std::vector<std::string> names = detector_names();
+  if (std::find(names.begin(), names.end(), "apriltag") == names.end())
+    GTEST_SKIP() << "the AprilTag detector is not built";
+  MarkerMotion motion = load_motion_file(test::source_dir() / "data" / "motions" / "medium.txt");
+  motion.world_T_marker.resize(120);  // past step 101 and the pitch's end
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::apriltag);
+  SceneRenderer renderer(artwork.image, draw_default_background());
+  const auto detector = make_detector("apriltag");
+  ClosedLoopOptions options;
+  options.dt = 0.05;
+  options.tau = 0.015;
+  const ClosedLoopRun weighted = run_closed_loop(motion, artwork, renderer, *detector, options);
+  EXPECT_EQ(weighted.summary.lost_frames, 0);
+  EXPECT_TRUE(weighted.summary.tracked);
+  EXPECT_LT(weighted.summary.max_err_px, 30.0);
+  EXPECT_LT(weighted.summary.max_velocity_ratio, 1.0) << "no joint should need to saturate";
 }
 
 }  // namespace

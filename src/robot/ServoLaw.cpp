@@ -1,6 +1,8 @@
 #include "robot/ServoLaw.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "robot/ImageJacobian.h"
 #include "robot/Pa10Kinematics.h"
@@ -40,6 +42,34 @@ vpColVector damped_least_norm_solve(const vpMatrix &Z, const vpColVector &du, do
       dq[c] += U[c][k] * inverse * along;
   }
   return dq;
+}
+
+vpColVector weighted_damped_least_norm_solve(const vpMatrix &Z, const vpColVector &du, double damping,
+                                             const vpColVector &weight)
+{
+  if (weight.size() != Z.getCols())
+    throw std::invalid_argument("weighted solve: " + std::to_string(weight.size()) + " weights for " +
+                                std::to_string(Z.getCols()) + " joints");
+  vpMatrix ZW = Z;
+  for (unsigned int c = 0; c < Z.getCols(); ++c) {
+    if (!(weight[c] > 0))
+      throw std::invalid_argument("weighted solve: joint weights must be > 0");
+    for (unsigned int r = 0; r < Z.getRows(); ++r)
+      ZW[r][c] *= weight[c];
+  }
+  vpColVector dq = damped_least_norm_solve(ZW, du, damping);
+  for (unsigned int c = 0; c < dq.size(); ++c)
+    dq[c] *= weight[c];
+  return dq;
+}
+
+vpColVector velocity_limit_weights(const JointLimits &limits)
+{
+  const double slowest = *std::min_element(limits.velocity_max.begin(), limits.velocity_max.end());
+  vpColVector weight(kPa10Joints);
+  for (int i = 0; i < kPa10Joints; ++i)
+    weight[i] = limits.velocity_max[i] / slowest;
+  return weight;
 }
 
 JointVector image_jacobian_step(const Pa10Model &model, const JointVector &q,

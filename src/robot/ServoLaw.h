@@ -35,4 +35,16 @@ JointVector image_jacobian_step(const Pa10Model &model, const JointVector &q,
 /// Damped least-norm solve of Z dq = du for any m x n matrix Z (see image_jacobian_step).
 vpColVector damped_least_norm_solve(const vpMatrix &Z, const vpColVector &du, double damping);
 
+/// The same solve with joint i's step measured in units of weight_i: it minimises
+/// sum_i (dq_i / weight_i)^2 instead of sum_i dq_i^2, i.e. it solves (Z W) x = du, dq = W x with
+/// W = diag(weight). With weight_i proportional to joint i's velocity limit, a wanted motion
+/// is spread over the joints by how fast each can move, so no slow joint saturates while fast
+/// ones idle. `damping` applies to the singular values of Z W.
+vpColVector weighted_damped_least_norm_solve(const vpMatrix &Z, const vpColVector &du, double damping,
+                                             const vpColVector &weight);
+
+/// velocity_max_i / min_j velocity_max_j: weights for weighted_damped_least_norm_solve that
+/// make the slowest joint the unit (so a damping in px/rad keeps its meaning for that joint).
+vpColVector velocity_limit_weights(const JointLimits &limits);
+
 }  // namespace vservo

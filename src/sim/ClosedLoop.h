@@ -43,6 +43,11 @@ struct ClosedLoopOptions {
   bool joint_limit_avoidance = true;  ///< null-space gradient pushing the joints to mid-range
   double joint_limit_gain = 0.5;      ///< rad^2/s, gain of that gradient (see ClosedLoop.cpp)
   LimitMode limit = LimitMode::scale;
+  /// true: the servo step minimises sum_i (dq_i / qd_max_i)^2 (each joint's share follows its
+  /// velocity limit); false: sum_i dq_i^2. With equal weights the base joint (the slowest,
+  /// 1.57 rad/s) takes much of the camera's rotation and saturates: the AprilTag on the
+  /// project's medium motion then lags the tag's tilt until its fourth corner leaves the image.
+  bool velocity_weighted = true;
   double z = 0.5;           ///< depth the image Jacobian assumes (metres)
   /// Singular-value damping of the servo law (px/rad, see ServoLaw.h). The marker's reference
   /// points are only ~0.1 m apart, so with 3 points the smallest singular values of Z are

@@ -78,7 +78,9 @@ ServoCommand ServoController::found(const JointVector &q, const std::vector<cv::
     du[2 * i] = displacements[i].du;
     du[2 * i + 1] = displacements[i].dv;
   }
-  vpColVector step_q = damped_least_norm_solve(Z, du, options_.damping);
+  vpColVector step_q = options_.velocity_weighted
+                           ? weighted_damped_least_norm_solve(Z, du, options_.damping, velocity_limit_weights(model_.limits))
+                           : damped_least_norm_solve(Z, du, options_.damping);
   if (options_.joint_limit_avoidance)
     step_q += joint_limit_step(Z, q, model_.limits, options_.joint_limit_gain, move_time_);
   JointVector dq{};
