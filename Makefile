@@ -201,6 +201,7 @@ report-loop:
 	done; done
 	$(PYTHON) tools/collect_runs.py $(OUT_DIR)/loop/runs.csv $(OUT_DIR)/loop/*/
 	$(PYTHON) tools/collect_runs.py --compare $(OUT_DIR)/compare/runs.csv $(OUT_DIR)/compare/*/
+	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --out $(OUT_DIR)/compare/bound.csv $(MOTIONS) > /dev/null
 
 clean:
 	rm -rf $(BUILD_DIR) $(OUT_DIR)

@@ -17,6 +17,7 @@ FOLDERS = [
     ("bench", "benchmark binaries"),
     ("tests", "GoogleTest suite"),
     ("tests/fuzz", "fuzz targets and their replay driver"),
+    ("tests/report", "tests of the report generator (Python unittest, run by ctest)"),
     ("tools", "plotting and report scripts (run with /usr/bin/python3)"),
     ("cmake", "build options and dependency lookup"),
 ]
