@@ -146,29 +146,19 @@ LOOP_MARKERS := color thinline thickline texture apriltag
 report: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_tests
 	rm -rf $(REPORT_DIR) && mkdir -p $(REPORT_DATA)
-	$(REPORT_MAKE) -j2 report-detection report-tracking report-loop run-sensitivity SENSITIVITY_OPTIONS="--samples 3"
+	$(REPORT_MAKE) -j2 run-sensitivity report-detection report-tracking report-loop SENSITIVITY_OPTIONS="--samples 3"
 	$(PYTHON) tools/synthetic_table.py $(REPORT_DATA)/synth > $(REPORT_DATA)/synth/table.md
 	tail -n +2 docs/FILES.md > $(REPORT_DATA)/FILES.md
 	$(PYTHON) tools/make_report.py --data $(REPORT_DATA) --templates docs/report --out $(REPORT_DIR)/REPORT.md \
 	  --words 2000-4000
 	$(PYTHON) tools/check_report.py $(REPORT_DIR)/REPORT.md
 
-# Real sequences when $(SHARED)/real exists: the benchmark tables (CSV) and each sequence detected and
-# evaluated frame by frame. Without them the report's detection section uses the synthetic sequences.
+# Real sequences when $(SHARED)/real exists: the benchmark's tables and per-frame evaluations (CSV)
+# and the per-frame error plot. Without them the report's detection section uses the synthetic sequences.
 report-detection:
 	@set -e; if [ -d $(SHARED)/real ]; then \
-	  mkdir -p $(OUT_DIR)/detection; \
 	  $(BUILD_DIR)/bench/vservo_bench --real $(SHARED)/real --repeats 3 --csv $(OUT_DIR)/detection \
-	    > $(OUT_DIR)/detection/bench.md; \
-	  for dir in $(SHARED)/real/marker_*/; do \
-	    seq=$$(basename $$dir); \
-	    options=; case $$seq in marker_color*) m=color;; marker_thinline*) m=thinline;; marker_thickline*) m=thickline;; \
-	      marker_corny*) m=texture; options="--reference $(SHARED)/markers/Marker3.ppm";; \
-	      *) echo "$$seq: no detector for this sequence"; continue;; esac; \
-	    $(VSERVO) detect --marker $$m $$options --out $(OUT_DIR)/detection/$$seq.csv $$dir 2> /dev/null; \
-	    $(VSERVO) eval --detections $(OUT_DIR)/detection/$$seq.csv --gt $(SHARED)/real/ground_truth/$$seq.csv \
-	      --out $(OUT_DIR)/detection/$$seq > /dev/null; \
-	  done; \
+	    > $(OUT_DIR)/bench.md; \
 	  $(PYTHON) tools/plot_frame_errors.py $(OUT_DIR)/detection $(OUT_DIR)/detection/frame_errors.png; \
 	else echo "$(SHARED)/real not found: the report's detection section uses the synthetic sequences"; fi
 

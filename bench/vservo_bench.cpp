@@ -25,6 +25,7 @@
 #include "features/ColorMarkerDetector.h"
 #include "features/DetectorFactory.h"
 #include "features/TextureMarkerDetector.h"
+#include "sim/DetectionCsv.h"
 #include "sim/DetectionEvaluation.h"
 #include "sim/FrameSource.h"
 #include "sim/GroundTruth.h"
@@ -135,7 +136,7 @@ std::string fixed(double value, int digits)
 /// One row of a marker table: a detector on one sequence, with its baseline's median time.
 struct MarkerRow {
   std::string sequence;
-  vservo::EvaluationSummary summary;
+  vservo::Evaluation evaluation;
   std::optional<double> baseline_ms;
 };
 
@@ -150,7 +151,7 @@ std::vector<MarkerRow> measure_marker(const std::string &detector_name, vservo::
       continue;
     std::cerr << "vservo_bench: " << detector_name << " on " << sequence.name << '\n';
     const SequenceRun run = run_sequence(detector, baseline_fn, sequence, repeats);
-    MarkerRow row{sequence.name, vservo::evaluate(run.records, vservo::load_ground_truth(sequence.ground_truth), 5.0).summary,
+    MarkerRow row{sequence.name, vservo::evaluate(run.records, vservo::load_ground_truth(sequence.ground_truth), 5.0),
                   std::nullopt};
     if (!run.baseline_ms.empty())
       row.baseline_ms = vservo::percentile(run.baseline_ms, 50.0);
@@ -165,7 +166,7 @@ void print_marker_table(const std::string &title, const std::vector<MarkerRow> &
             << "| sequence | frames | success | median err px | max err px | mean ± std ms | median ms | baseline ms | "
                "speed ratio |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const MarkerRow &row : rows) {
-    const vservo::EvaluationSummary &s = row.summary;
+    const vservo::EvaluationSummary &s = row.evaluation.summary;
     const bool errors = s.point_error.count > 0;
     std::cout << "| " << row.sequence << " | " << s.frames << " | " << s.successes << "/" << s.trusted << " | "
               << (errors ? fixed(s.point_error.median, 3) : "-") << " | " << (errors ? fixed(s.point_error.max, 3) : "-")
@@ -184,7 +185,7 @@ void write_marker_csv(std::ostream &out, const std::string &detector, const std:
                       const std::vector<MarkerRow> &rows)
 {
   for (const MarkerRow &row : rows) {
-    const vservo::EvaluationSummary &s = row.summary;
+    const vservo::EvaluationSummary &s = row.evaluation.summary;
     const bool errors = s.point_error.count > 0;
     out << detector << ',' << variant << ',' << row.sequence << ',' << s.frames << ',' << s.trusted << ','
         << s.successes << ',' << (errors ? fixed(s.point_error.median, 4) : "") << ','
@@ -192,6 +193,17 @@ void write_marker_csv(std::ostream &out, const std::string &detector, const std:
         << fixed(s.runtime.std, 4) << ',' << fixed(s.runtime.median, 4) << ','
         << (row.baseline_ms ? fixed(*row.baseline_ms, 4) : "") << ','
         << (row.baseline_ms ? fixed(*row.baseline_ms / s.runtime.median, 3) : "") << '\n';
+  }
+}
+
+/// DIR/<sequence>/per_frame.csv for every row, as `vservo eval` writes it.
+void write_per_frame_csvs(const fs::path &dir, const std::vector<MarkerRow> &rows)
+{
+  for (const MarkerRow &row : rows) {
+    vservo::prepare_output_directory(dir / row.sequence);
+    vservo::AtomicTextFile file(dir / row.sequence / "per_frame.csv");
+    vservo::write_per_frame_csv(file.stream(), row.evaluation.frames);
+    file.commit();
   }
 }
 
@@ -246,8 +258,8 @@ int main(int argc, char **argv)
       .value("repeats", "N", "timed runs per frame (the median is reported)", "7")
       .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one", true)
       .value("reference", "IMG", "the texture marker's artwork; default: DIR/../markers/Marker3.ppm", std::nullopt, true)
-      .value("csv", "DIR", "also write the marker tables to DIR/detection.csv and the false positives to "
-             "DIR/false_positives.csv", std::nullopt, true);
+      .value("csv", "DIR", "also write the marker tables to DIR/detection.csv, each sequence's frames to "
+             "DIR/<sequence>/per_frame.csv and the false positives to DIR/false_positives.csv", std::nullopt, true);
   try {
     if (!cl.parse(std::vector<std::string>(argv + 1, argv + argc)))
       return 0;
@@ -299,8 +311,10 @@ int main(int argc, char **argv)
                                                                                          : &baseline->second,
                                                          sequences, static_cast<int>(repeats));
       print_marker_table("**Marker `" + name + "`**", rows);
-      if (detection_csv)
+      if (detection_csv) {
         write_marker_csv(detection_csv->stream(), name, "", rows);
+        write_per_frame_csvs(cl.text("csv"), rows);
+      }
       if (name == "texture") {
         for (const Sequence &sequence : sequences)
           if (shows_marker(sequence.name, name))

@@ -2,9 +2,10 @@
 """One figure of the per-frame point errors of every evaluated sequence.
 
 usage: plot_frame_errors.py DETECTION_DIR OUT.png
-DETECTION_DIR holds one folder per sequence with vservo eval's per_frame.csv. One panel per
-sequence: the largest point error of each trusted frame found (log scale), trusted frames
-not found marked at the bottom in red, untrusted frames left out.
+DETECTION_DIR holds one folder per sequence with its per_frame.csv (as vservo eval and
+vservo_bench --csv write it). One panel per sequence: the largest point error of each trusted
+frame found (log scale), trusted frames not found marked at the bottom in red, untrusted
+frames left out.
 """
 
 import math
