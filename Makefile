@@ -17,7 +17,7 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test test-sanitize fuzz reliability demo sweep sensitivity run-sensitivity bench readme \
+.PHONY: all deps build test test-sanitize fuzz reliability demo sweep sensitivity run-synth run-sensitivity bench readme \
         report report-detection report-tracking report-loop clean
 
 all: build
@@ -100,10 +100,10 @@ sweep: build
 # when its marker has a detector; then the sensitivity sweep of every detector.
 SEQUENCE_SPECS := $(sort $(wildcard data/sequences/*_easy.yml data/sequences/*_hard.yml))
 sensitivity: build
-	$(MAKE) --no-print-directory run-sensitivity
+	$(MAKE) --no-print-directory run-synth run-sensitivity
 
-# The same without the build step (make report runs it beside other experiments).
-run-sensitivity:
+# The two halves without the build step (make report runs them beside other experiments).
+run-synth:
 	@set -e; detectors=" $$($(VSERVO) sensitivity --list-markers | tr '\n' ' ')"; \
 	for spec in $(SEQUENCE_SPECS); do \
 	  name=$$(basename $$spec .yml); marker=$${name%_*}; dir=$(OUT_DIR)/synth/$$name; \
@@ -116,6 +116,8 @@ run-sensitivity:
 	    *) echo "no '$$marker' detector: $$name rendered, not evaluated";; \
 	  esac; \
 	done
+
+run-sensitivity:
 	$(VSERVO) sensitivity --marker all $(SENSITIVITY_OPTIONS) --out $(OUT_DIR)/sensitivity
 
 bench: build sensitivity
@@ -146,7 +148,8 @@ LOOP_MARKERS := color thinline thickline texture apriltag
 report: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_tests
 	rm -rf $(REPORT_DIR) && mkdir -p $(REPORT_DATA)
-	$(REPORT_MAKE) -j2 run-sensitivity report-detection report-tracking report-loop SENSITIVITY_OPTIONS="--samples 3"
+	$(REPORT_MAKE) -j2 run-sensitivity run-synth report-detection report-loop report-tracking \
+	  SENSITIVITY_OPTIONS="--samples 3"
 	$(PYTHON) tools/synthetic_table.py $(REPORT_DATA)/synth > $(REPORT_DATA)/synth/table.md
 	tail -n +2 docs/FILES.md > $(REPORT_DATA)/FILES.md
 	$(PYTHON) tools/make_report.py --data $(REPORT_DATA) --templates docs/report --out $(REPORT_DIR)/REPORT.md \

@@ -3,7 +3,8 @@
 
 usage: collect_runs.py [--compare] OUT.csv RUN_DIR [RUN_DIR ...]
 Columns: run,marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,
-joint_limit_avoidance,min_joint_margin,min_margin_joint,max_velocity_ratio,mean_detect_ms.
+joint_limit_avoidance,min_joint_margin,min_margin_joint,max_velocity_ratio,mean_detect_ms,
+max_det_err_px (the detector's largest point error over the run's steps.csv, frames found).
 With --compare, also OUT-with-"_compare" (e.g. runs_compare.csv): for every marker, motion, dt
 and tau run with both --predict none and ff, the RMS errors, their ratio none/ff and the
 largest velocity ratio of the two runs.
@@ -25,6 +26,9 @@ def run_row(run_dir):
     row = {"run": os.path.basename(os.path.normpath(run_dir))}
     row.update({k: summary[k] for k in SUMMARY})
     row.update({k: limits[k] for k in LIMITS})
+    detector_errors = [number(r["det_err_max_px"]) for r in read_rows(os.path.join(run_dir, "steps.csv"))
+                       if r["found"] == "1"]
+    row["max_det_err_px"] = f"{max(detector_errors):.4f}" if detector_errors else ""
     return row
 
 
@@ -56,7 +60,7 @@ def main():
         sys.exit(__doc__)
     out, run_dirs = args[0], args[1:]
     rows = [run_row(d) for d in run_dirs]
-    write(out, rows, ["run"] + SUMMARY + LIMITS)
+    write(out, rows, ["run"] + SUMMARY + LIMITS + ["max_det_err_px"])
     if compare:
         pairs = list(comparisons(rows))
         if not pairs:

@@ -56,6 +56,14 @@ def as_number(text):
         return None
 
 
+def cell_value(text):
+    """A cell for str.format: whole numbers as int, other numbers as float, the rest as text."""
+    if re.fullmatch(r"[+-]?\d+", text or ""):
+        return int(text)
+    number = as_number(text)
+    return text if number is None else number
+
+
 def cells_match(cell, wanted):
     a, b = as_number(cell), as_number(wanted)
     if a is not None and b is not None:
@@ -151,7 +159,7 @@ def table_placeholder(data, arguments):
         columns.append((header.strip(), pattern.strip()))
     lines = ["| " + " | ".join(h for h, _ in columns) + " |", "|" + "---|" * len(columns)]
     for row in data.select(name, condition):
-        values = {k: (as_number(v) if as_number(v) is not None else v) for k, v in row.items()}
+        values = {k: cell_value(v) for k, v in row.items()}
         cells = []
         for _, pattern in columns:
             used = re.findall(r"\{(\w+)", pattern)

@@ -66,10 +66,11 @@ class Generator(unittest.TestCase):
         self.assertEqual(text.strip(), "a 14.5 b 14.50 c 3 d 0 e slow")
 
     def test_table_formats_each_matching_row(self):
-        text, _ = self.render("{{table loop/runs.csv | motion=fast | Marker={marker}; RMS={rms_err_px:.1f}; Note={note}}}\n")
+        text, _ = self.render("{{table loop/runs.csv | motion=fast | Marker={marker}; RMS={rms_err_px:.1f}; "
+                              "Lost={lost_frames}; Note={note}}}\n")
         self.assertEqual(text.strip().split("\n"), [
-            "| Marker | RMS | Note |", "|---|---|---|",
-            "| color | 14.2 | — |", "| color | 14.5 | — |", "| texture | 20.0 | slow |"])
+            "| Marker | RMS | Lost | Note |", "|---|---|---|---|",
+            "| color | 14.2 | 0 | — |", "| color | 14.5 | 0 | — |", "| texture | 20.0 | 2 | slow |"])
 
     def test_include_figure_and_conditions(self):
         text, _ = self.render("{{include loop/table.md}}\n{{figure loop/error.png | the error}}\n"
