@@ -190,8 +190,9 @@ TEST(TextureMarker, ParametersFromYamlAndOverrides)
   EXPECT_THROW(make_detector("texture", "", {{"reference", "/nonexistent/Marker3.ppm"}}), std::runtime_error);
 }
 
-/// The real sequences: found and within the bounds on a few trusted frames, and no
-/// detection on another marker's frames with Marker3 as the reference.
+/// The real sequences: every trusted frame found, the point errors within the bounds
+/// (median 0.5 px, max 1.5 px), and no detection on other markers' frames with Marker3 as
+/// the reference.
 TEST(TextureMarker, RealFramesMatchTheGroundTruth)
 {
   VSERVO_REQUIRE_SHARED("real/marker_corny_hard");
@@ -201,20 +202,21 @@ TEST(TextureMarker, RealFramesMatchTheGroundTruth)
   TextureMarkerDetector detector(read_texture_reference(params.reference), params);
   for (const std::string sequence : {"marker_corny", "marker_corny_hard"}) {
     const std::vector<GroundTruthFrame> truth = load_ground_truth(data / "real" / "ground_truth" / (sequence + ".csv"));
-    // First, middle and a late frame (not marker_corny_hard_49, the one frame ORB finds
-    // only on some runs: see the README).
-    for (const std::size_t index : {std::size_t{0}, truth.size() / 2, truth.size() - 3}) {
-      const GroundTruthFrame &gt = truth[index];
+    std::vector<double> errors;
+    for (const GroundTruthFrame &gt : truth) {
       if (!gt.trusted)
         continue;
       const MarkerDetection d = detector.detect(cv::imread((data / "real" / sequence / gt.frame).string()));
       ASSERT_TRUE(d.found) << gt.frame;
       for (int k = 0; k < 4; ++k)
-        EXPECT_LT(std::hypot(d.points[k].get_u() - gt.geometry->points[k].x,
-                             d.points[k].get_v() - gt.geometry->points[k].y),
-                  1.5)
-            << gt.frame << " p" << k + 1;
+        errors.push_back(std::hypot(d.points[k].get_u() - gt.geometry->points[k].x,
+                                    d.points[k].get_v() - gt.geometry->points[k].y));
+      errors.push_back(std::hypot(d.center.get_u() - gt.geometry->center.x, d.center.get_v() - gt.geometry->center.y));
     }
+    ASSERT_FALSE(errors.empty()) << sequence;
+    std::sort(errors.begin(), errors.end());
+    EXPECT_LE(errors[errors.size() / 2], 0.5) << sequence;
+    EXPECT_LE(errors.back(), 1.5) << sequence;
   }
   for (const std::string other : {"marker_color/marker_color_01.png", "marker_thinline_hard/marker_thinline_hard_25.png",
                                   "marker_thickline/marker_thickline_15.png"}) {

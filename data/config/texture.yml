@@ -12,6 +12,7 @@ features: "orb"
 detection_scale: 0.5
 full_resolution_retry: 1
 frame_keypoints: 1000
+retry_keypoints: 1500
 reference_keypoints: 1000
 ratio: 0.8
 

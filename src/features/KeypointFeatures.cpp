@@ -1,19 +1,73 @@
 #include "features/KeypointFeatures.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 
-#include <opencv2/flann.hpp>
-
 namespace vservo {
+namespace {
 
-cv::Ptr<cv::Feature2D> make_feature_extractor(const std::string &name, int max_keypoints, int levels)
+/// Hamming distance of two descriptors of `bytes` bytes; `Words` > 0 fixes the length at
+/// compile time (ORB: 4 words of 64 bits), so the loop unrolls.
+template <int Words>
+inline int hamming(const unsigned char *a, const unsigned char *b, int bytes)
 {
-  if (name == "orb") {
-    // FAST threshold 12 instead of 20: the printed picture is low-contrast in its bright
-    // parts, and more candidates let the Harris ranking pick the best spread.
-    return cv::ORB::create(max_keypoints, 1.2f, levels, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, 12);
+  const int words = Words > 0 ? Words : bytes / 8;
+  int distance = 0;
+  for (int w = 0; w < words; ++w) {
+    std::uint64_t x, y;
+    std::memcpy(&x, a + 8 * w, 8);
+    std::memcpy(&y, b + 8 * w, 8);
+    distance += __builtin_popcountll(x ^ y);
   }
+  for (int k = 8 * words; k < bytes; ++k)
+    distance += __builtin_popcount(static_cast<unsigned>(a[k] ^ b[k]));
+  return distance;
+}
+
+template <int Words>
+inline std::vector<cv::DMatch> hamming_search(const cv::Mat &query, const cv::Mat &reference, double ratio)
+{
+  std::vector<cv::DMatch> good;
+  for (int q = 0; q < query.rows; ++q) {
+    const unsigned char *a = query.ptr<unsigned char>(q);
+    int best = std::numeric_limits<int>::max(), second = best, best_index = -1;
+    for (int r = 0; r < reference.rows; ++r) {
+      const int distance = hamming<Words>(a, reference.ptr<unsigned char>(r), query.cols);
+      if (distance < best) {
+        second = best;
+        best = distance;
+        best_index = r;
+      } else if (distance < second) {
+        second = distance;
+      }
+    }
+    if (best_index >= 0 && second != std::numeric_limits<int>::max() && best < ratio * second)
+      good.emplace_back(q, best_index, static_cast<float>(best));
+  }
+  return good;
+}
+
+/// Hamming ratio-test matching, all pairs. Written out instead of cv::BFMatcher because
+/// Debian's OpenCV is built for the SSE2 baseline, where its Hamming distance counts bits
+/// without the popcount instruction: 1000 x 1000 ORB descriptors take about 10 ms with
+/// cv::BFMatcher::knnMatch and about 1.5 ms here. target_clones builds a popcount variant
+/// and a portable one and picks one at load time by the CPU.
+__attribute__((target_clones("popcnt", "default"))) std::vector<cv::DMatch>
+hamming_ratio_matches(const cv::Mat &query, const cv::Mat &reference, double ratio)
+{
+  return query.cols == 32 ? hamming_search<4>(query, reference, ratio) : hamming_search<0>(query, reference, ratio);
+}
+
+}  // namespace
+
+cv::Ptr<cv::Feature2D> make_feature_extractor(const std::string &name, int max_keypoints, int levels,
+                                              int fast_threshold)
+{
+  if (name == "orb")
+    return cv::ORB::create(max_keypoints, 1.2f, levels, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31, fast_threshold);
   if (name == "akaze")
     return cv::AKAZE::create();
   if (name == "sift")
@@ -34,27 +88,15 @@ KeypointSet extract_keypoints(cv::Feature2D &extractor, const cv::Mat &grey, int
   return set;
 }
 
-DescriptorIndex::DescriptorIndex(const cv::Mat &reference_descriptors) : descriptor_type_(reference_descriptors.type())
+std::vector<cv::DMatch> ratio_test_matches(const cv::Mat &query, const cv::Mat &reference, double ratio)
 {
-  if (descriptor_type_ == CV_8U)
-    // 6 tables of 12-bit keys, probing neighbouring buckets: nearly all true nearest
-    // neighbours of 256-bit ORB descriptors, at a fraction of brute force.
-    matcher_ = cv::makePtr<cv::FlannBasedMatcher>(cv::makePtr<cv::flann::LshIndexParams>(6, 12, 1),
-                                                  cv::makePtr<cv::flann::SearchParams>(32));
-  else
-    matcher_ = cv::makePtr<cv::FlannBasedMatcher>(cv::makePtr<cv::flann::KDTreeIndexParams>(4),
-                                                  cv::makePtr<cv::flann::SearchParams>(32));
-  matcher_->add(std::vector<cv::Mat>{reference_descriptors});
-  matcher_->train();
-}
-
-std::vector<cv::DMatch> DescriptorIndex::ratio_test_matches(const cv::Mat &query, double ratio) const
-{
-  std::vector<cv::DMatch> good;
-  if (query.empty() || query.type() != descriptor_type_)
-    return good;
+  if (query.empty() || reference.empty() || query.type() != reference.type() || query.cols != reference.cols)
+    return {};
+  if (query.type() == CV_8UC1)
+    return hamming_ratio_matches(query, reference, ratio);
   std::vector<std::vector<cv::DMatch>> knn;
-  matcher_->knnMatch(query, knn, 2);
+  cv::BFMatcher(cv::NORM_L2).knnMatch(query, reference, knn, 2);
+  std::vector<cv::DMatch> good;
   for (const std::vector<cv::DMatch> &pair : knn)
     if (pair.size() == 2 && pair[0].distance < ratio * pair[1].distance)
       good.push_back(pair[0]);

@@ -1,7 +1,6 @@
 #pragma once
-// Keypoint detectors/descriptors by name and descriptor matching with Lowe's ratio test.
+// Keypoint detectors/descriptors by name and exhaustive descriptor matching with Lowe's ratio test.
 
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,10 +10,11 @@
 namespace vservo {
 
 /// "orb", "akaze" or "sift" (OpenCV 4.6 features2d). `max_keypoints` bounds ORB and SIFT
-/// (AKAZE has no such setting: extract_keypoints keeps its strongest); `levels` is ORB's
-/// pyramid depth (scale factor 1.2 per level), ignored by the others.
-/// Throws std::invalid_argument for another name.
-cv::Ptr<cv::Feature2D> make_feature_extractor(const std::string &name, int max_keypoints, int levels = 8);
+/// (AKAZE has no such setting: extract_keypoints keeps its strongest); `levels` (pyramid
+/// depth, scale factor 1.2 per level) and `fast_threshold` (corner contrast, grey levels) are
+/// ORB's, ignored by the others. Throws std::invalid_argument for another name.
+cv::Ptr<cv::Feature2D> make_feature_extractor(const std::string &name, int max_keypoints, int levels = 8,
+                                              int fast_threshold = 20);
 
 /// Keypoints and descriptors of one image, the strongest `max_keypoints`.
 struct KeypointSet {
@@ -23,22 +23,12 @@ struct KeypointSet {
 };
 KeypointSet extract_keypoints(cv::Feature2D &extractor, const cv::Mat &grey, int max_keypoints);
 
-/// The reference descriptors indexed once for approximate nearest-neighbour search (FLANN:
-/// LSH for binary descriptors, randomised k-d trees for SIFT). Brute force is 5-10x slower
-/// here: Debian's OpenCV is built for the SSE2 baseline, and its Hamming distance runs
-/// without the popcount instruction.
-class DescriptorIndex {
-public:
-  explicit DescriptorIndex(const cv::Mat &reference_descriptors);
-
-  /// For every query descriptor its nearest reference descriptor (queryIdx: row of `query`,
-  /// trainIdx: row of the reference), kept when the nearest is closer than `ratio` times the
-  /// second nearest.
-  std::vector<cv::DMatch> ratio_test_matches(const cv::Mat &query, double ratio) const;
-
-private:
-  cv::Ptr<cv::DescriptorMatcher> matcher_;
-  int descriptor_type_ = -1;
-};
+/// For every row of `query` its nearest row of `reference` (queryIdx, trainIdx), kept when
+/// the nearest is closer than `ratio` times the second nearest. Exhaustive search, so the
+/// answer is exact and the same on every run (FLANN's LSH tables and k-d trees are drawn
+/// from OpenCV's global random generator, so they differed with what ran before them).
+/// Binary descriptors (CV_8U: ORB, AKAZE) by Hamming distance, float ones (SIFT) by L2.
+/// Empty when the types differ or either set is empty.
+std::vector<cv::DMatch> ratio_test_matches(const cv::Mat &query, const cv::Mat &reference, double ratio);
 
 }  // namespace vservo

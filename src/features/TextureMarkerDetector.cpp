@@ -15,7 +15,17 @@ namespace {
 
 /// Below this many keypoints on the reference no homography could pass min_inliers reliably.
 constexpr std::size_t kMinReferenceKeypoints = 40;
-constexpr int kFrameLevels = 4;
+/// ORB pyramid levels of the frame: the reference's eight (down to 1/3.6) already cover
+/// plates smaller than the artwork; two more cover plates up to 1.2x larger. Fewer levels
+/// cost less and leave more of the frame's keypoints at the finer levels, where the plates
+/// of the real sequences are.
+constexpr int kFrameLevels = 2;
+constexpr int kReferenceLevels = 8;
+/// ORB's FAST corner threshold: 12 on the artwork (the printed picture is low-contrast in its
+/// bright parts; more candidates let the Harris ranking pick the best spread, once), 20 in
+/// the frame (OpenCV's default: as many correct matches on the real frames, 15 % faster).
+constexpr int kReferenceFastThreshold = 12;
+constexpr int kFrameFastThreshold = 20;
 
 /// `image` as 8-bit grey, in `buffer` unless it already is grey; empty for other types.
 cv::Mat to_grey(const cv::Mat &image, cv::Mat &buffer)
@@ -100,28 +110,31 @@ TextureMarkerDetector::TextureMarkerDetector(const cv::Mat &reference, const Tex
   if (grey.empty() || grey.cols < 32 || grey.rows < 32)
     throw std::invalid_argument("texture reference must be an 8-bit image of at least 32 x 32 pixels");
   reference_size_ = grey.size();
-  extractor_ = make_feature_extractor(params_.features, params_.reference_keypoints);
-  reference_keypoints_ = extract_keypoints(*extractor_, grey, params_.reference_keypoints);
+  reference_keypoints_ =
+      extract_keypoints(*make_feature_extractor(params_.features, params_.reference_keypoints, kReferenceLevels,
+                                                kReferenceFastThreshold),
+                        grey, params_.reference_keypoints);
   if (reference_keypoints_.keypoints.size() < kMinReferenceKeypoints)
     throw std::invalid_argument("texture reference has only " + std::to_string(reference_keypoints_.keypoints.size()) +
                                 " " + params_.features + " keypoints; it needs at least " +
                                 std::to_string(kMinReferenceKeypoints) + " (a picture with more texture)");
-  reference_index_ = std::make_unique<DescriptorIndex>(reference_keypoints_.descriptors);
-  // The frame needs fewer pyramid levels: the reference's eight (down to 1/3.6) already
-  // cover plates smaller than the artwork; four more cover plates up to 1.7x larger.
-  extractor_ = make_feature_extractor(params_.features, params_.frame_keypoints, kFrameLevels);
+  extractor_ = make_feature_extractor(params_.features, params_.frame_keypoints, kFrameLevels, kFrameFastThreshold);
+  retry_extractor_ =
+      make_feature_extractor(params_.features, params_.retry_keypoints, kFrameLevels, kFrameFastThreshold);
   plate_reference_ = make_plate_reference(grey);
 }
 
-std::optional<cv::Matx33d> TextureMarkerDetector::keypoint_homography(const cv::Mat &grey, double scale)
+std::optional<cv::Matx33d> TextureMarkerDetector::keypoint_homography(const cv::Mat &grey, double scale,
+                                                                      cv::Feature2D &extractor, int max_keypoints)
 {
   cv::Mat search = grey;
   if (scale < 1.0) {
     cv::resize(grey, search_buffer_, cv::Size(), scale, scale, cv::INTER_AREA);
     search = search_buffer_;
   }
-  const KeypointSet frame = extract_keypoints(*extractor_, search, params_.frame_keypoints);
-  const std::vector<cv::DMatch> matches = reference_index_->ratio_test_matches(frame.descriptors, params_.ratio);
+  const KeypointSet frame = extract_keypoints(extractor, search, max_keypoints);
+  const std::vector<cv::DMatch> matches =
+      ratio_test_matches(frame.descriptors, reference_keypoints_.descriptors, params_.ratio);
   if (matches.size() < static_cast<std::size_t>(params_.min_inliers))
     return std::nullopt;
   std::vector<cv::Point2f> from, to;
@@ -170,7 +183,10 @@ MarkerDetection TextureMarkerDetector::detect(const cv::Mat &image)
   for (const double scale : scales) {
     if (std::min(grey.cols, grey.rows) * scale < params_.min_side_px)
       continue;  // no room for a marker of the smallest accepted size
-    const std::optional<cv::Matx33d> initial = keypoint_homography(grey, scale);
+    const bool retry = scale != params_.detection_scale;
+    const std::optional<cv::Matx33d> initial =
+        keypoint_homography(grey, scale, retry ? *retry_extractor_ : *extractor_,
+                            retry ? params_.retry_keypoints : params_.frame_keypoints);
     if (!initial)
       continue;
     const std::array<cv::Point2d, 5> before = mapped(*initial, reference_size_);

@@ -2,7 +2,6 @@
 // Marker 3: a textured picture (any planar artwork) found by keypoints, a RANSAC homography
 // and a dense sub-pixel alignment.
 
-#include <memory>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -20,7 +19,7 @@ namespace vservo {
 /// ground-truth README's definition. The result carries the reference-to-image homography.
 ///
 /// detect(): keypoints of the frame at params.detection_scale, ratio-test matches to the
-/// reference's keypoints, RANSAC homography, then the sub-pixel alignment of
+/// reference's keypoints (exhaustive, so every run gives the same answer), RANSAC homography, then the sub-pixel alignment of
 /// features/PlateAlignment.h and the checks below; any failed check means "not found".
 ///  - at least min_inliers RANSAC inliers and min_inlier_ratio of the matches;
 ///  - the quadrilateral of p1..p4 convex, orientation preserved (the plate is seen from the
@@ -46,14 +45,14 @@ public:
   cv::Size reference_size() const { return reference_size_; }
 
 private:
-  std::optional<cv::Matx33d> keypoint_homography(const cv::Mat &grey, double scale);
+  std::optional<cv::Matx33d> keypoint_homography(const cv::Mat &grey, double scale, cv::Feature2D &extractor,
+                                                 int max_keypoints);
   MarkerDetection verified(const cv::Mat &grey, const PlateAlignment &alignment) const;
 
   TextureMarkerParams params_;
   cv::Size reference_size_;
-  cv::Ptr<cv::Feature2D> extractor_;
+  cv::Ptr<cv::Feature2D> extractor_, retry_extractor_;
   KeypointSet reference_keypoints_;
-  std::unique_ptr<DescriptorIndex> reference_index_;
   PlateReference plate_reference_;
   // Scratch images reused between frames (see AlignmentWorkspace).
   AlignmentWorkspace workspace_;

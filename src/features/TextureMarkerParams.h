@@ -23,8 +23,11 @@ struct TextureMarkerParams {
   /// When nothing is found at detection_scale, search once more at full resolution (small
   /// or distant markers). Costs time on frames without the marker.
   bool full_resolution_retry = true;
-  /// Keypoints kept in the frame and on the reference artwork.
+  /// Keypoints kept in the frame (at detection_scale), in the full-resolution retry (the
+  /// hardest views, small or strongly tilted plates, need more of them) and on the
+  /// reference artwork.
   int frame_keypoints = 1000;
+  int retry_keypoints = 1500;
   int reference_keypoints = 1000;
   /// Lowe's ratio test: best / second-best descriptor distance must be below this.
   double ratio = 0.8;
