@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include <opencv2/imgproc.hpp>
@@ -16,6 +17,10 @@ constexpr int kAngleWindow = 2;
 constexpr float kMinCoherence = 0.5f;
 // Half side of the window over which the structure tensor is summed.
 constexpr int kTensorRadius = 2;
+// Spacing (full-resolution px) of the places where a stripe's contrast is measured.
+constexpr double kContrastSpacing = 8.0;
+// At most this many rounds of line fit and support trim (settle, below).
+constexpr int kSettleRounds = 4;
 
 
 struct SearchImages {
@@ -84,10 +89,10 @@ cv::Mat oriented_votes(const SearchImages &images, int &rho_max)
       // Half the angle of (diff, 2 jxy) is the gradient's direction = the stripe's normal;
       // fastAtan2 (degrees, about 0.3 deg accurate) is far below the 1-degree bins.
       const float degrees = 0.5f * cv::fastAtan2(2.0f * xy[x], diff);  // [0, 180)
-      const int centre = static_cast<int>(std::lround(degrees * kAngleBins / 180.0f));
+      const int centre = cvRound(degrees * kAngleBins / 180.0f);
       for (int b = centre - kAngleWindow; b <= centre + kAngleWindow; ++b) {
         const int bin = (b + kAngleBins) % kAngleBins;
-        const int rho = static_cast<int>(std::lround(x * cosines[bin] + y * sines[bin]));
+        const int rho = cvRound(x * cosines[bin] + y * sines[bin]);
         ++votes.at<int>(bin, rho + rho_max);
       }
     }
@@ -136,7 +141,7 @@ std::vector<HoughPeak> hough_peaks(const cv::Mat &votes, int rho_max, int min_vo
 
 bool set_at(const cv::Mat &mask, const cv::Point2d &p)
 {
-  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+  const int x = cvRound(p.x), y = cvRound(p.y);
   return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.ptr<uchar>(y)[x] != 0;
 }
 
@@ -241,7 +246,7 @@ void fit_to_band(const cv::Mat &blackhat, double threshold, StripeCandidate &lin
   for (double t = line.begin; t <= line.end; t += 2.0)
     for (double u = -half; u <= half; u += 1.0) {
       const cv::Point2d p = line.at(t) + u * normal;
-      const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+      const int x = cvRound(p.x), y = cvRound(p.y);
       if (x < 0 || y < 0 || x >= blackhat.cols || y >= blackhat.rows)
         continue;
       const double w = blackhat.ptr<uchar>(y)[x] - threshold;
@@ -270,35 +275,102 @@ void fit_to_band(const cv::Mat &blackhat, double threshold, StripeCandidate &lin
   line.end -= shift;
 }
 
-// How much darker the stripe is than the image on both sides of it, (side - stripe) / side,
-// at full resolution: the median over a few places of the darker side against the darkest
-// grey across the stripe. Dark bands between objects have a darker or unequal side; the
-// marker's stripes lie on white plate.
-double side_contrast(const cv::Mat &grey, const StripeCandidate &line)
+// How much darker the stripe is than the image on both sides of it at t, (side - stripe) /
+// side, at full resolution: the darker side against the darkest grey across the stripe. Dark
+// bands between objects have a darker or unequal side; the marker's stripes lie on white plate.
+std::optional<double> contrast_at(const cv::Mat &grey, const StripeCandidate &line, double t)
 {
-  constexpr int kPlaces = 8;
   const cv::Point2d normal(-line.direction.y, line.direction.x);
   const double half = 0.5 * line.width + 1.0, side = 0.5 * line.width + std::max(3.0, 0.25 * line.width);
   const auto at = [&](const cv::Point2d &p, double &value) {
-    const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+    const int x = cvRound(p.x), y = cvRound(p.y);
     if (x < 0 || y < 0 || x >= grey.cols || y >= grey.rows)
       return false;
     value = grey.ptr<uchar>(y)[x];
     return true;
   };
-  std::vector<double> contrasts;
-  for (int k = 0; k < kPlaces; ++k) {
-    const cv::Point2d p = line.at(line.begin + (k + 0.5) * line.length() / kPlaces);
-    double left = 0.0, right = 0.0, dark = 255.0, value = 0.0;
-    if (!at(p - side * normal, left) || !at(p + side * normal, right))
-      continue;
-    for (double u = -half; u <= half; u += std::max(1.0, 0.125 * line.width))
-      if (at(p + u * normal, value))
-        dark = std::min(dark, value);
-    const double plate = std::min(left, right);
-    contrasts.push_back((plate - dark) / std::max(plate, 1.0));
+  const cv::Point2d p = line.at(t);
+  double left = 0.0, right = 0.0, dark = 255.0, value = 0.0;
+  if (!at(p - side * normal, left) || !at(p + side * normal, right))
+    return std::nullopt;
+  for (double u = -half; u <= half; u += std::max(1.0, 0.125 * line.width))
+    if (at(p + u * normal, value))
+      dark = std::min(dark, value);
+  const double plate = std::min(left, right);
+  return (plate - dark) / std::max(plate, 1.0);
+}
+
+// Trims the support to its longest stretch that is dark between brighter sides (contrast >=
+// params.min_stripe_contrast), bridging failing stretches up to twice the support gap
+// (crossing stripes, glare), and sets the contrast to the median over that stretch. A line
+// of the plate continues into the background in the mask where dark clutter lines up with it;
+// without the trim that part would lower the line's contrast below the threshold.
+// False when the stretch is shorter than params.min_line_length.
+bool trim_to_contrast(const cv::Mat &grey, StripeCandidate &line, const LineGridParams &params)
+{
+  const int places = std::max(2, static_cast<int>(line.length() / kContrastSpacing));
+  const double step = line.length() / places;
+  std::vector<double> t(places + 1), contrast(places + 1, -1.0);
+  for (int k = 0; k <= places; ++k) {
+    t[k] = line.begin + k * step;
+    contrast[k] = contrast_at(grey, line, t[k]).value_or(-1.0);
   }
-  return contrasts.size() < 3 ? 0.0 : median(contrasts);
+  const double max_bridge = 2.0 * params.max_line_gap;
+  int best_first = -1, best_last = -1, first = -1, last = -1;
+  for (int k = 0; k <= places; ++k) {
+    if (contrast[k] < params.min_stripe_contrast)
+      continue;
+    if (first < 0 || t[k] - t[last] > max_bridge)
+      first = k;
+    last = k;
+    if (best_first < 0 || t[last] - t[first] > t[best_last] - t[best_first]) {
+      best_first = first;
+      best_last = last;
+    }
+  }
+  if (best_first < 0 || t[best_last] - t[best_first] < params.min_line_length)
+    return false;
+  line.begin = t[best_first];
+  line.end = t[best_last];
+  line.contrast = median(std::vector<double>(contrast.begin() + best_first, contrast.begin() + best_last + 1));
+  return true;
+}
+
+// A line of the search image (downsampled `scale` times) in full-resolution pixels.
+StripeCandidate at_full_resolution(StripeCandidate line, double scale)
+{
+  // Search pixel (i, j) averages full pixels [scale*i, scale*i + scale): its centre is at
+  // scale*(i + 0.5) - 0.5 in full-resolution coordinates.
+  line.origin = (line.origin + cv::Point2d(0.5, 0.5)) * scale - cv::Point2d(0.5, 0.5);
+  line.begin *= scale;
+  line.end *= scale;
+  line.width *= scale;
+  return line;
+}
+
+// Fits the line (search pixels, downsampled `scale` times) to its band and trims its support
+// to the stretch that is dark between brighter sides, in turns, until the trim no longer
+// changes the support. The Hough peaks of a wide bar spread over a few degrees, and a peak
+// that runs diagonally through the bar picks up clutter beyond the plate as support; each
+// round moves it towards the bar's axis and the clutter out of its support. False when too
+// little support is left.
+bool settle(const cv::Mat &grey, const cv::Mat &blackhat, double scale, const LineGridParams &params,
+            StripeCandidate &line)
+{
+  for (int round = 0; round < kSettleRounds; ++round) {
+    fit_to_band(blackhat, params.blackhat_threshold, line);
+    StripeCandidate full = at_full_resolution(line, scale);
+    if (!trim_to_contrast(grey, full, params))
+      return false;
+    const bool unchanged = std::abs(full.begin / scale - line.begin) < 1.0 && std::abs(full.end / scale - line.end) < 1.0;
+    line.begin = full.begin / scale;
+    line.end = full.end / scale;
+    line.contrast = full.contrast;
+    if (unchanged)
+      return true;
+  }
+  fit_to_band(blackhat, params.blackhat_threshold, line);
+  return true;
 }
 
 // The stripes of one pyramid level, in full-resolution pixels.
@@ -330,16 +402,8 @@ std::vector<StripeCandidate> stripes_at_level(const cv::Mat &grey, int level, in
     if (!stripe_profile(images.mask, line, normal, kernel, offset, line.width))
       continue;
     line.origin += offset * normal;
-    fit_to_band(images.blackhat, params.blackhat_threshold, line);
-    // Search pixel (i, j) averages full pixels [scale*i, scale*i + scale): its centre is at
-    // scale*(i + 0.5) - 0.5 in full-resolution coordinates.
-    line.origin = (line.origin + cv::Point2d(0.5, 0.5)) * scale - cv::Point2d(0.5, 0.5);
-    line.begin *= scale;
-    line.end *= scale;
-    line.width *= scale;
-    line.contrast = side_contrast(grey, line);
-    if (line.contrast >= params.min_stripe_contrast)
-      found.push_back(line);
+    if (settle(grey, images.blackhat, scale, params, line))
+      found.push_back(at_full_resolution(line, scale));
   }
   return found;
 }

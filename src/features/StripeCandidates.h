@@ -28,10 +28,11 @@ struct StripeCandidate {
 /// which each pixel votes only near its own structure-tensor orientation (a few bins instead of
 /// all 180: that is what keeps it well under a millisecond on cluttered frames) -> peaks ->
 /// each peak's longest run of support and its width measured across the mask -> a line fit
-/// to the black-hat in that band -> kept when darker than the image on both sides by
-/// params.min_stripe_contrast. At most params.max_lines thin stripes (strongest by length times
-/// contrast) and, when
-/// the wide search is on, params.max_wide_lines wide ones that duplicate no thin one.
+/// to the black-hat in that band, and the support trimmed to its stretch darker than the image
+/// on both sides by params.min_stripe_contrast (full resolution), in turns until the trim
+/// settles -> kept when that stretch is at least params.min_line_length long. At most
+/// params.max_lines thin stripes (strongest by length times contrast) and, when the wide
+/// search is on, params.max_wide_lines wide ones that duplicate no other wide one.
 /// `grey` is CV_8UC1.
 std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params);
 
