@@ -204,6 +204,30 @@ TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
   EXPECT_LT(ff.summary.rms_err_px, 0.5 * plain.summary.rms_err_px);
 }
 
+TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
+{
+  if (!has_color_detector())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  Scene scene;
+  const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 25);
+  ClosedLoopOptions options;
+  options.dt = 0.1;
+  options.tau = 0.01;
+  const auto detector = make_detector("color");
+  options.predict = Prediction::feed_forward;
+  const ClosedLoopRun ff = run(scene, *detector, motion, options);
+  options.predict = Prediction::pose;
+  const ClosedLoopRun pose = run(scene, *detector, motion, options);
+  EXPECT_TRUE(pose.summary.tracked);
+  EXPECT_EQ(pose.summary.predict, "pose");
+  // Step 1 lags (no velocity known yet), step 2 still carries step 1's lag; from then on
+  // the extrapolated pose is where the marker goes: only detection noise remains.
+  for (std::size_t k = 3; k < pose.steps.size(); ++k)
+    EXPECT_LT(pose.steps[k].err_max_px, 0.5) << "step " << k;
+  EXPECT_LT(pose.summary.rms_err_px, ff.summary.rms_err_px);
+  EXPECT_LE(pose.summary.max_velocity_ratio, 1 + 1e-9);
+}
+
 // The project's medium motion turns the marker by 0.6 rad roll, then pitches it at 0.47 rad/s.
 // Least-norm steps in unscaled radians gave much of the camera's rotation to the base joint
 // (the slowest): it saturated, the loop lagged the tag's tilt, and from step 101 on the

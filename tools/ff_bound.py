@@ -6,7 +6,8 @@ knowledge of the marker's past poses.
 simple:   at step k the camera sits where pose k-1 of the marker needed it (the marker seen
           one step ago, held: the lag of a loop without prediction).
 ideal_cv: the camera sits where the constant-velocity extrapolation of poses k-2 and k-1
-          (M_{k-1} M_{k-2}^-1 M_{k-1}) needed it: the best any causal predictor can do on
+          needed it (position t_{k-1} + (t_{k-1} - t_{k-2}), rotation R_{k-1} R_{k-2}^T R_{k-1},
+          as `--predict pose` extrapolates): about the best a causal predictor can do on
           piecewise constant-velocity motions, which jump to a new velocity every few poses.
 
 "Where pose M needs the camera" keeps the first frame's camera-to-marker pose. The error of
@@ -77,6 +78,14 @@ def start_camera_pose(vservo):
     return pose(*[float(v) for v in text.split()])
 
 
+def extrapolate(previous, current):
+    """The pose one step on at constant velocity (src/sim/MarkerPose.h)."""
+    m = np.eye(4)
+    m[:3, :3] = current[:3, :3] @ previous[:3, :3].T @ current[:3, :3]
+    m[:3, 3] = 2 * current[:3, 3] - previous[:3, 3]
+    return m
+
+
 def project(world_T_camera, world_T_marker, points):
     """Pixels of the plate points (rows of a 4 x n homogeneous array) seen from the camera."""
     p = np.linalg.inv(world_T_camera) @ world_T_marker @ points
@@ -93,7 +102,7 @@ def rms_errors(markers, camera0, points):
     simple, ideal = [0.0], [0.0]
     for k in range(1, len(markers)):
         simple.append(error(markers[k - 1], k))
-        predicted = markers[k - 1] @ np.linalg.inv(markers[k - 2]) @ markers[k - 1] if k >= 2 else markers[k - 1]
+        predicted = extrapolate(markers[k - 2], markers[k - 1]) if k >= 2 else markers[k - 1]
         ideal.append(error(predicted, k))
     rms = lambda e: math.sqrt(sum(x * x for x in e) / len(e))  # noqa: E731
     return rms(simple), rms(ideal)

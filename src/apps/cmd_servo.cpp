@@ -85,7 +85,9 @@ int run_servo(const Arguments &args)
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 2 tau")
       .value("points", "1|2|3", "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4", "3")
       .value("tau", "auto|S", "detection delay: auto = the detector's measured mean time, or seconds", "auto")
-      .value("predict", "none|ff", "delay compensation beyond dt - tau: ff = feed-forward of the marker's image motion",
+      .value("predict", "none|ff|pose",
+             "delay compensation beyond dt - tau: ff = feed-forward of the marker's image motion, pose = "
+             "constant-velocity extrapolation of the marker's estimated 6-D pose, reached by inverse kinematics",
              "none")
       .value("joint-limit-avoidance", "on|off", "null-space gradient keeping the joints away from their limits", "on")
       .value("joint-limit-gain", "RAD2_PER_S", "gain of the joint-limit avoidance gradient", "0.5")

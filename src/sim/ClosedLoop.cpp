@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "robot/Pa10Kinematics.h"
+#include "sim/MarkerPose.h"
 #include "sim/PlateGeometry.h"
 #include "sim/Scene.h"
 #include "sim/ServoController.h"
@@ -90,7 +91,7 @@ double joint_margin(const JointVector &q, const JointLimits &limits, int &joint)
 
 }  // namespace
 
-std::vector<std::string> prediction_names() { return {"none", "ff"}; }
+std::vector<std::string> prediction_names() { return {"none", "ff", "pose"}; }
 
 Prediction parse_prediction(const std::string &name)
 {
@@ -98,10 +99,23 @@ Prediction parse_prediction(const std::string &name)
     return Prediction::none;
   if (name == "ff")
     return Prediction::feed_forward;
-  throw std::invalid_argument("unknown prediction '" + name + "'; valid: none, ff");
+  if (name == "pose")
+    return Prediction::pose;
+  throw std::invalid_argument("unknown prediction '" + name + "'; valid: none, ff, pose");
 }
 
-std::string prediction_name(Prediction prediction) { return prediction == Prediction::none ? "none" : "ff"; }
+std::string prediction_name(Prediction prediction)
+{
+  switch (prediction) {
+  case Prediction::none:
+    return "none";
+  case Prediction::feed_forward:
+    return "ff";
+  case Prediction::pose:
+    return "pose";
+  }
+  throw std::logic_error("unhandled prediction");
+}
 
 std::vector<int> servo_point_indices(int points)
 {
@@ -165,7 +179,10 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                                  motion.name + "): no targets");
       targets = used_detected(detection, indices);
       exact_targets = exact;
-      controller.emplace(options, targets);
+      std::vector<vpColVector> marker_points;
+      for (const int i : indices)
+        marker_points.push_back(plate_point(plate, art[static_cast<std::size_t>(i)]));
+      controller.emplace(options, targets, marker_points);
     }
     const std::vector<cv::Point2d> detected = found ? used_detected(detection, indices) : std::vector<cv::Point2d>{};
 
@@ -180,7 +197,11 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     step.in_view = in_front && std::all_of(exact.begin(), exact.end(),
                                            [](const cv::Point2d &p) { return inside_image(p.x, p.y); });
 
-    const ServoCommand command = found ? controller->found(q, detected) : controller->lost(q);
+    const std::optional<vpHomogeneousMatrix> marker_pose =
+        found && options.predict == Prediction::pose
+            ? marker_pose_from_detection(detection, artwork, plate, scene_camera())
+            : std::nullopt;
+    const ServoCommand command = found ? controller->found(q, detected, marker_pose) : controller->lost(q);
     const JointVector &dq = command.dq;
     step.saturated = command.saturated;
     summary.lost_frames += found ? 0 : 1;

@@ -25,10 +25,13 @@ namespace vservo {
 
 /// none: servo on the measured points only. feed_forward: also cancel the marker's own
 /// image motion predicted over the next step, estimated from the last two detections minus
-/// the image motion the arm's last step caused (Z dq).
-enum class Prediction { none, feed_forward };
+/// the image motion the arm's last step caused (Z dq). pose: estimate the marker's 6-D pose
+/// from the detected points and the plate geometry, extrapolate it at constant velocity to
+/// the next frame, and step the arm (inverse kinematics) to where that pose needs the camera
+/// to see the marker as in the first frame.
+enum class Prediction { none, feed_forward, pose };
 
-std::vector<std::string> prediction_names();  ///< "none", "ff"
+std::vector<std::string> prediction_names();  ///< "none", "ff", "pose"
 Prediction parse_prediction(const std::string &name);
 std::string prediction_name(Prediction prediction);
 
