@@ -57,7 +57,7 @@ double worst_corner_error(const std::vector<DecodedTag> &tags, const fs::path &c
 
 }  // namespace
 
-void print_apriltag_benchmark(int repeats)
+void print_apriltag_benchmark(int repeats, std::ostream *csv)
 {
   if (!fs::is_directory(kBenchmark)) {
     std::cout << "\n(AprilTag benchmark skipped: " << kBenchmark.string() << " not installed)\n";
@@ -84,11 +84,17 @@ void print_apriltag_benchmark(int repeats)
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
       }
       std::cout << " | " << tags.size();
+      std::string error_cell;
       if (resolution == "640x480") {
         const double error = worst_corner_error(tags, kBenchmark / resolution / ("corners_" + std::string(f.file) + ".txt"));
+        error_cell = error < 0 ? "" : fixed(error, 5);
         std::cout << " | " << (error < 0 ? std::string("tag missing") : fixed(error, 4));
       }
-      std::cout << " | " << fixed(percentile(times, 50.0), 2);
+      const double median = percentile(times, 50.0);
+      std::cout << " | " << fixed(median, 2);
+      if (csv)
+        *csv << f.name << ',' << resolution << ',' << tags.size() << ',' << error_cell << ',' << fixed(median, 4)
+             << '\n';
     }
     std::cout << " |\n";
   }

@@ -259,7 +259,8 @@ int main(int argc, char **argv)
       .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one", true)
       .value("reference", "IMG", "the texture marker's artwork; default: DIR/../markers/Marker3.ppm", std::nullopt, true)
       .value("csv", "DIR", "also write the marker tables to DIR/detection.csv, each sequence's frames to "
-             "DIR/<sequence>/per_frame.csv and the false positives to DIR/false_positives.csv", std::nullopt, true);
+             "DIR/<sequence>/per_frame.csv, the false positives to DIR/false_positives.csv and the AprilTag benchmark "
+             "to DIR/apriltag_benchmark.csv", std::nullopt, true);
   try {
     if (!cl.parse(std::vector<std::string>(argv + 1, argv + argc)))
       return 0;
@@ -271,6 +272,7 @@ int main(int argc, char **argv)
       throw std::runtime_error("--real " + real.string() + ": not a directory");
     std::optional<vservo::AtomicTextFile> detection_csv;
     std::optional<vservo::AtomicTextFile> false_positive_csv;
+    std::optional<vservo::AtomicTextFile> apriltag_csv;
     if (cl.has("csv")) {
       vservo::prepare_output_directory(cl.text("csv"));
       detection_csv.emplace(fs::path(cl.text("csv")) / "detection.csv");
@@ -278,6 +280,8 @@ int main(int argc, char **argv)
                                  "std_ms,median_ms,baseline_ms,speed_ratio\n";
       false_positive_csv.emplace(fs::path(cl.text("csv")) / "false_positives.csv");
       false_positive_csv->stream() << "detector,sequence,frames,found\n";
+      apriltag_csv.emplace(fs::path(cl.text("csv")) / "apriltag_benchmark.csv");
+      apriltag_csv->stream() << "family,resolution,tags_found,max_corner_err_px,median_ms\n";
     }
     const std::vector<Sequence> sequences = find_sequences(real);
     if (sequences.empty())
@@ -323,7 +327,8 @@ int main(int argc, char **argv)
         vservo::bench::print_feature_comparison(reference, real, static_cast<int>(repeats));
       }
       if (name == "apriltag")
-        vservo::bench::print_apriltag_benchmark(static_cast<int>(repeats));
+        vservo::bench::print_apriltag_benchmark(static_cast<int>(repeats),
+                                                apriltag_csv ? &apriltag_csv->stream() : nullptr);
     }
     if (std::find(detectors.begin(), detectors.end(), "color") != detectors.end()) {
       // What the colour marker's perspective correction buys and costs: the same detector
@@ -345,6 +350,7 @@ int main(int argc, char **argv)
                                      << '\n';
       detection_csv->commit();
       false_positive_csv->commit();
+      apriltag_csv->commit();
     }
     return 0;
   } catch (const vservo::cli::UsageError &e) {
