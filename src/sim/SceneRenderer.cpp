@@ -29,48 +29,50 @@ SceneRenderer::SceneRenderer(const vpImage<vpRGBa> &marker_artwork, const vpImag
                         kBackgroundWidthM, kBackgroundHeightM}
 {
   init_simulator(marker_, marker_artwork, marker_plate_);
-  vpImageConvert::convert(background, background_bgr_);
+  background_rgba_ = cv::Mat(static_cast<int>(background.getHeight()), static_cast<int>(background.getWidth()), CV_8UC4,
+                             const_cast<vpRGBa *>(background.bitmap))
+                         .clone();
 }
 
-void SceneRenderer::render_planes(const vpHomogeneousMatrix &world_T_camera,
-                                  const vpHomogeneousMatrix &world_T_marker, vpImage<vpRGBa> &image)
+void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker)
 {
   // vpImageSimulator never fills the last row and column of its target (its region of
   // interest stops one short): render one larger and crop.
-  const cv::Size canvas_size(kImageWidth + 1, kImageHeight + 1);
+  canvas_.resize(kImageHeight + 1, kImageWidth + 1);
+  // The background is warped straight into the simulator's RGBA canvas (vpRGBa is 4 bytes,
+  // R G B A): no conversion between the two passes.
+  cv::Mat canvas_rgba(static_cast<int>(canvas_.getHeight()), static_cast<int>(canvas_.getWidth()), CV_8UC4,
+                      reinterpret_cast<unsigned char *>(canvas_.bitmap));
   const vpHomogeneousMatrix camera_T_world = world_T_camera.inverse();
   // Where the background plane is not seen the view is black.
-  cv::warpPerspective(background_bgr_, canvas_bgr_,
-                      artwork_to_image(camera_, camera_T_world * background_pose(), background_plate_), canvas_size,
-                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
-  vpImageConvert::convert(canvas_bgr_, canvas_);
+  cv::warpPerspective(background_rgba_, canvas_rgba,
+                      artwork_to_image(camera_, camera_T_world * background_pose(), background_plate_),
+                      canvas_rgba.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0, 0));
   // The marker is always in front of the background: drawn last, it needs no z-buffer.
   marker_.setCameraPosition(camera_T_world * world_T_marker);
   marker_.getImage(canvas_, camera_);
-  image.resize(kImageHeight, kImageWidth);
-  for (unsigned i = 0; i < kImageHeight; ++i)
-    std::copy(canvas_[i], canvas_[i] + kImageWidth, image[i]);
+}
+
+cv::Mat SceneRenderer::view_rgba() const
+{
+  const cv::Mat canvas_rgba(static_cast<int>(canvas_.getHeight()), static_cast<int>(canvas_.getWidth()), CV_8UC4,
+                            const_cast<unsigned char *>(reinterpret_cast<const unsigned char *>(canvas_.bitmap)));
+  return canvas_rgba(cv::Rect(0, 0, kImageWidth, kImageHeight));
 }
 
 void SceneRenderer::render(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker,
                            vpImage<vpRGBa> &image, std::uint64_t frame_index)
 {
-  render_planes(world_T_camera, world_T_marker, image);
-  if (degradation_.is_identity())
-    return;
-  cv::Mat bgr;
-  vpImageConvert::convert(image, bgr);
-  degrade_image(bgr, degradation_, frame_index);
+  cv::Mat bgr = render_bgr(world_T_camera, world_T_marker, frame_index);
   vpImageConvert::convert(bgr, image);
 }
 
 cv::Mat SceneRenderer::render_bgr(const vpHomogeneousMatrix &world_T_camera,
                                   const vpHomogeneousMatrix &world_T_marker, std::uint64_t frame_index)
 {
-  vpImage<vpRGBa> image;
-  render_planes(world_T_camera, world_T_marker, image);
+  render_canvas(world_T_camera, world_T_marker);
   cv::Mat bgr;
-  vpImageConvert::convert(image, bgr);
+  cv::cvtColor(view_rgba(), bgr, cv::COLOR_RGBA2BGR);
   degrade_image(bgr, degradation_, frame_index);
   return bgr;
 }

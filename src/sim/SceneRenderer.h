@@ -43,17 +43,18 @@ public:
   const vpCameraParameters &camera() const { return camera_; }
 
 private:
-  void render_planes(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker,
-                     vpImage<vpRGBa> &image);
+  /// Draws background and marker into canvas_.
+  void render_canvas(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker);
+  /// The view's 1024 x 768 part of canvas_, as an RGBA header on its pixels.
+  cv::Mat view_rgba() const;
 
   vpCameraParameters camera_;
   Plate marker_plate_;
   ImageDegradation degradation_;
   vpImageSimulator marker_;
-  cv::Mat background_bgr_;
+  cv::Mat background_rgba_;  ///< CV_8UC4 in vpRGBa's byte order
   Plate background_plate_;
-  cv::Mat canvas_bgr_;      ///< one row and column larger than the view, reused
-  vpImage<vpRGBa> canvas_;
+  vpImage<vpRGBa> canvas_;   ///< one row and column larger than the view, reused
 };
 
 }  // namespace vservo
