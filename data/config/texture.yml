@@ -14,6 +14,7 @@ full_resolution_retry: 1
 frame_keypoints: 1000
 retry_keypoints: 1500
 reference_keypoints: 1000
+reference_side_px: 250.0
 ratio: 0.8
 
 # RANSAC homography on the matches.

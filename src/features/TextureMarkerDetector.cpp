@@ -110,10 +110,7 @@ TextureMarkerDetector::TextureMarkerDetector(const cv::Mat &reference, const Tex
   if (grey.empty() || grey.cols < 32 || grey.rows < 32)
     throw std::invalid_argument("texture reference must be an 8-bit image of at least 32 x 32 pixels");
   reference_size_ = grey.size();
-  reference_keypoints_ =
-      extract_keypoints(*make_feature_extractor(params_.features, params_.reference_keypoints, kReferenceLevels,
-                                                kReferenceFastThreshold),
-                        grey, params_.reference_keypoints);
+  reference_keypoints_ = artwork_keypoints(grey);
   if (reference_keypoints_.keypoints.size() < kMinReferenceKeypoints)
     throw std::invalid_argument("texture reference has only " + std::to_string(reference_keypoints_.keypoints.size()) +
                                 " " + params_.features + " keypoints; it needs at least " +
@@ -122,6 +119,24 @@ TextureMarkerDetector::TextureMarkerDetector(const cv::Mat &reference, const Tex
   retry_extractor_ =
       make_feature_extractor(params_.features, params_.retry_keypoints, kFrameLevels, kFrameFastThreshold);
   plate_reference_ = make_plate_reference(grey);
+}
+
+KeypointSet TextureMarkerDetector::artwork_keypoints(const cv::Mat &grey) const
+{
+  // Resampled to reference_side_px first: the scales at which plates are found then do not
+  // depend on the artwork file's resolution (Klimt is 558 px wide, Marker3 250 px).
+  const double scale = params_.reference_side_px / static_cast<double>(std::max(grey.cols, grey.rows));
+  cv::Mat resampled;
+  cv::resize(grey, resampled, cv::Size(), scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  KeypointSet set = extract_keypoints(
+      *make_feature_extractor(params_.features, params_.reference_keypoints, kReferenceLevels, kReferenceFastThreshold),
+      resampled, params_.reference_keypoints);
+  const cv::Matx33d to_artwork = resize_scaling(scale).inv();
+  for (cv::KeyPoint &k : set.keypoints) {
+    const cv::Vec3d p = to_artwork * cv::Vec3d(k.pt.x, k.pt.y, 1.0);
+    k.pt = cv::Point2f(static_cast<float>(p[0]), static_cast<float>(p[1]));
+  }
+  return set;
 }
 
 std::optional<cv::Matx33d> TextureMarkerDetector::keypoint_homography(const cv::Mat &grey, double scale,

@@ -45,6 +45,7 @@ public:
   cv::Size reference_size() const { return reference_size_; }
 
 private:
+  KeypointSet artwork_keypoints(const cv::Mat &grey) const;
   std::optional<cv::Matx33d> keypoint_homography(const cv::Mat &grey, double scale, cv::Feature2D &extractor,
                                                  int max_keypoints);
   MarkerDetection verified(const cv::Mat &grey, const PlateAlignment &alignment) const;

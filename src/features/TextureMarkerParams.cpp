@@ -16,6 +16,7 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("frame_keypoints", p.frame_keypoints);
   visit("retry_keypoints", p.retry_keypoints);
   visit("reference_keypoints", p.reference_keypoints);
+  visit("reference_side_px", p.reference_side_px);
   visit("ratio", p.ratio);
   visit("ransac_threshold_px", p.ransac_threshold_px);
   visit("min_inliers", p.min_inliers);
@@ -48,6 +49,7 @@ void validate(const TextureMarkerParams &p)
   require(p.detection_scale > 0.1 && p.detection_scale <= 1.0, "detection_scale must lie in (0.1, 1]");
   require(p.frame_keypoints >= 50 && p.retry_keypoints >= 50 && p.reference_keypoints >= 50,
           "frame_keypoints, retry_keypoints and reference_keypoints must be >= 50");
+  require(p.reference_side_px >= 64.0 && p.reference_side_px <= 2000.0, "reference_side_px must lie in [64, 2000]");
   require(p.ratio > 0.0 && p.ratio < 1.0, "ratio must lie in (0, 1)");
   require(p.ransac_threshold_px > 0.0, "ransac_threshold_px must be > 0");
   require(p.min_inliers >= 4, "min_inliers must be >= 4 (a homography needs 4 points)");

@@ -29,6 +29,11 @@ struct TextureMarkerParams {
   int frame_keypoints = 1000;
   int retry_keypoints = 1500;
   int reference_keypoints = 1000;
+  /// The artwork is resampled to this many pixels along its longer side before its keypoints
+  /// are extracted (its own resolution still serves the sub-pixel alignment). With
+  /// detection_scale 0.5 and the retry, plates from about 0.35x to 2x this size (frame
+  /// pixels) are found in fronto-parallel views; see the README for the measured envelope.
+  double reference_side_px = 250.0;
   /// Lowe's ratio test: best / second-best descriptor distance must be below this.
   double ratio = 0.8;
 
