@@ -31,21 +31,28 @@ std::optional<double> level_crossing(const std::vector<double> &grey, int start,
 }
 
 // The index of the strongest derivative of sign `sign` (-1: bright -> dark) among samples
-// [first, last] of the profile, or -1 when weaker than min_gradient or at the window's end.
+// [first, last] of the profile, or -1 when weaker than min_gradient or when it is no peak of
+// the derivative (at the window's end and still rising outwards: the edge lies beyond the
+// window). A peak at the window's end is kept: a camera response far from linear (gamma) or
+// ink spread moves the derivative's peak off the artwork's edge by a pixel or more.
 int strongest_edge(const std::vector<double> &grey, int first, int last, int sign, double min_gradient)
 {
+  const int n = static_cast<int>(grey.size());
+  const auto derivative = [&](int k) { return sign * (grey[k + 1] - grey[k - 1]) / (2.0 * kStep); };
   first = std::max(first, 1);
-  last = std::min(last, static_cast<int>(grey.size()) - 2);
+  last = std::min(last, n - 2);
   int best = -1;
   double best_value = min_gradient;
   for (int k = first; k <= last; ++k) {
-    const double d = sign * (grey[k + 1] - grey[k - 1]) / (2.0 * kStep);
+    const double d = derivative(k);
     if (d >= best_value) {
       best_value = d;
       best = k;
     }
   }
-  return best == first || best == last ? -1 : best;
+  if (best < 2 || best > n - 3)
+    return -1;
+  return derivative(best - 1) <= best_value && derivative(best + 1) <= best_value ? best : -1;
 }
 
 double max_over(const std::vector<double> &grey, int first, int last)
