@@ -17,7 +17,7 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build test test-sanitize fuzz reliability demo sweep sensitivity run-synth run-sensitivity bench readme \
+.PHONY: all deps build test test-sanitize fuzz reliability demo sweep servo-matrix sensitivity run-synth run-sensitivity bench readme \
         report report-detection report-tracking report-loop clean
 
 all: build
@@ -96,6 +96,34 @@ demo: build
 sweep: build
 	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep-all
 
+# Closed loop (docs/closed_loop.md): every marker on every motion, dt and tau measured, without
+# and with the feed-forward (out/servo); the colour marker with each delay compensation at the
+# same dt and tau (out/servo-compare); the ideal predictor's error (out/servo-bound.csv); the
+# joint-limit avoidance on and off on the fast motions (out/servo-jla).
+SERVO_MARKERS := color thinline thickline texture apriltag
+servo-matrix: build
+	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
+	@set -e; for m in $(SERVO_MARKERS); do for f in $(MOTIONS); do for p in none ff; do \
+	  dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
+	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict $$p --out $$dir > $$dir.log 2>&1 \
+	    || { cat $$dir.log; exit 1; }; \
+	done; done; done
+	@set -e; for f in $(MOTIONS); do for p in none ff pose; do \
+	  dir=$(OUT_DIR)/servo-compare/$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p --out $$dir > $$dir.log 2>&1 \
+	    || { cat $$dir.log; exit 1; }; \
+	done; done
+	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --out $(OUT_DIR)/servo-bound.csv $(MOTIONS)
+	@set -e; mkdir -p $(OUT_DIR)/servo-jla; for f in $(FAST_MOTIONS); do for j in on off; do \
+	  dir=$(OUT_DIR)/servo-jla/$$(basename $$f .txt)-$$j; echo "servo: $$dir"; \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --joint-limit-avoidance $$j --out $$dir \
+	    > $$dir.log 2>&1 || { cat $$dir.log; exit 1; }; \
+	done; done
+	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-ff/error.png docs/figures/closed_loop_$${m}_fast_ff_error.png; done
+	for p in none ff pose; do cp $(OUT_DIR)/servo-compare/fast-$$p/error.png docs/figures/closed_loop_color_fast_$${p}_error.png; done
+	cp $(OUT_DIR)/servo-compare/fast-pose/joints.png docs/figures/closed_loop_color_fast_pose_joints.png
+	cp $(OUT_DIR)/servo-compare/fast-pose/velocities.png docs/figures/closed_loop_color_fast_pose_velocities.png
+
 # Synthetic sequences: every spec of data/sequences rendered, then detected and evaluated
 # when its marker has a detector; then the sensitivity sweep of every detector.
 SEQUENCE_SPECS := $(sort $(wildcard data/sequences/*_easy.yml data/sequences/*_hard.yml))
@@ -128,7 +156,7 @@ bench: build sensitivity
 	else echo "$(SHARED)/real not found: vservo_bench skipped"; fi
 
 # Re-runs what README.md's tables are made from, then refreshes its generated blocks.
-readme: sweep bench
+readme: sweep bench servo-matrix
 	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
 	cp $(OUT_DIR)/sweep-all/sweep.png docs/figures/sweep.png
 	cp $(OUT_DIR)/track-fast-3pt/joints.png docs/figures/track_fast_3pt_joints.png
@@ -146,7 +174,7 @@ REPORT_DATA := $(REPORT_DIR)/data
 REPORT_MAKE := $(MAKE) --no-print-directory OUT_DIR=$(REPORT_DATA)
 LOOP_MARKERS := color thinline thickline texture apriltag
 report: deps $(BUILD_DIR)/CMakeCache.txt
-	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_tests
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_verification
 	rm -rf $(REPORT_DIR) && mkdir -p $(REPORT_DATA)
 	$(REPORT_MAKE) -j2 run-sensitivity run-synth report-detection report-loop report-tracking \
 	  SENSITIVITY_OPTIONS="--samples 3"
@@ -172,14 +200,13 @@ report-tracking:
 	$(PYTHON) tools/sweep_table.py $(OUT_DIR)/sweep/sweep.csv > $(OUT_DIR)/sweep/table.md
 	$(VSERVO) track --motion data/motions/fast.txt --points 1 --dt 1 --out $(OUT_DIR)/track-fast-1pt
 	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
-	$(BUILD_DIR)/tests/vservo_tests --gtest_brief=1 --gtest_output=json:$(OUT_DIR)/verification.json \
-	  --gtest_filter='Pa10Kinematics.*:PoseConversion.*:ImageJacobian.*:ServoLaw.*:*VelocityLimit*:TrackingExperiment.*' \
+	$(BUILD_DIR)/tests/vservo_verification --gtest_brief=1 --gtest_output=json:$(OUT_DIR)/verification.json \
 	  > /dev/null
 	$(PYTHON) tools/gtest_table.py $(OUT_DIR)/verification.json $(OUT_DIR)/verification.csv
 
 # Closed loop: every marker on the fast motions and the colour marker on every motion (dt and tau
-# measured, feed-forward), and the simple against the feed-forward compensation at the same dt and
-# tau on the fast motions.
+# measured, feed-forward), and the simple compensation against the two predictions at the same dt
+# and tau on the fast motions.
 FAST_MOTIONS := $(filter %Fast.txt %fast.txt,$(MOTIONS))
 report-loop:
 	@set -e; for run in $(foreach m,$(LOOP_MARKERS),$(addprefix $(m):,$(FAST_MOTIONS))) \
@@ -188,7 +215,7 @@ report-loop:
 	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict ff --out $$dir > /dev/null; \
 	  echo "loop: $$dir"; \
 	done
-	@set -e; for f in $(FAST_MOTIONS); do for p in none ff; do \
+	@set -e; for f in $(FAST_MOTIONS); do for p in none ff pose; do \
 	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p \
 	    --out $(OUT_DIR)/compare/color-$$(basename $$f .txt)-$$p > /dev/null; \
 	done; done

@@ -1,15 +1,36 @@
 include(GoogleTest)
 
-# One test binary; each file test_<topic>.cpp holds the tests of one topic.
+# One test binary; each file test_<topic>.cpp holds the tests of one topic. The checks of the
+# kinematics and the servo law are compiled once into an object library that also makes
+# vservo_verification, the small binary `make report` runs without building the whole suite.
+set(VSERVO_VERIFICATION_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_pa10_kinematics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_servo_law.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_tracking.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_velocity_limit.cpp)
 file(GLOB VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(vservo_tests ${VSERVO_TEST_SOURCES})
-target_link_libraries(vservo_tests PRIVATE vservo_sim vservo_features vservo_robot vservo_cli GTest::gtest_main)
-target_include_directories(vservo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(vservo_tests PRIVATE
-  VSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  VSERVO_VSERVO_BINARY="$<TARGET_FILE:vservo>")
-add_dependencies(vservo_tests vservo)
-vservo_configure_target(vservo_tests)
+list(REMOVE_ITEM VSERVO_TEST_SOURCES ${VSERVO_VERIFICATION_SOURCES})
+
+function(vservo_test_settings target)
+  target_link_libraries(${target} PRIVATE vservo_sim vservo_features vservo_robot vservo_cli GTest::gtest)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    VSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VSERVO_VSERVO_BINARY="$<TARGET_FILE:vservo>")
+  add_dependencies(${target} vservo)
+  vservo_configure_target(${target})
+endfunction()
+
+add_library(vservo_verification_objects OBJECT ${VSERVO_VERIFICATION_SOURCES})
+vservo_test_settings(vservo_verification_objects)
+
+add_executable(vservo_verification $<TARGET_OBJECTS:vservo_verification_objects>)
+vservo_test_settings(vservo_verification)
+target_link_libraries(vservo_verification PRIVATE GTest::gtest_main)
+
+add_executable(vservo_tests ${VSERVO_TEST_SOURCES} $<TARGET_OBJECTS:vservo_verification_objects>)
+vservo_test_settings(vservo_tests)
+target_link_libraries(vservo_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(vservo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The report generator and checker (Python, Debian's interpreter).

@@ -6,8 +6,9 @@ Columns: run,marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_fram
 joint_limit_avoidance,min_joint_margin,min_margin_joint,max_velocity_ratio,mean_detect_ms,
 max_det_err_px (the detector's largest point error over the run's steps.csv, frames found).
 With --compare, also OUT-with-"_compare" (e.g. runs_compare.csv): for every marker, motion, dt
-and tau run with both --predict none and ff, the RMS errors, their ratio none/ff and the
-largest velocity ratio of the two runs.
+and tau run with --predict none and with another prediction, one row per prediction
+(marker,motion,dt,tau,points,predict,rms_none_px,rms_px,ratio,max_velocity_ratio): the two RMS
+errors, their ratio none/prediction and the larger velocity ratio of the two runs.
 """
 
 import csv
@@ -37,11 +38,16 @@ def comparisons(rows):
     for row in rows:
         by_key.setdefault((row["marker"], row["motion"], row["dt"], row["tau"], row["points"]), {})[row["predict"]] = row
     for (marker, motion, dt, tau, points), runs in by_key.items():
-        if "none" in runs and "ff" in runs:
-            none, ff = number(runs["none"]["rms_err_px"]), number(runs["ff"]["rms_err_px"])
-            yield {"marker": marker, "motion": motion, "dt": dt, "tau": tau, "points": points,
-                   "rms_none_px": f"{none:.4f}", "rms_ff_px": f"{ff:.4f}", "ratio": f"{none / ff:.4f}",
-                   "max_velocity_ratio": f"{max(number(r['max_velocity_ratio']) for r in runs.values()):.4f}"}
+        if "none" not in runs:
+            continue
+        none = number(runs["none"]["rms_err_px"])
+        for predict, run in sorted(runs.items()):
+            if predict == "none":
+                continue
+            rms = number(run["rms_err_px"])
+            yield {"marker": marker, "motion": motion, "dt": dt, "tau": tau, "points": points, "predict": predict,
+                   "rms_none_px": f"{none:.4f}", "rms_px": f"{rms:.4f}", "ratio": f"{none / rms:.4f}",
+                   "max_velocity_ratio": f"{max(number(runs['none']['max_velocity_ratio']), number(run['max_velocity_ratio'])):.4f}"}
 
 
 def write(path, rows, fields):
@@ -64,7 +70,8 @@ def main():
     if compare:
         pairs = list(comparisons(rows))
         if not pairs:
-            sys.exit("collect_runs: --compare found no pair of none/ff runs with the same marker, motion, dt and tau")
+            sys.exit("collect_runs: --compare found no --predict none run with a predicted twin (same marker, motion, "
+                     "dt and tau)")
         write(os.path.splitext(out)[0] + "_compare.csv", pairs, list(pairs[0]))
 
 
