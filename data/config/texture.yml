@@ -10,9 +10,9 @@ reference: ""
 # Keypoints: orb, akaze or sift (README: "Textured marker and AprilTag" compares them).
 features: "orb"
 detection_scale: 0.5
-full_resolution_retry: 1
+retry_scale: 0.75
 frame_keypoints: 1000
-retry_keypoints: 1500
+retry_keypoints: 3000
 reference_keypoints: 1000
 reference_side_px: 250.0
 ratio: 0.8
@@ -26,7 +26,7 @@ min_inlier_ratio: 0.2
 detect_klt_levels: 3
 track_klt_levels: 4
 min_tracked_fraction: 0.5
-min_correlation: 0.5
+min_correlation: 0.4
 max_refinement_shift_px: 30.0
 
 # Shape of the marker's quadrilateral.

@@ -24,8 +24,10 @@ constexpr int kReferenceLevels = 8;
 /// ORB's FAST corner threshold: 12 on the artwork (the printed picture is low-contrast in its
 /// bright parts; more candidates let the Harris ranking pick the best spread, once), 20 in
 /// the frame (OpenCV's default: as many correct matches on the real frames, 15 % faster).
+/// The retry is for hard views, where a dark or hazy plate has little contrast: 12 again.
 constexpr int kReferenceFastThreshold = 12;
 constexpr int kFrameFastThreshold = 20;
+constexpr int kRetryFastThreshold = 12;
 
 /// `image` as 8-bit grey, in `buffer` unless it already is grey; empty for other types.
 cv::Mat to_grey(const cv::Mat &image, cv::Mat &buffer)
@@ -117,7 +119,7 @@ TextureMarkerDetector::TextureMarkerDetector(const cv::Mat &reference, const Tex
                                 std::to_string(kMinReferenceKeypoints) + " (a picture with more texture)");
   extractor_ = make_feature_extractor(params_.features, params_.frame_keypoints, kFrameLevels, kFrameFastThreshold);
   retry_extractor_ =
-      make_feature_extractor(params_.features, params_.retry_keypoints, kFrameLevels, kFrameFastThreshold);
+      make_feature_extractor(params_.features, params_.retry_keypoints, kFrameLevels, kRetryFastThreshold);
   plate_reference_ = make_plate_reference(grey);
 }
 
@@ -192,13 +194,14 @@ MarkerDetection TextureMarkerDetector::detect(const cv::Mat &image)
   if (grey.empty())
     return MarkerDetection::not_found();
   std::vector<double> scales{params_.detection_scale};
-  if (params_.full_resolution_retry && params_.detection_scale < 1.0)
-    scales.push_back(1.0);
+  if (params_.retry_scale > 0.0)
+    scales.push_back(params_.retry_scale);
   const AlignmentSettings settings{params_.detect_klt_levels, params_.min_tracked_fraction};
-  for (const double scale : scales) {
+  for (std::size_t pass = 0; pass < scales.size(); ++pass) {
+    const double scale = scales[pass];
     if (std::min(grey.cols, grey.rows) * scale < params_.min_side_px)
       continue;  // no room for a marker of the smallest accepted size
-    const bool retry = scale != params_.detection_scale;
+    const bool retry = pass > 0;
     const std::optional<cv::Matx33d> initial =
         keypoint_homography(grey, scale, retry ? *retry_extractor_ : *extractor_,
                             retry ? params_.retry_keypoints : params_.frame_keypoints);

@@ -12,7 +12,7 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("reference", p.reference);
   visit("features", p.features);
   visit("detection_scale", p.detection_scale);
-  visit("full_resolution_retry", p.full_resolution_retry);
+  visit("retry_scale", p.retry_scale);
   visit("frame_keypoints", p.frame_keypoints);
   visit("retry_keypoints", p.retry_keypoints);
   visit("reference_keypoints", p.reference_keypoints);
@@ -47,6 +47,8 @@ void validate(const TextureMarkerParams &p)
   require(p.features == "orb" || p.features == "akaze" || p.features == "sift",
           "features must be one of " + std::string(texture_feature_names()) + ", got '" + p.features + "'");
   require(p.detection_scale > 0.1 && p.detection_scale <= 1.0, "detection_scale must lie in (0.1, 1]");
+  require(p.retry_scale == 0.0 || (p.retry_scale > 0.1 && p.retry_scale <= 1.0),
+          "retry_scale must be 0 (no retry) or lie in (0.1, 1]");
   require(p.frame_keypoints >= 50 && p.retry_keypoints >= 50 && p.reference_keypoints >= 50,
           "frame_keypoints, retry_keypoints and reference_keypoints must be >= 50");
   require(p.reference_side_px >= 64.0 && p.reference_side_px <= 2000.0, "reference_side_px must lie in [64, 2000]");

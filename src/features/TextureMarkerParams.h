@@ -20,14 +20,15 @@ struct TextureMarkerParams {
   /// The frame is searched for keypoints at this scale (0.5: 512 x 384 for a 1024 x 768
   /// frame); the homography is refined at full resolution afterwards, so this costs no accuracy.
   double detection_scale = 0.5;
-  /// When nothing is found at detection_scale, search once more at full resolution (small
-  /// or distant markers). Costs time on frames without the marker.
-  bool full_resolution_retry = true;
-  /// Keypoints kept in the frame (at detection_scale), in the full-resolution retry (the
-  /// hardest views, small or strongly tilted plates, need more of them) and on the
-  /// reference artwork.
+  /// When nothing is found at detection_scale, search once more at this scale with
+  /// retry_keypoints and a lower corner threshold (hard views: clutter that takes most of
+  /// the frame's keypoints, dark or hazy plates, strong tilt, small plates). 0: no retry.
+  /// Costs time on frames without the marker.
+  double retry_scale = 0.75;
+  /// Keypoints kept in the frame (at detection_scale), in the retry and on the reference
+  /// artwork.
   int frame_keypoints = 1000;
-  int retry_keypoints = 1500;
+  int retry_keypoints = 3000;
   int reference_keypoints = 1000;
   /// The artwork is resampled to this many pixels along its longer side before its keypoints
   /// are extracted (its own resolution still serves the sub-pixel alignment). With
@@ -54,9 +55,10 @@ struct TextureMarkerParams {
   /// re-fitted homography.
   double min_tracked_fraction = 0.5;
   /// Photometric check: normalised cross-correlation of the locally contrast-normalised
-  /// reference and frame under the final homography (1 = identical; see the README for the
-  /// values on real frames).
-  double min_correlation = 0.5;
+  /// reference and frame under the final homography (1 = identical). Real frames give
+  /// 0.84-0.95, noisy and unevenly lit synthetic views (texture_hard) down to 0.41; a wrong
+  /// homography gives about 0.
+  double min_correlation = 0.4;
   /// The refined corners may move at most this far from the keypoint estimate (pixels).
   double max_refinement_shift_px = 30.0;
 
