@@ -31,9 +31,9 @@ struct TextureMarkerParams {
   int retry_keypoints = 3000;
   int reference_keypoints = 1000;
   /// The artwork is resampled to this many pixels along its longer side before its keypoints
-  /// are extracted (its own resolution still serves the sub-pixel alignment). With
-  /// detection_scale 0.5 and the retry, plates from about 0.35x to 2x this size (frame
-  /// pixels) are found in fronto-parallel views; see the README for the measured envelope.
+  /// are extracted (its own resolution still serves the sub-pixel alignment). With the other
+  /// defaults, plates from 0.5x to 3x this size (frame pixels) are found, from 0.35x with
+  /// retry_scale 1; the README has the measured envelope of scale and tilt.
   double reference_side_px = 250.0;
   /// Lowe's ratio test: best / second-best descriptor distance must be below this.
   double ratio = 0.8;
@@ -56,7 +56,7 @@ struct TextureMarkerParams {
   double min_tracked_fraction = 0.5;
   /// Photometric check: normalised cross-correlation of the locally contrast-normalised
   /// reference and frame under the final homography (1 = identical). Real frames give
-  /// 0.84-0.95, noisy and unevenly lit synthetic views (texture_hard) down to 0.41; a wrong
+  /// about 0.9-0.95, noisy and unevenly lit synthetic views (texture_hard) down to 0.41; a wrong
   /// homography gives about 0.
   double min_correlation = 0.4;
   /// The refined corners may move at most this far from the keypoint estimate (pixels).
