@@ -144,8 +144,8 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
   options.tau = 0.02;
   options.joint_limit_avoidance = false;
   // Equal joint weights: the least-norm step backs off with the elbow, into its limit (the
-  // velocity-weighted one backs off with the other joints and leaves the elbow near its start).
-  options.velocity_weighted = false;
+  // default weights back off with the other joints and leave the elbow near its start).
+  options.joint_weights = JointWeights::equal;
   const JointLimits limits = make_pa10_model().limits;
   options.start_q[3] = limits.position_max[3] - 0.02;
   const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), options.start_q);
@@ -232,7 +232,8 @@ TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
 // Least-norm steps in unscaled radians gave much of the camera's rotation to the base joint
 // (the slowest): it saturated, the loop lagged the tag's tilt, and from step 101 on the
 // tag's fourth corner (not servoed) was out of the image, so the AprilTag detector lost it.
-// With the steps weighted by the velocity limits the loop holds the tag to the motion's end.
+// With the steps weighted by the square root of the velocity limits (the default) the loop
+// holds the tag past that point.
 TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
 {
   const std::vector<std::string> names = detector_names();

@@ -91,8 +91,9 @@ int run_servo(const Arguments &args)
              "none")
       .value("joint-limit-avoidance", "on|off", "null-space gradient keeping the joints away from their limits", "on")
       .value("joint-limit-gain", "RAD2_PER_S", "gain of the joint-limit avoidance gradient", "0.5")
-      .value("joint-weights", "velocity|equal",
-             "servo step of least norm in joint steps scaled to the velocity limits, or unscaled", "velocity")
+      .value("joint-weights", "sqrt-velocity|velocity|equal",
+             "servo step of least norm in joint steps scaled by sqrt(velocity limit), by the limit, or unscaled",
+             "sqrt-velocity")
       .value("limit", "scale|clamp", "velocity limiting: scale the whole step or clamp joints one by one", "scale")
       .value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
       .value("damping", "PX_PER_RAD",
@@ -118,7 +119,7 @@ int run_servo(const Arguments &args)
   options.joint_limit_gain = cl.number("joint-limit-gain");
   if (options.joint_limit_gain < 0)
     throw UsageError("servo: --joint-limit-gain must be >= 0, got '" + cl.text("joint-limit-gain") + "'");
-  options.velocity_weighted = cl.choice("joint-weights", {"velocity", "equal"}) == "velocity";
+  options.joint_weights = parse_joint_weights(cl.choice("joint-weights", joint_weights_names()));
   options.limit = cl.choice("limit", {"scale", "clamp"}) == "scale" ? LimitMode::scale : LimitMode::clamp;
   options.z = cl.positive_number("z");
   options.damping = cl.number("damping");

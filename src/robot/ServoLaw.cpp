@@ -1,6 +1,7 @@
 #include "robot/ServoLaw.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -63,12 +64,12 @@ vpColVector weighted_damped_least_norm_solve(const vpMatrix &Z, const vpColVecto
   return dq;
 }
 
-vpColVector velocity_limit_weights(const JointLimits &limits)
+vpColVector velocity_limit_weights(const JointLimits &limits, double exponent)
 {
   const double slowest = *std::min_element(limits.velocity_max.begin(), limits.velocity_max.end());
   vpColVector weight(kPa10Joints);
   for (int i = 0; i < kPa10Joints; ++i)
-    weight[i] = limits.velocity_max[i] / slowest;
+    weight[i] = std::pow(limits.velocity_max[i] / slowest, exponent);
   return weight;
 }
 

@@ -43,8 +43,10 @@ vpColVector damped_least_norm_solve(const vpMatrix &Z, const vpColVector &du, do
 vpColVector weighted_damped_least_norm_solve(const vpMatrix &Z, const vpColVector &du, double damping,
                                              const vpColVector &weight);
 
-/// velocity_max_i / min_j velocity_max_j: weights for weighted_damped_least_norm_solve that
-/// make the slowest joint the unit (so a damping in px/rad keeps its meaning for that joint).
-vpColVector velocity_limit_weights(const JointLimits &limits);
+/// (velocity_max_i / min_j velocity_max_j)^exponent: weights for weighted_damped_least_norm_solve
+/// with the slowest joint as the unit (so a damping in px/rad keeps its meaning for that joint).
+/// exponent 1 shares a motion in proportion to the limits, 0.5 halfway (in log terms) between
+/// that and equal weights.
+vpColVector velocity_limit_weights(const JointLimits &limits, double exponent = 1.0);
 
 }  // namespace vservo

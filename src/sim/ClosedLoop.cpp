@@ -117,6 +117,19 @@ std::string prediction_name(Prediction prediction)
   throw std::logic_error("unhandled prediction");
 }
 
+std::vector<std::string> joint_weights_names() { return {"sqrt-velocity", "velocity", "equal"}; }
+
+JointWeights parse_joint_weights(const std::string &name)
+{
+  if (name == "sqrt-velocity")
+    return JointWeights::sqrt_velocity;
+  if (name == "velocity")
+    return JointWeights::velocity;
+  if (name == "equal")
+    return JointWeights::equal;
+  throw std::invalid_argument("unknown joint weights '" + name + "'; valid: sqrt-velocity, velocity, equal");
+}
+
 std::vector<int> servo_point_indices(int points)
 {
   switch (points) {

@@ -35,6 +35,11 @@ std::vector<std::string> prediction_names();  ///< "none", "ff", "pose"
 Prediction parse_prediction(const std::string &name);
 std::string prediction_name(Prediction prediction);
 
+enum class JointWeights { equal, sqrt_velocity, velocity };
+
+std::vector<std::string> joint_weights_names();  ///< "sqrt-velocity", "velocity", "equal"
+JointWeights parse_joint_weights(const std::string &name);
+
 struct ClosedLoopOptions {
   /// 1 = the marker centre c; 2 = p1 and p3 (the diagonal: the widest baseline, fixes
   /// position, scale and in-plane rotation); 3 = p1, p2, p4 (an L spanning both plate axes,
@@ -46,11 +51,14 @@ struct ClosedLoopOptions {
   bool joint_limit_avoidance = true;  ///< null-space gradient pushing the joints to mid-range
   double joint_limit_gain = 0.5;      ///< rad^2/s, gain of that gradient (see ClosedLoop.cpp)
   LimitMode limit = LimitMode::scale;
-  /// true: the servo step minimises sum_i (dq_i / qd_max_i)^2 (each joint's share follows its
-  /// velocity limit); false: sum_i dq_i^2. With equal weights the base joint (the slowest,
-  /// 1.57 rad/s) takes much of the camera's rotation and saturates: the AprilTag on the
-  /// project's medium motion then lags the tag's tilt until its fourth corner leaves the image.
-  bool velocity_weighted = true;
+  /// How the servo step shares a motion among the joints: it minimises sum_i (dq_i / w_i)^2.
+  /// equal: w_i = 1. The base joint (the slowest, 1.57 rad/s) then takes much of the camera's
+  /// rotation and saturates: on the project's medium motion the AprilTag loop lagged the tag's
+  /// tilt until its fourth corner left the image. velocity: w_i = qd_max_i / qd_min, shares
+  /// by the limits; the fast wrist joints then make large excursions and the colour loop on the
+  /// project's slow motion drifted towards the shoulder singularity (q2 = 0). sqrt_velocity
+  /// (default): w_i = sqrt(qd_max_i / qd_min), which avoids both (docs/closed_loop.md).
+  JointWeights joint_weights = JointWeights::sqrt_velocity;
   double z = 0.5;           ///< depth the image Jacobian assumes (metres)
   /// Singular-value damping of the servo law (px/rad, see ServoLaw.h). The marker's reference
   /// points are only ~0.1 m apart, so with 3 points the smallest singular values of Z are

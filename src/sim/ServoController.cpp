@@ -65,7 +65,15 @@ ServoCommand ServoController::limited(const JointVector &q, const JointVector &d
 
 vpColVector ServoController::weights() const
 {
-  return options_.velocity_weighted ? velocity_limit_weights(model_.limits) : vpColVector(kPa10Joints, 1.0);
+  switch (options_.joint_weights) {
+  case JointWeights::equal:
+    return vpColVector(kPa10Joints, 1.0);
+  case JointWeights::sqrt_velocity:
+    return velocity_limit_weights(model_.limits, 0.5);
+  case JointWeights::velocity:
+    return velocity_limit_weights(model_.limits, 1.0);
+  }
+  throw std::logic_error("unhandled joint weights");
 }
 
 JointVector ServoController::image_step(const JointVector &q, const std::vector<cv::Point2d> &at,
