@@ -10,6 +10,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -22,7 +23,9 @@
 #include "features/LineGridDetector.h"
 #include "features/LineGridGeometry.h"
 #include "features/StripeRefinement.h"
+#include "sim/BackgroundTexture.h"
 #include "sim/GroundTruth.h"
+#include "sim/SyntheticScene.h"
 
 namespace vservo {
 namespace {
@@ -219,6 +222,45 @@ TEST_P(RenderedMarker, FramesWithoutTheMarkerAreRejected)
 
 INSTANTIATE_TEST_SUITE_P(LineGrid, RenderedMarker, ::testing::Values("thinline", "thickline"));
 
+/// The project's renderer (vservo synth / sensitivity): the artwork of src/sim/MarkerTextures
+/// with its lines reaching the plate's edge, on the default background, in the nominal view
+/// of the sensitivity study (0.5 m, fronto-parallel, centred) and under the camera responses
+/// that once made the bar's refinement fail on clean views (gamma 0.5, gain 3: the plate
+/// saturates, the edges' derivative peaks move a pixel inwards).
+TEST(LineGridSynthetic, NominalViewOfEachLineMarkerIsFoundAtItsExactPoints)
+{
+  for (const MarkerKind kind : {MarkerKind::thinline, MarkerKind::thickline}) {
+    const std::string name = marker_kind_name(kind);
+    SyntheticScene scene(make_marker_artwork(kind), draw_default_background());
+    const std::unique_ptr<MarkerDetector> detector = make_detector(name);
+    SyntheticConditions gamma, gain;
+    gamma.gamma = 0.5;
+    gain.sensor.illumination_gain = 3.0;
+    // Gain 3 clips the thin lines' edge ramps (the 3 px line keeps one unclipped sample per
+    // edge), which biases the half-level crossings by up to a quarter pixel, by sampling phase.
+    // It is tried upright only, as the sensitivity sweep's gain factor does: at some rolls the
+    // clipped 1.5 px thin lines drift off their 1-degree Hough line and the 2a marker is lost.
+    const std::vector<std::tuple<std::string, SyntheticConditions, double, std::vector<double>>> cases = {
+        {"nominal", SyntheticConditions{}, 0.1, {0.0, 90.0, 200.0}},
+        {"gamma 0.5", gamma, 0.1, {0.0, 90.0, 200.0}},
+        {"gain 3", gain, 0.3, {0.0}}};
+    for (const auto &[what, conditions, tolerance, rolls] : cases)
+      for (const double roll : rolls) {
+        MarkerView view;
+        view.roll_deg = roll;
+        const SyntheticFrame frame = scene.render(view, conditions, 1, name);
+        ASSERT_TRUE(frame.truth.geometry.has_value());
+        const MarkerDetection d = detector->detect(frame.image);
+        ASSERT_TRUE(d.found && d.points.size() == 4) << name << " " << what << " roll " << roll;
+        for (int k = 0; k < 4; ++k) {
+          const cv::Point2d truth = frame.truth.geometry->points[k];
+          EXPECT_LT(std::hypot(d.points[k].get_u() - truth.x, d.points[k].get_v() - truth.y), tolerance)
+              << name << " " << what << " roll " << roll << " p" << k + 1;
+        }
+      }
+  }
+}
+
 TEST(StripeRefinement, CentrelineMatchesTheHomographyForThinLinesAndTheBar)
 {
   const LineGridMarker m = thick_line_marker();
@@ -296,28 +338,35 @@ TEST(LineGridParams, BadFilesAndValuesNameTheProblem)
   EXPECT_THROW(LineGridDetector(thick_line_marker(), no_wide), std::invalid_argument);
 }
 
-/// A few real frames, among them the most oblique and the most cluttered, against the ground truth.
-TEST(LineGridRealFrames, SelectedFramesMatchTheGroundTruth)
+/// Every trusted frame of the four real line sequences against the ground truth: found, and the
+/// issue's goals (median point error <= 0.5 px, max <= 2 px) with room to spare: every point
+/// within 1 px. Among them thickline_hard_39, whose top line runs on into dark clutter beyond
+/// the plate, and thickline_hard_33, whose bar's Hough peak runs diagonally into the background.
+TEST(LineGridRealFrames, EveryTrustedFrameIsFoundWithinTheGoals)
 {
-  VSERVO_REQUIRE_SHARED("real/marker_thinline_hard");
-  VSERVO_REQUIRE_SHARED("real/marker_thickline_hard");
+  const std::vector<std::string> sequences = {"marker_thinline", "marker_thinline_hard", "marker_thickline",
+                                               "marker_thickline_hard"};
+  for (const std::string &sequence : sequences)
+    VSERVO_REQUIRE_SHARED("real/" + sequence);
   const auto real = test::shared_data_dir() / "real";
-  const std::vector<std::pair<std::string, std::string>> frames = {
-      {"marker_thinline", "marker_thinline_01.png"},          {"marker_thinline_hard", "marker_thinline_hard_49.png"},
-      {"marker_thinline_hard", "marker_thinline_hard_25.png"}, {"marker_thickline", "marker_thickline_11.png"},
-      {"marker_thickline_hard", "marker_thickline_hard_15.png"}, {"marker_thickline_hard", "marker_thickline_hard_45.png"}};
-  for (const auto &[sequence, frame] : frames) {
+  for (const std::string &sequence : sequences) {
     const std::string marker = sequence.rfind("marker_thinline", 0) == 0 ? "thinline" : "thickline";
     const std::unique_ptr<MarkerDetector> detector = make_detector(marker);
-    const std::vector<GroundTruthFrame> truth = load_ground_truth(real / "ground_truth" / (sequence + ".csv"));
-    const auto row = std::find_if(truth.begin(), truth.end(), [&](const GroundTruthFrame &t) { return t.frame == frame; });
-    ASSERT_TRUE(row != truth.end() && row->trusted && row->geometry) << frame;
-    const MarkerDetection d = detector->detect(cv::imread((real / sequence / frame).string()));
-    ASSERT_TRUE(d.found) << frame;
-    for (int k = 0; k < 4; ++k)
-      EXPECT_LT(std::hypot(d.points[k].get_u() - row->geometry->points[k].x, d.points[k].get_v() - row->geometry->points[k].y),
-                0.5)
-          << frame << " p" << k + 1;
+    std::vector<double> errors;
+    for (const GroundTruthFrame &row : load_ground_truth(real / "ground_truth" / (sequence + ".csv"))) {
+      if (!row.trusted)
+        continue;
+      const MarkerDetection d = detector->detect(cv::imread((real / sequence / row.frame).string()));
+      ASSERT_TRUE(d.found && d.points.size() == 4) << row.frame;
+      for (int k = 0; k < 4; ++k) {
+        const cv::Point2d truth = row.geometry->points[k];
+        errors.push_back(std::hypot(d.points[k].get_u() - truth.x, d.points[k].get_v() - truth.y));
+        EXPECT_LT(errors.back(), 1.0) << row.frame << " p" << k + 1;
+      }
+    }
+    ASSERT_FALSE(errors.empty()) << sequence;
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    EXPECT_LE(errors[errors.size() / 2], 0.5) << sequence;
   }
 }
 
