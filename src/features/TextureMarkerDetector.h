@@ -19,8 +19,10 @@ namespace vservo {
 /// ground-truth README's definition. The result carries the reference-to-image homography.
 ///
 /// detect(): keypoints of the frame at params.detection_scale, ratio-test matches to the
-/// reference's keypoints (exhaustive, so every run gives the same answer), RANSAC homography, then the sub-pixel alignment of
-/// features/PlateAlignment.h and the checks below; any failed check means "not found".
+/// reference's keypoints (exhaustive, so every run gives the same answer), RANSAC
+/// homography, then the sub-pixel alignment of features/PlateAlignment.h and the checks
+/// below; when a check fails, the same once more at params.retry_scale with more keypoints;
+/// when that fails too, "not found".
 ///  - at least min_inliers RANSAC inliers and min_inlier_ratio of the matches;
 ///  - the quadrilateral of p1..p4 convex, orientation preserved (the plate is seen from the
 ///    front), sides >= min_side_px, angles within [min_angle_deg, 180 - min_angle_deg];
