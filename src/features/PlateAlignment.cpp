@@ -22,6 +22,8 @@ constexpr int kMaxPoints = 150;
 /// The warped frame extends this fraction of the artwork beyond each edge, so that points
 /// can be followed when the estimate is off by a lot (tracking after a fast move).
 constexpr double kGridMargin = 0.2;
+constexpr double kMinGridFraction = 0.5;
+constexpr double kMinGridPx = 200.0;
 /// Local normalisation: box of this side (level pixels) for the local mean and contrast.
 constexpr int kNormalisationBox = 31;
 
@@ -43,7 +45,12 @@ void normalise(const cv::Mat &grey, AlignmentWorkspace::Round &ws, cv::Mat &out)
 
 cv::Matx33d translation(double du, double dv) { return {1, 0, du, 0, 1, dv, 0, 0, 1}; }
 
-/// The coarsest level that still has at least as many pixels across as the plate in the frame.
+/// The coarsest level with as many pixels across as the plate in the frame, or with at least
+/// kMinGridFraction of them and kMinGridPx: a grid up to 2x coarser than the frame loses next
+/// to nothing when it is large (the KLT windows average many pixels either way), and a large
+/// artwork (Klimt, 558 px) seen at 300-550 px is aligned on its 279 px level, at a quarter of
+/// the cost of the full one. Small grids would cost precision, so plates under 200 px keep
+/// the level at least their size.
 std::size_t level_for(const PlateReference &reference, const cv::Matx33d &h)
 {
   const double w = reference.artwork_size.width, ht = reference.artwork_size.height;
@@ -51,9 +58,9 @@ std::size_t level_for(const PlateReference &reference, const cv::Matx33d &h)
   cv::perspectiveTransform(corners, corners, h);
   const cv::Point2d a = corners[0], b = corners[1], c = corners[2], d = corners[3];
   const double across = std::max({cv::norm(b - a), cv::norm(c - d), cv::norm(d - a), cv::norm(c - b)});
+  const double needed = std::min(across, std::max(kMinGridFraction * across, kMinGridPx));
   std::size_t level = 0;
-  while (level + 1 < reference.levels.size() &&
-         reference.levels[level + 1].scale * std::max(w, ht) >= across)
+  while (level + 1 < reference.levels.size() && reference.levels[level + 1].scale * std::max(w, ht) >= needed)
     ++level;
   return level;
 }
