@@ -232,8 +232,8 @@ TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
 // Least-norm steps in unscaled radians gave much of the camera's rotation to the base joint
 // (the slowest): it saturated, the loop lagged the tag's tilt, and from step 101 on the
 // tag's fourth corner (not servoed) was out of the image, so the AprilTag detector lost it.
-// With the steps weighted by the square root of the velocity limits (the default) the loop
-// holds the tag past that point.
+// With the steps weighted by the velocity limits (the default) the loop holds the tag past
+// that point.
 TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
 {
   const std::vector<std::string> names = detector_names();

@@ -91,9 +91,9 @@ int run_servo(const Arguments &args)
              "none")
       .value("joint-limit-avoidance", "on|off", "null-space gradient keeping the joints away from their limits", "on")
       .value("joint-limit-gain", "RAD2_PER_S", "gain of the joint-limit avoidance gradient", "0.5")
-      .value("joint-weights", "sqrt-velocity|velocity|equal",
-             "servo step of least norm in joint steps scaled by sqrt(velocity limit), by the limit, or unscaled",
-             "sqrt-velocity")
+      .value("joint-weights", "velocity|sqrt-velocity|equal",
+             "servo step of least norm in joint steps scaled by the velocity limit, by its square root, or unscaled",
+             "velocity")
       .value("limit", "scale|clamp", "velocity limiting: scale the whole step or clamp joints one by one", "scale")
       .value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
       .value("damping", "PX_PER_RAD",

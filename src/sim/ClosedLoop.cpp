@@ -117,7 +117,7 @@ std::string prediction_name(Prediction prediction)
   throw std::logic_error("unhandled prediction");
 }
 
-std::vector<std::string> joint_weights_names() { return {"sqrt-velocity", "velocity", "equal"}; }
+std::vector<std::string> joint_weights_names() { return {"velocity", "sqrt-velocity", "equal"}; }
 
 JointWeights parse_joint_weights(const std::string &name)
 {
@@ -127,7 +127,7 @@ JointWeights parse_joint_weights(const std::string &name)
     return JointWeights::velocity;
   if (name == "equal")
     return JointWeights::equal;
-  throw std::invalid_argument("unknown joint weights '" + name + "'; valid: sqrt-velocity, velocity, equal");
+  throw std::invalid_argument("unknown joint weights '" + name + "'; valid: velocity, sqrt-velocity, equal");
 }
 
 std::vector<int> servo_point_indices(int points)

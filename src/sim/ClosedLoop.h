@@ -37,7 +37,7 @@ std::string prediction_name(Prediction prediction);
 
 enum class JointWeights { equal, sqrt_velocity, velocity };
 
-std::vector<std::string> joint_weights_names();  ///< "sqrt-velocity", "velocity", "equal"
+std::vector<std::string> joint_weights_names();  ///< "velocity", "sqrt-velocity", "equal"
 JointWeights parse_joint_weights(const std::string &name);
 
 struct ClosedLoopOptions {
@@ -53,12 +53,13 @@ struct ClosedLoopOptions {
   LimitMode limit = LimitMode::scale;
   /// How the servo step shares a motion among the joints: it minimises sum_i (dq_i / w_i)^2.
   /// equal: w_i = 1. The base joint (the slowest, 1.57 rad/s) then takes much of the camera's
-  /// rotation and saturates: on the project's medium motion the AprilTag loop lagged the tag's
-  /// tilt until its fourth corner left the image. velocity: w_i = qd_max_i / qd_min, shares
-  /// by the limits; the fast wrist joints then make large excursions and the colour loop on the
-  /// project's slow motion drifted towards the shoulder singularity (q2 = 0). sqrt_velocity
-  /// (default): w_i = sqrt(qd_max_i / qd_min), which avoids both (docs/closed_loop.md).
-  JointWeights joint_weights = JointWeights::sqrt_velocity;
+  /// rotation; on the project's medium motion it saturated and the AprilTag loop lagged the
+  /// tag's tilt until its fourth corner left the image. velocity (default): w_i = qd_max_i /
+  /// qd_min, shares by the limits; it tracks the AprilTag there, but the fast wrist joints make
+  /// large excursions and on the project's slow motion the colour loop drifts through the
+  /// shoulder singularity (q2 = 0; 33.6 px RMS instead of 4.7). sqrt_velocity: w_i =
+  /// sqrt(qd_max_i / qd_min), in between; it loses the AprilTag on the project's fast motion.
+  JointWeights joint_weights = JointWeights::velocity;
   double z = 0.5;           ///< depth the image Jacobian assumes (metres)
   /// Singular-value damping of the servo law (px/rad, see ServoLaw.h). The marker's reference
   /// points are only ~0.1 m apart, so with 3 points the smallest singular values of Z are
