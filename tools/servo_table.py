@@ -10,7 +10,7 @@ import sys
 from vservo_csv import number, read_rows  # noqa: E402
 
 HEADER = ("| marker | motion | dt [s] | tau [ms] | predict | points | max err [px] | rms err [px] | lost frames "
-          "| tracked | max qd/limit | min joint margin |")
+          "| tracked | max qd/limit | min joint margin | joint-limit avoidance |")
 
 
 def row(run_dir):
@@ -20,7 +20,8 @@ def row(run_dir):
             f"| {1e3 * number(summary['tau']):.1f} | {summary['predict']} | {summary['points']} "
             f"| {number(summary['max_err_px']):.1f} | {number(summary['rms_err_px']):.1f} | {summary['lost_frames']} "
             f"| {'yes' if summary['tracked'] == '1' else 'no'} | {number(limits['max_velocity_ratio']):.3f} "
-            f"| {100 * number(limits['min_joint_margin']):.1f} % (joint {limits['min_margin_joint']}) |")
+            f"| {100 * number(limits['min_joint_margin']):.1f} % (joint {limits['min_margin_joint']}) "
+            f"| {limits['joint_limit_avoidance']} |")
 
 
 def main():

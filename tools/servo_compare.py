@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""Markdown table comparing the delay compensations of `vservo servo` at the same dt and tau,
+per motion, with what an ideal constant-velocity predictor reaches (tools/ff_bound.py's CSV).
+
+usage: servo_compare.py COMPARE_DIR BOUND.csv
+COMPARE_DIR holds one run directory per motion and prediction, named MOTION-PREDICTION
+(e.g. fast-none, fast-ff, fast-pose), each with its summary.csv and limits.csv.
+"""
+
+import os
+import sys
+
+from vservo_csv import number, read_rows  # noqa: E402
+
+PREDICTIONS = ("none", "ff", "pose")
+
+
+def run_summary(compare_dir, motion, predict):
+    run_dir = os.path.join(compare_dir, f"{motion}-{predict}")
+    summary = read_rows(os.path.join(run_dir, "summary.csv"))[0]
+    limits = read_rows(os.path.join(run_dir, "limits.csv"))[0]
+    if summary["predict"] != predict or summary["motion"] != motion:
+        sys.exit(f"{run_dir}: summary.csv says motion {summary['motion']}, predict {summary['predict']}")
+    return summary, limits
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    compare_dir, bound_path = sys.argv[1:]
+    print("| motion | dt [s] | tau [ms] | rms none [px] | rms ff [px] | rms pose [px] | none / ff | none / pose "
+          "| ideal predictor rms [px] | ideal none / ideal predictor | lost frames | max qd/limit |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for bound in read_rows(bound_path):
+        motion = bound["motion"]
+        runs = {p: run_summary(compare_dir, motion, p) for p in PREDICTIONS}
+        rms = {p: number(runs[p][0]["rms_err_px"]) for p in PREDICTIONS}
+        lost = sum(int(runs[p][0]["lost_frames"]) for p in PREDICTIONS)
+        ratio = max(number(runs[p][1]["max_velocity_ratio"]) for p in PREDICTIONS)
+        first = runs["none"][0]
+        print(f"| {motion} | {number(first['dt']):.2f} | {1e3 * number(first['tau']):.1f} "
+              f"| {rms['none']:.1f} | {rms['ff']:.1f} | {rms['pose']:.1f} "
+              f"| {rms['none'] / rms['ff']:.2f} | {rms['none'] / rms['pose']:.2f} "
+              f"| {number(bound['ideal_cv_rms_px']):.1f} | {number(bound['ratio']):.2f} | {lost} | {ratio:.3f} |")
+
+
+if __name__ == "__main__":
+    main()
