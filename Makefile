@@ -105,19 +105,19 @@ servo-matrix: build
 	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
 	@set -e; for m in $(SERVO_MARKERS); do for f in $(MOTIONS); do for p in none ff; do \
 	  dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict $$p --out $$dir > $$dir.log 2>&1 \
-	    || { cat $$dir.log; exit 1; }; \
+	  mkdir -p $$dir; $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict $$p --out $$dir > $$dir/run.log 2>&1 \
+	    || { cat $$dir/run.log; exit 1; }; \
 	done; done; done
 	@set -e; for f in $(MOTIONS); do for p in none ff pose; do \
 	  dir=$(OUT_DIR)/servo-compare/$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p --out $$dir > $$dir.log 2>&1 \
-	    || { cat $$dir.log; exit 1; }; \
+	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p --out $$dir > $$dir/run.log 2>&1 \
+	    || { cat $$dir/run.log; exit 1; }; \
 	done; done
 	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --out $(OUT_DIR)/servo-bound.csv $(MOTIONS)
 	@set -e; mkdir -p $(OUT_DIR)/servo-jla; for f in $(FAST_MOTIONS); do for j in on off; do \
 	  dir=$(OUT_DIR)/servo-jla/$$(basename $$f .txt)-$$j; echo "servo: $$dir"; \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --joint-limit-avoidance $$j --out $$dir \
-	    > $$dir.log 2>&1 || { cat $$dir.log; exit 1; }; \
+	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --joint-limit-avoidance $$j \
+	    --out $$dir > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
 	done; done
 	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-ff/error.png docs/figures/closed_loop_$${m}_fast_ff_error.png; done
 	for p in none ff pose; do cp $(OUT_DIR)/servo-compare/fast-$$p/error.png docs/figures/closed_loop_color_fast_$${p}_error.png; done
