@@ -164,6 +164,7 @@ readme: sweep bench servo-matrix
 	cp $(OUT_DIR)/sensitivity/overview.png docs/figures/sensitivity_overview.png
 	cp $(OUT_DIR)/sensitivity/tilt_x_deg.png docs/figures/sensitivity_tilt_x_deg.png
 	$(PYTHON) tools/update_readme.py README.md
+	$(PYTHON) tools/update_readme.py docs/closed_loop.md
 	$(PYTHON) tools/update_readme.py docs/FILES.md
 
 # The report: every experiment into $(REPORT_DATA), then docs/report/*.md filled from what the run
