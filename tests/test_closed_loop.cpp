@@ -80,21 +80,25 @@ TEST(ClosedLoop, DeterministicForFixedTau)
   ClosedLoopOptions options;
   options.dt = 0.1;
   options.tau = 0.02;
-  options.predict = Prediction::feed_forward;
-  const auto first_detector = make_detector("color");
-  const auto second_detector = make_detector("color");
-  const ClosedLoopRun a = run(scene, *first_detector, motion, options);
-  const ClosedLoopRun b = run(scene, *second_detector, motion, options);
-  ASSERT_EQ(a.steps.size(), b.steps.size());
-  for (std::size_t k = 0; k < a.steps.size(); ++k) {
-    EXPECT_EQ(a.steps[k].found, b.steps[k].found);
-    EXPECT_EQ(a.steps[k].err_max_px, b.steps[k].err_max_px) << "step " << k;
-    EXPECT_EQ(a.steps[k].q, b.steps[k].q) << "step " << k;
-    EXPECT_EQ(a.steps[k].qd, b.steps[k].qd) << "step " << k;
+  for (const Prediction prediction : {Prediction::feed_forward, Prediction::pose}) {
+    options.predict = prediction;
+    const auto first_detector = make_detector("color");
+    const auto second_detector = make_detector("color");
+    const ClosedLoopRun a = run(scene, *first_detector, motion, options);
+    const ClosedLoopRun b = run(scene, *second_detector, motion, options);
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    for (std::size_t k = 0; k < a.steps.size(); ++k) {
+      EXPECT_EQ(a.steps[k].found, b.steps[k].found);
+      EXPECT_EQ(a.steps[k].err_max_px, b.steps[k].err_max_px) << prediction_name(prediction) << " step " << k;
+      EXPECT_EQ(a.steps[k].q, b.steps[k].q) << prediction_name(prediction) << " step " << k;
+      EXPECT_EQ(a.steps[k].qd, b.steps[k].qd) << prediction_name(prediction) << " step " << k;
+    }
+    // The arm did move: the run is not trivially repeatable.
+    EXPECT_GT(std::abs(a.steps.back().q[0] - a.steps.front().q[0]) +
+                  std::abs(a.steps.back().q[1] - a.steps.front().q[1]),
+              1e-3)
+        << prediction_name(prediction);
   }
-  // The arm did move: the run is not trivially repeatable.
-  EXPECT_GT(std::abs(a.steps.back().q[0] - a.steps.front().q[0]) + std::abs(a.steps.back().q[1] - a.steps.front().q[1]),
-            1e-3);
 }
 
 TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
