@@ -187,19 +187,26 @@ TEST(ClosedLoop, RejectsTauNotBelowDt)
   EXPECT_THROW(run(scene, *detector, straight_motion({0, 0, 0}, 2), options), std::invalid_argument);
 }
 
-TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
+// The colour marker translating at constant velocity (1.2 cm/step sideways, 0.6 cm/step in
+// depth), dt 0.1 s, tau 10 ms: the runs the predictions are compared on.
+ClosedLoopRun constant_velocity_run(Prediction prediction)
 {
-  if (!has_color_detector())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   Scene scene;
   const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 25);
   ClosedLoopOptions options;
   options.dt = 0.1;
   options.tau = 0.01;
+  options.predict = prediction;
   const auto detector = make_detector("color");
-  const ClosedLoopRun plain = run(scene, *detector, motion, options);
-  options.predict = Prediction::feed_forward;
-  const ClosedLoopRun ff = run(scene, *detector, motion, options);
+  return run(scene, *detector, motion, options);
+}
+
+TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
+{
+  if (!has_color_detector())
+    GTEST_SKIP() << "the colour-marker detector is not built yet";
+  const ClosedLoopRun plain = constant_velocity_run(Prediction::none);
+  const ClosedLoopRun ff = constant_velocity_run(Prediction::feed_forward);
   EXPECT_TRUE(plain.summary.tracked);
   EXPECT_TRUE(ff.summary.tracked);
   // Constant velocity: after the unavoidable first step the prediction removes most of the
@@ -212,16 +219,8 @@ TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
 {
   if (!has_color_detector())
     GTEST_SKIP() << "the colour-marker detector is not built yet";
-  Scene scene;
-  const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 25);
-  ClosedLoopOptions options;
-  options.dt = 0.1;
-  options.tau = 0.01;
-  const auto detector = make_detector("color");
-  options.predict = Prediction::feed_forward;
-  const ClosedLoopRun ff = run(scene, *detector, motion, options);
-  options.predict = Prediction::pose;
-  const ClosedLoopRun pose = run(scene, *detector, motion, options);
+  const ClosedLoopRun ff = constant_velocity_run(Prediction::feed_forward);
+  const ClosedLoopRun pose = constant_velocity_run(Prediction::pose);
   EXPECT_TRUE(pose.summary.tracked);
   EXPECT_EQ(pose.summary.predict, "pose");
   // Step 1 lags (no velocity known yet), step 2 still carries step 1's lag; from then on
