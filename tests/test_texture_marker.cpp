@@ -61,11 +61,12 @@ TextureMarkerDetector klimt_detector(const TextureMarkerParams &params = {})
 }
 
 /// Where the default settings must find the plate (the envelope measured on these views, see
-/// the README): tilts to 30 degrees from scale 0.5 up, to 45 from 0.75, to 50 from 1.
+/// the README): tilts to 30 degrees from scale 0.5 up, to 50 from 0.75, to 60 from 0.75 to
+/// 1.5 (the retry's tilted views of the artwork).
 bool inside_envelope(double scale, double tilt_deg)
 {
-  return (scale >= 0.5 && tilt_deg <= 30.0) || (scale >= 0.75 && tilt_deg <= 45.0) ||
-         (scale >= 1.0 && tilt_deg <= 50.0);
+  return (scale >= 0.5 && tilt_deg <= 30.0) || (scale >= 0.75 && tilt_deg <= 50.0) ||
+         (scale >= 0.75 && scale <= 1.5 && tilt_deg <= 60.0);
 }
 
 TEST(TextureMarker, RenderedViewsGiveThePointsThroughTheHomography)
@@ -74,7 +75,7 @@ TEST(TextureMarker, RenderedViewsGiveThePointsThroughTheHomography)
   TextureMarkerDetector detector = klimt_detector();
   int required = 0, found_outside = 0;
   std::uint64_t frame_index = 0;
-  for (const double scale : {0.3, 0.4, 0.5, 0.75, 1.0, 2.0, 3.0}) {
+  for (const double scale : {0.3, 0.4, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
     for (const double tilt : {0.0, 30.0, 45.0, 50.0, 60.0}) {
       for (const bool about_y : {false, true}) {
         // The largest plates fit the image only upright.
@@ -99,8 +100,9 @@ TEST(TextureMarker, RenderedViewsGiveThePointsThroughTheHomography)
       }
     }
   }
-  EXPECT_GE(required, 28);  // the views of the grid inside the envelope that fit the image
-  // 60 degree tilts and a few views beyond the envelope are found too (not required).
+  EXPECT_GE(required, 44);  // the views of the grid inside the envelope that fit the image
+  // A few views beyond the envelope are found too (not required): 45 degrees at scale 0.5
+  // about x, 60 at scale 2 about x.
   EXPECT_GE(found_outside, 1);
 }
 

@@ -14,6 +14,7 @@ retry_scale: 0.75
 frame_keypoints: 1000
 retry_keypoints: 3000
 reference_keypoints: 1000
+retry_tilt_directions: 4
 reference_side_px: 250.0
 ratio: 0.8
 

@@ -75,10 +75,10 @@ cv::Ptr<cv::Feature2D> make_feature_extractor(const std::string &name, int max_k
   throw std::invalid_argument("unknown keypoint type '" + name + "'; valid: orb, akaze, sift");
 }
 
-KeypointSet extract_keypoints(cv::Feature2D &extractor, const cv::Mat &grey, int max_keypoints)
+KeypointSet extract_keypoints(cv::Feature2D &extractor, const cv::Mat &grey, int max_keypoints, const cv::Mat &mask)
 {
   KeypointSet set;
-  extractor.detect(grey, set.keypoints);
+  extractor.detect(grey, set.keypoints, mask);
   if (static_cast<int>(set.keypoints.size()) > max_keypoints) {
     std::nth_element(set.keypoints.begin(), set.keypoints.begin() + max_keypoints, set.keypoints.end(),
                      [](const cv::KeyPoint &a, const cv::KeyPoint &b) { return a.response > b.response; });

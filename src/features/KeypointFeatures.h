@@ -16,12 +16,14 @@ namespace vservo {
 cv::Ptr<cv::Feature2D> make_feature_extractor(const std::string &name, int max_keypoints, int levels = 8,
                                               int fast_threshold = 20);
 
-/// Keypoints and descriptors of one image, the strongest `max_keypoints`.
+/// Keypoints and descriptors of one image, the strongest `max_keypoints`; only where `mask`
+/// (8-bit, the image's size) is non-zero when one is given.
 struct KeypointSet {
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
 };
-KeypointSet extract_keypoints(cv::Feature2D &extractor, const cv::Mat &grey, int max_keypoints);
+KeypointSet extract_keypoints(cv::Feature2D &extractor, const cv::Mat &grey, int max_keypoints,
+                              const cv::Mat &mask = cv::Mat());
 
 /// For every row of `query` its nearest row of `reference` (queryIdx, trainIdx), kept when
 /// the nearest is closer than `ratio` times the second nearest. Exhaustive search, so the

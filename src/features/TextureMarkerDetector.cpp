@@ -10,6 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "features/TiltedViews.h"
+
 namespace vservo {
 namespace {
 
@@ -28,6 +30,9 @@ constexpr int kReferenceLevels = 8;
 constexpr int kReferenceFastThreshold = 12;
 constexpr int kFrameFastThreshold = 20;
 constexpr int kRetryFastThreshold = 12;
+/// Tilt factor of the retry's simulated views of the artwork: 2, 60 degrees. ORB matches the
+/// artwork itself to about 50-55 degrees, so one tilt covers the rest of the range.
+constexpr double kRetryTilt = 2.0;
 
 /// `image` as 8-bit grey, in `buffer` unless it already is grey; empty for other types.
 cv::Mat to_grey(const cv::Mat &image, cv::Mat &buffer)
@@ -112,9 +117,9 @@ TextureMarkerDetector::TextureMarkerDetector(const cv::Mat &reference, const Tex
   if (grey.empty() || grey.cols < 32 || grey.rows < 32)
     throw std::invalid_argument("texture reference must be an 8-bit image of at least 32 x 32 pixels");
   reference_size_ = grey.size();
-  reference_keypoints_ = artwork_keypoints(grey);
-  if (reference_keypoints_.keypoints.size() < kMinReferenceKeypoints)
-    throw std::invalid_argument("texture reference has only " + std::to_string(reference_keypoints_.keypoints.size()) +
+  references_ = artwork_keypoints(grey, params_.retry_scale > 0.0 ? params_.retry_tilt_directions : 0);
+  if (references_.front().keypoints.size() < kMinReferenceKeypoints)
+    throw std::invalid_argument("texture reference has only " + std::to_string(references_.front().keypoints.size()) +
                                 " " + params_.features + " keypoints; it needs at least " +
                                 std::to_string(kMinReferenceKeypoints) + " (a picture with more texture)");
   extractor_ = make_feature_extractor(params_.features, params_.frame_keypoints, kFrameLevels, kFrameFastThreshold);
@@ -123,40 +128,48 @@ TextureMarkerDetector::TextureMarkerDetector(const cv::Mat &reference, const Tex
   plate_reference_ = make_plate_reference(grey);
 }
 
-KeypointSet TextureMarkerDetector::artwork_keypoints(const cv::Mat &grey) const
+std::vector<KeypointSet> TextureMarkerDetector::artwork_keypoints(const cv::Mat &grey, int tilt_directions) const
 {
   // Resampled to reference_side_px first: the scales at which plates are found then do not
   // depend on the artwork file's resolution (Klimt is 558 px wide, Marker3 250 px).
   const double scale = params_.reference_side_px / static_cast<double>(std::max(grey.cols, grey.rows));
   cv::Mat resampled;
   cv::resize(grey, resampled, cv::Size(), scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  KeypointSet set = extract_keypoints(
-      *make_feature_extractor(params_.features, params_.reference_keypoints, kReferenceLevels, kReferenceFastThreshold),
-      resampled, params_.reference_keypoints);
+  const cv::Ptr<cv::Feature2D> extractor =
+      make_feature_extractor(params_.features, params_.reference_keypoints, kReferenceLevels, kReferenceFastThreshold);
+  std::vector<KeypointSet> sets{extract_keypoints(*extractor, resampled, params_.reference_keypoints)};
+  for (KeypointSet &view : tilted_view_keypoints(resampled, kRetryTilt, tilt_directions, *extractor,
+                                                 params_.reference_keypoints))
+    sets.push_back(std::move(view));
   const cv::Matx33d to_artwork = resize_scaling(scale).inv();
-  for (cv::KeyPoint &k : set.keypoints) {
-    const cv::Vec3d p = to_artwork * cv::Vec3d(k.pt.x, k.pt.y, 1.0);
-    k.pt = cv::Point2f(static_cast<float>(p[0]), static_cast<float>(p[1]));
-  }
-  return set;
+  for (KeypointSet &set : sets)
+    for (cv::KeyPoint &k : set.keypoints) {
+      const cv::Vec3d p = to_artwork * cv::Vec3d(k.pt.x, k.pt.y, 1.0);
+      k.pt = cv::Point2f(static_cast<float>(p[0]), static_cast<float>(p[1]));
+    }
+  return sets;
 }
 
-std::optional<cv::Matx33d> TextureMarkerDetector::keypoint_homography(const cv::Mat &grey, double scale,
-                                                                      cv::Feature2D &extractor, int max_keypoints)
+KeypointSet TextureMarkerDetector::frame_keypoints(const cv::Mat &grey, double scale, cv::Feature2D &extractor,
+                                                   int max_keypoints)
 {
   cv::Mat search = grey;
   if (scale < 1.0) {
     cv::resize(grey, search_buffer_, cv::Size(), scale, scale, cv::INTER_AREA);
     search = search_buffer_;
   }
-  const KeypointSet frame = extract_keypoints(extractor, search, max_keypoints);
-  const std::vector<cv::DMatch> matches =
-      ratio_test_matches(frame.descriptors, reference_keypoints_.descriptors, params_.ratio);
+  return extract_keypoints(extractor, search, max_keypoints);
+}
+
+std::optional<cv::Matx33d> TextureMarkerDetector::keypoint_homography(const KeypointSet &frame, double scale,
+                                                                      const KeypointSet &reference) const
+{
+  const std::vector<cv::DMatch> matches = ratio_test_matches(frame.descriptors, reference.descriptors, params_.ratio);
   if (matches.size() < static_cast<std::size_t>(params_.min_inliers))
     return std::nullopt;
   std::vector<cv::Point2f> from, to;
   for (const cv::DMatch &m : matches) {
-    from.push_back(reference_keypoints_.keypoints[static_cast<std::size_t>(m.trainIdx)].pt);
+    from.push_back(reference.keypoints[static_cast<std::size_t>(m.trainIdx)].pt);
     to.push_back(frame.keypoints[static_cast<std::size_t>(m.queryIdx)].pt);
   }
   cv::Mat inlier_mask;
@@ -196,34 +209,44 @@ MarkerDetection TextureMarkerDetector::detect(const cv::Mat &image)
   std::vector<double> scales{params_.detection_scale};
   if (params_.retry_scale > 0.0)
     scales.push_back(params_.retry_scale);
-  const AlignmentSettings settings{params_.detect_klt_levels, params_.min_tracked_fraction};
   for (std::size_t pass = 0; pass < scales.size(); ++pass) {
     const double scale = scales[pass];
     if (std::min(grey.cols, grey.rows) * scale < params_.min_side_px)
       continue;  // no room for a marker of the smallest accepted size
     const bool retry = pass > 0;
-    const std::optional<cv::Matx33d> initial =
-        keypoint_homography(grey, scale, retry ? *retry_extractor_ : *extractor_,
-                            retry ? params_.retry_keypoints : params_.frame_keypoints);
-    if (!initial)
-      continue;
-    const std::array<cv::Point2d, 5> before = mapped(*initial, reference_size_);
-    if (!plausible_quadrilateral(before, params_.min_side_px, params_.min_angle_deg))
-      continue;
-    const std::optional<PlateAlignment> alignment = align_plate(grey, plate_reference_, *initial, settings, workspace_);
-    if (!alignment)
-      continue;
-    const std::array<cv::Point2d, 5> after = mapped(alignment->artwork_to_image, reference_size_);
-    double shift = 0.0;
-    for (int k = 0; k < 5; ++k)
-      shift = std::max(shift, cv::norm(after[k] - before[k]));
-    if (shift > params_.max_refinement_shift_px)
-      continue;
-    MarkerDetection detection = verified(grey, *alignment);
-    if (detection.found)
-      return detection;
+    const KeypointSet frame = frame_keypoints(grey, scale, retry ? *retry_extractor_ : *extractor_,
+                                              retry ? params_.retry_keypoints : params_.frame_keypoints);
+    // The first pass matches the artwork only; the retry the tilted views too, in turn.
+    const std::size_t references = retry ? references_.size() : 1;
+    for (std::size_t r = 0; r < references; ++r) {
+      MarkerDetection detection = aligned_and_verified(grey, frame, scale, references_[r]);
+      if (detection.found)
+        return detection;
+    }
   }
   return MarkerDetection::not_found();
+}
+
+MarkerDetection TextureMarkerDetector::aligned_and_verified(const cv::Mat &grey, const KeypointSet &frame, double scale,
+                                                            const KeypointSet &reference)
+{
+  const std::optional<cv::Matx33d> initial = keypoint_homography(frame, scale, reference);
+  if (!initial)
+    return MarkerDetection::not_found();
+  const std::array<cv::Point2d, 5> before = mapped(*initial, reference_size_);
+  if (!plausible_quadrilateral(before, params_.min_side_px, params_.min_angle_deg))
+    return MarkerDetection::not_found();
+  const AlignmentSettings settings{params_.detect_klt_levels, params_.min_tracked_fraction};
+  const std::optional<PlateAlignment> alignment = align_plate(grey, plate_reference_, *initial, settings, workspace_);
+  if (!alignment)
+    return MarkerDetection::not_found();
+  const std::array<cv::Point2d, 5> after = mapped(alignment->artwork_to_image, reference_size_);
+  double shift = 0.0;
+  for (int k = 0; k < 5; ++k)
+    shift = std::max(shift, cv::norm(after[k] - before[k]));
+  if (shift > params_.max_refinement_shift_px)
+    return MarkerDetection::not_found();
+  return verified(grey, *alignment);
 }
 
 MarkerDetection TextureMarkerDetector::track(const cv::Mat &image, const MarkerDetection &previous)

@@ -2,7 +2,9 @@
 // Marker 3: a textured picture (any planar artwork) found by keypoints, a RANSAC homography
 // and a dense sub-pixel alignment.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
@@ -21,8 +23,9 @@ namespace vservo {
 /// detect(): keypoints of the frame at params.detection_scale, ratio-test matches to the
 /// reference's keypoints (exhaustive, so every run gives the same answer), RANSAC
 /// homography, then the sub-pixel alignment of features/PlateAlignment.h and the checks
-/// below; when a check fails, the same once more at params.retry_scale with more keypoints;
-/// when that fails too, "not found".
+/// below; when a check fails, the same once more at params.retry_scale with more keypoints,
+/// matched to the artwork and then, in turn, to params.retry_tilt_directions views of it
+/// tilted by 60 degrees (features/TiltedViews.h); when that fails too, "not found".
 ///  - at least min_inliers RANSAC inliers and min_inlier_ratio of the matches;
 ///  - the quadrilateral of p1..p4 convex, orientation preserved (the plate is seen from the
 ///    front), sides >= min_side_px, angles within [min_angle_deg, 180 - min_angle_deg];
@@ -47,15 +50,20 @@ public:
   cv::Size reference_size() const { return reference_size_; }
 
 private:
-  KeypointSet artwork_keypoints(const cv::Mat &grey) const;
-  std::optional<cv::Matx33d> keypoint_homography(const cv::Mat &grey, double scale, cv::Feature2D &extractor,
-                                                 int max_keypoints);
+  /// The artwork's keypoints, then those of `tilt_directions` tilted views of it.
+  std::vector<KeypointSet> artwork_keypoints(const cv::Mat &grey, int tilt_directions) const;
+  KeypointSet frame_keypoints(const cv::Mat &grey, double scale, cv::Feature2D &extractor, int max_keypoints);
+  std::optional<cv::Matx33d> keypoint_homography(const KeypointSet &frame, double scale,
+                                                 const KeypointSet &reference) const;
+  MarkerDetection aligned_and_verified(const cv::Mat &grey, const KeypointSet &frame, double scale,
+                                       const KeypointSet &reference);
   MarkerDetection verified(const cv::Mat &grey, const PlateAlignment &alignment) const;
 
   TextureMarkerParams params_;
   cv::Size reference_size_;
   cv::Ptr<cv::Feature2D> extractor_, retry_extractor_;
-  KeypointSet reference_keypoints_;
+  // The artwork's keypoints (both passes), then its tilted views' (the retry only).
+  std::vector<KeypointSet> references_;
   PlateReference plate_reference_;
   // Scratch images reused between frames (see AlignmentWorkspace).
   AlignmentWorkspace workspace_;

@@ -16,6 +16,7 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("frame_keypoints", p.frame_keypoints);
   visit("retry_keypoints", p.retry_keypoints);
   visit("reference_keypoints", p.reference_keypoints);
+  visit("retry_tilt_directions", p.retry_tilt_directions);
   visit("reference_side_px", p.reference_side_px);
   visit("ratio", p.ratio);
   visit("ransac_threshold_px", p.ransac_threshold_px);
@@ -51,6 +52,7 @@ void validate(const TextureMarkerParams &p)
           "retry_scale must be 0 (no retry) or lie in (0.1, 1]");
   require(p.frame_keypoints >= 50 && p.retry_keypoints >= 50 && p.reference_keypoints >= 50,
           "frame_keypoints, retry_keypoints and reference_keypoints must be >= 50");
+  require(p.retry_tilt_directions >= 0 && p.retry_tilt_directions <= 16, "retry_tilt_directions must be 0..16");
   require(p.reference_side_px >= 64.0 && p.reference_side_px <= 2000.0, "reference_side_px must lie in [64, 2000]");
   require(p.ratio > 0.0 && p.ratio < 1.0, "ratio must lie in (0, 1)");
   require(p.ransac_threshold_px > 0.0, "ransac_threshold_px must be > 0");

@@ -30,6 +30,11 @@ struct TextureMarkerParams {
   int frame_keypoints = 1000;
   int retry_keypoints = 3000;
   int reference_keypoints = 1000;
+  /// The retry also matches the frame to views of the artwork tilted by 60 degrees (ASIFT's
+  /// idea: ORB is not affine-invariant, and fails beyond about 50 degrees), this many tilt
+  /// directions 180 / n degrees apart. 0: the artwork only. Costs construction time and,
+  /// on frames where the retry fails, one matching per view.
+  int retry_tilt_directions = 4;
   /// The artwork is resampled to this many pixels along its longer side before its keypoints
   /// are extracted (its own resolution still serves the sub-pixel alignment). With the other
   /// defaults, plates from 0.5x to 3x this size (frame pixels) are found, from 0.35x with
