@@ -15,15 +15,14 @@ import csv
 import os
 import sys
 
-from vservo_csv import number, read_rows
+from vservo_csv import number, read_rows, servo_run
 
 SUMMARY = ["marker", "motion", "dt", "tau", "predict", "points", "max_err_px", "rms_err_px", "lost_frames", "tracked"]
 LIMITS = ["joint_limit_avoidance", "min_joint_margin", "min_margin_joint", "max_velocity_ratio", "mean_detect_ms"]
 
 
 def run_row(run_dir):
-    summary = read_rows(os.path.join(run_dir, "summary.csv"))[0]
-    limits = read_rows(os.path.join(run_dir, "limits.csv"))[0]
+    summary, limits = servo_run(run_dir)
     row = {"run": os.path.basename(os.path.normpath(run_dir))}
     row.update({k: summary[k] for k in SUMMARY})
     row.update({k: limits[k] for k in LIMITS})

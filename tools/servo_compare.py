@@ -10,15 +10,14 @@ COMPARE_DIR holds one run directory per motion and prediction, named MOTION-PRED
 import os
 import sys
 
-from vservo_csv import number, read_rows  # noqa: E402
+from vservo_csv import number, read_rows, servo_run  # noqa: E402
 
 PREDICTIONS = ("none", "ff", "pose")
 
 
 def run_summary(compare_dir, motion, predict):
     run_dir = os.path.join(compare_dir, f"{motion}-{predict}")
-    summary = read_rows(os.path.join(run_dir, "summary.csv"))[0]
-    limits = read_rows(os.path.join(run_dir, "limits.csv"))[0]
+    summary, limits = servo_run(run_dir)
     if summary["predict"] != predict or summary["motion"] != motion:
         sys.exit(f"{run_dir}: summary.csv says motion {summary['motion']}, predict {summary['predict']}")
     return summary, limits

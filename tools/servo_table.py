@@ -4,18 +4,16 @@
 usage: servo_table.py RUN_DIR [RUN_DIR ...]
 """
 
-import os
 import sys
 
-from vservo_csv import number, read_rows  # noqa: E402
+from vservo_csv import number, servo_run  # noqa: E402
 
 HEADER = ("| marker | motion | dt [s] | tau [ms] | predict | points | max err [px] | rms err [px] | lost frames "
           "| tracked | max qd/limit | min joint margin | joint-limit avoidance |")
 
 
 def row(run_dir):
-    summary = read_rows(os.path.join(run_dir, "summary.csv"))[0]
-    limits = read_rows(os.path.join(run_dir, "limits.csv"))[0]
+    summary, limits = servo_run(run_dir)
     return (f"| {summary['marker']} | {summary['motion']} | {number(summary['dt']):.2f} "
             f"| {1e3 * number(summary['tau']):.1f} | {summary['predict']} | {summary['points']} "
             f"| {number(summary['max_err_px']):.1f} | {number(summary['rms_err_px']):.1f} | {summary['lost_frames']} "

@@ -2,6 +2,7 @@
 
 import csv
 import math
+import os
 
 
 def read_rows(path):
@@ -17,3 +18,9 @@ def number(text):
 
 def column(rows, name):
     return [number(r[name]) for r in rows]
+
+
+def servo_run(run_dir):
+    """The one-row summary.csv and limits.csv of a `vservo servo` run directory, as dicts."""
+    return (read_rows(os.path.join(run_dir, "summary.csv"))[0],
+            read_rows(os.path.join(run_dir, "limits.csv"))[0])
