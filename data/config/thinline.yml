@@ -27,6 +27,7 @@ edge_search: 4.0
 final_edge_search: 1.5
 edge_search_width_share: 0.25
 profile_spacing: 2.0
+max_profiles: 64
 min_edge_gradient: 4.0
 min_profile_fraction: 0.4
 max_refinement_shift: 16.0

@@ -51,10 +51,10 @@ LineGridDetector::LineGridDetector(LineGridMarker marker, LineGridParams params)
       throw std::invalid_argument("marker '" + marker_.name + "' has a wide reference stripe: wide_search_level must be > 0");
 }
 
-std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &grey, const GreySampler &sampler) const
+std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &grey, const GreySampler &sampler)
 {
   const std::array<cv::Point2d, 4> artwork = marker_.reference_points();
-  const std::vector<StripeCandidate> candidates = find_stripe_candidates(grey, params_);
+  const std::vector<StripeCandidate> candidates = find_stripe_candidates(grey, params_, search_buffers_);
   std::vector<std::pair<double, cv::Matx33d>> passed;
   int wide_sides = 0;
   for (int k = 0; k < 4; ++k)
@@ -147,8 +147,10 @@ MarkerDetection LineGridDetector::detect(const cv::Mat &image)
   if (image.empty() || (image.type() != CV_8UC1 && image.type() != CV_8UC3) || image.cols < 2 || image.rows < 2)
     return MarkerDetection::not_found();
   cv::Mat grey = image;
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  if (image.channels() == 3) {
+    cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
+    grey = grey_;
+  }
   const GreySampler sampler(grey);
   for (const cv::Matx33d &coarse : coarse_homographies(grey, sampler))
     if (const std::optional<cv::Matx33d> H = verified_refinement(sampler, coarse))

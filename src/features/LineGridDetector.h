@@ -14,6 +14,7 @@
 #include "features/LineGridMarker.h"
 #include "features/LineGridParams.h"
 #include "features/MarkerDetector.h"
+#include "features/StripeCandidates.h"
 
 namespace vservo {
 
@@ -32,7 +33,7 @@ public:
 
 private:
   /// The coarse hypotheses that pass the appearance test, best first (at most a few).
-  std::vector<cv::Matx33d> coarse_homographies(const cv::Mat &grey, const GreySampler &sampler) const;
+  std::vector<cv::Matx33d> coarse_homographies(const cv::Mat &grey, const GreySampler &sampler);
   /// The refined homography when refinement succeeds and the result passes the appearance test.
   std::optional<cv::Matx33d> verified_refinement(const GreySampler &sampler, const cv::Matx33d &coarse) const;
   MarkerDetection detection_from(const cv::Matx33d &H) const;
@@ -46,6 +47,9 @@ private:
 
   LineGridMarker marker_;
   LineGridParams params_;
+  // Per-frame images kept for the next frame (their allocation is not free).
+  cv::Mat grey_;
+  StripeSearchBuffers search_buffers_;
 };
 
 }  // namespace vservo

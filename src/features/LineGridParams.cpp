@@ -35,6 +35,7 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("final_edge_search", p.final_edge_search);
   visit("edge_search_width_share", p.edge_search_width_share);
   visit("profile_spacing", p.profile_spacing);
+  visit("max_profiles", p.max_profiles);
   visit("min_edge_gradient", p.min_edge_gradient);
   visit("min_profile_fraction", p.min_profile_fraction);
   visit("max_refinement_shift", p.max_refinement_shift);
@@ -81,6 +82,7 @@ void validate(const LineGridParams &p)
   require(p.edge_search_width_share >= 0.0 && p.edge_search_width_share <= 1.0,
           "edge_search_width_share must lie in [0, 1]");
   require(p.profile_spacing >= 0.25, "profile_spacing must be >= 0.25");
+  require(p.max_profiles >= 4, "max_profiles must be >= 4");
   require(p.min_edge_gradient > 0.0, "min_edge_gradient must be > 0");
   require(p.min_profile_fraction > 0.0 && p.min_profile_fraction <= 1.0, "min_profile_fraction must lie in (0, 1]");
   require(p.max_refinement_shift > 0.0, "max_refinement_shift must be > 0");

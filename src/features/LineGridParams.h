@@ -51,8 +51,11 @@ struct LineGridParams {
   /// The first pass adds this fraction of the stripe's predicted width to edge_search: the coarse
   /// centre of a wide bar is less certain than a thin line's.
   double edge_search_width_share = 0.25;
-  /// Spacing of the edge profiles along a line (image px).
+  /// Spacing of the edge profiles along a line (image px), widened where a line would get more
+  /// than max_profiles: a large view then costs no more than a 300 px one, and the fit of that
+  /// many profiles is already far below a tenth of a pixel.
   double profile_spacing = 2.0;
+  int max_profiles = 64;
   /// Weakest accepted edge (grey levels per pixel of the profile's derivative).
   double min_edge_gradient = 4.0;
   /// A line fit needs at least this fraction of its profiles to find both edges.

@@ -7,6 +7,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "features/WeightedScatter.h"
+
 namespace vservo {
 namespace {
 
@@ -23,33 +25,30 @@ constexpr double kContrastSpacing = 8.0;
 constexpr int kSettleRounds = 4;
 
 
-struct SearchImages {
-  cv::Mat blackhat;  ///< CV_8U, closing minus image: how much darker than its surroundings
-  cv::Mat mask;      ///< CV_8U, 255 where the black-hat exceeds the threshold
-  cv::Mat support;   ///< the mask dilated by one pixel: what a line's support is walked on
-};
-
-cv::Mat downsampled(const cv::Mat &grey, int level)
+// Level `level` of the frame's halving pyramid (0: the frame itself), built on demand: the
+// wide search's level continues from the thin search's. Each halving first drops an odd last
+// row or column, so that search pixel (i, j) covers exactly full pixels [s*i, s*i + s), s = 2^level.
+const cv::Mat &pyramid_level(const cv::Mat &grey, int level, StripeSearchBuffers &buffers)
 {
-  const int scale = 1 << level;
-  // Whole search pixels only, so that search pixel (i, j) covers exactly full pixels
-  // [scale*i, scale*i + scale).
-  cv::Mat small = grey(cv::Rect(0, 0, grey.cols - grey.cols % scale, grey.rows - grey.rows % scale));
-  // Halving with bilinear interpolation samples midway between two pixels: an exact 2 x 2
-  // average, like INTER_AREA, at a third of its cost.
-  for (int k = 0; k < level; ++k)
-    cv::resize(small, small, cv::Size(small.cols / 2, small.rows / 2), 0.0, 0.0, cv::INTER_LINEAR);
-  return small;
+  if (static_cast<int>(buffers.pyramid.size()) < level)
+    buffers.pyramid.resize(level);
+  for (int k = buffers.pyramid_levels; k < level; ++k) {
+    const cv::Mat &finer = k == 0 ? grey : buffers.pyramid[k - 1];
+    const cv::Mat even = finer(cv::Rect(0, 0, finer.cols & ~1, finer.rows & ~1));
+    // Halving with bilinear interpolation samples midway between two pixels: an exact 2 x 2
+    // average, like INTER_AREA, at a third of its cost.
+    cv::resize(even, buffers.pyramid[k], cv::Size(even.cols / 2, even.rows / 2), 0.0, 0.0, cv::INTER_LINEAR);
+  }
+  buffers.pyramid_levels = std::max(buffers.pyramid_levels, level);
+  return level == 0 ? grey : buffers.pyramid[level - 1];
 }
 
-SearchImages search_images(const cv::Mat &small, int kernel_size, double threshold)
+void search_images(const cv::Mat &small, int kernel_size, double threshold, StripeSearchBuffers::Level &images)
 {
-  SearchImages out;
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kernel_size, kernel_size));
-  cv::morphologyEx(small, out.blackhat, cv::MORPH_BLACKHAT, kernel);
-  cv::threshold(out.blackhat, out.mask, threshold, 255, cv::THRESH_BINARY);
-  cv::dilate(out.mask, out.support, cv::Mat());
-  return out;
+  cv::morphologyEx(small, images.blackhat, cv::MORPH_BLACKHAT, kernel);
+  cv::threshold(images.blackhat, images.mask, threshold, 255, cv::THRESH_BINARY);
+  cv::dilate(images.mask, images.support, cv::Mat());
 }
 
 struct HoughPeak {
@@ -61,7 +60,7 @@ struct HoughPeak {
 // A Hough transform in which every mask pixel votes only near the normal direction of its
 // structure tensor (black-hat gradients summed over a 5 x 5 window): a few bins instead of
 // all 180, which keeps it fast on cluttered frames.
-cv::Mat oriented_votes(const SearchImages &images, int &rho_max)
+const cv::Mat &oriented_votes(StripeSearchBuffers::Level &images, int &rho_max)
 {
   rho_max = static_cast<int>(std::ceil(std::hypot(images.mask.cols, images.mask.rows)));
   std::vector<float> cosines(kAngleBins), sines(kAngleBins);
@@ -69,14 +68,22 @@ cv::Mat oriented_votes(const SearchImages &images, int &rho_max)
     cosines[b] = static_cast<float>(std::cos(b * CV_PI / kAngleBins));
     sines[b] = static_cast<float>(std::sin(b * CV_PI / kAngleBins));
   }
-  cv::Mat gx, gy;
-  cv::Sobel(images.blackhat, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(images.blackhat, gy, CV_32F, 0, 1, 3);
-  cv::Mat jxx = gx.mul(gx), jxy = gx.mul(gy), jyy = gy.mul(gy);
-  const cv::Size window(2 * kTensorRadius + 1, 2 * kTensorRadius + 1);
-  for (cv::Mat *j : {&jxx, &jxy, &jyy})
-    cv::boxFilter(*j, *j, -1, window, cv::Point(-1, -1), false);
-  cv::Mat votes = cv::Mat::zeros(kAngleBins, 2 * rho_max + 1, CV_32S);
+  cv::Sobel(images.blackhat, images.gx, CV_32F, 1, 0, 3);
+  cv::Sobel(images.blackhat, images.gy, CV_32F, 0, 1, 3);
+  // The window sums as a separable filter: boxFilter sums 32-bit floats in doubles, three
+  // times slower.
+  const cv::Mat ones = cv::Mat::ones(2 * kTensorRadius + 1, 1, CV_32F);
+  const auto window_sum = [&](const cv::Mat &a, const cv::Mat &b, cv::Mat &sum) {
+    cv::multiply(a, b, images.product);
+    cv::sepFilter2D(images.product, sum, CV_32F, ones, ones);
+  };
+  window_sum(images.gx, images.gx, images.jxx);
+  window_sum(images.gx, images.gy, images.jxy);
+  window_sum(images.gy, images.gy, images.jyy);
+  const cv::Mat &jxx = images.jxx, &jxy = images.jxy, &jyy = images.jyy;
+  cv::Mat &votes = images.votes;
+  votes.create(kAngleBins, 2 * rho_max + 1, CV_32S);
+  std::fill_n(votes.ptr<int>(), votes.total(), 0);  // create() gives a continuous matrix
   for (int y = 0; y < images.mask.rows; ++y) {
     const uchar *m = images.mask.ptr<uchar>(y);
     const float *xx = jxx.ptr<float>(y), *xy = jxy.ptr<float>(y), *yy = jyy.ptr<float>(y);
@@ -242,7 +249,7 @@ void fit_to_band(const cv::Mat &blackhat, double threshold, StripeCandidate &lin
 {
   const cv::Point2d normal(-line.direction.y, line.direction.x);
   const double half = 0.5 * line.width + 1.0;
-  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+  WeightedScatter scatter;
   for (double t = line.begin; t <= line.end; t += 2.0)
     for (double u = -half; u <= half; u += 1.0) {
       const cv::Point2d p = line.at(t) + u * normal;
@@ -250,21 +257,13 @@ void fit_to_band(const cv::Mat &blackhat, double threshold, StripeCandidate &lin
       if (x < 0 || y < 0 || x >= blackhat.cols || y >= blackhat.rows)
         continue;
       const double w = blackhat.ptr<uchar>(y)[x] - threshold;
-      if (w <= 0.0)
-        continue;
-      sw += w;
-      sx += w * x;
-      sy += w * y;
-      sxx += w * x * x;
-      sxy += w * x * y;
-      syy += w * y * y;
+      if (w > 0.0)
+        scatter.add(x, y, w);
     }
-  if (sw <= 0.0)
+  if (scatter.empty())
     return;
-  const cv::Point2d mean(sx / sw, sy / sw);
-  const double cxx = sxx / sw - mean.x * mean.x, cxy = sxy / sw - mean.x * mean.y, cyy = syy / sw - mean.y * mean.y;
-  const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);  // the principal axis
-  cv::Point2d direction(std::cos(angle), std::sin(angle));
+  const cv::Point2d mean = scatter.mean();
+  cv::Point2d direction = scatter.axis();
   if (direction.dot(line.direction) < 0.0)
     direction = -direction;
   // Keep the support's ends where they were along the new line.
@@ -375,17 +374,18 @@ bool settle(const cv::Mat &grey, const cv::Mat &blackhat, double scale, const Li
 
 // The stripes of one pyramid level, in full-resolution pixels.
 std::vector<StripeCandidate> stripes_at_level(const cv::Mat &grey, int level, int kernel, bool wide,
-                                              std::size_t max_peaks, const LineGridParams &params)
+                                              std::size_t max_peaks, const LineGridParams &params,
+                                              StripeSearchBuffers &buffers)
 {
   // Too small an image has no room for a stripe at this level (and would downsample to nothing).
   if ((grey.cols >> level) <= kernel || (grey.rows >> level) <= kernel)
     return {};
-  const cv::Mat small = downsampled(grey, level);
-  const SearchImages images = search_images(small, kernel, params.blackhat_threshold);
+  StripeSearchBuffers::Level &images = wide ? buffers.wide : buffers.thin;
+  search_images(pyramid_level(grey, level, buffers), kernel, params.blackhat_threshold, images);
   const double scale = 1 << level;
   const double min_length = params.min_line_length / scale, max_gap = params.max_line_gap / scale;
   int rho_max = 0;
-  const cv::Mat votes = oriented_votes(images, rho_max);
+  const cv::Mat &votes = oriented_votes(images, rho_max);
 
   std::vector<StripeCandidate> found;
   for (const HoughPeak &peak : hough_peaks(votes, rho_max, static_cast<int>(0.5 * min_length), max_peaks)) {
@@ -423,9 +423,11 @@ bool duplicate_of(const StripeCandidate &kept, const StripeCandidate &other)
 
 }  // namespace
 
-std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params)
+std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
+                                                    StripeSearchBuffers &buffers)
 {
   CV_Assert(grey.type() == CV_8UC1);
+  buffers.pyramid_levels = 0;  // a new frame
   std::vector<StripeCandidate> stripes;
   // Strongest first: length times contrast, so that a long band of background between two
   // objects ranks below the marker's black-on-white stripes.
@@ -445,11 +447,12 @@ std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const L
         stripes.push_back(candidate);
     }
   };
-  add_strongest(stripes_at_level(grey, params.search_level, params.blackhat_kernel, false, 2 * params.max_lines, params),
+  add_strongest(stripes_at_level(grey, params.search_level, params.blackhat_kernel, false, 2 * params.max_lines, params,
+                                 buffers),
               params.max_lines);
   if (params.wide_search_level > 0)
     add_strongest(stripes_at_level(grey, params.wide_search_level, params.wide_blackhat_kernel, true,
-                                 3 * params.max_wide_lines, params),
+                                 3 * params.max_wide_lines, params, buffers),
                 params.max_wide_lines);
   return stripes;
 }

@@ -24,6 +24,22 @@ struct StripeCandidate {
   double length() const { return end - begin; }
 };
 
+/// The coarse search's images, kept from frame to frame. Allocated anew for every frame they
+/// cost page faults, as much as 10 ms per frame instead of 2 depending on the state of the
+/// process's heap. One set per detector (not shared across threads).
+struct StripeSearchBuffers {
+  struct Level {
+    cv::Mat blackhat;  ///< CV_8U, closing minus image: how much darker than its surroundings
+    cv::Mat mask;      ///< CV_8U, 255 where the black-hat exceeds the threshold
+    cv::Mat support;   ///< the mask dilated by one pixel: what a line's support is walked on
+    cv::Mat gx, gy, product, jxx, jxy, jyy;  ///< CV_32F, the structure tensor
+    cv::Mat votes;     ///< CV_32S, the oriented Hough accumulator
+  };
+  std::vector<cv::Mat> pyramid;  ///< pyramid[k]: the frame halved k + 1 times
+  int pyramid_levels = 0;        ///< how many entries of `pyramid` belong to the current frame
+  Level thin, wide;              ///< the thin- and wide-stripe searches
+};
+
 /// Black-hat (dark structures narrower than the kernel) -> threshold -> a Hough transform in
 /// which each pixel votes only near its own structure-tensor orientation (a few bins instead of
 /// all 180: that is what keeps it well under a millisecond on cluttered frames) -> peaks ->
@@ -34,6 +50,7 @@ struct StripeCandidate {
 /// params.max_lines thin stripes (strongest by length times contrast) and, when the wide
 /// search is on, params.max_wide_lines wide ones that duplicate no other wide one.
 /// `grey` is CV_8UC1.
-std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params);
+std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
+                                                    StripeSearchBuffers &buffers);
 
 }  // namespace vservo

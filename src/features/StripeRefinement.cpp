@@ -4,9 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
-
 #include "features/LineGridGeometry.h"
+#include "features/WeightedScatter.h"
 
 namespace vservo {
 namespace {
@@ -105,10 +104,55 @@ std::optional<double> cut_centre(const GreySampler &image, const StripeSection &
   return u_left + width * (-s.left) / expected;
 }
 
-ImageLine to_image_line(const cv::Vec4f &fit)
+ImageLine line_through(const cv::Point2d &point, const cv::Point2d &direction)
 {
-  const double a = -fit[1], b = fit[0];
-  return ImageLine(a, b, -(a * fit[2] + b * fit[3]));
+  const double a = -direction.y, b = direction.x;
+  return ImageLine(a, b, -(a * point.x + b * point.y));
+}
+
+// Weighted least-squares line (weights empty: all 1); nullopt when no weight is positive.
+std::optional<ImageLine> weighted_fit(const std::vector<cv::Point2f> &points, const std::vector<double> &weights)
+{
+  WeightedScatter scatter;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    scatter.add(points[i].x, points[i].y, weights.empty() ? 1.0 : weights[i]);
+  if (scatter.empty())
+    return std::nullopt;
+  return line_through(scatter.mean(), scatter.axis());
+}
+
+// The Huber M-estimate of the line (residuals beyond kHuberScale px weigh c / |r|), by
+// iteratively reweighted least squares. The Huber loss is convex, so the iteration from the
+// least-squares line needs no restarts; cv::fitLine's DIST_HUBER took 40-80 us per stripe here,
+// this takes a few.
+std::optional<ImageLine> huber_fit(const std::vector<cv::Point2f> &points)
+{
+  constexpr double kHuberScale = 1.345;  // px, cv::fitLine's default for DIST_HUBER
+  constexpr int kMaxIterations = 30;
+  constexpr double kSettled = 1e-4;  // px change of every residual
+  std::optional<ImageLine> line = weighted_fit(points, {});
+  std::vector<double> weights(points.size());
+  for (int iteration = 0; line && iteration < kMaxIterations; ++iteration) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double r = std::abs((*line)[0] * points[i].x + (*line)[1] * points[i].y + (*line)[2]);
+      weights[i] = r <= kHuberScale ? 1.0 : kHuberScale / r;
+    }
+    std::optional<ImageLine> next = weighted_fit(points, weights);
+    if (!next)
+      return line;
+    if ((*next)[0] * (*line)[0] + (*next)[1] * (*line)[1] < 0.0)
+      *next = -*next;  // the same orientation, so that residuals compare
+    double change = 0.0;
+    for (const cv::Point2f &p : points) {
+      const double before = (*line)[0] * p.x + (*line)[1] * p.y + (*line)[2];
+      const double after = (*next)[0] * p.x + (*next)[1] * p.y + (*next)[2];
+      change = std::max(change, std::abs(after - before));
+    }
+    line = next;
+    if (change < kSettled)
+      break;
+  }
+  return line;
 }
 
 // The points within four robust standard deviations (at least 0.3 px) of the line.
@@ -140,7 +184,8 @@ std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridM
   end = std::min(end + kBeyondCorners, marker.line_end - kBorderClearance);
   const double image_length = cv::norm(apply_homography(H, stripe_point(stripe, 0.0, end)) -
                                        apply_homography(H, stripe_point(stripe, 0.0, begin)));
-  const int cuts = std::max(2, static_cast<int>(image_length / spacing));
+  // cuts + 1 profiles, at most params.max_profiles.
+  const int cuts = std::clamp(static_cast<int>(image_length / spacing), 2, params.max_profiles - 1);
 
   std::vector<cv::Point2f> midpoints;
   std::vector<double> scratch;
@@ -164,13 +209,13 @@ std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridM
 
   // Huber fit, then a least-squares fit to the cuts near it (a crossing cable or a glare spot
   // moves single midpoints far off).
-  cv::Vec4f fit;
-  cv::fitLine(midpoints, fit, cv::DIST_HUBER, 0.0, 0.01, 0.01);
-  const std::vector<cv::Point2f> inliers = near_line(midpoints, to_image_line(fit));
+  const std::optional<ImageLine> robust = huber_fit(midpoints);
+  if (!robust)
+    return std::nullopt;
+  const std::vector<cv::Point2f> inliers = near_line(midpoints, *robust);
   if (inliers.size() < 4)
     return std::nullopt;
-  cv::fitLine(inliers, fit, cv::DIST_L2, 0.0, 0.01, 0.01);
-  return to_image_line(fit);
+  return weighted_fit(inliers, {});
 }
 
 std::optional<cv::Point2d> intersect(const ImageLine &a, const ImageLine &b)
