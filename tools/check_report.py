@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Checks a generated report: no placeholder left unfilled, every referenced figure present.
 
-usage: check_report.py REPORT.md
 Exit status 0 when the report is complete; otherwise one line per problem (line number and
 what is wrong) and exit status 1.
 """
 
+import argparse
 import os
 import re
 import sys
@@ -27,14 +27,15 @@ def problems(path):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    found = problems(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("report", metavar="REPORT.md", help="the generated report")
+    args = parser.parse_args()
+    found = problems(args.report)
     for problem in found:
         print(problem, file=sys.stderr)
     if found:
         sys.exit(1)
-    print(f"check_report: {sys.argv[1]}: every placeholder filled, every figure present")
+    print(f"check_report: {args.report}: every placeholder filled, every figure present")
 
 
 if __name__ == "__main__":

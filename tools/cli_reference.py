@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Markdown reference of the vservo command line, from the binary's own --help texts.
 
-usage: cli_reference.py VSERVO_BINARY
 """
 
+import argparse
 import subprocess
 import sys
 
@@ -16,9 +16,9 @@ def help_text(binary, *args):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    binary = sys.argv[1]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("binary", metavar="VSERVO_BINARY", help="the vservo executable")
+    binary = parser.parse_args().binary
     overview = help_text(binary)
     commands = []
     listing = False

@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """One CSV of several `vservo servo` runs: each run directory's summary.csv and limits.csv.
 
-usage: collect_runs.py [--compare] OUT.csv RUN_DIR [RUN_DIR ...]
 Columns: run,marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,
 joint_limit_avoidance,min_joint_margin,min_margin_joint,max_velocity_ratio,mean_detect_ms,
 max_det_err_px (the detector's largest point error over the run's steps.csv, frames found).
@@ -11,6 +10,7 @@ and tau run with --predict none and with another prediction, one row per predict
 errors, their ratio none/prediction and the larger velocity ratio of the two runs.
 """
 
+import argparse
 import csv
 import os
 import sys
@@ -57,14 +57,13 @@ def write(path, rows, fields):
 
 
 def main():
-    args = sys.argv[1:]
-    compare = bool(args) and args[0] == "--compare"
-    if compare:
-        args = args[1:]
-    if len(args) < 2:
-        sys.exit(__doc__)
-    out, run_dirs = args[0], args[1:]
-    rows = [run_row(d) for d in run_dirs]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--compare", action="store_true", help="also write the none/prediction comparison")
+    parser.add_argument("out", metavar="OUT.csv", help="CSV to write")
+    parser.add_argument("run_dirs", nargs="+", metavar="RUN_DIR", help="output directories of `vservo servo`")
+    args = parser.parse_args()
+    compare, out = args.compare, args.out
+    rows = [run_row(d) for d in args.run_dirs]
     write(out, rows, ["run"] + SUMMARY + LIMITS + ["max_det_err_px"])
     if compare:
         pairs = list(comparisons(rows))

@@ -5,9 +5,9 @@ header comment (C++) or docstring (Python) gives; files without one are listed a
 usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current directory)
 """
 
+import argparse
 import os
 import subprocess
-import sys
 
 FOLDERS = [
     ("src/features", "marker detectors: image in, ordered reference points out"),
@@ -21,7 +21,6 @@ FOLDERS = [
     ("tools", "plotting and report scripts (run with /usr/bin/python3)"),
     ("cmake", "build options and dependency lookup"),
 ]
-
 
 def description(path):
     try:
@@ -56,7 +55,10 @@ def tracked_files(root):
 
 
 def main():
-    root = sys.argv[1] if len(sys.argv) > 1 else "."
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("root", nargs="?", default=".", metavar="ROOT",
+                        help="the repository (default: the current directory)")
+    root = parser.parse_args().root
     files = tracked_files(root)
     for folder, summary in FOLDERS:
         members = sorted(f for f in files if os.path.dirname(f) == folder)

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """CSV of a GoogleTest run from its JSON output (--gtest_output=json:FILE).
 
-usage: gtest_table.py RESULTS.json OUT.csv
 Columns: suite,test,result,time_ms (result: passed, failed or skipped). Exits 1 when a test
 failed, after writing the file, so a broken check never reaches the report silently.
 """
 
+import argparse
 import csv
 import json
 import sys
@@ -20,15 +20,17 @@ def result_of(test):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    with open(sys.argv[1]) as f:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("results", metavar="RESULTS.json", help="GoogleTest JSON output")
+    parser.add_argument("out", metavar="OUT.csv", help="CSV to write")
+    args = parser.parse_args()
+    with open(args.results) as f:
         results = json.load(f)
     rows = []
     for suite in results["testsuites"]:
         for test in suite["testsuite"]:
             rows.append([suite["name"], test["name"], result_of(test), float(test["time"].rstrip("s")) * 1e3])
-    with open(sys.argv[2], "w", newline="") as f:
+    with open(args.out, "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["suite", "test", "result", "time_ms"])
         writer.writerows(rows)

@@ -1,13 +1,12 @@
 #!/usr/bin/env python3
 """Plots of one `vservo eval` run: point error and runtime per frame.
 
-usage: plot_eval.py PER_FRAME.csv OUT_DIR TOLERANCE_PX
 writes OUT_DIR/errors.png (e1..e4 per frame, log scale, tolerance line; frames without an
 error value marked at the bottom) and OUT_DIR/runtime.png (detection time per frame).
 """
 
+import argparse
 import os
-import sys
 
 import matplotlib
 
@@ -18,11 +17,14 @@ from vservo_csv import column, number, read_rows  # noqa: E402
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    rows = read_rows(sys.argv[1])
-    out_dir = sys.argv[2]
-    tolerance = float(sys.argv[3])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("per_frame", metavar="PER_FRAME.csv", help="per_frame.csv of `vservo eval`")
+    parser.add_argument("out_dir", metavar="OUT_DIR", help="folder for the figures")
+    parser.add_argument("tolerance", type=float, metavar="TOLERANCE_PX", help="success tolerance, px")
+    args = parser.parse_args()
+    rows = read_rows(args.per_frame)
+    out_dir = args.out_dir
+    tolerance = args.tolerance
     index = list(range(len(rows)))
 
     fig, ax = plt.subplots(figsize=(9, 3.8))

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """One figure of the per-frame point errors of every evaluated sequence.
 
-usage: plot_frame_errors.py DETECTION_DIR OUT.png
 DETECTION_DIR holds one folder per sequence with its per_frame.csv (as vservo eval and
 vservo_bench --csv write it). One panel per sequence: the largest point error of each trusted
 frame found (log scale), trusted frames not found marked at the bottom in red, untrusted
 frames left out.
 """
 
+import argparse
 import math
 import os
 import sys
@@ -21,9 +21,11 @@ from vservo_csv import number, read_rows  # noqa: E402
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    root, out = sys.argv[1:]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("root", metavar="EVAL_ROOT", help="folder of evaluated sequences")
+    parser.add_argument("out", metavar="OUT.png", help="figure to write")
+    args = parser.parse_args()
+    root, out = args.root, args.out
     names = sorted(n for n in os.listdir(root) if os.path.isfile(os.path.join(root, n, "per_frame.csv")))
     if not names:
         sys.exit(f"plot_frame_errors: no <sequence>/per_frame.csv in {root}")

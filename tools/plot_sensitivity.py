@@ -7,9 +7,9 @@ value, one line per marker; the 90 % line marks "stops working") and OUT_DIR/ove
 (the success rates of all factors on one page).
 """
 
+import argparse
 import math
 import os
-import sys
 from collections import OrderedDict
 
 import matplotlib
@@ -21,7 +21,6 @@ from vservo_csv import number, read_rows  # noqa: E402
 
 MARKER_COLOURS = {"color": "tab:red", "thinline": "tab:blue", "thickline": "tab:purple",
                   "texture": "tab:orange", "apriltag": "black"}
-
 
 def by_factor(rows):
     """{factor: {marker: [(value, row), ...] sorted by value}} in the CSV's order."""
@@ -67,10 +66,12 @@ def factor_figure(factor, markers, path):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    factors = by_factor(read_rows(sys.argv[1]))
-    out_dir = sys.argv[2]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("results", metavar="RESULTS.csv", help="the CSV `vservo sensitivity` wrote")
+    parser.add_argument("out_dir", metavar="OUT_DIR", help="folder for the figures")
+    args = parser.parse_args()
+    factors = by_factor(read_rows(args.results))
+    out_dir = args.out_dir
     for factor, markers in factors.items():
         factor_figure(factor, markers, os.path.join(out_dir, f"{factor}.png"))
     columns = 4

@@ -2,12 +2,11 @@
 """Plots of one `vservo servo` run: tracking error, joints scaled to their limits and joint
 velocities scaled to their limits, against time.
 
-usage: plot_servo.py STEPS.csv JOINT_LIMITS.csv OUT_DIR
 writes OUT_DIR/error.png, OUT_DIR/joints.png, OUT_DIR/velocities.png
 """
 
+import argparse
 import os
-import sys
 
 import matplotlib
 
@@ -52,11 +51,14 @@ def plot_scaled(rows, t, limits, prefix, limit_of, ylabel, title, path):
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    rows = read_rows(sys.argv[1])
-    limits = read_rows(sys.argv[2])
-    out_dir = sys.argv[3]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("steps", metavar="STEPS.csv", help="steps.csv of `vservo servo`")
+    parser.add_argument("limits", metavar="LIMITS.csv", help="limits.csv of the same run")
+    parser.add_argument("out_dir", metavar="OUT_DIR", help="folder for the figures")
+    args = parser.parse_args()
+    rows = read_rows(args.steps)
+    limits = read_rows(args.limits)
+    out_dir = args.out_dir
     t = column(rows, "t")
     plot_error(rows, t, os.path.join(out_dir, "error.png"))
     # Position limits are not symmetric in general: scale each side by its own bound.

@@ -1,11 +1,10 @@
 #!/usr/bin/env python3
 """Maximum tracking error against the time step dt, one curve per motion and point count.
 
-usage: plot_sweep.py SWEEP.csv OUT.png
 Lost runs (a point left the image) are drawn as crosses at the top of the plot.
 """
 
-import sys
+import argparse
 from collections import defaultdict
 
 import matplotlib
@@ -17,10 +16,12 @@ from vservo_csv import number, read_rows  # noqa: E402
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("sweep", metavar="SWEEP.csv", help="the CSV `vservo sweep` wrote")
+    parser.add_argument("out", metavar="OUT.png", help="figure to write")
+    args = parser.parse_args()
     curves = defaultdict(list)
-    for row in read_rows(sys.argv[1]):
+    for row in read_rows(args.sweep):
         curves[(row["motion"], row["points"])].append(
             (number(row["dt"]), number(row["max_err_px"]), row["tracked"] == "1"))
     motions = sorted({motion for motion, _ in curves})
@@ -53,7 +54,7 @@ def main():
         ax.set_ylabel("max tracking error [px]")
     fig.suptitle("Image-Jacobian tracking: max error against dt (x: tracking lost)")
     fig.tight_layout()
-    fig.savefig(sys.argv[2], dpi=110)
+    fig.savefig(args.out, dpi=110)
     plt.close(fig)
 
 

@@ -1,12 +1,11 @@
 #!/usr/bin/env python3
 """Plots of one `vservo track` run: joints, tool pose and tracking error against time.
 
-usage: plot_tracking.py STEPS.csv OUT_DIR
 writes OUT_DIR/joints.png, OUT_DIR/tool_pose.png, OUT_DIR/error.png
 """
 
+import argparse
 import os
-import sys
 
 import matplotlib
 import numpy as np
@@ -69,10 +68,12 @@ def plot_error(rows, t, path):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    rows = read_rows(sys.argv[1])
-    out_dir = sys.argv[2]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("log", metavar="TRACK.csv", help="the CSV `vservo track` wrote")
+    parser.add_argument("out_dir", metavar="OUT_DIR", help="folder for the figures")
+    args = parser.parse_args()
+    rows = read_rows(args.log)
+    out_dir = args.out_dir
     t = column(rows, "t")
     plot_joints(rows, t, os.path.join(out_dir, "joints.png"))
     plot_tool_pose(rows, t, os.path.join(out_dir, "tool_pose.png"))

@@ -2,11 +2,11 @@
 """Markdown table comparing the delay compensations of `vservo servo` at the same dt and tau,
 per motion, with what an ideal constant-velocity predictor reaches (tools/ff_bound.py's CSV).
 
-usage: servo_compare.py COMPARE_DIR BOUND.csv
 COMPARE_DIR holds one run directory per motion and prediction, named MOTION-PREDICTION
 (e.g. fast-none, fast-ff, fast-pose), each with its summary.csv and limits.csv.
 """
 
+import argparse
 import os
 import sys
 
@@ -24,9 +24,11 @@ def run_summary(compare_dir, motion, predict):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    compare_dir, bound_path = sys.argv[1:]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("compare_dir", metavar="COMPARE_DIR", help="folder of `vservo servo` runs, one per compensation")
+    parser.add_argument("bound", metavar="BOUND.csv", help="what tools/ff_bound.py wrote")
+    args = parser.parse_args()
+    compare_dir, bound_path = args.compare_dir, args.bound
     print("| motion | dt [s] | tau [ms] | rms none [px] | rms ff [px] | rms pose [px] | none / ff | none / pose "
           "| ideal predictor rms [px] | ideal none / ideal predictor | lost frames | max qd/limit |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")

@@ -2,12 +2,11 @@
 """Splits the RMS tracking error of `vservo servo` runs into the steps where the marker's
 velocity changed (a new motion segment starts: no causal predictor can know it) and the rest.
 
-usage: servo_onset_split.py MOTION_FILE NONE_RUN_DIR FF_RUN_DIR
 """
 
+import argparse
 import math
 import os
-import sys
 
 from vservo_csv import column, read_rows  # noqa: E402
 
@@ -28,11 +27,14 @@ def rms(values):
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    onsets = onset_steps(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("motion", metavar="MOTION_FILE", help="the motion file of the runs")
+    parser.add_argument("none_run", metavar="NONE_RUN_DIR", help="`vservo servo --predict none` output")
+    parser.add_argument("ff_run", metavar="FF_RUN_DIR", help="`vservo servo --predict ff` output")
+    args = parser.parse_args()
+    onsets = onset_steps(args.motion)
     errors = {name: column(read_rows(os.path.join(d, "steps.csv")), "err_max_px")
-              for name, d in (("none", sys.argv[2]), ("ff", sys.argv[3]))}
+              for name, d in (("none", args.none_run), ("ff", args.ff_run))}
     n = len(errors["none"])
     steady = [k for k in range(n) if k not in onsets]
     onset = [k for k in range(n) if k in onsets]

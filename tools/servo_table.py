@@ -1,10 +1,9 @@
 #!/usr/bin/env python3
 """Markdown table of `vservo servo` runs: one row per run directory (its summary.csv and limits.csv).
 
-usage: servo_table.py RUN_DIR [RUN_DIR ...]
 """
 
-import sys
+import argparse
 
 from vservo_csv import number, servo_run  # noqa: E402
 
@@ -23,11 +22,12 @@ def row(run_dir):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="output directories of `vservo servo`")
+    args = parser.parse_args()
     print(HEADER)
     print("|" + "---|" * (HEADER.count("|") - 1))
-    for run_dir in sys.argv[1:]:
+    for run_dir in args.runs:
         print(row(run_dir))
 
 

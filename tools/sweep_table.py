@@ -1,12 +1,11 @@
 #!/usr/bin/env python3
 """Markdown table of max tracking error against dt from a `vservo sweep` CSV.
 
-usage: sweep_table.py SWEEP.csv
 One row per motion and point count; columns for a few dt values, the smallest dt still
 tracked, and where tracking was first lost.
 """
 
-import sys
+import argparse
 from collections import defaultdict
 
 from vservo_csv import number, read_rows
@@ -15,11 +14,12 @@ SHOWN_DT = ["1", "0.5", "0.2", "0.1", "0.05"]
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("sweep", metavar="SWEEP.csv", help="the CSV `vservo sweep` wrote")
+    args = parser.parse_args()
     runs = defaultdict(dict)
     order = []
-    for row in read_rows(sys.argv[1]):
+    for row in read_rows(args.sweep):
         key = (row["motion"], row["points"])
         if key not in runs:
             order.append(key)

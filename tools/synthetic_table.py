@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """Markdown table of the detectors on the synthetic sequences, from `vservo eval` summaries.
 
-usage: synthetic_table.py SYNTH_DIR
 SYNTH_DIR holds one folder per sequence (<marker>_<easy|hard>/) with eval/summary.csv
 (written by `make sensitivity`). One row per sequence with eval's own figures: frames,
 visible (= trusted: all reference points in view), success (found, every point within
@@ -9,6 +8,7 @@ visible (= trusted: all reference points in view), success (found, every point w
 median detection time.
 """
 
+import argparse
 import os
 import sys
 
@@ -20,9 +20,9 @@ def cell(row, name, digits):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    root = sys.argv[1]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("root", metavar="SYNTH_DIR", help="one folder per sequence, each with eval/summary.csv")
+    root = parser.parse_args().root
     print("| sequence | frames | visible | success | point error median / max px | visible=0 found | median ms |")
     print("|---|---|---|---|---|---|---|")
     for name in sorted(os.listdir(root)):
