@@ -253,7 +253,8 @@ int main(int argc, char **argv)
                  "Runs every registered detector on every sequence folder of DIR that has DIR/ground_truth/<seq>.csv,\n"
                  "evaluates it (success: every point within 5 px on a trusted frame) and times it on one core\n"
                  "against the classical baseline on the same frames. Prints Markdown tables per marker, then\n"
-                 "the false positives of each detector on the other markers' sequences.");
+                 "the false positives of each detector on the other markers' sequences.",
+                 "");
   cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real")
       .value("repeats", "N", "timed runs per frame (the median is reported)", "7")
       .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one", true)

@@ -29,8 +29,9 @@ std::string join_list(const std::vector<std::string> &items, const std::string &
   return text;
 }
 
-CommandLine::CommandLine(std::string command, std::string summary)
-    : command_(std::move(command)), summary_(std::move(summary))
+CommandLine::CommandLine(std::string command, std::string summary, const std::string &program)
+    : command_(std::move(command)), invocation_(program.empty() ? command_ : program + " " + command_),
+      summary_(std::move(summary))
 {
 }
 
@@ -86,7 +87,7 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     const bool looks_like_option = arg.size() > 2 && arg.compare(0, 2, "--") == 0;
     if (!looks_like_option) {
       if (!takes_positionals_)
-        throw UsageError(command_ + ": unexpected argument '" + arg + "' (see vservo " + command_ + " --help)");
+        throw UsageError(command_ + ": unexpected argument '" + arg + "' (see " + invocation_ + " --help)");
       positional_values_.push_back(arg);
       continue;
     }
@@ -98,7 +99,7 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     }
     const auto it = options_.find(name);
     if (it == options_.end())
-      throw UsageError(command_ + ": unknown option --" + name + " (see vservo " + command_ + " --help)");
+      throw UsageError(command_ + ": unknown option --" + name + " (see " + invocation_ + " --help)");
     const Option &option = it->second;
     if (option.kind == Kind::flag) {
       if (inline_value)
@@ -131,7 +132,7 @@ bool CommandLine::parse(const std::vector<std::string> &args)
 std::string CommandLine::help() const
 {
   std::ostringstream out;
-  out << "usage: vservo " << command_;
+  out << "usage: " << invocation_;
   for (const std::string &name : order_) {
     const Option &option = options_.at(name);
     const bool optional = option.kind == Kind::flag || option.default_value || option.optional;

@@ -18,7 +18,9 @@ public:
 
 class CommandLine {
 public:
-  CommandLine(std::string command, std::string summary);
+  /// `command` of the program `program` (its usage reads "usage: PROGRAM COMMAND ..."); an
+  /// empty `program` makes `command` a program of its own (a benchmark binary).
+  CommandLine(std::string command, std::string summary, const std::string &program = "vservo");
 
   /// An option that takes a value: `--name VALUE`. A default of nullopt makes it required
   /// unless `optional` is set.
@@ -65,6 +67,7 @@ private:
   const Option &declared(const std::string &name) const;
 
   std::string command_;
+  std::string invocation_;  ///< how a user runs it: "vservo detect", "vservo_bench"
   std::string summary_;
   std::vector<std::string> order_;
   std::map<std::string, Option> options_;
