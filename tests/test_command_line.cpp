@@ -44,4 +44,18 @@ TEST(CommandLine, SingleValueOptionGivenTwiceIsAnError)
   EXPECT_THROW(cl.parse({"--dt", "0.1", "--dt", "0.2"}), UsageError);
 }
 
+TEST(CommandLine, UsageAndErrorsNameTheCommandAsItIsRun)
+{
+  CommandLine sub("detect", "a vservo command");
+  EXPECT_EQ(sub.help().rfind("usage: vservo detect", 0), 0u);
+  CommandLine program("vservo_bench", "a program of its own", "");
+  EXPECT_EQ(program.help().rfind("usage: vservo_bench", 0), 0u);
+  try {
+    program.parse({"--bogus"});
+    FAIL() << "an unknown option must throw";
+  } catch (const UsageError &e) {
+    EXPECT_NE(std::string(e.what()).find("(see vservo_bench --help)"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
