@@ -31,10 +31,16 @@ target_link_libraries(vservo_verification PRIVATE GTest::gtest_main)
 add_executable(vservo_tests ${VSERVO_TEST_SOURCES} $<TARGET_OBJECTS:vservo_verification_objects>)
 vservo_test_settings(vservo_tests)
 target_link_libraries(vservo_tests PRIVATE GTest::gtest_main)
-gtest_discover_tests(vservo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The tests' scratch files (std::filesystem::temp_directory_path(), Python's tempfile) go under
+# this build tree: test runs of several trees at once (the sanitizer build, a second checkout)
+# never share a file.
+set(VSERVO_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${VSERVO_TEST_TMPDIR})
+gtest_discover_tests(vservo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
 # The report generator and checker (Python, Debian's interpreter).
 add_test(NAME report_tools
   COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
+set_tests_properties(report_tools PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
 add_subdirectory(fuzz)
