@@ -230,6 +230,30 @@ TEST(ColorMarkerDetector, NothingToFindIsNotFound)
   EXPECT_FALSE(detector.detect(frame).found);
 }
 
+TEST(ColorMarkerDetector, ADiscPartlyHiddenGivesNotFoundRatherThanAPointOff)
+{
+  // A light-blue card over a fifth of one disc at a time (inside the plate ring): that disc's
+  // centroid moves about a sixth of its radius towards its visible part. Without the area-spread check the detector
+  // answers with that point several pixels off; with it, not found.
+  const cv::Matx33d H = view(12, 1.4, 1e-4, -1e-4);
+  ColorMarkerParams unchecked;
+  unchecked.max_area_spread = 100.0;
+  double worst_unchecked = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    cv::Mat frame = render(color_artwork(), H);
+    const cv::Point2d c = cm::apply(H, cm::kArtworkPoints[k]);
+    const double r = cm::kDiscRadius * 1.4;
+    cv::rectangle(frame, cv::Point2d(c.x + 0.3 * r, c.y - 0.6 * r), cv::Point2d(c.x + 1.1 * r, c.y + 0.6 * r),
+                  cv::Scalar(230, 220, 120), cv::FILLED);
+    const MarkerDetection checked = ColorMarkerDetector().detect(frame);
+    EXPECT_TRUE(!checked.found || max_error(checked, H) < 1.0) << "disc " << k << ": " << max_error(checked, H);
+    const MarkerDetection d = ColorMarkerDetector(unchecked).detect(frame);
+    if (d.found)
+      worst_unchecked = std::max(worst_unchecked, max_error(d, H));
+  }
+  EXPECT_GT(worst_unchecked, 3.0) << "the occluders must be large enough to matter";
+}
+
 TEST(ColorMarkerParams, ShippedYamlHoldsTheDefaults)
 {
   EXPECT_TRUE(load_color_marker_params((test::source_dir() / "data/config/color.yml").string()) == ColorMarkerParams{});

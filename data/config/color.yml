@@ -34,4 +34,5 @@ max_spacing_ratio: 4.5
 # Sub-pixel centres.
 min_contrast: 12.0
 area_tolerance: 0.35
+max_area_spread: 1.2
 perspective_correction: 1

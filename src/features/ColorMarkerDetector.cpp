@@ -39,18 +39,28 @@ bool plausible_quadruple(const std::array<DiscBlob, 4> &discs, const std::array<
   return spacing_ratio >= p.min_spacing_ratio && spacing_ratio <= p.max_spacing_ratio;
 }
 
-/// How far the measured disc areas are from those the fitted homography predicts (0 = exact);
-/// a marker-like arrangement of unrelated blobs does not agree with one plane.
-double area_mismatch(const std::array<DiscBlob, 4> &ordered, const color_marker::MarkerFit &fit)
+/// Each disc's measured area / the area the fitted homography predicts for it.
+std::array<double, 4> area_ratios(const std::array<DiscBlob, 4> &ordered, const color_marker::MarkerFit &fit)
 {
-  double worst = 0.0;
-  for (int k = 0; k < 4; ++k) {
-    const double predicted =
-        color_marker::project_circle(fit.artwork_to_image, color_marker::kArtworkPoints[k], color_marker::kDiscRadius)
-            .area;
-    worst = std::max(worst, std::abs(ordered[k].area / predicted - 1.0));
-  }
-  return worst;
+  std::array<double, 4> ratios{};
+  for (int k = 0; k < 4; ++k)
+    ratios[k] = ordered[k].area / color_marker::project_circle(fit.artwork_to_image, color_marker::kArtworkPoints[k],
+                                                             color_marker::kDiscRadius)
+                                      .area;
+  return ratios;
+}
+
+/// How far the measured disc areas are from those the fitted homography predicts (0 = exact);
+/// a marker-like arrangement of unrelated blobs does not agree with one plane. Infinity when
+/// the discs disagree among themselves by more than params.max_area_spread (one disc partly hidden).
+double area_mismatch(const std::array<DiscBlob, 4> &ordered, const color_marker::MarkerFit &fit,
+                     const ColorMarkerParams &params)
+{
+  const std::array<double, 4> ratios = area_ratios(ordered, fit);
+  const auto [smallest, largest] = std::minmax_element(ratios.begin(), ratios.end());
+  if (*largest > params.max_area_spread * *smallest)
+    return INFINITY;
+  return std::max(std::abs(*smallest - 1.0), std::abs(*largest - 1.0));
 }
 
 bool inside(const cv::Point2d &p, const cv::Size &size)
@@ -124,7 +134,7 @@ MarkerDetection ColorMarkerDetector::detect(const cv::Mat &image)
               params_.perspective_correction);
           if (!fit)
             continue;
-          const double mismatch = area_mismatch(ordered, *fit);
+          const double mismatch = area_mismatch(ordered, *fit, params_);
           if (mismatch < best_mismatch) {
             best_mismatch = mismatch;
             best = fit;

@@ -33,6 +33,7 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("max_spacing_ratio", p.max_spacing_ratio);
   visit("min_contrast", p.min_contrast);
   visit("area_tolerance", p.area_tolerance);
+  visit("max_area_spread", p.max_area_spread);
   visit("perspective_correction", p.perspective_correction);
 }
 
@@ -65,6 +66,7 @@ void validate(const ColorMarkerParams &p)
           "need 0 < min_spacing_ratio < max_spacing_ratio");
   require(p.min_contrast > 0.0, "min_contrast must be > 0");
   require(p.area_tolerance > 0.0 && p.area_tolerance < 1.0, "area_tolerance must lie in (0, 1)");
+  require(p.max_area_spread >= 1.0, "max_area_spread must be >= 1");
 }
 
 ColorMarkerParams load_color_marker_params(const std::string &path, const ParameterOverrides &overrides)
