@@ -3,6 +3,7 @@
 // the homography), AprilTag corners found by ViSP's detector, and the colour detector.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
+#include <visp3/robot/vpImageSimulator.h>
 
 #include "features/DetectorFactory.h"
 #include "robot/Pa10Kinematics.h"
@@ -200,6 +202,67 @@ TEST(SceneRenderer, BackgroundFillsTheStartView)
   cv::Mat grey;
   cv::cvtColor(view, grey, cv::COLOR_BGR2GRAY);
   EXPECT_EQ(cv::countNonZero(grey == 0), 0) << "pixels not covered by the background plane";
+}
+
+// The marker's pixels as vpImageSimulator's bilinear lookup on the artwork itself draws them
+// (alpha 0 where it draws nothing), in the view's size.
+cv::Mat bilinear_marker_rgba(const MarkerArtwork &artwork, const vpHomogeneousMatrix &camera_T_marker)
+{
+  const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
+  std::array<vpColVector, 4> corners = simulator_corners(plate);
+  vpImageSimulator simulator(vpImageSimulator::COLORED);
+  simulator.setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
+  simulator.init(artwork.image, corners.data());
+  simulator.setCameraPosition(camera_T_marker);
+  vpImage<vpRGBa> canvas(kImageHeight + 1, kImageWidth + 1, vpRGBa(0, 0, 0, 0));
+  simulator.getImage(canvas, scene_camera());
+  const cv::Mat rgba(kImageHeight + 1, kImageWidth + 1, CV_8UC4, canvas.bitmap);
+  return rgba(cv::Rect(0, 0, kImageWidth, kImageHeight)).clone();
+}
+
+// The renderer's shortcuts (background skipped under the marker, the marker's nearest-texel
+// lookup on a finer artwork) change no background pixel, and marker pixels only at sharp
+// edges, by what a sampling position 1/16 + 1/32 artwork pixel off makes of a full step.
+TEST(SceneRenderer, ViewIsTheBackgroundWithTheBilinearMarkerOnIt)
+{
+  const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
+  const vpHomogeneousMatrix out_of_sight = marker_start_pose() * pose_from_xyz_rpy({5.0, 0, 0, 0, 0, 0});
+  for (const MarkerKind kind : {MarkerKind::color, MarkerKind::thinline}) {
+    const MarkerArtwork artwork = make_marker_artwork(kind);
+    SceneRenderer renderer(artwork.image, draw_default_background());
+    const cv::Mat background = renderer.render_bgr(start_camera(), out_of_sight);
+    for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
+      const cv::Mat view = renderer.render_bgr(start_camera(), marker);
+      const cv::Mat reference_rgba = bilinear_marker_rgba(artwork, camera_T_world * marker);
+      cv::Mat alpha, reference;
+      cv::extractChannel(reference_rgba, alpha, 3);
+      const cv::Mat on_marker = alpha != 0;
+      cv::cvtColor(reference_rgba, reference, cv::COLOR_RGBA2BGR);
+      reference.setTo(0, ~on_marker);
+      cv::Mat expected = background.clone();
+      expected.setTo(0, on_marker);
+      expected += reference;
+      cv::Mat difference;
+      cv::absdiff(view, expected, difference);
+      cv::Mat off_marker_difference = difference.clone();
+      off_marker_difference.setTo(0, on_marker);
+      EXPECT_EQ(cv::norm(off_marker_difference, cv::NORM_INF), 0.0) << marker_kind_name(kind) << ": background changed";
+      EXPECT_LE(cv::norm(difference, cv::NORM_INF), 32.0) << marker_kind_name(kind);
+      EXPECT_LT(cv::mean(difference, on_marker)[0], 0.5) << marker_kind_name(kind) << ": mean over the marker";
+    }
+  }
+}
+
+// vpImageSimulator draws nothing of a plate seen from behind: the view is the background.
+TEST(SceneRenderer, MarkerTurnedAwayLeavesTheBackground)
+{
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  SceneRenderer renderer(artwork.image, draw_default_background());
+  const cv::Mat background =
+      renderer.render_bgr(start_camera(), marker_start_pose() * pose_from_xyz_rpy({5.0, 0, 0, 0, 0, 0}));
+  const cv::Mat turned_away =
+      renderer.render_bgr(start_camera(), marker_start_pose() * pose_from_xyz_rpy({0, 0, 0, 0, deg_to_rad(180), 0}));
+  EXPECT_EQ(cv::norm(turned_away, background, cv::NORM_INF), 0.0);
 }
 
 TEST(SceneRenderer, DiscCentroidsMatchTheExactProjection)

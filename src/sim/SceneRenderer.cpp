@@ -1,6 +1,7 @@
 #include "sim/SceneRenderer.h"
 
 #include <algorithm>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
@@ -10,11 +11,126 @@
 namespace vservo {
 namespace {
 
-void init_simulator(vpImageSimulator &simulator, const vpImage<vpRGBa> &texture, const Plate &plate)
+// vpImageSimulator's bilinear lookup (in double, three libm round() a pixel) is half of the
+// marker's render time. Its nearest-texel lookup on the artwork pre-sampled 8x finer, once,
+// gives the bilinear image to within 1/16 artwork pixel in sampling position at half the cost.
+constexpr unsigned kPresampleFactor = 8;
+// Beyond this side the fine texture would pass 16 MB (the 558 x 560 Klimt): such artworks
+// keep the bilinear lookup.
+constexpr unsigned kMaxPresampledSidePx = 2048;
+
+// Pre-sampled texel k holds the artwork's bilinear value at (k + 0.5)(n - 1)/(n' - 1): for a
+// plate coordinate v in (0, 1) the nearest-texel lookup reads texel floor(v (n' - 1)), the
+// bilinear one the artwork at v (n - 1).
+vpImage<vpRGBa> presampled(const vpImage<vpRGBa> &artwork, unsigned factor)
+{
+  const unsigned width = artwork.getWidth(), height = artwork.getHeight();
+  vpImage<vpRGBa> fine(height * factor, width * factor);
+  const cv::Mat source(static_cast<int>(height), static_cast<int>(width), CV_8UC4, const_cast<vpRGBa *>(artwork.bitmap));
+  cv::Mat target(static_cast<int>(fine.getHeight()), static_cast<int>(fine.getWidth()), CV_8UC4, fine.bitmap);
+  const double sx = (width - 1.0) / (fine.getWidth() - 1.0), sy = (height - 1.0) / (fine.getHeight() - 1.0);
+  const cv::Matx23d fine_to_artwork(sx, 0, 0.5 * sx, 0, sy, 0.5 * sy);
+  cv::warpAffine(source, target, fine_to_artwork, target.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  // Opaque, as the bilinear lookup's pixels are: fill_undrawn() tells drawn pixels by it.
+  const int alpha_channel[] = {0, 3};
+  const cv::Mat opaque(target.size(), CV_8UC1, cv::Scalar(vpRGBa::alpha_default));
+  cv::mixChannels(&opaque, 1, &target, 1, alpha_channel, 1);
+  return fine;
+}
+
+void init_simulator(vpImageSimulator &simulator, const vpImage<vpRGBa> &artwork, const Plate &plate)
 {
   std::array<vpColVector, 4> corners = simulator_corners(plate);
-  simulator.setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
-  simulator.init(texture, corners.data());
+  if (std::max(artwork.getWidth(), artwork.getHeight()) * kPresampleFactor <= kMaxPresampledSidePx) {
+    simulator.setInterpolationType(vpImageSimulator::SIMPLE);
+    simulator.init(presampled(artwork, kPresampleFactor), corners.data());
+  } else {
+    simulator.setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
+    simulator.init(artwork, corners.data());
+  }
+}
+
+// Distance (px) the rectangle keeps inside the marker's outline: vpImageSimulator draws the
+// pixels whose centre lies inside it.
+constexpr double kCoverMarginPx = 2.0;
+
+// An axis-aligned rectangle of the view the marker is expected to cover, where the background
+// need not be drawn (empty when the marker is not wholly in front of the camera). Only a
+// guess, from the outline: fill_undrawn() completes what the marker did not draw.
+cv::Rect expected_marker_cover(const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_marker,
+                               const Plate &plate)
+{
+  std::vector<cv::Point2f> outline;
+  for (const vpColVector &corner : simulator_corners(plate)) {
+    cv::Point2d pixel;
+    if (!project_plate_point(camera, camera_T_marker, corner, pixel))
+      return {};
+    outline.emplace_back(static_cast<float>(pixel.x), static_cast<float>(pixel.y));
+  }
+  const cv::Rect box = cv::boundingRect(outline);
+  const cv::Point2f centre(box.x + box.width / 2.0f, box.y + box.height / 2.0f);
+  // The bounding box shrunk about its centre until its corners are inside the outline
+  // (for a convex outline the whole rectangle then is).
+  for (float scale = 1.0f; scale > 0.05f; scale -= 0.05f) {
+    const cv::Point2f half(scale * box.width / 2.0f, scale * box.height / 2.0f);
+    const std::vector<cv::Point2f> corners = {centre - half, centre + cv::Point2f(half.x, -half.y), centre + half,
+                                              centre + cv::Point2f(-half.x, half.y)};
+    if (std::all_of(corners.begin(), corners.end(), [&](const cv::Point2f &c) {
+          return cv::pointPolygonTest(outline, c, true) >= kCoverMarginPx;
+        })) {
+      const cv::Rect inner(cv::Point(cvCeil(centre.x - half.x), cvCeil(centre.y - half.y)),
+                           cv::Point(cvFloor(centre.x + half.x) + 1, cvFloor(centre.y + half.y) + 1));
+      return inner & cv::Rect(0, 0, kImageWidth, kImageHeight);
+    }
+  }
+  return {};
+}
+
+// The background through `artwork_to_canvas` into `target`, whose pixel (0, 0) is canvas
+// pixel `origin`: the same pixels as in the whole canvas warped at once (the homography is
+// only shifted).
+void warp_background(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Point &origin,
+                     cv::Mat &target)
+{
+  if (target.empty())
+    return;
+  const cv::Matx33d shift(1, 0, -origin.x, 0, 1, -origin.y, 0, 0, 1);
+  // Where the background plane is not seen the view is black.
+  cv::warpPerspective(background, target, shift * artwork_to_canvas, target.size(), cv::INTER_LINEAR,
+                      cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0, 0));
+}
+
+// The background everywhere in `canvas` but inside `hole`.
+void warp_background_around(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Rect &hole,
+                            cv::Mat &canvas)
+{
+  const std::vector<cv::Rect> parts =
+      hole.empty() ? std::vector<cv::Rect>{cv::Rect(0, 0, canvas.cols, canvas.rows)}
+                   : std::vector<cv::Rect>{cv::Rect(0, 0, canvas.cols, hole.y),
+                                           cv::Rect(0, hole.y, hole.x, hole.height),
+                                           cv::Rect(hole.br().x, hole.y, canvas.cols - hole.br().x, hole.height),
+                                           cv::Rect(0, hole.br().y, canvas.cols, canvas.rows - hole.br().y)};
+  for (const cv::Rect &part : parts) {
+    cv::Mat target = canvas(part);
+    warp_background(background, artwork_to_canvas, part.tl(), target);
+  }
+}
+
+// The background into the pixels of `hole` the marker left transparent.
+void fill_undrawn(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Rect &hole,
+                  cv::Mat &canvas)
+{
+  if (hole.empty())
+    return;
+  cv::Mat alpha;
+  cv::extractChannel(canvas(hole), alpha, 3);
+  const cv::Mat undrawn = alpha == 0;
+  if (cv::countNonZero(undrawn) == 0)
+    return;
+  cv::Mat patch(hole.size(), CV_8UC4);
+  warp_background(background, artwork_to_canvas, hole.tl(), patch);
+  patch.copyTo(canvas(hole), undrawn);
 }
 
 }  // namespace
@@ -44,13 +160,18 @@ void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, con
   cv::Mat canvas_rgba(static_cast<int>(canvas_.getHeight()), static_cast<int>(canvas_.getWidth()), CV_8UC4,
                       reinterpret_cast<unsigned char *>(canvas_.bitmap));
   const vpHomogeneousMatrix camera_T_world = world_T_camera.inverse();
-  // Where the background plane is not seen the view is black.
-  cv::warpPerspective(background_rgba_, canvas_rgba,
-                      artwork_to_image(camera_, camera_T_world * background_pose(), background_plate_),
-                      canvas_rgba.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0, 0));
-  // The marker is always in front of the background: drawn last, it needs no z-buffer.
-  marker_.setCameraPosition(camera_T_world * world_T_marker);
+  const vpHomogeneousMatrix camera_T_marker = camera_T_world * world_T_marker;
+  const cv::Matx33d background_to_canvas =
+      artwork_to_image(camera_, camera_T_world * background_pose(), background_plate_);
+  // The marker is always in front of the background: drawn last, it needs no z-buffer, and
+  // the background under it need not be drawn. Pixels there are marked transparent; any the
+  // marker does not draw get the background afterwards.
+  const cv::Rect cover = expected_marker_cover(camera_, camera_T_marker, marker_plate_);
+  warp_background_around(background_rgba_, background_to_canvas, cover, canvas_rgba);
+  canvas_rgba(cover).setTo(cv::Scalar::all(0));
+  marker_.setCameraPosition(camera_T_marker);
   marker_.getImage(canvas_, camera_);
+  fill_undrawn(background_rgba_, background_to_canvas, cover, canvas_rgba);
 }
 
 cv::Mat SceneRenderer::view_rgba() const

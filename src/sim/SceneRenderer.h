@@ -3,7 +3,9 @@
 // front of a large background plane, into 1024 x 768 at f = 823 px. The background is one
 // plane seen whole, so it is drawn through its exact homography with cv::warpPerspective
 // (the same perspective-correct bilinear mapping, 4x faster than vpImageSimulator's per-pixel
-// ray casting over the full frame).
+// ray casting over the full frame), except under the marker. vpImageSimulator reads artworks
+// of up to 256 px a side from a copy pre-sampled 8x finer with its nearest-texel lookup: its
+// bilinear image to within 1/16 artwork pixel in sampling position, at half the cost.
 
 #include <cstdint>
 
