@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -255,6 +256,44 @@ TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
   EXPECT_TRUE(weighted.summary.tracked);
   EXPECT_LT(weighted.summary.max_err_px, 30.0);
   EXPECT_LT(weighted.summary.max_velocity_ratio, 1.0) << "no joint should need to saturate";
+}
+
+TEST(ClosedLoop, DtAutoIsTheSmallestGridStepOfAtLeastThreeTau)
+{
+  EXPECT_DOUBLE_EQ(dt_for_tau(0.0), 0.05);
+  EXPECT_DOUBLE_EQ(dt_for_tau(0.003), 0.05);
+  EXPECT_DOUBLE_EQ(dt_for_tau(0.05 / 3), 0.05);
+  EXPECT_DOUBLE_EQ(dt_for_tau(0.0168), 0.1);
+  EXPECT_DOUBLE_EQ(dt_for_tau(0.024), 0.1);
+  EXPECT_DOUBLE_EQ(dt_for_tau(0.034), 0.15);
+  for (double tau = 0.0; tau < 0.2; tau += 0.0013) {
+    const double dt = dt_for_tau(tau);
+    EXPECT_GE(dt, 3 * tau - 1e-12) << "tau " << tau;
+    EXPECT_TRUE(dt < 0.05 + 1e-12 || dt - 0.05 < 3 * tau) << "tau " << tau << ": a smaller grid step would do";
+  }
+  EXPECT_THROW(dt_for_tau(-0.001), std::invalid_argument);
+}
+
+// The case the earlier rule (dt >= 2 tau) got wrong: the textured marker on the course's fast
+// motion at tau 24 ms, given dt 0.05 s, hit the velocity limits for whole stretches, fell
+// behind until a plate corner left the view and lost 4 frames. At dt auto it tracks.
+TEST(ClosedLoop, TexturedMarkerTracksTheCourseFastMotionAtDtAuto)
+{
+  VSERVO_REQUIRE_SHARED("motions/MarkerMotionFast.txt");
+  const std::vector<std::string> names = detector_names();
+  if (std::find(names.begin(), names.end(), "texture") == names.end())
+    GTEST_SKIP() << "the texture detector is not built";
+  const MarkerMotion motion = load_motion_file(test::shared_data_dir() / "motions" / "MarkerMotionFast.txt");
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::texture);
+  SceneRenderer renderer(artwork.image, draw_default_background());
+  const auto detector = make_detector("texture");
+  ClosedLoopOptions options;
+  options.tau = 0.024;
+  options.dt = dt_for_tau(options.tau);
+  const ClosedLoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
+  EXPECT_EQ(loop.summary.lost_frames, 0);
+  EXPECT_TRUE(loop.summary.tracked);
+  EXPECT_LE(loop.summary.max_velocity_ratio, 1.0 + 1e-9);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 // vservo servo: closed-loop visual servoing in simulation — render, detect, servo, repeat.
 
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,14 +22,6 @@
 
 namespace vservo::cli {
 namespace {
-
-// --dt auto: the smallest multiple of 0.05 s (the course's dt grid) that leaves the arm at
-// least half of every step to move, i.e. dt >= 2 tau.
-double dt_for_tau(double tau)
-{
-  constexpr double grid = 0.05;
-  return grid * std::max(1.0, std::ceil(2.0 * tau / grid - 1e-9));
-}
 
 // An optional value without default: empty when not given.
 std::string optional_text(const CommandLine &cl, const std::string &name) { return cl.has(name) ? cl.text(name) : ""; }
@@ -82,7 +73,7 @@ int run_servo(const Arguments &args)
                           "plots error.png, joints.png, velocities.png.");
   cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
-      .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 2 tau")
+      .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
       .value("points", "1|2|3", "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4", "3")
       .value("tau", "auto|S", "detection delay: auto = the detector's measured mean time, or seconds", "auto")
       .value("predict", "none|ff|pose",
@@ -163,7 +154,7 @@ int run_servo(const Arguments &args)
   options.tau = *tau;
   options.dt = dt ? *dt : dt_for_tau(*tau);
   if (!dt)
-    std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 2 tau)\n";
+    std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
   if (!optional_text(cl, "video").empty())
     video.emplace(optional_text(cl, "video"), std::max(1.0, 1.0 / options.dt));
 

@@ -248,6 +248,15 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   return run;
 }
 
+double dt_for_tau(double tau)
+{
+  if (!(tau >= 0) || !std::isfinite(tau))
+    throw std::invalid_argument("dt auto: tau must be a finite number of seconds >= 0, got " + std::to_string(tau));
+  constexpr double grid = 0.05, tau_multiple = 3.0;
+  // The 1e-9 keeps exact multiples (tau = 1/60 s gives 0.05 s, not 0.1 s).
+  return grid * std::max(1.0, std::ceil(tau_multiple * tau / grid - 1e-9));
+}
+
 double measure_detection_time(const MarkerMotion &motion, SceneRenderer &renderer, MarkerDetector &detector,
                               int frames)
 {

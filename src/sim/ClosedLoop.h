@@ -130,6 +130,14 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                               MarkerDetector &detector, const ClosedLoopOptions &options,
                               const LoopObserver &observer = {});
 
+/// The `--dt auto` rule: the smallest multiple of 0.05 s (the course's dt grid) with
+/// dt >= 3 tau, so that the arm has at least two thirds of every step to move. With half
+/// (dt >= 2 tau, the earlier rule) dt 0.05 s was chosen up to tau 25 ms: on the course's fast
+/// motion the velocity limits then bind for whole stretches, the arm falls behind and at tau
+/// 24 ms a corner of the textured marker leaves the view (4 frames lost). 3 tau allows dt
+/// 0.05 s up to tau 16.7 ms; the loop tracks there with a max error within 19 % of tau 3 ms.
+double dt_for_tau(double tau);
+
 /// The detector's mean wall time (seconds) on `frames` rendered views of the motion's first
 /// poses from q0, after one unmeasured warm-up call: the `--tau auto` estimate.
 double measure_detection_time(const MarkerMotion &motion, SceneRenderer &renderer, MarkerDetector &detector,
