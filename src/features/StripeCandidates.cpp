@@ -24,7 +24,6 @@ constexpr double kContrastSpacing = 8.0;
 // At most this many rounds of line fit and support trim (settle, below).
 constexpr int kSettleRounds = 4;
 
-
 // Level `level` of the frame's halving pyramid (0: the frame itself), built on demand: the
 // wide search's level continues from the thin search's. Each halving first drops an odd last
 // row or column, so that search pixel (i, j) covers exactly full pixels [s*i, s*i + s), s = 2^level.

@@ -110,6 +110,9 @@ ImageLine line_through(const cv::Point2d &point, const cv::Point2d &direction)
   return ImageLine(a, b, -(a * point.x + b * point.y));
 }
 
+// Signed distance of p from a line with unit normal (a, b).
+double signed_distance(const ImageLine &line, const cv::Point2f &p) { return line[0] * p.x + line[1] * p.y + line[2]; }
+
 // Weighted least-squares line (weights empty: all 1); nullopt when no weight is positive.
 std::optional<ImageLine> weighted_fit(const std::vector<cv::Point2f> &points, const std::vector<double> &weights)
 {
@@ -134,7 +137,7 @@ std::optional<ImageLine> huber_fit(const std::vector<cv::Point2f> &points)
   std::vector<double> weights(points.size());
   for (int iteration = 0; line && iteration < kMaxIterations; ++iteration) {
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const double r = std::abs((*line)[0] * points[i].x + (*line)[1] * points[i].y + (*line)[2]);
+      const double r = std::abs(signed_distance(*line, points[i]));
       weights[i] = r <= kHuberScale ? 1.0 : kHuberScale / r;
     }
     std::optional<ImageLine> next = weighted_fit(points, weights);
@@ -143,11 +146,8 @@ std::optional<ImageLine> huber_fit(const std::vector<cv::Point2f> &points)
     if ((*next)[0] * (*line)[0] + (*next)[1] * (*line)[1] < 0.0)
       *next = -*next;  // the same orientation, so that residuals compare
     double change = 0.0;
-    for (const cv::Point2f &p : points) {
-      const double before = (*line)[0] * p.x + (*line)[1] * p.y + (*line)[2];
-      const double after = (*next)[0] * p.x + (*next)[1] * p.y + (*next)[2];
-      change = std::max(change, std::abs(after - before));
-    }
+    for (const cv::Point2f &p : points)
+      change = std::max(change, std::abs(signed_distance(*next, p) - signed_distance(*line, p)));
     line = next;
     if (change < kSettled)
       break;
@@ -160,7 +160,7 @@ std::vector<cv::Point2f> near_line(const std::vector<cv::Point2f> &points, const
 {
   std::vector<double> residuals;
   for (const cv::Point2f &p : points)
-    residuals.push_back(std::abs(line[0] * p.x + line[1] * p.y + line[2]));
+    residuals.push_back(std::abs(signed_distance(line, p)));
   std::vector<double> sorted = residuals;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double limit = std::max(0.3, 4.0 * 1.4826 * sorted[sorted.size() / 2]);
