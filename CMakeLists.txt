@@ -21,6 +21,7 @@ include(cmake/CompilerOptions.cmake)
 
 add_subdirectory(src/features)
 add_subdirectory(src/robot)
+add_subdirectory(src/control)
 add_subdirectory(src/sim)
 add_subdirectory(src/apps)
 

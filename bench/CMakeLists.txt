@@ -2,7 +2,7 @@
 file(GLOB VSERVO_MICROBENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro_*.cpp)
 if(VSERVO_MICROBENCH_SOURCES)
   add_executable(vservo_microbench ${VSERVO_MICROBENCH_SOURCES})
-  target_link_libraries(vservo_microbench PRIVATE vservo_sim vservo_features vservo_robot benchmark::benchmark_main)
+  target_link_libraries(vservo_microbench PRIVATE vservo_sim vservo_control vservo_features vservo_robot benchmark::benchmark_main)
   vservo_configure_target(vservo_microbench)
 endif()
 

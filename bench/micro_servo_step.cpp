@@ -1,28 +1,43 @@
-// One image-Jacobian servo-law step (Jacobians, least-norm solve, velocity limiting)
-// for 1 and 3 tracked points, at the start configuration.
+// One servo-task step (vpServo task on the predicted points, bounded least-squares solve within
+// the velocity limits, joint-limit avoidance) on the PA10 at its start configuration, for 1, 3
+// and 4 points, with the loop's default 3 task evaluations and with 1 (the classical IBVS step).
 
 #include <benchmark/benchmark.h>
+#include <visp3/core/vpExponentialMap.h>
 
-#include "robot/ServoLaw.h"
-#include "robot/VelocityLimit.h"
+#include "control/Pa10Robot.h"
+#include "control/ServoController.h"
 
 namespace {
 
-void BM_ServoLawStep(benchmark::State &state)
+std::vector<vpPoint> plate_ahead(const vpHomogeneousMatrix &world_T_camera, int count)
 {
-  const vservo::Pa10Model model = vservo::make_pa10_model();
-  const vservo::JointVector q = vservo::pa10_start_configuration();
-  std::vector<vservo::PointDisplacement> points = {
-      {52, 74, 0.5, 3, -2}, {-195, 321, 0.5, -1.5, 4}, {299, 321, 0.5, 2.5, 1}};
-  points.resize(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) {
-    const vservo::JointVector dq = vservo::image_jacobian_step(model, q, points, 823.0, 1.0);
-    const vservo::LimitedStep step = vservo::limit_joint_step(q, dq, 0.05, model.limits, vservo::LimitMode::scale);
-    benchmark::DoNotOptimize(step);
+  const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  std::vector<vpPoint> points;
+  for (int i = 0; i < count; ++i) {
+    const vpColVector w = world_T_camera * vpColVector({0.05 * corners[i][0], 0.05 * corners[i][1], 0.5, 1.0});
+    points.emplace_back(w[0], w[1], w[2]);
   }
-  state.SetLabel(std::to_string(state.range(0)) + " point(s)");
+  return points;
 }
 
-BENCHMARK(BM_ServoLawStep)->Arg(1)->Arg(3)->Unit(benchmark::kMicrosecond);
+void BM_ServoTaskStep(benchmark::State &state)
+{
+  const vservo::Pa10Robot arm;
+  const int count = static_cast<int>(state.range(0));
+  const std::vector<vpPoint> points = plate_ahead(arm.camera_pose(), count);
+  const vpHomogeneousMatrix moved =
+      arm.camera_pose() * vpExponentialMap::direct(vpColVector({0.01, -0.005, 0.01, 0.02, -0.01, 0.03}), 1.0);
+  vservo::ServoStepOptions options;
+  options.iterations = static_cast<int>(state.range(1));
+  vservo::ServoController controller(vservo::project_points(points, moved), arm.servo_type(), options);
+  for (auto _ : state) {
+    const vservo::ServoStep step = controller.step(arm, points, 0.047);
+    benchmark::DoNotOptimize(step.velocity.data);
+  }
+  state.SetLabel(std::to_string(count) + " point(s), " + std::to_string(options.iterations) + " task evaluation(s)");
+}
+
+BENCHMARK(BM_ServoTaskStep)->Args({1, 3})->Args({3, 3})->Args({4, 3})->Args({4, 1})->Unit(benchmark::kMicrosecond);
 
 }  // namespace

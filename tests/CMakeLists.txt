@@ -12,7 +12,7 @@ file(GLOB VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test
 list(REMOVE_ITEM VSERVO_TEST_SOURCES ${VSERVO_VERIFICATION_SOURCES})
 
 function(vservo_test_settings target)
-  target_link_libraries(${target} PRIVATE vservo_sim vservo_features vservo_robot vservo_cli GTest::gtest)
+  target_link_libraries(${target} PRIVATE vservo_sim vservo_control vservo_features vservo_robot vservo_cli GTest::gtest)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     VSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

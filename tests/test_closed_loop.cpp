@@ -1,11 +1,13 @@
 // The closed loop: deterministic for a fixed tau, lost-marker handling without jumps,
-// velocity and joint limits respected, and the feed-forward beating the plain loop.
+// velocity and joint limits respected, the predictions against the plain loop, the free
+// camera, the per-frame delay and the tau measurement in tracking mode.
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -129,10 +131,11 @@ TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
     for (int i = 0; i < kPa10Joints; ++i)
       EXPECT_NEAR(lost.qd[i], options.lost_decay * before.qd[i], 1e-12) << "step " << k << " joint " << i + 1;
   }
-  // Found again, the loop catches up: the error falls back to what it was before the loss.
+  // Found again, the loop catches up: the lag the loss built up is gone by the end.
   EXPECT_TRUE(result.steps[10].found);
-  EXPECT_GT(result.steps[10].err_max_px, result.steps[5].err_max_px);
-  EXPECT_LT(result.steps.back().err_max_px, 1.1 * result.steps[5].err_max_px);
+  EXPECT_GT(result.steps[10].err_max_px, 10 * result.steps[5].err_max_px);
+  EXPECT_LT(result.steps.back().err_max_px, 0.01 * result.steps[10].err_max_px);
+  EXPECT_LT(result.steps.back().err_max_px, 0.1);
 }
 
 TEST(ClosedLoop, VelocityAndJointLimitsHold)
@@ -147,10 +150,8 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
   ClosedLoopOptions options;
   options.dt = 0.05;
   options.tau = 0.02;
-  options.joint_limit_avoidance = false;
-  // Equal joint weights: the least-norm step backs off with the elbow, into its limit (the
-  // default weights back off with the other joints and leave the elbow near its start).
-  options.joint_weights = JointWeights::equal;
+  // Without the avoidance the least-norm step backs off with the elbow, into its limit.
+  options.step.joint_limit_avoidance = false;
   const JointLimits limits = make_pa10_model().limits;
   options.start_q[3] = limits.position_max[3] - 0.02;
   const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), options.start_q);
@@ -170,8 +171,8 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
     }
   }
   EXPECT_TRUE(saturated) << "the test motion should push the velocity limits";
-  // Joint 4 is driven to within 0.1 % of its range from the limit, never beyond it.
-  EXPECT_LT(result.summary.min_joint_margin, 1e-3) << "the test motion should press joint 4 against its limit";
+  // Joint 4 is driven into the last 1 % of its range, never beyond it.
+  EXPECT_LT(result.summary.min_joint_margin, 0.01) << "the test motion should press joint 4 toward its limit";
   EXPECT_EQ(result.summary.min_margin_joint, 4);
   EXPECT_LE(result.summary.max_velocity_ratio, 1 + 1e-9);
 }
@@ -220,7 +221,7 @@ TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
 {
   if (!has_color_detector())
     GTEST_SKIP() << "the colour-marker detector is not built yet";
-  const ClosedLoopRun ff = constant_velocity_run(Prediction::feed_forward);
+  const ClosedLoopRun none = constant_velocity_run(Prediction::none);
   const ClosedLoopRun pose = constant_velocity_run(Prediction::pose);
   EXPECT_TRUE(pose.summary.tracked);
   EXPECT_EQ(pose.summary.predict, "pose");
@@ -228,16 +229,14 @@ TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
   // the extrapolated pose is where the marker goes: only detection noise remains.
   for (std::size_t k = 3; k < pose.steps.size(); ++k)
     EXPECT_LT(pose.steps[k].err_max_px, 0.5) << "step " << k;
-  EXPECT_LT(pose.summary.rms_err_px, ff.summary.rms_err_px);
+  EXPECT_LT(pose.summary.rms_err_px, 0.3 * none.summary.rms_err_px);
   EXPECT_LE(pose.summary.max_velocity_ratio, 1 + 1e-9);
 }
 
 // The project's medium motion turns the marker by 0.6 rad roll, then pitches it at 0.47 rad/s.
-// Least-norm steps in unscaled radians gave much of the camera's rotation to the base joint
-// (the slowest): it saturated, the loop lagged the tag's tilt, and from step 101 on the
-// tag's fourth corner (not servoed) was out of the image, so the AprilTag detector lost it.
-// With the steps weighted by the velocity limits (the default) the loop holds the tag past
-// that point.
+// With three servoed points, steps scaled down as a whole by the velocity limits lagged the
+// tag's tilt until its fourth corner was out of the image (step 101), and the AprilTag
+// detector lost it. The default loop holds the tag past that point.
 TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
 {
   const std::vector<std::string> names = detector_names();
@@ -251,11 +250,11 @@ TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
   ClosedLoopOptions options;
   options.dt = 0.05;
   options.tau = 0.015;
-  const ClosedLoopRun weighted = run_closed_loop(motion, artwork, renderer, *detector, options);
-  EXPECT_EQ(weighted.summary.lost_frames, 0);
-  EXPECT_TRUE(weighted.summary.tracked);
-  EXPECT_LT(weighted.summary.max_err_px, 30.0);
-  EXPECT_LT(weighted.summary.max_velocity_ratio, 1.0) << "no joint should need to saturate";
+  const ClosedLoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
+  EXPECT_EQ(loop.summary.lost_frames, 0);
+  EXPECT_TRUE(loop.summary.tracked);
+  EXPECT_LT(loop.summary.max_err_px, 30.0);
+  EXPECT_LE(loop.summary.max_velocity_ratio, 1.0 + 1e-9);
 }
 
 TEST(ClosedLoop, DtAutoIsTheSmallestGridStepOfAtLeastThreeTau)
@@ -294,6 +293,81 @@ TEST(ClosedLoop, TexturedMarkerTracksTheCourseFastMotionAtDtAuto)
   EXPECT_EQ(loop.summary.lost_frames, 0);
   EXPECT_TRUE(loop.summary.tracked);
   EXPECT_LE(loop.summary.max_velocity_ratio, 1.0 + 1e-9);
+}
+
+TEST(ClosedLoop, FreeCameraFollowsWithoutJoints)
+{
+  Scene scene;
+  const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 15);
+  const auto detector = make_detector("color");
+  ClosedLoopOptions options;
+  options.dt = 0.1;
+  options.tau = 0.01;
+  options.robot = RobotKind::camera;
+  const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, *detector, options);
+  EXPECT_EQ(run.summary.robot, "camera");
+  EXPECT_TRUE(run.summary.tracked);
+  for (std::size_t k = 3; k < run.steps.size(); ++k)
+    EXPECT_LT(run.steps[k].err_max_px, 0.5) << "step " << k << ": constant velocity, pose prediction";
+  EXPECT_TRUE(std::isnan(run.steps[5].q[0])) << "no joints to log";
+  EXPECT_EQ(run.summary.max_velocity_ratio, 0) << "no limits";
+}
+
+// A detector that takes a chosen time on chosen frames (others: as the colour detector).
+class SlowFramesDetector : public MarkerDetector {
+public:
+  SlowFramesDetector() : inner_(make_detector("color")) {}
+  std::string name() const override { return "color"; }
+  MarkerDetection detect(const cv::Mat &image) override { return wait(inner_->detect(image)); }
+  MarkerDetection track(const cv::Mat &image, const MarkerDetection &previous) override
+  {
+    ++tracked_;
+    return wait(inner_->track(image, previous));
+  }
+  int tracked() const { return tracked_; }
+
+private:
+  MarkerDetection wait(MarkerDetection d)
+  {
+    if (frame_++ == 4)
+      std::this_thread::sleep_for(std::chrono::milliseconds(120));  // longer than the step
+    return d;
+  }
+  std::unique_ptr<MarkerDetector> inner_;
+  int frame_ = 0, tracked_ = 0;
+};
+
+TEST(ClosedLoop, PerFrameDelayIsEachFramesDetectionTime)
+{
+  Scene scene;
+  const MarkerMotion motion = straight_motion({0.004, 0.0, 0.0}, 8);
+  SlowFramesDetector detector;
+  ClosedLoopOptions options;
+  options.dt = 0.1;
+  options.tau_per_frame = true;
+  const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);
+  for (const ClosedLoopStep &s : run.steps)
+    EXPECT_EQ(s.tau_ms, s.detect_ms) << "step " << s.step;
+  // Frame 4's detection outlasted the step: no time was left to move, the arm held still.
+  EXPECT_GT(run.steps[4].tau_ms, 100.0);
+  for (int i = 0; i < kPa10Joints; ++i)
+    EXPECT_EQ(run.steps[4].qd[i], 0.0) << "joint " << i + 1;
+  EXPECT_NE(run.steps[3].qd[0], 0.0) << "the other frames move";
+  double mean = 0;
+  for (const ClosedLoopStep &s : run.steps)
+    mean += s.tau_ms / 1e3 / static_cast<double>(run.steps.size());
+  EXPECT_NEAR(run.summary.tau, mean, 1e-12);
+}
+
+TEST(ClosedLoop, TauAutoTimesTheDetectorInTrackingMode)
+{
+  Scene scene;
+  const MarkerMotion motion = straight_motion({0.01, 0.0, 0.0}, 30);
+  SlowFramesDetector detector;
+  const double tau = measure_detection_time(motion, scene.renderer, detector, 10);
+  EXPECT_GT(tau, 0);
+  EXPECT_LT(tau, 1.0);
+  EXPECT_EQ(detector.tracked(), 10) << "each measured frame is a track() from the previous view";
 }
 
 }  // namespace

@@ -1,210 +1,253 @@
-// The image Jacobian and the least-norm servo law, each against an independent formulation.
+// The servo law: the vpServo point-feature task and the servo step built on it, each against an
+// independent formulation (the course's pixel formula written out, vpServo's own control law,
+// exponential convergence, the arm's limits at singular postures).
 
+#include <cmath>
 #include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
-#include <visp3/vs/vpServo.h>
 
-#include "robot/ImageJacobian.h"
+#include "control/FreeCamera.h"
+#include "control/Pa10Robot.h"
+#include "control/ServoController.h"
+#include "control/TargetPrediction.h"
 #include "robot/Pa10Kinematics.h"
-#include "robot/ServoLaw.h"
-#include "sim/Scene.h"
 
 namespace vservo {
 namespace {
 
 constexpr double kF = 823.0;
 
-TEST(ImageJacobian, EqualsViSPInteractionMatrixInPixelUnits)
+// Points of a plate 0.5 m in front of `world_T_camera`, `spread` metres apart, in the world.
+std::vector<vpPoint> points_ahead(const vpHomogeneousMatrix &world_T_camera, int count, double spread = 0.1)
 {
-  const double u = 130, v = -75, z = 0.7;
-  vpFeaturePoint feature;
-  feature.buildFrom(u / kF, v / kF, z);
-  const vpMatrix L = feature.interaction();  // normalised coordinates
-  const vpMatrix J = point_image_jacobian(u, v, z, kF);
-  for (int r = 0; r < 2; ++r)
-    for (int c = 0; c < 6; ++c)
-      EXPECT_NEAR(J[r][c], kF * L[r][c], 1e-9) << r << "," << c;
-}
-
-TEST(ImageJacobian, MatchesTheNumericDerivativeOfTheProjection)
-{
-  // A point fixed in the scene, seen from a camera that moves by a small screw.
-  const vpColVector point = [] {
-    vpColVector p(4);
-    p[0] = 0.08; p[1] = -0.05; p[2] = 0.6; p[3] = 1;
-    return p;
-  }();
-  const auto pixel = [&](const vpColVector &screw) {
-    const vpHomogeneousMatrix c0_T_c1 = vpExponentialMap::direct(screw, 1.0);
-    const vpColVector in_c1 = c0_T_c1.inverse() * point;
-    return std::make_pair(kF * in_c1[0] / in_c1[2], kF * in_c1[1] / in_c1[2]);
-  };
-  const auto [u, v] = pixel(vpColVector(6, 0.0));
-  const vpMatrix J = point_image_jacobian(u, v, point[2], kF);
-  const double h = 1e-7;
-  for (int c = 0; c < 6; ++c) {
-    vpColVector plus(6, 0.0), minus(6, 0.0);
-    plus[c] = h;
-    minus[c] = -h;
-    const auto [up, vp] = pixel(plus);
-    const auto [um, vm] = pixel(minus);
-    EXPECT_NEAR(J[0][c], (up - um) / (2 * h), 1e-3) << "column " << c;
-    EXPECT_NEAR(J[1][c], (vp - vm) / (2 * h), 1e-3) << "column " << c;
+  const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  std::vector<vpPoint> points;
+  for (int i = 0; i < count; ++i) {
+    const vpColVector in_camera({0.02 + spread / 2 * corners[i][0], -0.01 + spread / 2 * corners[i][1],
+                                 0.5 + 0.02 * i, 1.0});
+    const vpColVector w = world_T_camera * in_camera;
+    points.emplace_back(w[0], w[1], w[2]);
   }
+  return points;
 }
 
-std::vector<PointDisplacement> some_points()
+// The same points' features as seen from the camera displaced by `screw` (camera frame).
+std::vector<vpFeaturePoint> seen_from(const std::vector<vpPoint> &points, const vpHomogeneousMatrix &world_T_camera,
+                                      const vpColVector &screw)
 {
-  return {{40, -30, 0.5, 3, -2}, {-120, 90, 0.5, -1.5, 4}, {200, 160, 0.5, 2.5, 1}};
+  return project_points(points, world_T_camera * vpExponentialMap::direct(screw, 1.0));
 }
 
-TEST(ServoLaw, EqualsViSPServoInEyeInHandWithTheSameJacobians)
-{
-  const Pa10Model model = make_pa10_model();
-  const JointVector q = pa10_start_configuration();
-  const std::vector<PointDisplacement> points = some_points();
+double norm(const vpColVector &v) { return v.frobeniusNorm(); }
 
-  // vpServo works in normalised coordinates: e = s - s*, qdot = -lambda (L cVe eJe)^+ e.
-  vpServo task;
-  task.setServo(vpServo::EYEINHAND_L_cVe_eJe);
-  task.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);
-  task.setLambda(1.0);
-  task.set_cVe(vpVelocityTwistMatrix());  // the Jacobian below is already the camera's
-  task.set_eJe(camera_jacobian_camera(model, q));
-  std::vector<vpFeaturePoint> current(points.size()), desired(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const PointDisplacement &p = points[i];
-    current[i].buildFrom(p.u / kF, p.v / kF, p.z);
-    desired[i].buildFrom((p.u + p.du) / kF, (p.v + p.dv) / kF, p.z);
-    task.addFeature(current[i], desired[i]);
-  }
-  const vpColVector expected = task.computeControlLaw();
-  const JointVector dq = image_jacobian_step(model, q, points, kF, 0.0);
-  for (int i = 0; i < kPa10Joints; ++i)
-    EXPECT_NEAR(dq[i], expected[i], 1e-9) << "joint " << i + 1;
-}
-
-TEST(ServoLaw, IsTheLeastNormSolutionOfTheNormalEquations)
+// The course's formula, written out in pixels: J_image for each point at (u, v) relative to the
+// principal point with depth z, stacked, times the camera-frame arm Jacobian; dq = Z^+ du.
+vpColVector course_joint_step(const JointVector &q, const std::vector<vpFeaturePoint> &current,
+                              const std::vector<vpFeaturePoint> &desired, double z)
 {
-  const Pa10Model model = make_pa10_model();
-  const JointVector q = pa10_start_configuration();
-  for (std::size_t n = 1; n <= 3; ++n) {
-    std::vector<PointDisplacement> points = some_points();
-    points.resize(n);
-    const vpMatrix Z = image_to_joint_jacobian(model, q, points, kF);
-    vpColVector du(static_cast<unsigned>(2 * n));
-    for (std::size_t i = 0; i < n; ++i) {
-      du[2 * i] = points[i].du;
-      du[2 * i + 1] = points[i].dv;
+  vpMatrix J_image(static_cast<unsigned int>(2 * current.size()), 6);
+  vpColVector du(J_image.getRows());
+  for (unsigned int i = 0; i < current.size(); ++i) {
+    const double u = kF * current[i].get_x(), v = kF * current[i].get_y();
+    const double row_u[6] = {-kF / z, 0, u / z, u * v / kF, -(kF * kF + u * u) / kF, v};
+    const double row_v[6] = {0, -kF / z, v / z, (kF * kF + v * v) / kF, -u * v / kF, -u};
+    for (unsigned int c = 0; c < 6; ++c) {
+      J_image[2 * i][c] = row_u[c];
+      J_image[2 * i + 1][c] = row_v[c];
     }
-    // dq = Z^T (Z Z^T)^-1 du, written out with an explicit inverse.
-    const vpColVector expected = Z.t() * (Z * Z.t()).inverseByLU() * du;
-    const JointVector dq = image_jacobian_step(model, q, points, kF, 0.0);
-    for (int i = 0; i < kPa10Joints; ++i)
-      EXPECT_NEAR(dq[i], expected[i], 1e-9) << n << " points, joint " << i + 1;
+    du[2 * i] = kF * (desired[i].get_x() - current[i].get_x());
+    du[2 * i + 1] = kF * (desired[i].get_y() - current[i].get_y());
+  }
+  const vpMatrix J_arm = camera_jacobian_camera(make_pa10_model(), q);
+  const vpMatrix Z = J_image * J_arm;
+  if (Z.getRows() <= Z.getCols())
+    return Z.t() * (Z * Z.t()).inverseByLU() * du;  // Z^+ of a full-row-rank Z, written out
+  // 4 points: Z (8 x 7) has rank 6, and Z^+ = J_arm^+ J_image^+ since J_image (8 x 6) has full
+  // column rank and J_arm (6 x 7) full row rank.
+  return J_arm.t() * (J_arm * J_arm.t()).inverseByLU() * (J_image.t() * J_image).inverseByLU() * J_image.t() * du;
+}
+
+std::vector<vpFeaturePoint> with_depth(std::vector<vpFeaturePoint> features, double z)
+{
+  for (vpFeaturePoint &f : features)
+    f.set_Z(z);
+  return features;
+}
+
+ServoStepOptions one_classical_step()
+{
+  ServoStepOptions options;
+  options.iterations = 1;
+  options.gain = 1;
+  options.damping = 0;
+  options.joint_limit_avoidance = false;
+  return options;
+}
+
+TEST(ServoLaw, OneStepEqualsTheCoursePseudoInverseFormula)
+{
+  const Pa10Robot arm;
+  for (int n = 1; n <= 4; ++n) {
+    const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), n);
+    const std::vector<vpFeaturePoint> current = with_depth(project_points(points, arm.camera_pose()), 0.5);
+    // Desired: the view after a small camera motion, so that no limit binds over 1 s.
+    const std::vector<vpFeaturePoint> desired =
+        with_depth(seen_from(points, arm.camera_pose(), vpColVector({0.004, -0.003, 0.005, 0.01, -0.008, 0.012})), 0.5);
+    ServoController controller(desired, arm.servo_type(), one_classical_step());
+    const ServoStep step = controller.step(arm, world_points(current, arm.camera_pose()), 1.0);
+    EXPECT_FALSE(step.limited) << n << " points";
+    const vpColVector expected = course_joint_step(arm.q(), current, desired, 0.5);
+    for (unsigned int i = 0; i < kPa10Joints; ++i)
+      EXPECT_NEAR(step.velocity[i], expected[i], 1e-9) << n << " points, joint " << i + 1;
   }
 }
 
-TEST(ServoLaw, OneStepRemovesASmallStaticDisplacement)
+TEST(ServoLaw, EqualsViSPsOwnControlLawWhereNoLimitOrDampingActs)
 {
-  const Pa10Model model = make_pa10_model();
-  JointVector q = pa10_start_configuration();
-  const vpCameraParameters camera = scene_camera();
-  const std::vector<vpPoint> marker_points = tracked_marker_points(3);
-  const auto project = [&](const JointVector &joints, const vpHomogeneousMatrix &world_T_marker) {
-    std::vector<std::pair<double, double>> pixels;
-    const vpHomogeneousMatrix c_T_m = world_T_camera(model, joints).inverse() * world_T_marker;
-    for (const vpPoint &p : marker_points) {
-      vpColVector X(4);
-      X[0] = p.get_oX(); X[1] = p.get_oY(); X[2] = p.get_oZ(); X[3] = 1;
-      double u = 0, v = 0;
-      project_to_pixel(camera, c_T_m * X, u, v);
-      pixels.emplace_back(u, v);
-    }
-    return pixels;
+  const Pa10Robot arm;
+  const FreeCamera camera(arm.camera_pose());
+  const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 4);
+  const std::vector<vpFeaturePoint> current = project_points(points, arm.camera_pose());
+  const std::vector<vpFeaturePoint> desired =
+      seen_from(points, arm.camera_pose(), vpColVector({-0.003, 0.002, 0.004, -0.006, 0.01, 0.02}));
+  for (const ServoRobot *robot : {static_cast<const ServoRobot *>(&arm), static_cast<const ServoRobot *>(&camera)}) {
+    PointServoTask task(desired, robot->servo_type());
+    const vpColVector visp = task.update(current, robot->cVe(), robot->eJe());  // -(L cVe eJe)^+ e, lambda 1
+    ServoController controller(desired, robot->servo_type(), one_classical_step());
+    const ServoStep step = controller.step(*robot, world_points(current, robot->camera_pose()), 1.0);
+    ASSERT_EQ(step.velocity.size(), visp.size());
+    for (unsigned int i = 0; i < visp.size(); ++i)
+      EXPECT_NEAR(step.velocity[i], visp[i], 1e-9) << robot->dof() << " dof, component " << i + 1;
+  }
+}
+
+TEST(ServoLaw, ArmTaskJacobianIsTheInteractionMatrixTimesTheCameraJacobian)
+{
+  const Pa10Robot arm(JointVector{0.3, -0.4, 0.2, 1.5, -0.3, 0.6, 0.1});
+  const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 3);
+  const std::vector<vpFeaturePoint> current = project_points(points, arm.camera_pose());
+  PointServoTask task(current, arm.servo_type());
+  task.update(current, arm.cVe(), arm.eJe());
+  vpMatrix L;
+  for (const vpFeaturePoint &f : current)
+    L.stack(vpFeaturePoint(f).interaction());
+  const vpMatrix expected = L * camera_jacobian_camera(arm.model(), arm.q());
+  const vpMatrix J = task.task_jacobian();
+  for (unsigned int r = 0; r < J.getRows(); ++r)
+    for (unsigned int c = 0; c < J.getCols(); ++c)
+      EXPECT_NEAR(J[r][c], expected[r][c], 1e-12) << r << "," << c;
+}
+
+// A static target, the camera displaced a little: each step with gain lambda dt removes that
+// fraction of the feature error, so the error falls by 1 - lambda dt per step.
+TEST(ServoLaw, FreeCameraConvergesExponentiallyOnAStaticTarget)
+{
+  const double lambda = 4.0, dt = 0.05;
+  const vpHomogeneousMatrix start = Pa10Robot().camera_pose();
+  const std::vector<vpPoint> points = points_ahead(start, 4);
+  const std::vector<vpFeaturePoint> desired = project_points(points, start);
+  FreeCamera camera(start * vpExponentialMap::direct(vpColVector({0.002, -0.001, 0.003, 0.002, -0.003, 0.004}), 1.0));
+  ServoStepOptions options = one_classical_step();
+  options.gain = lambda * dt;
+  ServoController controller(desired, camera.servo_type(), options);
+  PointServoTask error_of(desired, camera.servo_type());
+  const auto error = [&] {
+    error_of.update(project_points(points, camera.camera_pose()), camera.cVe(), camera.eJe());
+    return norm(error_of.error());
   };
-  const auto targets = project(q, marker_start_pose());
-  vpHomogeneousMatrix shift;
-  shift.buildFrom(0.002, 0, 0.001, 0, 0, 0.003);  // about 3 px of image motion
-  const vpHomogeneousMatrix moved = shift * marker_start_pose();
-  const auto before = project(q, moved);
-  std::vector<PointDisplacement> displacements;
-  for (std::size_t i = 0; i < before.size(); ++i)
-    displacements.push_back({before[i].first - camera.get_u0(), before[i].second - camera.get_v0(), 0.5,
-                             targets[i].first - before[i].first, targets[i].second - before[i].second});
-  const JointVector dq = image_jacobian_step(model, q, displacements, camera.get_px());
-  for (int i = 0; i < kPa10Joints; ++i)
-    q[i] += dq[i];
-  const auto after = project(q, moved);
-  for (std::size_t i = 0; i < after.size(); ++i) {
-    EXPECT_GT(std::hypot(before[i].first - targets[i].first, before[i].second - targets[i].second), 2.0);
-    EXPECT_LT(std::hypot(after[i].first - targets[i].first, after[i].second - targets[i].second), 0.5);
+  double before = error();
+  ASSERT_GT(before, 1e-3);
+  for (int k = 0; k < 10; ++k) {
+    const ServoStep step = controller.step(camera, points, dt);
+    camera.set_velocity(step.velocity, dt);
+    const double after = error();
+    EXPECT_NEAR(after / before, 1 - lambda * dt, 1e-3) << "step " << k;
+    before = after;
   }
 }
 
-TEST(ServoLaw, DampingBoundsTheStepOfASingularJacobian)
+// Gauss-Newton iterations of the task on the model: with the true depths, one step with gain
+// 1 lands on the desired features even from a displacement of tens of pixels.
+TEST(ServoLaw, IteratedStepRemovesALargeErrorExactly)
 {
-  // Two identical rows: rank 1; a tiny perturbation makes it nearly singular.
-  vpMatrix Z(2, 3, 0.0);
-  Z[0][0] = 1; Z[0][1] = 2; Z[0][2] = 3;
-  Z[1][0] = 1; Z[1][1] = 2; Z[1][2] = 3 + 1e-9;
-  vpColVector du(2);
-  du[0] = 1;
-  du[1] = -1;
-  const vpColVector pure = damped_least_norm_solve(Z, du, 0.0);
-  const vpColVector damped = damped_least_norm_solve(Z, du, 0.1);
-  EXPECT_GT(pure.frobeniusNorm(), 1e6);
-  // The damped gain never exceeds 1 / lambda.
-  EXPECT_LE(damped.frobeniusNorm(), du.frobeniusNorm() / 0.1 + 1e-12);
-  for (unsigned i = 0; i < damped.size(); ++i)
-    EXPECT_TRUE(std::isfinite(damped[i]));
-  // Away from singularities damping changes nothing.
-  vpMatrix well(2, 3, 0.0);
-  well[0][0] = 5; well[1][1] = 4;
-  const vpColVector a = damped_least_norm_solve(well, du, 0.1);
-  EXPECT_NEAR(a[0], 0.2, 1e-12);
-  EXPECT_NEAR(a[1], -0.25, 1e-12);
-  EXPECT_NEAR(a[2], 0.0, 1e-12);
+  const vpHomogeneousMatrix start = Pa10Robot().camera_pose();
+  const std::vector<vpPoint> points = points_ahead(start, 4);
+  const std::vector<vpFeaturePoint> desired = project_points(points, start);
+  FreeCamera camera(start * vpExponentialMap::direct(vpColVector({0.03, -0.02, 0.04, 0.05, -0.04, 0.1}), 1.0));
+  ServoStepOptions options = one_classical_step();
+  PointServoTask error_of(desired, camera.servo_type());
+  error_of.update(project_points(points, camera.camera_pose()), camera.cVe(), camera.eJe());
+  ASSERT_GT(kF * error_of.error().getMaxValue(), 20.0) << "tens of pixels";
+  for (const int iterations : {1, 3}) {
+    options.iterations = iterations;
+    ServoController controller(desired, camera.servo_type(), options);
+    std::unique_ptr<ServoRobot> moved = camera.clone();
+    moved->set_velocity(controller.step(camera, points, 0.05).velocity, 0.05);
+    error_of.update(project_points(points, moved->camera_pose()), moved->cVe(), moved->eJe());
+    const double left_px = kF * norm(error_of.error());
+    if (iterations == 1)
+      EXPECT_GT(left_px, 0.1) << "one linear step leaves a second-order error";
+    else
+      EXPECT_LT(left_px, 1e-4) << "each evaluation cuts the error by orders of magnitude";
+  }
+}
+
+void expect_within_limits(const Pa10Robot &arm, const ServoStep &step, double duration, const std::string &what)
+{
+  const RobotLimits &limits = arm.limits();
+  for (unsigned int i = 0; i < kPa10Joints; ++i) {
+    ASSERT_TRUE(std::isfinite(step.velocity[i])) << what << " joint " << i + 1;
+    EXPECT_LE(std::abs(step.velocity[i]), limits.velocity_max[i] * (1 + 1e-9)) << what << " joint " << i + 1;
+    const double next = arm.q()[i] + step.velocity[i] * duration;
+    EXPECT_GE(next, limits.position_min[i] - 1e-12) << what << " joint " << i + 1;
+    EXPECT_LE(next, limits.position_max[i] + 1e-12) << what << " joint " << i + 1;
+  }
+}
+
+// q2 = q4 = q6 = 0: the arm stretched out, joints 1, 3, 5 and 7 on one line.
+TEST(ServoLaw, StepAtTheSingularPostureIsFiniteAndWithinTheLimits)
+{
+  const Pa10Robot arm(JointVector{0, 0, 0, 0, 0, 0, 0});
+  const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 4);
+  for (const double shift : {0.001, 0.05}) {
+    const std::vector<vpFeaturePoint> desired =
+        seen_from(points, arm.camera_pose(), vpColVector({shift, -shift, shift, shift, shift, -2 * shift}));
+    ServoController controller(desired, arm.servo_type(), ServoStepOptions{});
+    const ServoStep step = controller.step(arm, points, 0.047);
+    expect_within_limits(arm, step, 0.047, "shift " + std::to_string(shift));
+    EXPECT_GT(norm(step.velocity), 0) << "the step must still move toward the target";
+  }
 }
 
 TEST(ServoLaw, FiniteAndBoundedOnRandomAndSingularConfigurations)
 {
-  const Pa10Model model = make_pa10_model();
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> unit(0, 1);
-  const double damping = 1.0;
-  int singular = 0;
-  for (int trial = 0; trial < 10000; ++trial) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const JointLimits joint = make_pa10_model().limits;
+  int checked = 0, limited = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
     JointVector q{};
     for (int i = 0; i < kPa10Joints; ++i)
-      q[i] = model.limits.position_min[i] + (model.limits.position_max[i] - model.limits.position_min[i]) * unit(rng);
-    if (trial % 4 == 0) {  // the PA10's singularities: stretched elbow, aligned wrist axes
-      q[3] = 0;
-      q[5] = (trial % 8 == 0) ? 0 : q[5];
-      ++singular;
-    }
-    std::vector<PointDisplacement> points(1 + rng() % 3);
-    double du_norm2 = 0;
-    for (PointDisplacement &p : points) {
-      p = {unit(rng) * 1000 - 500, unit(rng) * 760 - 380, 0.05 + 2 * unit(rng), unit(rng) * 200 - 100,
-           unit(rng) * 200 - 100};
-      du_norm2 += p.du * p.du + p.dv * p.dv;
-    }
-    const JointVector dq = image_jacobian_step(model, q, points, kF, damping);
-    double dq_norm2 = 0;
-    for (const double d : dq) {
-      ASSERT_TRUE(std::isfinite(d)) << "trial " << trial;
-      dq_norm2 += d * d;
-    }
-    // Every singular value's gain is at most 1 / damping.
-    ASSERT_LE(std::sqrt(dq_norm2), std::sqrt(du_norm2) / damping * (1 + 1e-9)) << "trial " << trial;
+      q[i] = trial % 4 == 0 && i % 2 == 1 ? 0.0 : 0.95 * joint.position_max[i] * unit(rng);  // every 4th singular
+    const Pa10Robot arm(q);
+    const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 1 + trial % 4, 0.02 + 0.2 * std::abs(unit(rng)));
+    vpColVector screw(6);
+    for (unsigned int c = 0; c < 6; ++c)
+      screw[c] = 0.1 * unit(rng);
+    ServoController controller(seen_from(points, arm.camera_pose(), screw), arm.servo_type(), ServoStepOptions{});
+    const double duration = 0.01 + 0.2 * std::abs(unit(rng));
+    const ServoStep step = controller.step(arm, points, duration);
+    expect_within_limits(arm, step, duration, "trial " + std::to_string(trial));
+    limited += step.limited ? 1 : 0;
+    ++checked;
   }
-  std::cout << "checked 10000 random configurations (" << singular
-            << " on singularities) with 1-3 random points: every servo step finite, gain <= 1/damping\n";
+  EXPECT_GT(limited, checked / 10) << "the trials should often press the limits";
+  std::cout << "checked " << checked << " servo steps at random and singular PA10 postures (" << limited
+            << " shaped by a limit): finite and within the velocity limits\n";
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Soak: the closed loop's control law for 100,000 steps on a random smooth marker motion,
+// Soak: the closed loop's servo step for 100,000 steps on a random smooth marker motion,
 // measured with noise and dropped frames (single drops and bursts). It must stay bounded,
 // within every limit, finite and deterministic. Under `make test-sanitize` the same run is
 // checked for leaks and undefined behaviour.
@@ -8,12 +8,13 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
-#include "robot/Pa10Kinematics.h"
+#include "control/Pa10Robot.h"
+#include "control/ServoController.h"
+#include "control/TargetPrediction.h"
 #include "robot/PoseConversion.h"
-#include "robot/VelocityLimit.h"
 #include "sim/Scene.h"
-#include "sim/ServoController.h"
 
 namespace vservo {
 namespace {
@@ -75,30 +76,40 @@ std::vector<cv::Point2d> project(const std::vector<vpPoint> &points, const vpHom
   return pixels;
 }
 
+// The features of the measured pixels, with the loop's default depth (0.5 m).
+std::vector<vpFeaturePoint> features_of(const std::vector<cv::Point2d> &pixels)
+{
+  const vpCameraParameters camera = scene_camera();
+  std::vector<vpFeaturePoint> features(pixels.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i)
+    features[i].buildFrom((pixels[i].x - camera.get_u0()) / camera.get_px(),
+                          (pixels[i].y - camera.get_v0()) / camera.get_py(), 0.5);
+  return features;
+}
+
 SoakResult soak(unsigned seed, Prediction prediction)
 {
   std::mt19937 rng(seed);
   const SmoothMotion motion(rng);
   std::normal_distribution<double> noise(0.0, 0.5);
   std::uniform_real_distribution<double> unit(0, 1);
-  const Pa10Model model = make_pa10_model();
-  // Three points of the colour marker's disc layout (about 0.1 m apart), marker frame.
-  const std::vector<vpPoint> points{vpPoint(0.053, -0.053, 0), vpPoint(-0.053, -0.053, 0), vpPoint(0.053, 0.053, 0)};
-
-  ClosedLoopOptions options;
-  options.dt = 0.05;
-  options.tau = 0.01;
-  options.predict = prediction;
-  JointVector q = options.start_q;
+  // The colour marker's four disc centres (about 0.1 m apart), marker frame.
+  const std::vector<vpPoint> points{vpPoint(0.053, -0.053, 0), vpPoint(-0.053, -0.053, 0), vpPoint(-0.053, 0.053, 0),
+                                    vpPoint(0.053, 0.053, 0)};
+  const double dt = 0.05, tau = 0.01, lost_decay = 0.5;
+  Pa10Robot arm;
   bool in_image = true;
-  const auto camera_T = [&](double t) { return world_T_camera(model, q).inverse() * motion.world_T_marker(t); };
+  const auto camera_T = [&](double t) { return arm.camera_pose().inverse() * motion.world_T_marker(t); };
   const std::vector<cv::Point2d> targets = project(points, camera_T(0), in_image);
-  ServoController controller(options, targets);
+  ServoController controller(features_of(targets), arm.servo_type(), ServoStepOptions{});
+  TargetPredictor predictor(prediction);
+  const RobotLimits &limits = arm.limits();
 
   SoakResult result;
   int burst = 0;
+  vpColVector velocity(kPa10Joints, 0.0);
   for (int k = 0; k < kSteps; ++k) {
-    const double t = k * options.dt;
+    const double t = k * dt;
     const std::vector<cv::Point2d> exact = project(points, camera_T(t), in_image);
     for (std::size_t i = 0; i < exact.size(); ++i)
       result.max_err_px = std::max(result.max_err_px, cv::norm(exact[i] - targets[i]));
@@ -106,33 +117,35 @@ SoakResult soak(unsigned seed, Prediction prediction)
       burst = 10 + static_cast<int>(rng() % 30);  // the marker hidden for 0.5 to 2 s
     const bool dropped = !in_image || burst > 0 || unit(rng) < 0.03;
     burst = std::max(0, burst - 1);
-    ServoCommand command;
     if (dropped) {
       ++result.dropped;
-      command = controller.lost(q);
+      predictor.forget();
+      velocity = lost_decay * velocity;
     } else {
       std::vector<cv::Point2d> measured = exact;
       for (cv::Point2d &p : measured)
         p += cv::Point2d(noise(rng), noise(rng));
-      command = controller.found(q, measured);
+      const std::vector<vpPoint> seen = world_points(features_of(measured), arm.camera_pose());
+      velocity = controller.step(arm, predictor.predict(seen), dt - tau).velocity;
     }
-    result.max_velocity_ratio =
-        std::max(result.max_velocity_ratio, velocity_ratio_max(command.dq, options.dt - options.tau, model.limits));
-    for (int i = 0; i < kPa10Joints; ++i) {
-      q[i] += command.dq[i];
-      result.finite = result.finite && std::isfinite(q[i]);
-      result.within_position_limits = result.within_position_limits && q[i] >= model.limits.position_min[i] &&
-                                      q[i] <= model.limits.position_max[i];
+    for (unsigned int i = 0; i < kPa10Joints; ++i)
+      result.max_velocity_ratio = std::max(result.max_velocity_ratio, std::abs(velocity[i]) / limits.velocity_max[i]);
+    velocity = arm.set_velocity(velocity, dt - tau);
+    for (unsigned int i = 0; i < kPa10Joints; ++i) {
+      const double q = arm.q()[i];
+      result.finite = result.finite && std::isfinite(q);
+      result.within_position_limits =
+          result.within_position_limits && q >= limits.position_min[i] && q <= limits.position_max[i];
     }
     ++result.steps;
   }
-  result.final_q = q;
+  result.final_q = arm.q();
   return result;
 }
 
 TEST(Soak, HundredThousandStepsStayBoundedWithinLimitsAndDeterministic)
 {
-  for (const Prediction prediction : {Prediction::none, Prediction::feed_forward}) {
+  for (const Prediction prediction : {Prediction::none, Prediction::pose}) {
     const SoakResult first = soak(42, prediction);
     EXPECT_EQ(first.steps, kSteps);
     EXPECT_TRUE(first.finite);
@@ -141,7 +154,7 @@ TEST(Soak, HundredThousandStepsStayBoundedWithinLimitsAndDeterministic)
     EXPECT_LT(first.max_err_px, 100.0) << "tracking error must stay bounded";
     EXPECT_GT(first.dropped, kSteps / 50) << "the soak must include dropped frames";
     // Determinism is checked once, on the law with the most state.
-    if (prediction == Prediction::feed_forward) {
+    if (prediction == Prediction::pose) {
       const SoakResult second = soak(42, prediction);
       for (int i = 0; i < kPa10Joints; ++i)
         EXPECT_EQ(first.final_q[i], second.final_q[i]) << "not deterministic at joint " << i + 1;
@@ -150,7 +163,7 @@ TEST(Soak, HundredThousandStepsStayBoundedWithinLimitsAndDeterministic)
     std::cout << "checked a " << kSteps << "-step closed loop (prediction " << prediction_name(prediction)
               << ", noise 0.5 px, " << first.dropped << " dropped frames): max error " << first.max_err_px
               << " px, max velocity ratio " << first.max_velocity_ratio
-              << (prediction == Prediction::feed_forward ? ", run twice with identical results" : "") << '\n';
+              << (prediction == Prediction::pose ? ", run twice with identical results" : "") << '\n';
   }
 }
 

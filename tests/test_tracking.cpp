@@ -9,6 +9,7 @@
 
 #include "CommandRunner.h"
 #include "SharedData.h"
+#include "robot/Pa10Kinematics.h"
 #include "sim/TrackingExperiment.h"
 
 namespace vservo {
@@ -34,17 +35,60 @@ std::filesystem::path fresh_dir(const std::string &name)
 
 const std::filesystem::path kProjectFast = test::source_dir() / "data" / "motions" / "fast.txt";
 
-TEST(TrackingExperiment, ReproducesTheCourseFigureOnTheFastMotion)
+// The course's figures on its fast motion at dt 1 s (one step per pose, pixel error, z = 0.5 m,
+// pseudo-inverse): about 60 px with 1 point; 60.1 and 94.1 px as this project has always
+// measured them with the hand-written law, now on the vpServo task.
+TEST(TrackingExperiment, ReproducesTheCourseFiguresOnTheFastMotion)
 {
   VSERVO_REQUIRE_SHARED("motions/MarkerMotionFast.txt");
+  const MarkerMotion motion = load_motion_file(test::shared_data_dir() / "motions" / "MarkerMotionFast.txt");
+  for (const auto &[points, figure] : {std::pair<int, double>{1, 60.1}, {3, 94.1}}) {
+    TrackingOptions options;
+    options.points = points;
+    options.dt = 1.0;
+    const TrackingRun run = run_tracking(motion, options);
+    EXPECT_TRUE(run.summary.tracked) << points << " point(s)";
+    EXPECT_NEAR(run.summary.max_err_px, figure, 0.05) << points << " point(s)";
+    EXPECT_EQ(run.summary.saturated_steps, 0) << points << " point(s)";
+  }
+}
+
+TEST(TrackingExperiment, FreeCameraHasNoLimitsAndNoJoints)
+{
   TrackingOptions options;
-  options.points = 1;
-  options.dt = 1.0;
-  const TrackingRun run = run_tracking(load_motion_file(test::shared_data_dir() / "motions" / "MarkerMotionFast.txt"),
-                                       options);
+  options.points = 3;
+  options.dt = 0.01;  // the arm saturates at this step (SmallTimeStepsSaturateAndGrowTheError)
+  options.robot = RobotKind::camera;
+  const TrackingRun run = run_tracking(load_motion_file(kProjectFast), options);
   EXPECT_TRUE(run.summary.tracked);
-  EXPECT_NEAR(run.summary.max_err_px, 60.0, 1.0);  // "about 60 px"
+  EXPECT_EQ(run.summary.robot, "camera");
   EXPECT_EQ(run.summary.saturated_steps, 0);
+  EXPECT_TRUE(std::isnan(run.steps.back().q[0]));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(run.steps.back().tool[i], run.steps.back().camera[i]) << "the end effector is the camera";
+}
+
+// The marker passing behind the camera: the run stops there with that reason, and the last
+// row holds the arm's true pose (not zeros).
+TEST(TrackingExperiment, StopsWithTheTrueReasonAndPoseWhenAPointGoesBehindTheCamera)
+{
+  const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), pa10_start_configuration());
+  MarkerMotion motion;
+  motion.name = "through";
+  for (int k = 0; k < 6; ++k)  // from 0.5 m ahead to 0.5 m behind in one jump at pose 4
+    motion.world_T_marker.push_back(camera * vpHomogeneousMatrix(0, 0, k < 4 ? 0.5 : -0.5, M_PI, 0, 0));
+  TrackingOptions options;
+  options.dt = 1.0;
+  const TrackingRun run = run_tracking(motion, options);
+  EXPECT_FALSE(run.summary.tracked);
+  EXPECT_EQ(run.summary.lost_reason, "a tracked point is behind the camera at pose 5");
+  ASSERT_EQ(run.steps.size(), 5u);
+  const TrackingStep &last = run.steps.back();
+  EXPECT_FALSE(last.in_front);
+  const XyzRpy expected = xyz_rpy_from_pose(camera);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(last.camera[i], expected[i], 1e-9) << "the camera has not moved: the marker stayed put";
+  EXPECT_NEAR(last.q[3], 1.80, 1e-9);
 }
 
 TEST(TrackingExperiment, ErrorAfterEachMoveIsMuchSmallerThanBefore)
@@ -118,7 +162,7 @@ TEST(VservoCommand, TrackWritesTheContractedCsvFilesAndPlots)
             "step,t,q1,q2,q3,q4,q5,q6,q7,tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,cam_x,cam_y,cam_z,"
             "cam_roll,cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated");
   EXPECT_EQ(first_line(dir / "summary.csv"),
-            "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked");
+            "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot");
   for (const char *plot : {"joints.png", "tool_pose.png", "error.png"})
     EXPECT_GT(std::filesystem::file_size(dir / plot), 1000u) << plot;
   for (const auto &entry : std::filesystem::directory_iterator(dir))
@@ -130,7 +174,7 @@ TEST(VservoCommand, SweepRunsEveryDtAndWritesTheTableAndPlot)
   const auto dir = fresh_dir("sweep");
   const CommandResult r = run_vservo("sweep --motion " + kProjectFast.string() + " --points 1,3 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(first_line(dir / "sweep.csv"), "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked");
+  EXPECT_EQ(first_line(dir / "sweep.csv"), "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot");
   std::ifstream in(dir / "sweep.csv");
   std::string line;
   std::getline(in, line);

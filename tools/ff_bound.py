@@ -15,7 +15,11 @@ a step is the worst of the tracked points' distances to their first-frame pixels
 `vservo servo`'s err_max_px; the RMS runs over every pose (step 0 has no error), as
 rms_err_px does. The camera's start pose is the arm's forward kinematics at q0 (`vservo fk`).
 
-usage: ff_bound.py [--vservo EXE] [--point X Y]... --out FILE.csv MOTION [MOTION ...]
+The tracked points are --point X Y (repeated), or the servo_points.csv that `vservo servo`
+writes into its output directory (--points-csv), so the bound is computed for the points that
+run servoed; the default is the colour marker's p1..p4 (`vservo servo`'s default --points 4).
+
+usage: ff_bound.py [--vservo EXE] [--point X Y]... [--points-csv FILE] --out FILE.csv MOTION [MOTION ...]
 writes FILE.csv (motion,simple_rms_px,ideal_cv_rms_px,ratio) and prints it as a Markdown table
 """
 
@@ -31,10 +35,10 @@ import numpy as np
 FOCAL_PX = 823.0
 PRINCIPAL_PX = (512.0, 384.0)
 START_Q = ["0", "-0.65", "0", "1.80", "0", "0.42", "0"]
-# The colour marker's p1, p2, p4 (the points `vservo servo --points 3` servoes) in the plate
-# frame, metres: artwork pixel (x, y) of the 250 px artwork at 1 mm per pixel maps to
+# The colour marker's p1..p4 (the points `vservo servo` servoes by default) in the plate frame,
+# metres: artwork pixel (x, y) of the 250 px artwork at 1 mm per pixel maps to
 # ((x + 0.5 - 125) mm, -(y + 0.5 - 125) mm) (src/sim/PlateGeometry.cpp).
-COLOR_POINTS = [(-0.0545, 0.053), (0.051, 0.053), (-0.0545, -0.0525)]
+COLOR_POINTS = [(-0.0545, 0.053), (0.051, 0.053), (0.051, -0.0525), (-0.0545, -0.0525)]
 
 
 def pose(x, y, z, roll, pitch, yaw):
@@ -70,6 +74,27 @@ def read_motion(path):
     return poses
 
 
+def read_points_csv(path):
+    """The (x, y) plate-frame points of a servo_points.csv (point,x_m,y_m,z_m)."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as error:
+        sys.exit(f"{path}: cannot read the servoed points: {error.strerror}")
+    points = []
+    for number, row in enumerate(rows, 2):
+        try:
+            x, y = float(row["x_m"]), float(row["y_m"])
+        except (KeyError, TypeError, ValueError):
+            sys.exit(f"{path}:{number}: expected numbers in columns x_m and y_m, got {row}")
+        if not (math.isfinite(x) and math.isfinite(y)):
+            sys.exit(f"{path}:{number}: x_m and y_m must be finite, got {x}, {y}")
+        points.append((x, y))
+    if not points:
+        sys.exit(f"{path}: no servoed points (a header only)")
+    return points
+
+
 def start_camera_pose(vservo):
     try:
         text = subprocess.run([vservo, "fk", *START_Q], check=True, capture_output=True, text=True).stdout
@@ -79,7 +104,7 @@ def start_camera_pose(vservo):
 
 
 def extrapolate(previous, current):
-    """The pose one step on at constant velocity (src/sim/MarkerPose.h)."""
+    """The pose one step on at constant velocity (`--predict pose`, src/control/TargetPrediction.h)."""
     m = np.eye(4)
     m[:3, :3] = current[:3, :3] @ previous[:3, :3].T @ current[:3, :3]
     m[:3, 3] = 2 * current[:3, 3] - previous[:3, 3]
@@ -118,9 +143,12 @@ def main():
                         metavar="EXE", help="vservo executable for the camera's start pose (default: build/)")
     parser.add_argument("--point", nargs=2, type=float, action="append", metavar=("X", "Y"),
                         help="tracked point in the plate frame, metres (repeat; default: the colour marker's "
-                             "p1, p2, p4)")
+                             "p1..p4)")
+    parser.add_argument("--points-csv", metavar="FILE", help="the servo_points.csv of a `vservo servo` run")
     args = parser.parse_args()
-    plate_points = args.point or COLOR_POINTS
+    if args.point and args.points_csv:
+        parser.error("give the tracked points by --point or by --points-csv, not both")
+    plate_points = read_points_csv(args.points_csv) if args.points_csv else (args.point or COLOR_POINTS)
     points = np.array([[x, y, 0.0, 1.0] for x, y in plate_points]).T
     camera0 = start_camera_pose(args.vservo)
 

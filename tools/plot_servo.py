@@ -2,10 +2,12 @@
 """Plots of one `vservo servo` run: tracking error, joints scaled to their limits and joint
 velocities scaled to their limits, against time.
 
-writes OUT_DIR/error.png, OUT_DIR/joints.png, OUT_DIR/velocities.png
+writes OUT_DIR/error.png, OUT_DIR/joints.png, OUT_DIR/velocities.png; a run of the free camera
+(`--robot camera`, empty joint columns) has no joints: then only error.png
 """
 
 import argparse
+import math
 import os
 
 import matplotlib
@@ -61,6 +63,8 @@ def main():
     out_dir = args.out_dir
     t = column(rows, "t")
     plot_error(rows, t, os.path.join(out_dir, "error.png"))
+    if all(math.isnan(q) for q in column(rows, "q1")):
+        return  # the free camera: no joints to plot
     # Position limits are not symmetric in general: scale each side by its own bound.
     plot_scaled(rows, t, limits, "q",
                 lambda lim, v: number(lim["q_max"]) if v >= 0 else -number(lim["q_min"]),

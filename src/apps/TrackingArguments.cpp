@@ -6,8 +6,11 @@ void declare_tracking_options(CommandLine &cl)
 {
   cl.value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
       .flag("true-depth", "use each point's true depth instead of --z")
-      .value("limit", "scale|clamp",
-             "velocity limiting: scale the whole step (direction kept) or clamp joints one by one", "scale")
+      .value("robot", "pa10|camera", "the PA10 carrying the camera, or a free-flying camera without limits", "pa10")
+      .value("limit", "scale|clamp|bounded",
+             "velocity limiting: scale the whole step (direction kept), clamp joints one by one, or the "
+             "least-squares step within the limits",
+             "scale")
       .value("damping", "PX_PER_RAD",
              "singular values of the image-to-joint Jacobian below this are damped (0 = pure pseudo-inverse)", "1")
       .value("lost-px", "PX", "tracking counts as lost when a point's error exceeds this (or it leaves the image)",
@@ -19,7 +22,8 @@ TrackingOptions tracking_options_from(const CommandLine &cl)
   TrackingOptions options;
   options.z = cl.positive_number("z");
   options.true_depth = cl.flag_set("true-depth");
-  options.limit = cl.choice("limit", {"scale", "clamp"}) == "scale" ? LimitMode::scale : LimitMode::clamp;
+  options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));
+  options.limit = parse_step_limit(cl.choice("limit", {"scale", "clamp", "bounded"}));
   options.damping = cl.number("damping");
   options.lost_px = cl.positive_number("lost-px");
   if (options.damping < 0)

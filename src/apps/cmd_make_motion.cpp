@@ -1,5 +1,6 @@
 // vservo make-motion: the project's own motion files, from its path generator.
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -15,21 +16,46 @@ namespace vservo::cli {
 
 int run_make_motion(const Arguments &args)
 {
-  CommandLine cl("make-motion", "Writes DIR/slow.txt, DIR/medium.txt and DIR/fast.txt: the project's marker path\n"
-                                "(translation and rotation segments from the marker start pose) sampled into\n"
-                                "500, 166 and 49 poses, like the course's slow, medium and fast motions.");
-  cl.value("out", "DIR", "output directory", "data/motions");
+  CommandLine cl("make-motion",
+                 "Writes DIR/slow.txt, DIR/medium.txt and DIR/fast.txt: the project's marker path\n"
+                 "(translation and rotation segments from the marker start pose) sampled into\n"
+                 "500, 166 and 49 poses, like the course's slow, medium and fast motions; and\n"
+                 "DIR/smooth.txt, DIR/smooth_fast.txt: a smooth path (every coordinate a sine of its own\n"
+                 "frequency, depth and rotations included) in 240 and 80 poses. With --seed N it writes\n"
+                 "instead DIR/random_piecewise_N.txt and DIR/random_smooth_N.txt: random paths of the same\n"
+                 "kinds and extent, in --poses poses.");
+  cl.value("out", "DIR", "output directory", "data/motions")
+      .value("seed", "N", "write two random motions from this seed instead of the project's", std::nullopt, true)
+      .value("poses", "N", "poses of each random motion (with --seed)", "120");
   if (!cl.parse(args))
     return 0;
   const std::filesystem::path out_dir = cl.text("out");
-  prepare_output_directory(out_dir);
   const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
-  const std::pair<const char *, int> speeds[] = {{"slow", 500}, {"medium", 166}, {"fast", 49}};
-  for (const auto &[name, count] : speeds) {
-    AtomicTextFile file(out_dir / (std::string(name) + ".txt"));
-    write_motion(file.stream(), sample_motion(start, project_motion_path(), count));
+  std::vector<std::pair<std::string, std::vector<XyzRpy>>> motions;
+  if (cl.has("seed")) {
+    const double seed = cl.number("seed");
+    const double poses = cl.number("poses");
+    if (!(seed >= 0 && seed <= 4294967295.0 && seed == std::floor(seed)))
+      throw UsageError("make-motion: --seed must be a whole number from 0 to 4294967295, got '" + cl.text("seed") + "'");
+    if (!(poses >= 2 && poses <= 100000 && poses == std::floor(poses)))
+      throw UsageError("make-motion: --poses must be a whole number from 2 to 100000, got '" + cl.text("poses") + "'");
+    const auto s = static_cast<unsigned int>(seed);
+    const int n = static_cast<int>(poses);
+    const std::string tag = "_" + cl.text("seed") + ".txt";
+    motions.emplace_back("random_piecewise" + tag, sample_motion(start, random_motion_path(s), n));
+    motions.emplace_back("random_smooth" + tag, sample_smooth_motion(start, random_smooth_path(s), n));
+  } else {
+    for (const auto &[name, count] : {std::pair<const char *, int>{"slow", 500}, {"medium", 166}, {"fast", 49}})
+      motions.emplace_back(std::string(name) + ".txt", sample_motion(start, project_motion_path(), count));
+    for (const auto &[name, count] : {std::pair<const char *, int>{"smooth", 240}, {"smooth_fast", 80}})
+      motions.emplace_back(std::string(name) + ".txt", sample_smooth_motion(start, project_smooth_path(), count));
+  }
+  prepare_output_directory(out_dir);
+  for (const auto &[name, poses] : motions) {
+    AtomicTextFile file(out_dir / name);
+    write_motion(file.stream(), poses);
     file.commit();
-    std::cout << "wrote " << file.path().string() << " (" << count << " poses)\n";
+    std::cout << "wrote " << file.path().string() << " (" << poses.size() << " poses)\n";
   }
   return 0;
 }

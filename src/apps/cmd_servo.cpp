@@ -1,5 +1,6 @@
 // vservo servo: closed-loop visual servoing in simulation — render, detect, servo, repeat.
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "sim/LoopVideo.h"
 #include "sim/MarkerTextures.h"
 #include "sim/OutputFiles.h"
+#include "sim/Scene.h"
 
 namespace vservo::cli {
 namespace {
@@ -67,28 +69,49 @@ private:
 int run_servo(const Arguments &args)
 {
   CommandLine cl("servo", "Closed-loop visual servoing in simulation: the marker follows the motion file, the\n"
-                          "PA10's camera view is rendered, the detector finds the marker's points and the\n"
-                          "image-Jacobian servo law moves the arm to keep them at their first-frame positions.\n"
-                          "Writes DIR/steps.csv, DIR/summary.csv, DIR/limits.csv, DIR/joint_limits.csv and the\n"
-                          "plots error.png, joints.png, velocities.png.");
+                          "robot's camera view is rendered, the detector finds the marker's points, they become\n"
+                          "vpFeaturePoints and a vpServo task moves the robot to keep them at their first-frame\n"
+                          "positions. Writes DIR/steps.csv, DIR/summary.csv, DIR/limits.csv, DIR/joint_limits.csv\n"
+                          "and the plots error.png, joints.png, velocities.png (joints only for the PA10).");
   cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
-      .value("points", "1|2|3", "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4", "3")
-      .value("tau", "auto|S", "detection delay: auto = the detector's measured mean time, or seconds", "auto")
+      .value("points", "1|2|3|4",
+             "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4, 4 = p1..p4 (3 corners of the "
+             "plate are near-singular for this camera, see docs/closed_loop.md)",
+             "4")
+      .value("robot", "pa10|camera", "the PA10 carrying the camera, or a free-flying camera without limits "
+             "(vpSimulatorCamera)", "pa10")
+      .value("tau", "auto|frame|S",
+             "detection delay: auto = the detector's mean time measured on this motion in tracking mode, frame = "
+             "each frame's own measured detection time (the robot moves for dt - tau_k), or seconds",
+             "auto")
       .value("predict", "none|ff|pose",
-             "delay compensation beyond dt - tau: ff = feed-forward of the marker's image motion, pose = "
-             "constant-velocity extrapolation of the marker's estimated 6-D pose, reached by inverse kinematics",
-             "none")
-      .value("joint-limit-avoidance", "on|off", "null-space gradient keeping the joints away from their limits", "on")
-      .value("joint-limit-gain", "RAD2_PER_S", "gain of the joint-limit avoidance gradient", "0.5")
+             "delay compensation: where the servoed points will be at the next image; ff = each point moves on "
+             "by its last displacement, pose = the points move on rigidly (constant-velocity marker pose; "
+             "wants --depth pose, as points at one fixed depth are not a rigid body)",
+             "ff")
+      .value("depth", "z|pose|true", "depth Z of each feature point: --z, from the marker pose estimated from the "
+             "detection, or the simulation's true depth", "z")
+      .value("z", "METRES", "depth assumed for --depth z", "0.5")
+      .value("gain", "G", "fraction of the predicted feature error one step removes (vpServo's lambda x move time)",
+             "1")
+      .value("iterations", "N", "task evaluations per step on the predicted points (1 = one classical IBVS step)",
+             "3")
+      .value("joint-limit-avoidance", "on|off", "secondary task pulling a joint out of its activation zone", "on")
+      .value("joint-limit-zone", "FRACTION", "activation zone at each end of a joint's range, as a fraction of it",
+             "0.1")
+      .value("joint-limit-gain", "PER_S", "a joint d rad deep in its zone is pulled back at gain x d rad/s", "1")
       .value("joint-weights", "velocity|sqrt-velocity|equal",
-             "servo step of least norm in joint steps scaled by the velocity limit, by its square root, or unscaled",
-             "velocity")
-      .value("limit", "scale|clamp", "velocity limiting: scale the whole step or clamp joints one by one", "scale")
-      .value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
+             "among equally good steps, the least norm in joint rates scaled by the velocity limit, by its "
+             "square root, or unscaled",
+             "equal")
+      .value("limit", "bounded|scale|clamp",
+             "velocity limits: the least-squares step within them, the whole step scaled down, or each joint "
+             "clamped",
+             "bounded")
       .value("damping", "PX_PER_RAD",
-             "damp singular values of the image-to-joint Jacobian below this (0 = pure pseudo-inverse)", "30")
+             "damp singular values of the image-to-robot Jacobian below this (0 = pure pseudo-inverse)", "1")
       .value("texture", "IMG", "marker artwork instead of the project's own (e.g. ../shared/data/markers/Marker1.ppm)", std::nullopt, true)
       .value("background", "IMG", "background texture (default: the project's own)", std::nullopt, true)
       .value("config", "YAML", "detector parameter file (default: compiled-in defaults)", std::nullopt, true)
@@ -103,19 +126,33 @@ int run_servo(const Arguments &args)
 
   const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
   ClosedLoopOptions options;
-  const std::string points = cl.choice("points", {"1", "2", "3"});
+  const std::string points = cl.choice("points", {"1", "2", "3", "4"});
   options.points = std::stoi(points);
+  options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));
   options.predict = parse_prediction(cl.choice("predict", prediction_names()));
-  options.joint_limit_avoidance = cl.choice("joint-limit-avoidance", {"on", "off"}) == "on";
-  options.joint_limit_gain = cl.number("joint-limit-gain");
-  if (options.joint_limit_gain < 0)
-    throw UsageError("servo: --joint-limit-gain must be >= 0, got '" + cl.text("joint-limit-gain") + "'");
-  options.joint_weights = parse_joint_weights(cl.choice("joint-weights", joint_weights_names()));
-  options.limit = cl.choice("limit", {"scale", "clamp"}) == "scale" ? LimitMode::scale : LimitMode::clamp;
+  options.depth = parse_depth_source(cl.choice("depth", depth_source_names()));
   options.z = cl.positive_number("z");
-  options.damping = cl.number("damping");
-  if (options.damping < 0)
+  options.joint_weights = parse_joint_weights(cl.choice("joint-weights", joint_weights_names()));
+  ServoStepOptions &step = options.step;
+  step.gain = cl.positive_number("gain");
+  if (step.gain > 1)
+    throw UsageError("servo: --gain must be in (0, 1], got '" + cl.text("gain") + "'");
+  const double iterations = cl.positive_number("iterations");
+  if (iterations != std::floor(iterations) || iterations > 20)
+    throw UsageError("servo: --iterations must be a whole number from 1 to 20, got '" + cl.text("iterations") + "'");
+  step.iterations = static_cast<int>(iterations);
+  step.limit = parse_step_limit(cl.choice("limit", step_limit_names()));
+  step.joint_limit_avoidance = cl.choice("joint-limit-avoidance", {"on", "off"}) == "on";
+  step.avoidance.zone = cl.number("joint-limit-zone");
+  if (!(step.avoidance.zone >= 0 && step.avoidance.zone < 0.5))
+    throw UsageError("servo: --joint-limit-zone must be in [0, 0.5), got '" + cl.text("joint-limit-zone") + "'");
+  step.avoidance.gain = cl.number("joint-limit-gain");
+  if (step.avoidance.gain < 0)
+    throw UsageError("servo: --joint-limit-gain must be >= 0, got '" + cl.text("joint-limit-gain") + "'");
+  const double damping_px = cl.number("damping");
+  if (damping_px < 0)
     throw UsageError("servo: --damping must be >= 0, got '" + cl.text("damping") + "'");
+  step.damping = damping_px / scene_camera().get_px();
   const std::string dt_text = cl.text("dt");
   const std::string tau_text = cl.text("tau");
   std::optional<double> dt;
@@ -125,10 +162,11 @@ int run_servo(const Arguments &args)
       throw UsageError("servo: --dt must be a number of seconds > 0 or 'auto', got '" + dt_text + "'");
   }
   std::optional<double> tau;
-  if (tau_text != "auto") {
+  options.tau_per_frame = tau_text == "frame";
+  if (tau_text != "auto" && tau_text != "frame") {
     tau = parse_finite_double(tau_text);
     if (!tau || *tau < 0)
-      throw UsageError("servo: --tau must be a number of seconds >= 0 or 'auto', got '" + tau_text + "'");
+      throw UsageError("servo: --tau must be a number of seconds >= 0, 'auto' or 'frame', got '" + tau_text + "'");
     if (dt && *tau >= *dt)
       throw UsageError("servo: --tau " + tau_text + " must be smaller than --dt " + dt_text +
                        " (the arm moves during dt - tau)");
@@ -145,8 +183,9 @@ int run_servo(const Arguments &args)
 
   if (!tau) {
     tau = measure_detection_time(motion, renderer, *detector);
-    std::cout << "tau auto: the " << detector->name() << " detector takes " << *tau * 1e3
-              << " ms on average (10 frames after a warm-up)\n";
+    std::cout << "tau " << tau_text << ": the " << detector->name() << " detector takes " << *tau * 1e3
+              << " ms on average on this motion in tracking mode (20 views)"
+              << (options.tau_per_frame ? "; each frame's own time is its delay" : "") << "\n";
     if (dt && *tau >= *dt)
       throw std::runtime_error("measured detection time tau = " + std::to_string(*tau) + " s is not below --dt " +
                                dt_text + ": choose a larger dt or --dt auto");
@@ -182,13 +221,18 @@ int run_servo(const Arguments &args)
   AtomicTextFile limits(out_dir / "limits.csv");
   write_servo_limits(limits.stream(), {run.summary});
   limits.commit();
+  AtomicTextFile servo_points(out_dir / "servo_points.csv");
+  write_servo_points(servo_points.stream(), servo_point_names(options.points),
+                     servo_plate_points(artwork, renderer.marker_plate(), options.points));
+  servo_points.commit();
   AtomicTextFile joint_limits(out_dir / "joint_limits.csv");
   write_joint_limits(joint_limits.stream(), make_pa10_model().limits);
   joint_limits.commit();
 
   const ClosedLoopSummary &s = run.summary;
-  std::cout << s.marker << " marker, motion " << s.motion << ", dt " << s.dt << " s, tau " << s.tau * 1e3
-            << " ms, predict " << s.predict << ", " << s.points << " point(s): max error " << s.max_err_px
+  std::cout << s.marker << " marker, " << s.robot << ", motion " << s.motion << ", dt " << s.dt << " s, tau "
+            << s.tau * 1e3 << " ms" << (options.tau_per_frame ? " (mean of the frames')" : "") << ", predict "
+            << s.predict << ", " << s.points << " point(s): max error " << s.max_err_px
             << " px, rms " << s.rms_err_px << " px, lost frames " << s.lost_frames << "/" << run.steps.size() << ", "
             << (s.tracked ? "tracked" : "NOT TRACKED") << "\n  max |qd|/limit " << s.max_velocity_ratio
             << ", smallest joint-limit margin " << s.min_joint_margin * 100 << " % of the range (joint "
@@ -196,7 +240,7 @@ int run_servo(const Arguments &args)
             << ", detector " << s.mean_detect_ms << " ms/frame\n";
   run_plot_script("plot_servo.py", {(out_dir / "steps.csv").string(), (out_dir / "joint_limits.csv").string(),
                                     out_dir.string()});
-  std::cout << "wrote " << (out_dir / "steps.csv").string() << ", summary.csv, limits.csv and plots in "
+  std::cout << "wrote " << (out_dir / "steps.csv").string() << ", summary.csv, limits.csv, servo_points.csv and plots in "
             << out_dir.string() << (video ? " and the video " + optional_text(cl, "video") : std::string()) << '\n';
   return 0;
 }

@@ -14,4 +14,8 @@ namespace vservo {
 std::vector<vpFeaturePoint> to_feature_points(const MarkerDetection &detection, const vpCameraParameters &camera,
                                               double Z);
 
+/// Pixels as vpFeaturePoints (normalised coordinates), point i with depth `Z[i]` (metres).
+std::vector<vpFeaturePoint> to_feature_points(const std::vector<vpImagePoint> &points,
+                                              const vpCameraParameters &camera, const std::vector<double> &Z);
+
 }  // namespace vservo

@@ -29,15 +29,15 @@ vpHomogeneousMatrix world_T_camera(const Pa10Model &model, const JointVector &q)
 
 namespace {
 
-vpMatrix camera_jacobian_base(const Pa10Frames &frames)
+// Geometric Jacobian of the frame whose origin is `point`, in the base frame.
+vpMatrix point_jacobian_base(const Pa10Frames &frames, const vpTranslationVector &point)
 {
-  const vpTranslationVector camera_origin = frames.base_T_camera.getTranslationVector();
   vpMatrix J(6, kPa10Joints);
   for (int i = 0; i < kPa10Joints; ++i) {
     // A revolute joint turns about its frame's z axis through its frame's origin.
     const vpHomogeneousMatrix &joint = frames.base_T_joint[i];
     const vpTranslationVector axis(joint[0][2], joint[1][2], joint[2][2]);
-    const vpTranslationVector lever = camera_origin - joint.getTranslationVector();
+    const vpTranslationVector lever = point - joint.getTranslationVector();
     const vpTranslationVector linear = vpTranslationVector::cross(axis, lever);
     for (int r = 0; r < 3; ++r) {
       J[r][i] = linear[r];
@@ -51,12 +51,13 @@ vpMatrix camera_jacobian_base(const Pa10Frames &frames)
 
 vpMatrix camera_jacobian_base(const Pa10Model &model, const JointVector &q)
 {
-  return camera_jacobian_base(forward_kinematics(model, q));
+  const Pa10Frames frames = forward_kinematics(model, q);
+  return point_jacobian_base(frames, frames.base_T_camera.getTranslationVector());
 }
 
-vpMatrix base_to_camera_twist_rotation(const vpHomogeneousMatrix &base_T_camera)
+vpMatrix base_to_frame_twist_rotation(const vpHomogeneousMatrix &base_T_frame)
 {
-  const vpRotationMatrix Rt = base_T_camera.getRotationMatrix().t();
+  const vpRotationMatrix Rt = base_T_frame.getRotationMatrix().t();
   vpMatrix S(6, 6, 0.0);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
@@ -67,10 +68,21 @@ vpMatrix base_to_camera_twist_rotation(const vpHomogeneousMatrix &base_T_camera)
   return S;
 }
 
+vpMatrix camera_jacobian_camera(const Pa10Frames &frames)
+{
+  return base_to_frame_twist_rotation(frames.base_T_camera) *
+         point_jacobian_base(frames, frames.base_T_camera.getTranslationVector());
+}
+
 vpMatrix camera_jacobian_camera(const Pa10Model &model, const JointVector &q)
 {
-  const Pa10Frames frames = forward_kinematics(model, q);
-  return base_to_camera_twist_rotation(frames.base_T_camera) * camera_jacobian_base(frames);
+  return camera_jacobian_camera(forward_kinematics(model, q));
+}
+
+vpMatrix tool_jacobian_tool(const Pa10Frames &frames)
+{
+  return base_to_frame_twist_rotation(frames.base_T_tool) *
+         point_jacobian_base(frames, frames.base_T_tool.getTranslationVector());
 }
 
 }  // namespace vservo

@@ -29,7 +29,16 @@ vpMatrix camera_jacobian_base(const Pa10Model &model, const JointVector &q);
 /// R = base_R_camera. This is what an image Jacobian multiplies.
 vpMatrix camera_jacobian_camera(const Pa10Model &model, const JointVector &q);
 
-/// blockdiag(R^T, R^T) for the camera orientation R in the base frame (the S(q) of the README).
-vpMatrix base_to_camera_twist_rotation(const vpHomogeneousMatrix &base_T_camera);
+/// blockdiag(R^T, R^T) for a frame's orientation R in the base frame: turns a base-frame
+/// Jacobian into that frame's (the S(q) of the README for the camera).
+vpMatrix base_to_frame_twist_rotation(const vpHomogeneousMatrix &base_T_frame);
+
+/// The same camera-frame Jacobian from frames already computed (forward kinematics once per step).
+vpMatrix camera_jacobian_camera(const Pa10Frames &frames);
+
+/// ViSP's eJe: the 6x7 Jacobian of the tool (end-effector) frame, velocity of its origin and
+/// angular velocity, both expressed in the tool frame. vpServo's EYEINHAND_L_cVe_eJe chains it
+/// with cVe = vpVelocityTwistMatrix(tool_T_camera.inverse()), which equals camera_jacobian_camera.
+vpMatrix tool_jacobian_tool(const Pa10Frames &frames);
 
 }  // namespace vservo

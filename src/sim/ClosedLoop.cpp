@@ -7,11 +7,10 @@
 #include <optional>
 #include <stdexcept>
 
-#include "robot/Pa10Kinematics.h"
+#include "features/FeatureAdapters.h"
 #include "sim/MarkerPose.h"
 #include "sim/PlateGeometry.h"
 #include "sim/Scene.h"
-#include "sim/ServoController.h"
 
 namespace vservo {
 namespace {
@@ -23,16 +22,14 @@ void check_options(const ClosedLoopOptions &o)
   servo_point_indices(o.points);
   if (!(o.dt > 0) || !std::isfinite(o.dt))
     throw std::invalid_argument("closed loop: dt must be > 0 s, got " + std::to_string(o.dt));
-  if (!(o.tau >= 0) || !(o.tau < o.dt))
+  if (!o.tau_per_frame && (!(o.tau >= 0) || !(o.tau < o.dt)))
     throw std::invalid_argument("closed loop: tau must satisfy 0 <= tau < dt (the arm moves during dt - tau), got tau " +
                                 std::to_string(o.tau) + " s, dt " + std::to_string(o.dt) + " s");
   if (!(o.lost_decay >= 0 && o.lost_decay < 1))
     throw std::invalid_argument("closed loop: lost-marker decay must be in [0, 1), got " + std::to_string(o.lost_decay));
-  if (!(o.z > 0) || !(o.lost_px > 0) || !(o.damping >= 0) || !(o.joint_limit_gain >= 0))
-    throw std::invalid_argument("closed loop: z, lost_px must be > 0 and damping, joint-limit gain >= 0");
+  if (!(o.z > 0) || !std::isfinite(o.z) || !(o.lost_px > 0))
+    throw std::invalid_argument("closed loop: z and lost_px must be > 0");
 }
-
-cv::Point2d to_point(const vpImagePoint &p) { return {p.get_u(), p.get_v()}; }
 
 // p1..p4 then c, in artwork pixels.
 std::vector<cv::Point2d> artwork_points(const MarkerArtwork &artwork)
@@ -42,26 +39,30 @@ std::vector<cv::Point2d> artwork_points(const MarkerArtwork &artwork)
   return points;
 }
 
-std::vector<cv::Point2d> used_detected(const MarkerDetection &d, const std::vector<int> &indices)
+std::vector<vpImagePoint> used_detected(const MarkerDetection &d, const std::vector<int> &indices)
 {
-  std::vector<cv::Point2d> points;
+  std::vector<vpImagePoint> points;
   for (const int i : indices)
-    points.push_back(i == kCentreIndex ? to_point(d.center) : to_point(d.points.at(static_cast<std::size_t>(i))));
+    points.push_back(i == kCentreIndex ? d.center : d.points.at(static_cast<std::size_t>(i)));
   return points;
 }
 
-// Exact pixel positions of the used points; false when one is behind the camera.
-bool exact_projections(const vpHomogeneousMatrix &camera_T_marker, const Plate &plate,
-                       const std::vector<cv::Point2d> &art, const std::vector<int> &indices,
-                       std::vector<cv::Point2d> &pixels)
+std::vector<cv::Point2d> pixels(const std::vector<vpImagePoint> &points)
 {
-  pixels.clear();
+  std::vector<cv::Point2d> out;
+  for (const vpImagePoint &p : points)
+    out.emplace_back(p.get_u(), p.get_v());
+  return out;
+}
+
+// Exact pixel positions of the used points; false when one is behind the camera.
+bool exact_projections(const vpHomogeneousMatrix &camera_T_marker, const std::vector<vpColVector> &plate_points,
+                       std::vector<cv::Point2d> &out)
+{
+  out.assign(plate_points.size(), {});
   bool in_front = true;
-  for (const int i : indices) {
-    cv::Point2d p;
-    in_front = project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, art[i]), p) && in_front;
-    pixels.push_back(p);
-  }
+  for (std::size_t i = 0; i < plate_points.size(); ++i)
+    in_front = project_plate_point(scene_camera(), camera_T_marker, plate_points[i], out[i]) && in_front;
   return in_front;
 }
 
@@ -75,46 +76,81 @@ double max_distance(const std::vector<cv::Point2d> &a, const std::vector<cv::Poi
 
 bool valid_detection(const MarkerDetection &d) { return d.found && d.points.size() == 4; }
 
-double joint_margin(const JointVector &q, const JointLimits &limits, int &joint)
+// Depths of the used points: one fixed value, or from a marker pose (estimated or true).
+std::vector<double> point_depths(const ClosedLoopOptions &options, const std::optional<vpHomogeneousMatrix> &camera_T_marker,
+                                 const std::vector<vpColVector> &plate_points)
 {
-  double smallest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < kPa10Joints; ++i) {
+  std::vector<double> depths(plate_points.size(), options.z);
+  if (options.depth == DepthSource::fixed || !camera_T_marker)
+    return depths;
+  for (std::size_t i = 0; i < plate_points.size(); ++i) {
+    vpPoint p(plate_points[i][0], plate_points[i][1], plate_points[i][2]);
+    p.track(*camera_T_marker);
+    if (p.get_Z() > 0)
+      depths[i] = p.get_Z();
+  }
+  return depths;
+}
+
+vpColVector joint_weights(JointWeights weights, const RobotLimits &limits)
+{
+  switch (weights) {
+  case JointWeights::equal:
+    return {};
+  case JointWeights::sqrt_velocity:
+    return velocity_limit_weights(limits, 0.5);
+  case JointWeights::velocity:
+    return velocity_limit_weights(limits, 1.0);
+  }
+  throw std::logic_error("unhandled joint weights");
+}
+
+double joint_margin(const vpColVector &q, const RobotLimits &limits, int &joint)
+{
+  double smallest = 0.5;
+  joint = 0;
+  for (unsigned int i = 0; i < q.size(); ++i) {
     const double range = limits.position_max[i] - limits.position_min[i];
     const double margin = std::min(q[i] - limits.position_min[i], limits.position_max[i] - q[i]) / range;
     if (margin < smallest) {
       smallest = margin;
-      joint = i + 1;
+      joint = static_cast<int>(i) + 1;
     }
   }
   return smallest;
 }
 
-}  // namespace
-
-std::vector<std::string> prediction_names() { return {"none", "ff", "pose"}; }
-
-Prediction parse_prediction(const std::string &name)
+// Joint values for the log: the robot's, or not-a-number for a robot without joints.
+JointVector joint_cells(const vpColVector &values)
 {
-  if (name == "none")
-    return Prediction::none;
-  if (name == "ff")
-    return Prediction::feed_forward;
-  if (name == "pose")
-    return Prediction::pose;
-  throw std::invalid_argument("unknown prediction '" + name + "'; valid: none, ff, pose");
+  JointVector cells;
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    cells[i] = values.size() == kPa10Joints ? values[i] : std::numeric_limits<double>::quiet_NaN();
+  return cells;
 }
 
-std::string prediction_name(Prediction prediction)
+// The detector's answer for this frame: tracking from the last one when there is one.
+MarkerDetection detect(MarkerDetector &detector, const cv::Mat &image, const MarkerDetection &previous, double &ms)
 {
-  switch (prediction) {
-  case Prediction::none:
-    return "none";
-  case Prediction::feed_forward:
-    return "ff";
-  case Prediction::pose:
-    return "pose";
-  }
-  throw std::logic_error("unhandled prediction");
+  const auto start = std::chrono::steady_clock::now();
+  MarkerDetection d = valid_detection(previous) ? detector.track(image, previous) : detector.detect(image);
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return d;
+}
+
+}  // namespace
+
+std::vector<std::string> depth_source_names() { return {"z", "pose", "true"}; }
+
+DepthSource parse_depth_source(const std::string &name)
+{
+  if (name == "z")
+    return DepthSource::fixed;
+  if (name == "pose")
+    return DepthSource::pose;
+  if (name == "true")
+    return DepthSource::truth;
+  throw std::invalid_argument("unknown depth source '" + name + "'; valid: z, pose, true");
 }
 
 std::vector<std::string> joint_weights_names() { return {"velocity", "sqrt-velocity", "equal"}; }
@@ -139,9 +175,29 @@ std::vector<int> servo_point_indices(int points)
     return {0, 2};
   case 3:
     return {0, 1, 3};
+  case 4:
+    return {0, 1, 2, 3};
   default:
-    throw std::invalid_argument("number of servoed points must be 1, 2 or 3, got " + std::to_string(points));
+    throw std::invalid_argument("number of servoed points must be 1, 2, 3 or 4, got " + std::to_string(points));
   }
+}
+
+std::vector<vpColVector> servo_plate_points(const MarkerArtwork &artwork, const Plate &plate, int points)
+{
+  const std::vector<cv::Point2d> art = artwork_points(artwork);
+  std::vector<vpColVector> out;
+  for (const int i : servo_point_indices(points))
+    out.push_back(plate_point(plate, art[static_cast<std::size_t>(i)]));
+  return out;
+}
+
+std::vector<std::string> servo_point_names(int points)
+{
+  const char *names[] = {"p1", "p2", "p3", "p4", "c"};
+  std::vector<std::string> out;
+  for (const int i : servo_point_indices(points))
+    out.emplace_back(names[i]);
+  return out;
 }
 
 ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &artwork, SceneRenderer &renderer,
@@ -151,79 +207,96 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   check_options(options);
   if (motion.world_T_marker.empty())
     throw std::invalid_argument("motion '" + motion.name + "' has no poses");
-  const Pa10Model model = make_pa10_model();
+  const vpCameraParameters camera = scene_camera();
+  const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, options.start_q);
   const std::vector<int> indices = servo_point_indices(options.points);
-  const std::vector<cv::Point2d> art = artwork_points(artwork);
   const Plate &plate = renderer.marker_plate();
-  const double move_time = options.dt - options.tau;
+  const std::vector<vpColVector> plate_points = servo_plate_points(artwork, plate, options.points);
+  ServoStepOptions step_options = options.step;
+  step_options.weights = joint_weights(options.joint_weights, robot->limits());
 
   ClosedLoopRun run;
   ClosedLoopSummary &summary = run.summary;
   summary.marker = detector.name();
   summary.motion = motion.name;
+  summary.robot = robot_kind_name(options.robot);
   summary.dt = options.dt;
-  summary.tau = options.tau;
   summary.predict = prediction_name(options.predict);
   summary.points = options.points;
-  summary.joint_limit_avoidance = options.joint_limit_avoidance;
+  summary.joint_limit_avoidance = step_options.joint_limit_avoidance;
 
-  JointVector q = options.start_q;
   std::vector<cv::Point2d> targets, exact_targets;
   MarkerDetection previous;
-  std::optional<ServoController> controller;  // made once the first frame gives the targets
-  double sum_sq = 0, detect_ms_sum = 0;
+  std::optional<ServoController> controller;  // made once the first frame gives the desired features
+  TargetPredictor predictor(options.predict);
+  vpColVector last_velocity(robot->dof(), 0.0);
+  double sum_sq = 0, detect_ms_sum = 0, tau_sum = 0;
 
   for (std::size_t k = 0; k < motion.world_T_marker.size(); ++k) {
-    const vpHomogeneousMatrix world_T_camera_k = world_T_camera(model, q);
-    const vpHomogeneousMatrix camera_T_marker = world_T_camera_k.inverse() * motion.world_T_marker[k];
-    const cv::Mat image = renderer.render_bgr(world_T_camera_k, motion.world_T_marker[k], k);
+    const vpHomogeneousMatrix world_T_camera = robot->camera_pose();
+    const vpHomogeneousMatrix camera_T_marker = world_T_camera.inverse() * motion.world_T_marker[k];
+    const cv::Mat image = renderer.render_bgr(world_T_camera, motion.world_T_marker[k], k);
 
-    const auto start = std::chrono::steady_clock::now();
-    const MarkerDetection detection = valid_detection(previous) ? detector.track(image, previous) : detector.detect(image);
-    const double detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    double detect_ms = 0;
+    const MarkerDetection detection = detect(detector, image, previous, detect_ms);
     const bool found = valid_detection(detection);
     previous = found ? detection : MarkerDetection::not_found();
 
     std::vector<cv::Point2d> exact;
-    const bool in_front = exact_projections(camera_T_marker, plate, art, indices, exact);
+    const bool in_front = exact_projections(camera_T_marker, plate_points, exact);
+    const std::vector<vpImagePoint> used = found ? used_detected(detection, indices) : std::vector<vpImagePoint>{};
+    std::vector<vpFeaturePoint> features;
+    if (found) {
+      const std::optional<vpHomogeneousMatrix> pose =
+          options.depth == DepthSource::pose    ? marker_pose_from_detection(detection, artwork, plate, camera)
+          : options.depth == DepthSource::truth ? std::optional<vpHomogeneousMatrix>(camera_T_marker)
+                                                : std::nullopt;
+      features = to_feature_points(used, camera, point_depths(options, pose, plate_points));
+    }
     if (k == 0) {
       if (!found)
         throw std::runtime_error("the " + detector.name() + " marker is not found in the first frame (q0, first pose of " +
-                                 motion.name + "): no targets");
-      targets = used_detected(detection, indices);
+                                 motion.name + "): no desired features");
+      targets = pixels(used);
       exact_targets = exact;
-      std::vector<vpColVector> marker_points;
-      for (const int i : indices)
-        marker_points.push_back(plate_point(plate, art[static_cast<std::size_t>(i)]));
-      controller.emplace(options, targets, marker_points);
+      controller.emplace(features, robot->servo_type(), step_options);
     }
-    const std::vector<cv::Point2d> detected = found ? used_detected(detection, indices) : std::vector<cv::Point2d>{};
 
     ClosedLoopStep step;
     step.step = static_cast<int>(k);
-    step.t = k * options.dt;
+    step.t = static_cast<double>(k) * options.dt;
     step.found = found;
     step.detect_ms = detect_ms;
-    step.q = q;
+    step.tau_ms = options.tau_per_frame ? detect_ms : options.tau * 1e3;
+    const vpColVector q = robot->positions();
+    step.q = joint_cells(q);
     step.err_max_px = in_front ? max_distance(exact, exact_targets) : std::numeric_limits<double>::infinity();
-    step.det_err_max_px = found ? max_distance(detected, exact) : std::numeric_limits<double>::quiet_NaN();
+    step.det_err_max_px = found ? max_distance(pixels(used), exact) : std::numeric_limits<double>::quiet_NaN();
     step.in_view = in_front && std::all_of(exact.begin(), exact.end(),
                                            [](const cv::Point2d &p) { return inside_image(p.x, p.y); });
 
-    const std::optional<vpHomogeneousMatrix> marker_pose =
-        found && options.predict == Prediction::pose
-            ? marker_pose_from_detection(detection, artwork, plate, scene_camera())
-            : std::nullopt;
-    const ServoCommand command = found ? controller->found(q, detected, marker_pose) : controller->lost(q);
-    const JointVector &dq = command.dq;
-    step.saturated = command.saturated;
+    // A frame whose detection outlasts the step leaves no time to move: the robot holds.
+    const double move_time = options.dt - step.tau_ms * 1e-3;
+    vpColVector velocity(robot->dof(), 0.0);
+    if (move_time > 0) {
+      if (found) {
+        const ServoStep servo =
+            controller->step(*robot, predictor.predict(world_points(features, world_T_camera)), move_time);
+        velocity = servo.velocity;
+        step.saturated = servo.limited;
+      } else {
+        predictor.forget();
+        velocity = options.lost_decay * last_velocity;
+      }
+      velocity = robot->set_velocity(velocity, move_time);
+    }
+    last_velocity = velocity;
     summary.lost_frames += found ? 0 : 1;
 
-    for (int i = 0; i < kPa10Joints; ++i)
-      step.qd[i] = dq[i] / move_time;
-    step.velocity_ratio = velocity_ratio_max(dq, move_time, model.limits);
+    step.qd = joint_cells(q.size() ? velocity : vpColVector());
+    step.velocity_ratio = velocity_limit_ratio(velocity, robot->limits());
     int nearest_limit_joint = 0;
-    step.joint_margin = joint_margin(q, model.limits, nearest_limit_joint);
+    step.joint_margin = joint_margin(q, robot->limits(), nearest_limit_joint);
     if (step.joint_margin < summary.min_joint_margin) {
       summary.min_joint_margin = step.joint_margin;
       summary.min_margin_joint = nearest_limit_joint;
@@ -231,20 +304,20 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     run.steps.push_back(step);
 
     if (observer)
-      observer(LoopFrame{step.step, image, detection, detected, targets, exact});
+      observer(LoopFrame{step.step, image, detection, pixels(used), targets, exact});
 
     summary.max_err_px = std::max(summary.max_err_px, step.err_max_px);
     sum_sq += step.err_max_px * step.err_max_px;
     detect_ms_sum += detect_ms;
+    tau_sum += step.tau_ms * 1e-3;
     summary.max_velocity_ratio = std::max(summary.max_velocity_ratio, step.velocity_ratio);
     if (!step.in_view || !found || step.err_max_px > options.lost_px)
       summary.tracked = false;
-
-    for (int i = 0; i < kPa10Joints; ++i)
-      q[i] += dq[i];
   }
-  summary.rms_err_px = std::sqrt(sum_sq / run.steps.size());
-  summary.mean_detect_ms = detect_ms_sum / run.steps.size();
+  const double n = static_cast<double>(run.steps.size());
+  summary.rms_err_px = std::sqrt(sum_sq / n);
+  summary.mean_detect_ms = detect_ms_sum / n;
+  summary.tau = tau_sum / n;
   return run;
 }
 
@@ -260,22 +333,28 @@ double dt_for_tau(double tau)
 double measure_detection_time(const MarkerMotion &motion, SceneRenderer &renderer, MarkerDetector &detector,
                               int frames)
 {
-  if (motion.world_T_marker.empty() || frames < 1)
-    throw std::invalid_argument("measuring the detection time needs at least one pose and one frame");
-  const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), pa10_start_configuration());
-  std::vector<cv::Mat> images;
-  for (int k = 0; k < frames; ++k)
-    images.push_back(
-        renderer.render_bgr(camera, motion.world_T_marker[static_cast<std::size_t>(k) % motion.world_T_marker.size()]));
-  MarkerDetection previous = detector.detect(images.front());  // warm-up: caches, allocations
+  const std::size_t poses = motion.world_T_marker.size();
+  if (poses < 2 || frames < 1)
+    throw std::invalid_argument("measuring the detection time needs a motion of at least two poses and one frame");
+  const vpHomogeneousMatrix start_camera = make_robot(RobotKind::pa10, pa10_start_configuration())->camera_pose();
+  const vpHomogeneousMatrix marker_T_camera = motion.world_T_marker.front().inverse() * start_camera;
+  // The camera that kept the first view of the marker one pose ago: the lag of a loop that
+  // follows perfectly, so consecutive views move by what the loop's views move by.
+  const auto view = [&](std::size_t k) {
+    const std::size_t held = k == 0 ? 0 : k - 1;
+    return renderer.render_bgr(motion.world_T_marker[held] * marker_T_camera, motion.world_T_marker[k], k);
+  };
+  const std::size_t pairs = std::min<std::size_t>(static_cast<std::size_t>(frames), poses - 1);
   double total = 0;
-  for (const cv::Mat &image : images) {
-    const auto start = std::chrono::steady_clock::now();
-    const MarkerDetection d = previous.found ? detector.track(image, previous) : detector.detect(image);
-    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    previous = d;
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const std::size_t k = 1 + p * (poses - 1) / pairs;
+    const MarkerDetection first = detector.detect(view(k - 1));  // unmeasured: what the loop tracks from
+    const cv::Mat image = view(k);
+    double ms = 0;
+    detect(detector, image, valid_detection(first) ? first : MarkerDetection::not_found(), ms);
+    total += ms;
   }
-  return total / frames;
+  return total / static_cast<double>(pairs) * 1e-3;
 }
 
 }  // namespace vservo

@@ -22,24 +22,29 @@ void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 
 void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps)
 {
-  out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7\n";
+  out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7,"
+         "tau_ms\n";
   out << std::setprecision(10);
   for (const ClosedLoopStep &s : steps) {
     out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
     write_number(out, s.err_max_px);
     out << ',';
     write_number(out, s.det_err_max_px);
-    for (const double q : s.q)
-      out << ',' << q;
-    for (const double qd : s.qd)
-      out << ',' << qd;
-    out << '\n';
+    for (const double q : s.q) {
+      out << ',';
+      write_number(out, q);
+    }
+    for (const double qd : s.qd) {
+      out << ',';
+      write_number(out, qd);
+    }
+    out << ',' << s.tau_ms << '\n';
   }
 }
 
 void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
 {
-  out << "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked\n";
+  out << "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot\n";
   out << std::setprecision(10);
   for (const ClosedLoopSummary &s : summaries) {
     write_run_key(out, s);
@@ -47,7 +52,7 @@ void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary>
     write_number(out, s.max_err_px);
     out << ',';
     write_number(out, s.rms_err_px);
-    out << ',' << s.lost_frames << ',' << (s.tracked ? 1 : 0) << '\n';
+    out << ',' << s.lost_frames << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
   }
 }
 
@@ -61,6 +66,14 @@ void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> 
     out << ',' << (s.joint_limit_avoidance ? "on" : "off") << ',' << s.min_joint_margin << ',' << s.min_margin_joint
         << ',' << s.max_velocity_ratio << ',' << s.mean_detect_ms << '\n';
   }
+}
+
+void write_servo_points(std::ostream &out, const std::vector<std::string> &names, const std::vector<vpColVector> &points)
+{
+  out << "point,x_m,y_m,z_m\n";
+  out << std::setprecision(10);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out << names.at(i) << ',' << points[i][0] << ',' << points[i][1] << ',' << points[i][2] << '\n';
 }
 
 void write_joint_limits(std::ostream &out, const JointLimits &limits)

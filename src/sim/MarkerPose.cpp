@@ -38,15 +38,4 @@ std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetect
   return camera_T_marker;
 }
 
-vpHomogeneousMatrix extrapolate_constant_velocity(const vpHomogeneousMatrix &previous,
-                                                  const vpHomogeneousMatrix &current)
-{
-  const vpRotationMatrix Rc = current.getRotationMatrix();
-  const vpRotationMatrix Rp = previous.getRotationMatrix();
-  const vpTranslationVector tc = current.getTranslationVector();
-  const vpTranslationVector tp = previous.getTranslationVector();
-  const vpRotationMatrix next_rotation = Rc * Rp.inverse() * Rc;
-  return vpHomogeneousMatrix(tc + (tc - tp), next_rotation);
-}
-
 }  // namespace vservo

@@ -1,6 +1,6 @@
 #pragma once
-// The marker's 6-D pose from a detection (its four reference points and the plate geometry),
-// and the constant-velocity extrapolation of a pose: what `--predict pose` feeds forward.
+// The marker's 6-D pose from a detection (its four reference points and the plate geometry):
+// the feature depths of `--depth pose`.
 
 #include <optional>
 
@@ -20,12 +20,5 @@ namespace vservo {
 std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetection &detection,
                                                               const MarkerArtwork &artwork, const Plate &plate,
                                                               const vpCameraParameters &camera);
-
-/// The pose one step after `current` if the motion from `previous` to `current` repeats:
-/// the position moves on by the same world-frame displacement, the orientation turns on by the
-/// same world-frame rotation (R_next = R_c R_p^T R_c). Exact for constant translational
-/// velocity and for a constant rotation rate about a fixed axis.
-vpHomogeneousMatrix extrapolate_constant_velocity(const vpHomogeneousMatrix &previous,
-                                                  const vpHomogeneousMatrix &current);
 
 }  // namespace vservo

@@ -2,36 +2,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
-#include "robot/Pa10Kinematics.h"
-#include "robot/ServoLaw.h"
+#include "control/TargetPrediction.h"
 #include "sim/Scene.h"
 
 namespace vservo {
 namespace {
 
 struct ProjectedPoint {
-  double u = 0, v = 0, z = 0;
-  bool in_front = false;  ///< in front of the camera: the pixel position is defined
+  double x = 0, y = 0, Z = 0;  ///< normalised coordinates and the true depth
+  double u = 0, v = 0;
+  bool in_front = false;   ///< in front of the camera: the pixel position is defined
   bool in_image = false;
 };
 
-std::vector<ProjectedPoint> project_points(const std::vector<vpPoint> &marker_points,
-                                           const vpHomogeneousMatrix &camera_T_marker)
+std::vector<ProjectedPoint> project(const vpCameraParameters &camera, std::vector<vpPoint> marker_points,
+                                    const vpHomogeneousMatrix &camera_T_marker)
 {
-  const vpCameraParameters camera = scene_camera();
   std::vector<ProjectedPoint> projected;
-  for (const vpPoint &p : marker_points) {
-    vpColVector in_marker(4);
-    in_marker[0] = p.get_oX();
-    in_marker[1] = p.get_oY();
-    in_marker[2] = p.get_oZ();
-    in_marker[3] = 1;
-    const vpColVector in_camera = camera_T_marker * in_marker;
+  for (vpPoint &p : marker_points) {
+    p.track(camera_T_marker);
     ProjectedPoint out;
-    out.z = in_camera[2];
-    out.in_front = project_to_pixel(camera, in_camera, out.u, out.v);
+    out.x = p.get_x();
+    out.y = p.get_y();
+    out.Z = p.get_Z();
+    out.in_front = out.Z > 1e-9;
+    out.u = camera.get_u0() + camera.get_px() * p.get_x();
+    out.v = camera.get_v0() + camera.get_py() * p.get_y();
     out.in_image = out.in_front && inside_image(out.u, out.v);
     projected.push_back(out);
   }
@@ -46,14 +45,41 @@ double max_error(const std::vector<ProjectedPoint> &points, const std::vector<Pr
   return worst;
 }
 
-bool all_in_front(const std::vector<ProjectedPoint> &points)
+bool all_of(const std::vector<ProjectedPoint> &points, bool ProjectedPoint::*property)
 {
-  return std::all_of(points.begin(), points.end(), [](const ProjectedPoint &p) { return p.in_front; });
+  return std::all_of(points.begin(), points.end(), [&](const ProjectedPoint &p) { return p.*property; });
 }
 
-bool all_in_image(const std::vector<ProjectedPoint> &points)
+// The features the servo task sees: exact positions, with the depth it is told to assume.
+std::vector<vpFeaturePoint> task_features(const std::vector<ProjectedPoint> &points, const TrackingOptions &options)
 {
-  return std::all_of(points.begin(), points.end(), [](const ProjectedPoint &p) { return p.in_image; });
+  std::vector<vpFeaturePoint> features;
+  for (const ProjectedPoint &p : points) {
+    vpFeaturePoint f;
+    f.buildFrom(p.x, p.y, options.true_depth ? p.Z : options.z);
+    features.push_back(f);
+  }
+  return features;
+}
+
+void record_pose(const ServoRobot &robot, TrackingStep &step)
+{
+  step.camera = xyz_rpy_from_pose(robot.camera_pose());
+  step.tool = xyz_rpy_from_pose(robot.end_effector_pose());
+  const vpColVector q = robot.positions();
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    step.q[i] = i < q.size() ? q[i] : std::numeric_limits<double>::quiet_NaN();
+}
+
+ServoStepOptions course_step(const TrackingOptions &options, const vpCameraParameters &camera)
+{
+  ServoStepOptions step;
+  step.iterations = 1;  // one image-Jacobian step per pose
+  step.gain = 1;
+  step.damping = options.damping / camera.get_px();  // px/rad -> normalised units
+  step.limit = options.limit;
+  step.joint_limit_avoidance = false;
+  return step;
 }
 
 }  // namespace
@@ -66,20 +92,23 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
     throw std::invalid_argument("image Jacobian depth z must be a finite number > 0 m");
   if (!(options.lost_px > 0))
     throw std::invalid_argument("the lost-tracking bound must be > 0 px");
-  const Pa10Model model = make_pa10_model();
+  if (motion.world_T_marker.empty())
+    throw std::invalid_argument("motion " + motion.name + " has no poses");
   const vpCameraParameters camera = scene_camera();
   const std::vector<vpPoint> marker_points = tracked_marker_points(options.points);
+  const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, pa10_start_configuration());
 
-  JointVector q = pa10_start_configuration();
-  const auto camera_T = [&](const vpHomogeneousMatrix &world_T_marker) {
-    return world_T_camera(model, q).inverse() * world_T_marker;
+  const auto seen = [&](const vpHomogeneousMatrix &world_T_marker) {
+    return project(camera, marker_points, robot->camera_pose().inverse() * world_T_marker);
   };
-  const std::vector<ProjectedPoint> targets = project_points(marker_points, camera_T(motion.world_T_marker.front()));
-  if (!all_in_image(targets))
+  const std::vector<ProjectedPoint> targets = seen(motion.world_T_marker.front());
+  if (!all_of(targets, &ProjectedPoint::in_image))
     throw std::runtime_error("motion " + motion.name + ": the tracked points are not all in view at the first pose");
+  ServoController controller(task_features(targets, options), robot->servo_type(), course_step(options, camera));
 
   TrackingRun run;
   run.summary.motion = motion.name;
+  run.summary.robot = robot_kind_name(options.robot);
   run.summary.points = options.points;
   run.summary.dt = options.dt;
   double sum_squared = 0;
@@ -89,35 +118,32 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
     TrackingStep step;
     step.step = static_cast<int>(k);
     step.t = static_cast<double>(k) * options.dt;
-    const std::vector<ProjectedPoint> before = project_points(marker_points, camera_T(world_T_marker));
-    step.in_front = all_in_front(before);
+    const std::vector<ProjectedPoint> before = seen(world_T_marker);
+    step.in_front = all_of(before, &ProjectedPoint::in_front);
     if (!step.in_front) {
-      step.q = q;
+      record_pose(*robot, step);
       run.steps.push_back(step);
       run.summary.tracked = false;
+      run.summary.lost_reason = "a tracked point is behind the camera at pose " + std::to_string(k + 1);
       break;
     }
     step.err_max_px = max_error(before, targets);
 
-    std::vector<PointDisplacement> displacements;
-    for (std::size_t i = 0; i < before.size(); ++i) {
-      const double z = options.true_depth ? before[i].z : options.z;
-      displacements.push_back({before[i].u - camera.get_u0(), before[i].v - camera.get_v0(), z,
-                               targets[i].u - before[i].u, targets[i].v - before[i].v});
-    }
-    const JointVector dq = image_jacobian_step(model, q, displacements, camera.get_px(), options.damping);
-    const LimitedStep limited = limit_joint_step(q, dq, options.dt, model.limits, options.limit);
-    for (int j = 0; j < kPa10Joints; ++j)
-      q[j] += limited.dq[j];
-    step.vel_ratio_max = limited.velocity_ratio_max;
-    step.saturated = limited.saturated;
+    const std::vector<vpFeaturePoint> features = task_features(before, options);
+    const ServoStep servo = controller.step(*robot, world_points(features, robot->camera_pose()), options.dt);
+    robot->set_velocity(servo.velocity, options.dt);
+    step.vel_ratio_max = velocity_limit_ratio(servo.requested, robot->limits());
+    step.saturated = servo.limited;
 
-    const std::vector<ProjectedPoint> after = project_points(marker_points, camera_T(world_T_marker));
-    step.err_after_max_px = all_in_front(after) ? max_error(after, targets) : std::nan("");
-    step.lost = !all_in_image(after) || step.err_max_px > options.lost_px;
-    step.q = q;
-    step.tool = xyz_rpy_from_pose(world_T_tool(model, q));
-    step.camera = xyz_rpy_from_pose(world_T_camera(model, q));
+    const std::vector<ProjectedPoint> after = seen(world_T_marker);
+    step.err_after_max_px = all_of(after, &ProjectedPoint::in_front) ? max_error(after, targets) : std::nan("");
+    record_pose(*robot, step);
+    if (!all_of(after, &ProjectedPoint::in_image))
+      run.summary.lost_reason = "a tracked point is outside the image after the move at pose " + std::to_string(k + 1);
+    else if (step.err_max_px > options.lost_px)
+      run.summary.lost_reason = "the error before the move exceeded " + std::to_string(options.lost_px) +
+                                " px at pose " + std::to_string(k + 1);
+    step.lost = !run.summary.lost_reason.empty();
     run.steps.push_back(step);
 
     run.summary.max_err_px = std::max(run.summary.max_err_px, step.err_max_px);

@@ -1,13 +1,15 @@
 #pragma once
 // The "tracking points with the image Jacobian" experiment: the marker follows a motion
-// file, the arm follows the marker with one image-Jacobian step per pose.
+// file, the robot follows the marker with one servo-task step per pose (exact projections
+// instead of detections).
 
 #include <string>
 #include <vector>
 
+#include "control/RobotKind.h"
+#include "control/ServoController.h"
 #include "robot/Pa10Model.h"
 #include "robot/PoseConversion.h"
-#include "robot/VelocityLimit.h"
 #include "sim/MotionFile.h"
 
 namespace vservo {
@@ -17,20 +19,24 @@ struct TrackingOptions {
   double dt = 1.0;         ///< seconds per pose
   double z = 0.5;          ///< depth used by the image Jacobian (metres)
   bool true_depth = false; ///< use each point's true depth instead of `z`
-  LimitMode limit = LimitMode::scale;
-  double damping = 1.0;    ///< singular-value damping of the servo law (px/rad), see ServoLaw.h
+  RobotKind robot = RobotKind::pa10;
+  StepLimit limit = StepLimit::scale;
+  /// Singular values of the image-to-robot Jacobian (pixel units) below this are damped (px/rad).
+  double damping = 1.0;
   double lost_px = 200;    ///< tracking counts as lost when a point's error exceeds this
 };
 
 struct TrackingStep {
   int step = 0;
   double t = 0;
-  JointVector q{};          ///< after the move
-  XyzRpy tool{};            ///< tool pose in world after the move
-  XyzRpy camera{};          ///< camera pose in world after the move
+  /// After the move (before it when the step stopped the run). Not a number for the free
+  /// camera, which has no joints.
+  JointVector q{};
+  XyzRpy tool{};            ///< tool pose in world (the camera's for the free camera)
+  XyzRpy camera{};          ///< camera pose in world
   double err_max_px = 0;    ///< worst point's distance to its target, marker moved, robot not yet
   double err_after_max_px = 0;  ///< the same after the robot's move
-  double vel_ratio_max = 0; ///< of the requested step, before limiting
+  double vel_ratio_max = 0; ///< of the requested step, before limiting (0 for the free camera)
   bool saturated = false;
   bool in_front = true;     ///< every point in front of the camera before the move (errors defined)
   bool lost = false;        ///< see TrackingSummary::tracked
@@ -38,18 +44,19 @@ struct TrackingStep {
 
 struct TrackingSummary {
   std::string motion;
+  std::string robot;
   int points = 0;
   double dt = 0;
   double max_err_px = 0;
   double rms_err_px = 0;
   double max_err_after_px = 0;
   int saturated_steps = 0;
-  /// False when tracking was lost at some step: a tracked point's error before the move
-  /// exceeded TrackingOptions::lost_px, or after the move a point was still outside the
-  /// 1024x768 image (the camera would no longer see it), or a point was behind the camera.
-  /// A point that leaves the image only until the arm's next move does not count: the
-  /// marker moves first and the arm answers in the same step.
+  /// False when tracking was lost at some step: a point was behind the camera, a tracked
+  /// point's error before the move exceeded TrackingOptions::lost_px, or after the move a point
+  /// was still outside the 1024x768 image. A point that leaves the image only until the robot's
+  /// next move does not count: the marker moves first and the robot answers in the same step.
   bool tracked = true;
+  std::string lost_reason;  ///< why and at which pose, when not tracked
 };
 
 struct TrackingRun {
@@ -57,9 +64,10 @@ struct TrackingRun {
   TrackingSummary summary;
 };
 
-/// Runs the experiment: q = q0, marker at the first pose, targets = the points' pixels
-/// there; then for every pose: move the marker, measure, step the arm, measure again.
-/// Stops after the first step where tracking is lost (that step is recorded).
+/// Runs the experiment: the robot at q0, marker at the first pose, targets = the points'
+/// pixels there; then for every pose: move the marker, measure, one servo step (vpServo task,
+/// pixel error, pseudo-inverse, velocity limits over dt), measure again. Stops after the first
+/// step where tracking is lost (that step is recorded with the robot's true pose).
 TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options);
 
 }  // namespace vservo

@@ -22,8 +22,10 @@ void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &st
   out << std::setprecision(10);
   for (const TrackingStep &s : steps) {
     out << s.step << ',' << s.t;
-    for (const double q : s.q)
-      out << ',' << q;
+    for (const double q : s.q) {
+      out << ',';
+      write_number(out, q);
+    }
     for (const double value : s.tool)
       out << ',' << value;
     for (const double value : s.camera)
@@ -38,20 +40,20 @@ void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &st
 
 void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary> &summaries)
 {
-  out << "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked\n";
+  out << "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot\n";
   out << std::setprecision(10);
   for (const TrackingSummary &s : summaries)
     out << s.motion << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
-        << s.max_err_after_px << ',' << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << '\n';
+        << s.max_err_after_px << ',' << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
 }
 
 void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summaries)
 {
-  out << "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked\n";
+  out << "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot\n";
   out << std::setprecision(10);
   for (const TrackingSummary &s : summaries)
     out << s.motion << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
-        << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << '\n';
+        << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
 }
 
 }  // namespace vservo

@@ -11,10 +11,11 @@ namespace vservo {
 /// steps.csv: step,t,q1..q7,tool_x..tool_yaw,cam_x..cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated
 void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &steps);
 
-/// summary.csv: motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked
+/// steps.csv's joint cells are empty for the free camera, whose tool pose is the camera pose.
+/// summary.csv: motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot
 void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary> &summaries);
 
-/// sweep.csv: motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked
+/// sweep.csv: motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot
 void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summaries);
 
 }  // namespace vservo

@@ -1,0 +1,74 @@
+#include "control/Pa10Robot.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "robot/VelocityLimit.h"
+
+namespace vservo {
+namespace {
+
+RobotLimits robot_limits(const JointLimits &joints)
+{
+  RobotLimits limits{vpColVector(kPa10Joints), vpColVector(kPa10Joints), vpColVector(kPa10Joints)};
+  for (unsigned int i = 0; i < kPa10Joints; ++i) {
+    limits.velocity_max[i] = joints.velocity_max[i];
+    limits.position_min[i] = joints.position_min[i];
+    limits.position_max[i] = joints.position_max[i];
+  }
+  return limits;
+}
+
+}  // namespace
+
+Pa10Robot::Pa10Robot(const JointVector &q)
+    : model_(make_pa10_model()), limits_(robot_limits(model_.limits)),
+      cVe_(model_.tool_T_camera.inverse()), q_(q), frames_(forward_kinematics(model_, q))
+{
+}
+
+std::unique_ptr<ServoRobot> Pa10Robot::clone() const { return std::make_unique<Pa10Robot>(*this); }
+
+vpHomogeneousMatrix Pa10Robot::camera_pose() const { return model_.world_T_base * frames_.base_T_camera; }
+
+vpHomogeneousMatrix Pa10Robot::end_effector_pose() const { return model_.world_T_base * frames_.base_T_tool; }
+
+vpMatrix Pa10Robot::eJe() const { return tool_jacobian_tool(frames_); }
+
+vpColVector Pa10Robot::positions() const
+{
+  vpColVector q(kPa10Joints);
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    q[i] = q_[i];
+  return q;
+}
+
+vpColVector Pa10Robot::set_velocity(const vpColVector &velocity, double duration)
+{
+  if (velocity.size() != kPa10Joints)
+    throw std::invalid_argument("PA10: " + std::to_string(velocity.size()) + " joint velocities for " +
+                                std::to_string(kPa10Joints) + " joints");
+  if (!(duration > 0))
+    throw std::invalid_argument("PA10: a velocity needs a duration > 0 s, got " + std::to_string(duration));
+  JointVector dq{};
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    dq[i] = velocity[i] * duration;
+  const LimitedStep step = limit_joint_step(q_, dq, duration, model_.limits, LimitMode::scale);
+  vpColVector executed(kPa10Joints);
+  for (unsigned int i = 0; i < kPa10Joints; ++i) {
+    q_[i] += step.dq[i];
+    executed[i] = step.dq[i] / duration;
+  }
+  frames_ = forward_kinematics(model_, q_);
+  return executed;
+}
+
+vpColVector Pa10Robot::velocity_to(const ServoRobot &other, double duration) const
+{
+  const vpColVector target = other.positions();
+  if (target.size() != kPa10Joints)
+    throw std::invalid_argument("PA10: the velocity to a robot without 7 joints is undefined");
+  return (target - positions()) / duration;
+}
+
+}  // namespace vservo

@@ -1,0 +1,39 @@
+#pragma once
+// The PA10 with its camera as a ServoRobot: joint-velocity control of the project's DH model.
+
+#include "control/ServoRobot.h"
+#include "robot/Pa10Kinematics.h"
+#include "robot/Pa10Model.h"
+
+namespace vservo {
+
+class Pa10Robot final : public ServoRobot {
+public:
+  explicit Pa10Robot(const JointVector &q = pa10_start_configuration());
+
+  std::unique_ptr<ServoRobot> clone() const override;
+  vpServo::vpServoType servo_type() const override { return vpServo::EYEINHAND_L_cVe_eJe; }
+  unsigned int dof() const override { return kPa10Joints; }
+  vpHomogeneousMatrix camera_pose() const override;
+  vpHomogeneousMatrix end_effector_pose() const override;
+  vpVelocityTwistMatrix cVe() const override { return cVe_; }
+  vpMatrix eJe() const override;
+  const RobotLimits &limits() const override { return limits_; }
+  vpColVector positions() const override;
+  vpColVector set_velocity(const vpColVector &velocity, double duration) override;
+  vpColVector velocity_to(const ServoRobot &other, double duration) const override;
+
+  const JointVector &q() const { return q_; }
+  const Pa10Model &model() const { return model_; }
+  /// Forward kinematics of the current q, computed once per change of q.
+  const Pa10Frames &frames() const { return frames_; }
+
+private:
+  Pa10Model model_;
+  RobotLimits limits_;
+  vpVelocityTwistMatrix cVe_;
+  JointVector q_{};
+  Pa10Frames frames_;
+};
+
+}  // namespace vservo

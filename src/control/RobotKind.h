@@ -1,0 +1,24 @@
+#pragma once
+// Which robot carries the camera: `--robot pa10|camera`.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/ServoRobot.h"
+#include "robot/Pa10Model.h"
+
+namespace vservo {
+
+/// pa10: the arm, with its kinematics and limits. camera: a free-flying camera without joints
+/// or limits, starting where the arm's camera is at the same configuration.
+enum class RobotKind { pa10, camera };
+
+std::vector<std::string> robot_kind_names();  ///< "pa10", "camera"
+RobotKind parse_robot_kind(const std::string &name);
+std::string robot_kind_name(RobotKind kind);
+
+/// The robot of `kind` with its camera where the PA10's camera is at `start_q`.
+std::unique_ptr<ServoRobot> make_robot(RobotKind kind, const JointVector &start_q);
+
+}  // namespace vservo

@@ -1,0 +1,94 @@
+#include "control/TargetPrediction.h"
+
+#include <stdexcept>
+
+#include <opencv2/calib3d.hpp>
+
+namespace vservo {
+namespace {
+
+cv::Point3d world(const vpPoint &p) { return {p.get_oX(), p.get_oY(), p.get_oZ()}; }
+
+vpPoint point(const cv::Point3d &p) { return vpPoint(p.x, p.y, p.z); }
+
+std::vector<vpPoint> moved_on(const std::vector<vpPoint> &previous, const std::vector<vpPoint> &seen)
+{
+  std::vector<vpPoint> next;
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    next.push_back(point(2.0 * world(seen[i]) - world(previous[i])));
+  return next;
+}
+
+// The rigid motion previous -> seen (Umeyama, scale 1) applied once more to `seen`. Fewer than
+// three points do not fix a rotation: then each point moves on by its own displacement.
+std::vector<vpPoint> moved_on_rigidly(const std::vector<vpPoint> &previous, const std::vector<vpPoint> &seen)
+{
+  if (seen.size() < 3)
+    return moved_on(previous, seen);
+  std::vector<cv::Point3d> from, to;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    from.push_back(world(previous[i]));
+    to.push_back(world(seen[i]));
+  }
+  const cv::Mat motion = cv::estimateAffine3D(from, to, nullptr, true);
+  if (motion.empty())
+    return moved_on(previous, seen);  // collinear points: no rotation to estimate
+  const cv::Matx34d M(motion);
+  std::vector<vpPoint> next;
+  for (const cv::Point3d &p : to)
+    next.push_back(point(cv::Point3d(M * cv::Vec4d(p.x, p.y, p.z, 1))));
+  return next;
+}
+
+}  // namespace
+
+std::vector<std::string> prediction_names() { return {"none", "ff", "pose"}; }
+
+Prediction parse_prediction(const std::string &name)
+{
+  if (name == "none")
+    return Prediction::none;
+  if (name == "ff")
+    return Prediction::feed_forward;
+  if (name == "pose")
+    return Prediction::pose;
+  throw std::invalid_argument("unknown prediction '" + name + "'; valid: none, ff, pose");
+}
+
+std::string prediction_name(Prediction prediction)
+{
+  switch (prediction) {
+  case Prediction::none:
+    return "none";
+  case Prediction::feed_forward:
+    return "ff";
+  case Prediction::pose:
+    return "pose";
+  }
+  throw std::logic_error("unhandled prediction");
+}
+
+std::vector<vpPoint> world_points(const std::vector<vpFeaturePoint> &features, const vpHomogeneousMatrix &world_T_camera)
+{
+  std::vector<vpPoint> points;
+  for (const vpFeaturePoint &f : features) {
+    const double Z = f.get_Z();
+    const vpColVector in_world = world_T_camera * vpColVector({f.get_x() * Z, f.get_y() * Z, Z, 1.0});
+    points.emplace_back(in_world[0], in_world[1], in_world[2]);
+  }
+  return points;
+}
+
+std::vector<vpPoint> TargetPredictor::predict(const std::vector<vpPoint> &seen)
+{
+  const bool history = previous_.size() == seen.size();
+  std::vector<vpPoint> next = seen;
+  if (history && prediction_ == Prediction::feed_forward)
+    next = moved_on(previous_, seen);
+  else if (history && prediction_ == Prediction::pose)
+    next = moved_on_rigidly(previous_, seen);
+  previous_ = seen;
+  return next;
+}
+
+}  // namespace vservo
