@@ -96,33 +96,36 @@ demo: build
 sweep: build
 	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep-all
 
-# Closed loop (docs/closed_loop.md): every marker on every motion, dt and tau measured, without
-# and with the feed-forward (out/servo); the colour marker with each delay compensation at the
-# same dt and tau (out/servo-compare); the ideal predictor's error (out/servo-bound.csv); the
-# joint-limit avoidance on and off on the fast motions (out/servo-jla).
+# Closed loop (docs/closed_loop.md): every marker on every motion with both robots, with the
+# defaults (`vservo servo --marker M --motion F --dt auto --robot R`) and with --predict none
+# (out/servo, tabled against the ideal loops by tools/servo_table.py); the colour marker with
+# each compensation at the same dt and tau (out/servo-compare) and the ideal loops for its
+# points (out/servo-bound.csv).
 SERVO_MARKERS := color thinline thickline texture apriltag
+SERVO_MOTIONS := $(MOTIONS) data/motions/smooth.txt data/motions/smooth_fast.txt
+SERVO_ROBOTS  := pa10 camera
 servo-matrix: build
-	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
-	@set -e; for m in $(SERVO_MARKERS); do for f in $(MOTIONS); do for p in none ff; do \
-	  dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict $$p --out $$dir > $$dir/run.log 2>&1 \
-	    || { cat $$dir/run.log; exit 1; }; \
-	done; done; done
-	@set -e; for f in $(MOTIONS); do for p in none ff pose; do \
+	rm -rf $(OUT_DIR)/servo $(OUT_DIR)/servo-compare && mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
+	@set -e; total=$$(( $(words $(SERVO_MARKERS)) * $(words $(SERVO_MOTIONS)) * $(words $(SERVO_ROBOTS)) * 2 )); n=0; \
+	for m in $(SERVO_MARKERS); do for f in $(SERVO_MOTIONS); do for r in $(SERVO_ROBOTS); do for p in default none; do \
+	  n=$$((n + 1)); dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$r-$$p; echo "servo [$$n/$$total]: $$dir"; \
+	  predict=; [ $$p = none ] && predict="--predict none"; \
+	  mkdir -p $$dir; $(VSERVO) servo --marker $$m --motion $$f --dt auto --robot $$r $$predict --out $$dir \
+	    > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
+	done; done; done; done
+	@set -e; for f in $(SERVO_MOTIONS); do for p in none ff pose; do \
 	  dir=$(OUT_DIR)/servo-compare/$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p --out $$dir > $$dir/run.log 2>&1 \
-	    || { cat $$dir/run.log; exit 1; }; \
-	done; done
-	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --out $(OUT_DIR)/servo-bound.csv $(MOTIONS)
-	@set -e; mkdir -p $(OUT_DIR)/servo-jla; for f in $(FAST_MOTIONS); do for j in on off; do \
-	  dir=$(OUT_DIR)/servo-jla/$$(basename $$f .txt)-$$j; echo "servo: $$dir"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --joint-limit-avoidance $$j \
+	  depth=; [ $$p = pose ] && depth="--depth pose"; \
+	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
 	    --out $$dir > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
 	done; done
-	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-ff/error.png docs/figures/closed_loop_$${m}_fast_ff_error.png; done
+	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/servo-compare/fast-ff/servo_points.csv \
+	  --out $(OUT_DIR)/servo-bound.csv $(SERVO_MOTIONS)
+	$(PYTHON) tools/servo_table.py --vservo $(VSERVO) $(OUT_DIR)/servo/* | tail -1
+	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-pa10-default/error.png docs/figures/closed_loop_$${m}_fast_error.png; done
 	for p in none ff pose; do cp $(OUT_DIR)/servo-compare/fast-$$p/error.png docs/figures/closed_loop_color_fast_$${p}_error.png; done
-	cp $(OUT_DIR)/servo-compare/fast-pose/joints.png docs/figures/closed_loop_color_fast_pose_joints.png
-	cp $(OUT_DIR)/servo-compare/fast-pose/velocities.png docs/figures/closed_loop_color_fast_pose_velocities.png
+	cp $(OUT_DIR)/servo-compare/fast-ff/joints.png docs/figures/closed_loop_color_fast_ff_joints.png
+	cp $(OUT_DIR)/servo-compare/fast-ff/velocities.png docs/figures/closed_loop_color_fast_ff_velocities.png
 
 # Synthetic sequences: every spec of data/sequences rendered, then detected and evaluated
 # when its marker has a detector; then the sensitivity sweep of every detector.

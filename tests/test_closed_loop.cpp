@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -19,6 +20,8 @@
 #include "sim/ClosedLoop.h"
 #include "sim/MarkerTextures.h"
 #include "sim/MotionFile.h"
+#include "sim/MotionGenerator.h"
+#include "sim/PlateGeometry.h"
 #include "sim/Scene.h"
 #include "SharedData.h"
 
@@ -293,6 +296,89 @@ TEST(ClosedLoop, TexturedMarkerTracksTheCourseFastMotionAtDtAuto)
   EXPECT_EQ(loop.summary.lost_frames, 0);
   EXPECT_TRUE(loop.summary.tracked);
   EXPECT_LE(loop.summary.max_velocity_ratio, 1.0 + 1e-9);
+}
+
+// The ideal loops of tools/ff_bound.py, written again: a perfect camera where pose k-1 of the
+// marker needed it (simple) or where the constant-velocity extrapolation of poses k-2 and k-1
+// needed it (predictor); RMS over all poses of the worst point's distance to its first pixel.
+std::pair<double, double> ideal_rms(const MarkerMotion &motion, const std::vector<vpColVector> &plate_points)
+{
+  const vpHomogeneousMatrix camera0 = world_T_camera(make_pa10_model(), pa10_start_configuration());
+  const vpHomogeneousMatrix marker_T_camera = motion.world_T_marker.front().inverse() * camera0;
+  const auto pixels = [&](const vpHomogeneousMatrix &camera, const vpHomogeneousMatrix &marker) {
+    std::vector<cv::Point2d> out(plate_points.size());
+    for (std::size_t i = 0; i < plate_points.size(); ++i)
+      project_plate_point(scene_camera(), camera.inverse() * marker, plate_points[i], out[i]);
+    return out;
+  };
+  const std::vector<cv::Point2d> targets = pixels(camera0, motion.world_T_marker.front());
+  const auto error = [&](const vpHomogeneousMatrix &needed_by, std::size_t k) {
+    const std::vector<cv::Point2d> seen = pixels(needed_by * marker_T_camera, motion.world_T_marker[k]);
+    double worst = 0;
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      worst = std::max(worst, cv::norm(seen[i] - targets[i]));
+    return worst;
+  };
+  double simple = 0, predictor = 0;
+  for (std::size_t k = 1; k < motion.world_T_marker.size(); ++k) {
+    const vpHomogeneousMatrix &last = motion.world_T_marker[k - 1];
+    vpHomogeneousMatrix extrapolated = last;
+    if (k >= 2) {
+      const vpHomogeneousMatrix &before = motion.world_T_marker[k - 2];
+      extrapolated = vpHomogeneousMatrix(last.getTranslationVector() * 2.0 - before.getTranslationVector(),
+                                         last.getRotationMatrix() * before.getRotationMatrix().inverse() *
+                                             last.getRotationMatrix());
+    }
+    simple += std::pow(error(last, k), 2);
+    predictor += std::pow(error(extrapolated, k), 2);
+  }
+  const double n = static_cast<double>(motion.world_T_marker.size());
+  return {std::sqrt(simple / n), std::sqrt(predictor / n)};
+}
+
+MarkerMotion motion_of(const std::string &name, const std::vector<XyzRpy> &poses)
+{
+  MarkerMotion motion;
+  motion.name = name;
+  for (const XyzRpy &pose : poses) {
+    motion.poses.push_back(pose);
+    motion.world_T_marker.push_back(pose_from_xyz_rpy(pose));
+  }
+  return motion;
+}
+
+// Random smooth and piecewise-linear motions the loop was never run on, at the project's
+// medium speed: the defaults stay within 1.25 x the ideal loop's RMS + 0.5 px, with and without
+// prediction, on the arm and on the free camera.
+TEST(ClosedLoop, DefaultsTrackMotionsTheyWereNotTunedOn)
+{
+  Scene scene;
+  const auto detector = make_detector("color");
+  const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
+  {
+    for (const MarkerMotion &motion : {motion_of("random_piecewise_101", sample_motion(start, random_motion_path(101), 120)),
+                                       motion_of("random_smooth_202",
+                                                 sample_smooth_motion(start, random_smooth_path(202), 120))}) {
+      for (const RobotKind robot : {RobotKind::pa10, RobotKind::camera}) {
+        for (const Prediction prediction : {Prediction::feed_forward, Prediction::none}) {
+          ClosedLoopOptions options;
+          options.tau = 0.003;
+          options.robot = robot;
+          options.predict = prediction;
+          const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, *detector, options);
+          const auto [simple, predictor] =
+              ideal_rms(motion, servo_plate_points(scene.artwork, scene.renderer.marker_plate(), options.points));
+          const double ideal = prediction == Prediction::none ? simple : predictor;
+          const std::string what = motion.name + " " + robot_kind_name(robot) + " " + prediction_name(prediction);
+          EXPECT_EQ(run.summary.lost_frames, 0) << what;
+          EXPECT_LE(run.summary.max_velocity_ratio, 1 + 1e-9) << what;
+          EXPECT_LE(run.summary.rms_err_px, 1.25 * ideal + 0.5) << what << ": ideal " << ideal << " px";
+          EXPECT_GT(simple, 2.0) << what << ": the motion should be fast enough to test the loop";
+          std::cout << what << ": rms " << run.summary.rms_err_px << " px, ideal " << ideal << " px\n";
+        }
+      }
+    }
+  }
 }
 
 TEST(ClosedLoop, FreeCameraFollowsWithoutJoints)

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Markdown table comparing the delay compensations of `vservo servo` at the same dt and tau,
-per motion, with what an ideal constant-velocity predictor reaches (tools/ff_bound.py's CSV).
+per motion, with the ideal loops of tools/ff_bound.py (its CSV, for the same servoed points).
 
 COMPARE_DIR holds one run directory per motion and prediction, named MOTION-PREDICTION
-(e.g. fast-none, fast-ff, fast-pose), each with its summary.csv and limits.csv.
+(e.g. fast-none, fast-ff, fast-pose), each with its summary.csv and limits.csv. "ff / ideal
+predictor" is the default compensation's RMS over the ideal constant-velocity predictor's;
+"none / ff" what the compensation gains over none.
 """
 
 import argparse
@@ -29,8 +31,8 @@ def main():
     parser.add_argument("bound", metavar="BOUND.csv", help="what tools/ff_bound.py wrote")
     args = parser.parse_args()
     compare_dir, bound_path = args.compare_dir, args.bound
-    print("| motion | dt [s] | tau [ms] | rms none [px] | rms ff [px] | rms pose [px] | none / ff | none / pose "
-          "| ideal predictor rms [px] | ideal none / ideal predictor | lost frames | max qd/limit |")
+    print("| motion | dt [s] | tau [ms] | rms none [px] | rms ff [px] | rms pose [px] | ideal simple [px] "
+          "| ideal predictor [px] | ff / ideal predictor | none / ff | lost frames | max qd/limit |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for bound in read_rows(bound_path):
         motion = bound["motion"]
@@ -39,10 +41,10 @@ def main():
         lost = sum(int(runs[p][0]["lost_frames"]) for p in PREDICTIONS)
         ratio = max(number(runs[p][1]["max_velocity_ratio"]) for p in PREDICTIONS)
         first = runs["none"][0]
+        ideal = number(bound["ideal_cv_rms_px"])
         print(f"| {motion} | {number(first['dt']):.2f} | {1e3 * number(first['tau']):.1f} "
-              f"| {rms['none']:.1f} | {rms['ff']:.1f} | {rms['pose']:.1f} "
-              f"| {rms['none'] / rms['ff']:.2f} | {rms['none'] / rms['pose']:.2f} "
-              f"| {number(bound['ideal_cv_rms_px']):.1f} | {number(bound['ratio']):.2f} | {lost} | {ratio:.3f} |")
+              f"| {rms['none']:.2f} | {rms['ff']:.2f} | {rms['pose']:.2f} | {number(bound['simple_rms_px']):.2f} "
+              f"| {ideal:.2f} | {rms['ff'] / ideal:.2f} | {rms['none'] / rms['ff']:.2f} | {lost} | {ratio:.3f} |")
 
 
 if __name__ == "__main__":
