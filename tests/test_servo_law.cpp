@@ -15,6 +15,9 @@
 #include "control/ServoController.h"
 #include "control/TargetPrediction.h"
 #include "robot/Pa10Kinematics.h"
+#include "sim/MarkerTextures.h"
+#include "sim/PlateGeometry.h"
+#include "sim/Scene.h"
 
 namespace vservo {
 namespace {
@@ -206,6 +209,42 @@ void expect_within_limits(const Pa10Robot &arm, const ServoStep &step, double du
     EXPECT_GE(next, limits.position_min[i] - 1e-12) << what << " joint " << i + 1;
     EXPECT_LE(next, limits.position_max[i] + 1e-12) << what << " joint " << i + 1;
   }
+}
+
+// The colour marker's p1..p4 at the start (the loop's first frame): three corners of the square
+// lie on the circle through all four, and the camera is near the cylinder on that circle where
+// the 3-point interaction matrix is singular. The fourth point lifts the weakest direction.
+TEST(ServoLaw, FourPointsLiftTheThreePointTasksWeakestDirectionAtTheStart)
+{
+  const Pa10Robot arm;
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
+  std::vector<vpPoint> corners;
+  for (const cv::Point2d &a : artwork.reference_points) {
+    const vpColVector on_plate = plate_point(plate, a);
+    const vpColVector w = marker_start_pose() * vpColVector({on_plate[0], on_plate[1], on_plate[2], 1.0});
+    corners.emplace_back(w[0], w[1], w[2]);
+  }
+  const auto weakest_px_per_rad = [&](const std::vector<vpPoint> &points) {
+    const std::vector<vpFeaturePoint> features = project_points(points, arm.camera_pose());
+    PointServoTask task(features, arm.servo_type());
+    task.update(features, arm.cVe(), arm.eJe());
+    vpMatrix Jt = task.task_jacobian().t();
+    vpColVector s;
+    vpMatrix V;
+    Jt.svd(s, V);
+    double smallest = s.getMaxValue();
+    for (unsigned int i = 0; i < s.size(); ++i)
+      if (s[i] > 1e-9 * s.getMaxValue())
+        smallest = std::min(smallest, s[i]);
+    return kF * smallest;
+  };
+  const double three = weakest_px_per_rad({corners[0], corners[1], corners[3]});
+  const double four = weakest_px_per_rad(corners);
+  EXPECT_LT(three, 2.0);
+  EXPECT_GT(four, 4 * three);
+  std::cout << "checked the weakest direction of the colour marker's task at q0: p1, p2, p4 " << three
+            << " px/rad, p1..p4 " << four << " px/rad\n";
 }
 
 // q2 = q4 = q6 = 0: the arm stretched out, joints 1, 3, 5 and 7 on one line.
