@@ -8,7 +8,7 @@ endif()
 
 # The detector tables on the real sequences (vservo_bench --real ../shared/data/real).
 add_executable(vservo_bench vservo_bench.cpp ClassicalColorBaseline.cpp ClassicalLineBaseline.cpp TextureBaseline.cpp
-                            TextureBench.cpp AprilTagBench.cpp)
+                            TextureBench.cpp AprilTagBench.cpp LoopViewBench.cpp)
 target_include_directories(vservo_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vservo_bench PRIVATE vservo_cli vservo_sim vservo_features)
+target_link_libraries(vservo_bench PRIVATE vservo_cli vservo_sim vservo_features vservo_robot)
 vservo_configure_target(vservo_bench)

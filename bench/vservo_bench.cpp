@@ -19,6 +19,7 @@
 #include "AprilTagBench.h"
 #include "ClassicalColorBaseline.h"
 #include "ClassicalLineBaseline.h"
+#include "LoopViewBench.h"
 #include "TextureBaseline.h"
 #include "TextureBench.h"
 #include "apps/CommandLine.h"
@@ -253,10 +254,15 @@ int main(int argc, char **argv)
                  "Runs every registered detector on every sequence folder of DIR that has DIR/ground_truth/<seq>.csv,\n"
                  "evaluates it (success: every point within 5 px on a trusted frame) and times it on one core\n"
                  "against the classical baseline on the same frames. Prints Markdown tables per marker, then\n"
-                 "the false positives of each detector on the other markers' sequences.",
+                 "the false positives of each detector on the other markers' sequences. With --loop-motion, first\n"
+                 "the textured marker's full-frame detection on the closed loop's rendered views of each motion.",
                  "");
-  cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real")
+  cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real (needed unless --loop-motion is given)",
+           std::nullopt, true)
       .value("repeats", "N", "timed runs per frame (the median is reported)", "7")
+      .repeated("loop-motion", "FILE", "a motion file whose closed-loop views the texture marker is timed on "
+                "(repeatable)", true)
+      .value("loop-every", "N", "time every N-th pose of each --loop-motion", "5")
       .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one", true)
       .value("reference", "IMG", "the texture marker's artwork; default: DIR/../markers/Marker3.ppm", std::nullopt, true)
       .value("csv", "DIR", "also write the marker tables to DIR/detection.csv, each sequence's frames to "
@@ -268,6 +274,20 @@ int main(int argc, char **argv)
     const long repeats = cl.integer("repeats");
     if (repeats < 1)
       throw vservo::cli::UsageError("vservo_bench: --repeats must be at least 1");
+    const long every = cl.integer("loop-every");
+    if (every < 1)
+      throw vservo::cli::UsageError("vservo_bench: --loop-every must be at least 1");
+    if (!cl.has("real") && cl.all("loop-motion").empty())
+      throw vservo::cli::UsageError("vservo_bench: give --real DIR, --loop-motion FILE or both");
+    // One core: the figures are per-core costs, comparable between machines and methods.
+    cv::setNumThreads(1);
+    if (!cl.all("loop-motion").empty()) {
+      const std::vector<std::string> files = cl.all("loop-motion");
+      vservo::bench::print_loop_view_table(std::vector<fs::path>(files.begin(), files.end()), static_cast<int>(every),
+                                           static_cast<int>(repeats));
+      if (!cl.has("real"))
+        return 0;
+    }
     const fs::path real = cl.text("real");
     if (!fs::is_directory(real))
       throw std::runtime_error("--real " + real.string() + ": not a directory");
@@ -288,8 +308,6 @@ int main(int argc, char **argv)
     if (sequences.empty())
       throw std::runtime_error("no sequence folder with a ground_truth/<sequence>.csv in " + real.string());
 
-    // One core: the figures are per-core costs, comparable between machines and methods.
-    cv::setNumThreads(1);
     std::vector<std::string> detectors = vservo::detector_names();
     if (!cl.all("marker").empty()) {
       for (const std::string &name : cl.all("marker"))
