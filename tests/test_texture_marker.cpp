@@ -142,6 +142,30 @@ TEST(TextureMarker, FramesWithoutTheMarkerAreNotFound)
   EXPECT_FALSE(detector.detect(cv::Mat(768, 1024, CV_8UC3, cv::Scalar(128, 128, 128))).found);
 }
 
+/// How the closed loop loses the plate: a corner leaves the image. Not found, by full detection
+/// and by tracking from the previous view (the plate itself is found there; only its points
+/// are not all in the image), while the same plate a little further in is found.
+TEST(TextureMarker, APlateWithACornerOutsideTheImageIsNotFound)
+{
+  SyntheticScene scene = klimt_scene();
+  TextureMarkerDetector detector = klimt_detector();
+  MarkerView inside = view(1.0, 20, true);
+  inside.centre_px = cv::Point2d(1024 - 200, 384);
+  const SyntheticFrame first = scene.render(inside, {}, 1, "a.png");
+  ASSERT_TRUE(first.truth.visible);
+  const MarkerDetection previous = detector.detect(first.image);
+  ASSERT_TRUE(previous.found);
+  EXPECT_LT(worst_error(previous, *first.truth.geometry), 0.5);
+  for (const double shift : {60.0, 120.0}) {
+    MarkerView outside = inside;
+    outside.centre_px.x += shift;
+    const SyntheticFrame frame = scene.render(outside, {}, 2, "b.png");
+    ASSERT_FALSE(frame.truth.visible) << "shift " << shift;
+    EXPECT_FALSE(detector.detect(frame.image).found) << "shift " << shift;
+    EXPECT_FALSE(detector.track(frame.image, previous).found) << "shift " << shift;
+  }
+}
+
 TEST(TextureMarker, TrackingFollowsAMoveAndAgreesWithFullDetection)
 {
   SyntheticScene scene = klimt_scene();

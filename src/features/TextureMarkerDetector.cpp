@@ -182,23 +182,24 @@ std::optional<cv::Matx33d> TextureMarkerDetector::keypoint_homography(const Keyp
   return cv::Matx33d(resize_scaling(scale).inv() * cv::Matx33d(h));
 }
 
-MarkerDetection TextureMarkerDetector::verified(const cv::Mat &grey, const PlateAlignment &alignment) const
+TextureMarkerDetector::Attempt TextureMarkerDetector::verified(const cv::Mat &grey,
+                                                               const PlateAlignment &alignment) const
 {
   if (alignment.correlation < params_.min_correlation)
-    return MarkerDetection::not_found();
+    return {};
   const std::array<cv::Point2d, 5> points = mapped(alignment.artwork_to_image, reference_size_);
   if (!plausible_quadrilateral(points, params_.min_side_px, params_.min_angle_deg))
-    return MarkerDetection::not_found();
+    return {};
   for (const cv::Point2d &p : points)
     if (!inside(p, grey.size()))
-      return MarkerDetection::not_found();
+      return {MarkerDetection::not_found(), true};
   MarkerDetection detection;
   detection.found = true;
   for (int k = 0; k < 4; ++k)
     detection.points.emplace_back(points[k].y, points[k].x);
   detection.center = vpImagePoint(points[4].y, points[4].x);
   detection.artwork_to_image = alignment.artwork_to_image;
-  return detection;
+  return {detection, false};
 }
 
 MarkerDetection TextureMarkerDetector::detect(const cv::Mat &image)
@@ -219,33 +220,34 @@ MarkerDetection TextureMarkerDetector::detect(const cv::Mat &image)
     // The first pass matches the artwork only; the retry the tilted views too, in turn.
     const std::size_t references = retry ? references_.size() : 1;
     for (std::size_t r = 0; r < references; ++r) {
-      MarkerDetection detection = aligned_and_verified(grey, frame, scale, references_[r]);
-      if (detection.found)
-        return detection;
+      const Attempt attempt = aligned_and_verified(grey, frame, scale, references_[r]);
+      if (attempt.detection.found || attempt.partly_outside)
+        return attempt.detection;
     }
   }
   return MarkerDetection::not_found();
 }
 
-MarkerDetection TextureMarkerDetector::aligned_and_verified(const cv::Mat &grey, const KeypointSet &frame, double scale,
-                                                            const KeypointSet &reference)
+TextureMarkerDetector::Attempt TextureMarkerDetector::aligned_and_verified(const cv::Mat &grey,
+                                                                           const KeypointSet &frame, double scale,
+                                                                           const KeypointSet &reference)
 {
   const std::optional<cv::Matx33d> initial = keypoint_homography(frame, scale, reference);
   if (!initial)
-    return MarkerDetection::not_found();
+    return {};
   const std::array<cv::Point2d, 5> before = mapped(*initial, reference_size_);
   if (!plausible_quadrilateral(before, params_.min_side_px, params_.min_angle_deg))
-    return MarkerDetection::not_found();
+    return {};
   const AlignmentSettings settings{params_.detect_klt_levels, params_.min_tracked_fraction};
   const std::optional<PlateAlignment> alignment = align_plate(grey, plate_reference_, *initial, settings, workspace_);
   if (!alignment)
-    return MarkerDetection::not_found();
+    return {};
   const std::array<cv::Point2d, 5> after = mapped(alignment->artwork_to_image, reference_size_);
   double shift = 0.0;
   for (int k = 0; k < 5; ++k)
     shift = std::max(shift, cv::norm(after[k] - before[k]));
   if (shift > params_.max_refinement_shift_px)
-    return MarkerDetection::not_found();
+    return {};
   return verified(grey, *alignment);
 }
 
@@ -258,9 +260,9 @@ MarkerDetection TextureMarkerDetector::track(const cv::Mat &image, const MarkerD
     const AlignmentSettings settings{params_.track_klt_levels, params_.min_tracked_fraction};
     if (const std::optional<PlateAlignment> alignment =
             align_plate(grey, plate_reference_, *previous.artwork_to_image, settings, workspace_)) {
-      MarkerDetection detection = verified(grey, *alignment);
-      if (detection.found)
-        return detection;
+      const Attempt attempt = verified(grey, *alignment);
+      if (attempt.detection.found || attempt.partly_outside)
+        return attempt.detection;
     }
   }
   return detect(image);
