@@ -78,6 +78,14 @@ cv::Ptr<cv::Feature2D> make_feature_extractor(const std::string &name, int max_k
 KeypointSet extract_keypoints(cv::Feature2D &extractor, const cv::Mat &grey, int max_keypoints, const cv::Mat &mask)
 {
   KeypointSet set;
+  // ORB keeps its strongest keypoints itself, and detect() then compute() would build its
+  // image pyramid twice: one call gives the same keypoints and descriptors for less.
+  if (dynamic_cast<const cv::ORB *>(&extractor)) {
+    extractor.detectAndCompute(grey, mask, set.keypoints, set.descriptors);
+    if (static_cast<int>(set.keypoints.size()) <= max_keypoints)
+      return set;
+    set = KeypointSet();
+  }
   extractor.detect(grey, set.keypoints, mask);
   if (static_cast<int>(set.keypoints.size()) > max_keypoints) {
     std::nth_element(set.keypoints.begin(), set.keypoints.begin() + max_keypoints, set.keypoints.end(),
