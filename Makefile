@@ -119,6 +119,11 @@ servo-matrix: build
 	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
 	    --out $$dir > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
 	done; done
+	@set -e; for n in 3 4; do for d in 0.5 1 3 10; do for f in data/motions/slow.txt data/motions/fast.txt; do \
+	  dir=$(OUT_DIR)/servo-compare/points$$n-damping$$d-$$(basename $$f .txt); echo "servo: $$dir"; \
+	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d \
+	    --out $$dir > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
+	done; done; done
 	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/servo-compare/fast-ff/servo_points.csv \
 	  --out $(OUT_DIR)/servo-bound.csv $(SERVO_MOTIONS)
 	$(PYTHON) tools/servo_table.py --vservo $(VSERVO) $(OUT_DIR)/servo/* | tail -1
