@@ -19,6 +19,14 @@ constexpr unsigned kPresampleFactor = 8;
 // keep the bilinear lookup.
 constexpr unsigned kMaxPresampledSidePx = 2048;
 
+// Alpha 0 is what marks a pixel nothing painted: the artworks' own pixels are opaque.
+void make_opaque(cv::Mat &rgba)
+{
+  const int alpha_channel[] = {0, 3};
+  const cv::Mat opaque(rgba.size(), CV_8UC1, cv::Scalar(vpRGBa::alpha_default));
+  cv::mixChannels(&opaque, 1, &rgba, 1, alpha_channel, 1);
+}
+
 // Pre-sampled texel k holds the artwork's bilinear value at (k + 0.5)(n - 1)/(n' - 1): for a
 // plate coordinate v in (0, 1) the nearest-texel lookup reads texel floor(v (n' - 1)), the
 // bilinear one the artwork at v (n - 1).
@@ -33,9 +41,7 @@ vpImage<vpRGBa> presampled(const vpImage<vpRGBa> &artwork, unsigned factor)
   cv::warpAffine(source, target, fine_to_artwork, target.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
                  cv::BORDER_REPLICATE);
   // Opaque, as the bilinear lookup's pixels are: fill_undrawn() tells drawn pixels by it.
-  const int alpha_channel[] = {0, 3};
-  const cv::Mat opaque(target.size(), CV_8UC1, cv::Scalar(vpRGBa::alpha_default));
-  cv::mixChannels(&opaque, 1, &target, 1, alpha_channel, 1);
+  make_opaque(target);
   return fine;
 }
 
@@ -87,6 +93,39 @@ cv::Rect expected_marker_cover(const vpCameraParameters &camera, const vpHomogen
   return {};
 }
 
+// The background plane is unbounded: its texture repeats, mirrored at its edges, so no tile
+// boundary is a step in brightness (no straight edge a detector could take for a marker's),
+// and only the plane's horizon limits what it covers. A pixel's ray d = K^-1 (u, v, 1) meets
+// the plane {x : n.x = n.t} at s = n.t / n.d, in front of the camera when s > 0: where
+// side . (u, v, 1) > 0 with the vector returned here.
+cv::Vec3d background_side(const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_plane)
+{
+  const double nx = camera_T_plane[0][2], ny = camera_T_plane[1][2], nz = camera_T_plane[2][2];
+  const double n_dot_t = nx * camera_T_plane[0][3] + ny * camera_T_plane[1][3] + nz * camera_T_plane[2][3];
+  const double a = nx / camera.get_px(), b = ny / camera.get_py();
+  return n_dot_t * cv::Vec3d(a, b, nz - a * camera.get_u0() - b * camera.get_v0());
+}
+
+bool sees_background(const cv::Vec3d &side, int u, int v) { return side.dot(cv::Vec3d(u, v, 1.0)) > 0; }
+
+// The pixels that see the plane form a half-plane of the image: its corners decide for a rectangle.
+bool background_fills(const cv::Vec3d &side, const cv::Rect &area)
+{
+  const int right = area.br().x - 1, bottom = area.br().y - 1;
+  return sees_background(side, area.x, area.y) && sees_background(side, right, area.y) &&
+         sees_background(side, right, bottom) && sees_background(side, area.x, bottom);
+}
+
+// 255 where a pixel of `area` looks past the plane's horizon (only called when the horizon is in view).
+cv::Mat beyond_horizon(const cv::Vec3d &side, const cv::Rect &area)
+{
+  cv::Mat mask(area.size(), CV_8UC1);
+  for (int y = 0; y < area.height; ++y)
+    for (int x = 0; x < area.width; ++x)
+      mask.at<uchar>(y, x) = sees_background(side, area.x + x, area.y + y) ? 0 : 255;
+  return mask;
+}
+
 // The background through `artwork_to_canvas` into `target`, whose pixel (0, 0) is canvas
 // pixel `origin`: the same pixels as in the whole canvas warped at once (the homography is
 // only shifted).
@@ -96,9 +135,10 @@ void warp_background(const cv::Mat &background, const cv::Matx33d &artwork_to_ca
   if (target.empty())
     return;
   const cv::Matx33d shift(1, 0, -origin.x, 0, 1, -origin.y, 0, 0, 1);
-  // Where the background plane is not seen the view is black.
+  // cv::warpPerspective keeps source coordinates in 16 bits: parts of the plane more than
+  // 32767 texels out (150 m for the default texture) show one texel, seen only near the horizon.
   cv::warpPerspective(background, target, shift * artwork_to_canvas, target.size(), cv::INTER_LINEAR,
-                      cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0, 0));
+                      cv::BORDER_REFLECT_101);
 }
 
 // The background everywhere in `canvas` but inside `hole`.
@@ -117,20 +157,30 @@ void warp_background_around(const cv::Mat &background, const cv::Matx33d &artwor
   }
 }
 
-// The background into the pixels of `hole` the marker left transparent.
+// The background into the pixels of `hole` the marker left transparent, but for those marked
+// in `unseen` (empty: none).
 void fill_undrawn(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Rect &hole,
-                  cv::Mat &canvas)
+                  const cv::Mat &unseen, cv::Mat &canvas)
 {
   if (hole.empty())
     return;
   cv::Mat alpha;
   cv::extractChannel(canvas(hole), alpha, 3);
-  const cv::Mat undrawn = alpha == 0;
+  cv::Mat undrawn = alpha == 0;
+  if (!unseen.empty())
+    undrawn &= ~unseen;
   if (cv::countNonZero(undrawn) == 0)
     return;
   cv::Mat patch(hole.size(), CV_8UC4);
   warp_background(background, artwork_to_canvas, hole.tl(), patch);
   patch.copyTo(canvas(hole), undrawn);
+}
+
+int count_transparent(const cv::Mat &rgba)
+{
+  cv::Mat alpha;
+  cv::extractChannel(rgba, alpha, 3);
+  return cv::countNonZero(alpha == 0);
 }
 
 }  // namespace
@@ -142,12 +192,13 @@ SceneRenderer::SceneRenderer(const vpImage<vpRGBa> &marker_artwork, const vpImag
                     kMarkerPlateSizeM, kMarkerPlateSizeM},
       degradation_(degradation), marker_(vpImageSimulator::COLORED),
       background_plate_{cv::Size(static_cast<int>(background.getWidth()), static_cast<int>(background.getHeight())),
-                        kBackgroundWidthM, kBackgroundHeightM}
+                        kBackgroundTileWidthM, kBackgroundTileHeightM}
 {
   init_simulator(marker_, marker_artwork, marker_plate_);
   background_rgba_ = cv::Mat(static_cast<int>(background.getHeight()), static_cast<int>(background.getWidth()), CV_8UC4,
                              const_cast<vpRGBa *>(background.bitmap))
                          .clone();
+  make_opaque(background_rgba_);
 }
 
 void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker)
@@ -161,17 +212,26 @@ void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, con
                       reinterpret_cast<unsigned char *>(canvas_.bitmap));
   const vpHomogeneousMatrix camera_T_world = world_T_camera.inverse();
   const vpHomogeneousMatrix camera_T_marker = camera_T_world * world_T_marker;
-  const cv::Matx33d background_to_canvas =
-      artwork_to_image(camera_, camera_T_world * background_pose(), background_plate_);
+  const vpHomogeneousMatrix camera_T_background = camera_T_world * background_pose();
+  const cv::Matx33d background_to_canvas = artwork_to_image(camera_, camera_T_background, background_plate_);
+  const cv::Vec3d side = background_side(camera_, camera_T_background);
+  const cv::Rect whole(0, 0, canvas_rgba.cols, canvas_rgba.rows);
+  const bool background_everywhere = background_fills(side, whole);
   // The marker is always in front of the background: drawn last, it needs no z-buffer, and
   // the background under it need not be drawn. Pixels there are marked transparent; any the
   // marker does not draw get the background afterwards.
   const cv::Rect cover = expected_marker_cover(camera_, camera_T_marker, marker_plate_);
   warp_background_around(background_rgba_, background_to_canvas, cover, canvas_rgba);
   canvas_rgba(cover).setTo(cv::Scalar::all(0));
+  if (!background_everywhere)
+    canvas_rgba.setTo(cv::Scalar::all(0), beyond_horizon(side, whole));
   marker_.setCameraPosition(camera_T_marker);
   marker_.getImage(canvas_, camera_);
-  fill_undrawn(background_rgba_, background_to_canvas, cover, canvas_rgba);
+  fill_undrawn(background_rgba_, background_to_canvas, cover,
+               background_everywhere ? cv::Mat() : beyond_horizon(side, cover), canvas_rgba);
+  // With the plane seen everywhere every pixel is painted: the warp writes every pixel around
+  // `cover`, fill_undrawn() every one left in it.
+  unpainted_pixels_ = background_everywhere ? 0 : count_transparent(view_rgba());
 }
 
 cv::Mat SceneRenderer::view_rgba() const

@@ -1,11 +1,14 @@
 #pragma once
 // The simulated camera's view: the marker plate, rendered with ViSP's vpImageSimulator, in
-// front of a large background plane, into 1024 x 768 at f = 823 px. The background is one
-// plane seen whole, so it is drawn through its exact homography with cv::warpPerspective
-// (the same perspective-correct bilinear mapping, 4x faster than vpImageSimulator's per-pixel
-// ray casting over the full frame), except under the marker. vpImageSimulator reads artworks
-// of up to 256 px a side from a copy pre-sampled 8x finer with its nearest-texel lookup: its
-// bilinear image to within 1/16 artwork pixel in sampling position, at half the cost.
+// front of an unbounded background plane, into 1024 x 768 at f = 823 px. The background is
+// one plane, so it is drawn through its exact homography with cv::warpPerspective (the same
+// perspective-correct bilinear mapping, 4x faster than vpImageSimulator's per-pixel ray
+// casting over the full frame), except under the marker. Its texture repeats, mirrored, over
+// the whole plane: the plane fills every view whose rays all meet it, i.e. every view with
+// the camera's axis within 52 degrees of the plane's normal (the image diagonal's half-angle
+// is 37.9 degrees). vpImageSimulator reads artworks of up to 256 px a side from a copy
+// pre-sampled 8x finer with its nearest-texel lookup: its bilinear image to within 1/16
+// artwork pixel in sampling position, at half the cost.
 
 #include <cstdint>
 
@@ -21,15 +24,16 @@
 
 namespace vservo {
 
-/// The background plane's size (metres): from every camera pose of the project's and the
-/// course's motions it fills the view with a wide margin (the camera is ~1.8 m away).
-constexpr double kBackgroundWidthM = 6.0;
-constexpr double kBackgroundHeightM = 4.8;
+/// The part of the background plane (metres, centred on background_pose()) the texture is
+/// stretched over once; mirrored copies of it cover the rest of the plane.
+constexpr double kBackgroundTileWidthM = 6.0;
+constexpr double kBackgroundTileHeightM = 4.8;
 
 class SceneRenderer {
 public:
-  /// `marker_artwork` is stretched over the 0.25 m marker plate, `background` over the
-  /// background plane at background_pose().
+  /// `marker_artwork` is stretched over the 0.25 m marker plate, `background` over a
+  /// kBackgroundTileWidthM x kBackgroundTileHeightM tile of the background plane at
+  /// background_pose().
   SceneRenderer(const vpImage<vpRGBa> &marker_artwork, const vpImage<vpRGBa> &background,
                 const ImageDegradation &degradation = {});
 
@@ -40,6 +44,11 @@ public:
   /// The same view as 8-bit BGR (what the detectors take).
   cv::Mat render_bgr(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker,
                      std::uint64_t frame_index = 0);
+
+  /// Pixels of the last rendered view that neither the background nor the marker painted
+  /// (left black): those looking past the background plane's horizon, 0 while the plane is
+  /// seen in every direction of the view.
+  int unpainted_pixels() const { return unpainted_pixels_; }
 
   const Plate &marker_plate() const { return marker_plate_; }
   const vpCameraParameters &camera() const { return camera_; }
@@ -57,6 +66,7 @@ private:
   cv::Mat background_rgba_;  ///< CV_8UC4 in vpRGBa's byte order
   Plate background_plate_;
   vpImage<vpRGBa> canvas_;   ///< one row and column larger than the view, reused
+  int unpainted_pixels_ = 0;
 };
 
 }  // namespace vservo
