@@ -205,6 +205,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     step.found = found;
     step.detect_ms = detect_ms;
     step.q = q;
+    step.unpainted_px = renderer.unpainted_pixels();
     step.err_max_px = in_front ? max_distance(exact, exact_targets) : std::numeric_limits<double>::infinity();
     step.det_err_max_px = found ? max_distance(detected, exact) : std::numeric_limits<double>::quiet_NaN();
     step.in_view = in_front && std::all_of(exact.begin(), exact.end(),

@@ -87,6 +87,7 @@ struct ClosedLoopStep {
   bool saturated = false;       ///< the requested step had to be limited
   double joint_margin = 0;      ///< min_i distance of q_i to its nearer limit / range_i (0..0.5)
   bool in_view = true;          ///< every used point's exact projection inside the image
+  int unpainted_px = 0;         ///< view pixels the renderer left unpainted (SceneRenderer::unpainted_pixels)
 };
 
 struct ClosedLoopSummary {

@@ -22,7 +22,7 @@ void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 
 void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps)
 {
-  out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7\n";
+  out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7,unpainted_px\n";
   out << std::setprecision(10);
   for (const ClosedLoopStep &s : steps) {
     out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
@@ -33,7 +33,7 @@ void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &ste
       out << ',' << q;
     for (const double qd : s.qd)
       out << ',' << qd;
-    out << '\n';
+    out << ',' << s.unpainted_px << '\n';
   }
 }
 

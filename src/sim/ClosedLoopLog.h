@@ -9,7 +9,8 @@
 
 namespace vservo {
 
-/// steps.csv: step,t,found,detect_ms,err_max_px,det_err_max_px,q1..q7,qd1..qd7 (qd in rad/s).
+/// steps.csv: step,t,found,detect_ms,err_max_px,det_err_max_px,q1..q7,qd1..qd7,unpainted_px (qd in rad/s;
+/// unpainted_px: pixels of the frame the renderer left black).
 /// det_err_max_px is empty when the marker was not found, err_max_px when a point is behind the camera.
 void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps);
 
