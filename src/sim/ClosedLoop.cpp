@@ -270,6 +270,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     step.tau_ms = options.tau_per_frame ? detect_ms : options.tau * 1e3;
     const vpColVector q = robot->positions();
     step.q = joint_cells(q);
+    step.unpainted_px = renderer.unpainted_pixels();
     step.err_max_px = in_front ? max_distance(exact, exact_targets) : std::numeric_limits<double>::infinity();
     step.det_err_max_px = found ? max_distance(pixels(used), exact) : std::numeric_limits<double>::quiet_NaN();
     step.in_view = in_front && std::all_of(exact.begin(), exact.end(),

@@ -86,6 +86,7 @@ struct ClosedLoopStep {
   double joint_margin = 0.5;    ///< min_i distance of q_i to its nearer limit / range_i (0..0.5)
   bool in_view = true;          ///< every used point's exact projection inside the image
   double tau_ms = 0;            ///< the delay this step's move waited for
+  int unpainted_px = 0;         ///< view pixels the renderer left unpainted (SceneRenderer::unpainted_pixels)
 };
 
 struct ClosedLoopSummary {

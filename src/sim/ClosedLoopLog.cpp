@@ -23,7 +23,7 @@ void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps)
 {
   out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7,"
-         "tau_ms\n";
+         "tau_ms,unpainted_px\n";
   out << std::setprecision(10);
   for (const ClosedLoopStep &s : steps) {
     out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
@@ -38,7 +38,7 @@ void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &ste
       out << ',';
       write_number(out, qd);
     }
-    out << ',' << s.tau_ms << '\n';
+    out << ',' << s.tau_ms << ',' << s.unpainted_px << '\n';
   }
 }
 

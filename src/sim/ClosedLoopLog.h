@@ -9,9 +9,10 @@
 
 namespace vservo {
 
-/// steps.csv: step,t,found,detect_ms,err_max_px,det_err_max_px,q1..q7,qd1..qd7,tau_ms (qd in rad/s,
-/// tau_ms the delay the step's move waited for). det_err_max_px is empty when the marker was not
-/// found, err_max_px when a point is behind the camera, q and qd for the free camera.
+/// steps.csv: step,t,found,detect_ms,err_max_px,det_err_max_px,q1..q7,qd1..qd7,tau_ms,unpainted_px (qd
+/// in rad/s; tau_ms the delay the step's move waited for; unpainted_px: pixels of the frame the
+/// renderer left black). det_err_max_px is empty when the marker was not found, err_max_px when a
+/// point is behind the camera, q and qd for the free camera.
 void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps);
 
 /// summary.csv: marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot
