@@ -88,12 +88,15 @@ int run_servo(const Arguments &args)
              "auto")
       .value("predict", "none|ff|pose",
              "delay compensation: where the servoed points will be at the next image; ff = each point moves on "
-             "by its last displacement, pose = the points move on rigidly (constant-velocity marker pose; "
-             "wants --depth pose, as points at one fixed depth are not a rigid body)",
+             "by its last displacement, pose = the points move on rigidly (constant-velocity marker pose)",
              "ff")
-      .value("depth", "z|pose|true", "depth Z of each feature point: --z, from the marker pose estimated from the "
-             "detection, or the simulation's true depth", "z")
-      .value("z", "METRES", "depth assumed for --depth z", "0.5")
+      .value("depth", "z|pose|true", "depth Z of each feature point, which the interaction matrix uses: --z, from "
+             "the marker pose estimated from the detection, or the simulation's true depth", "z")
+      .value("z", "METRES", "depth assumed for --depth z (the image Jacobian's depth)", "0.5")
+      .value("model", "pose|features",
+             "the servoed points in 3-D that the prediction and the step work on: placed by the marker pose "
+             "estimated from the detection, or the features back-projected to their depth",
+             "pose")
       .value("gain", "G", "fraction of the predicted feature error one step removes (vpServo's lambda x move time)",
              "1")
       .value("iterations", "N", "task evaluations per step on the predicted points (1 = one classical IBVS step)",
@@ -131,6 +134,7 @@ int run_servo(const Arguments &args)
   options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));
   options.predict = parse_prediction(cl.choice("predict", prediction_names()));
   options.depth = parse_depth_source(cl.choice("depth", depth_source_names()));
+  options.model = parse_point_model(cl.choice("model", point_model_names()));
   options.z = cl.positive_number("z");
   options.joint_weights = parse_joint_weights(cl.choice("joint-weights", joint_weights_names()));
   ServoStepOptions &step = options.step;

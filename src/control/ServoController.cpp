@@ -123,13 +123,17 @@ ServoController::ServoController(const std::vector<vpFeaturePoint> &desired, vpS
     throw std::invalid_argument("servo step: damping must be >= 0");
 }
 
-ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoint> &target, double duration)
+ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoint> &target, double duration,
+                                const std::vector<double> &interaction_depths)
 {
   if (!(duration > 0))
     throw std::invalid_argument("servo step: the move needs a duration > 0 s, got " + std::to_string(duration));
   if (target.size() != task_.feature_count())
     throw std::invalid_argument("servo step: " + std::to_string(target.size()) + " target points for " +
                                 std::to_string(task_.feature_count()) + " desired features");
+  if (!interaction_depths.empty() && interaction_depths.size() != target.size())
+    throw std::invalid_argument("servo step: " + std::to_string(interaction_depths.size()) + " depths for " +
+                                std::to_string(target.size()) + " points");
   const Bounds bounds = step_bounds(robot, duration);
   const bool bounded = options_.limit == StepLimit::bounded;
   ServoStep out;
@@ -140,12 +144,14 @@ ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoi
   const int evaluations = bounded ? options_.iterations : 1;
   for (int it = 0; it < evaluations; ++it) {
     const ServoRobot &at = *moved;
-    const std::vector<vpFeaturePoint> features = project_points(target, at.camera_pose());
+    std::vector<vpFeaturePoint> features = project_points(target, at.camera_pose());
     if (!all_in_front(features)) {
       if (it == 0)
         throw std::invalid_argument("servo step: a target point is behind the camera");
       break;  // the model left its domain: keep the step planned so far
     }
+    for (std::size_t i = 0; i < interaction_depths.size(); ++i)
+      features[i].set_Z(interaction_depths[i]);
     task_.update(features, at.cVe(), at.eJe());
     const vpColVector e = task_.error();
     const vpMatrix J = task_.task_jacobian();

@@ -67,8 +67,11 @@ public:
 
   /// The velocity that brings `target` (the servoed points in the world frame, in the order
   /// of the desired features, where they will be at the end of the move) to the desired
-  /// features when `robot` applies it for `duration` seconds.
-  ServoStep step(const ServoRobot &robot, const std::vector<vpPoint> &target, double duration);
+  /// features when `robot` applies it for `duration` seconds. `interaction_depths` are the
+  /// depths Z the interaction matrix is evaluated with, one per point (the image Jacobian's
+  /// assumed depth); empty = each point's depth in the target itself.
+  ServoStep step(const ServoRobot &robot, const std::vector<vpPoint> &target, double duration,
+                 const std::vector<double> &interaction_depths = {});
 
   const ServoStepOptions &options() const { return options_; }
 

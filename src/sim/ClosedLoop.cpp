@@ -92,6 +92,24 @@ std::vector<double> point_depths(const ClosedLoopOptions &options, const std::op
   return depths;
 }
 
+std::vector<vpPoint> points_in_world(const vpHomogeneousMatrix &world_T_marker, const std::vector<vpColVector> &plate_points)
+{
+  std::vector<vpPoint> out;
+  for (const vpColVector &p : plate_points) {
+    const vpColVector w = world_T_marker * vpColVector({p[0], p[1], p[2], 1.0});
+    out.emplace_back(w[0], w[1], w[2]);
+  }
+  return out;
+}
+
+std::vector<double> depths_of(const std::vector<vpFeaturePoint> &features)
+{
+  std::vector<double> depths;
+  for (const vpFeaturePoint &f : features)
+    depths.push_back(f.get_Z());
+  return depths;
+}
+
 vpColVector joint_weights(JointWeights weights, const RobotLimits &limits)
 {
   switch (weights) {
@@ -151,6 +169,17 @@ DepthSource parse_depth_source(const std::string &name)
   if (name == "true")
     return DepthSource::truth;
   throw std::invalid_argument("unknown depth source '" + name + "'; valid: z, pose, true");
+}
+
+std::vector<std::string> point_model_names() { return {"pose", "features"}; }
+
+PointModel parse_point_model(const std::string &name)
+{
+  if (name == "pose")
+    return PointModel::pose;
+  if (name == "features")
+    return PointModel::features;
+  throw std::invalid_argument("unknown point model '" + name + "'; valid: pose, features");
 }
 
 std::vector<std::string> joint_weights_names() { return {"velocity", "sqrt-velocity", "equal"}; }
@@ -246,12 +275,20 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     const bool in_front = exact_projections(camera_T_marker, plate_points, exact);
     const std::vector<vpImagePoint> used = found ? used_detected(detection, indices) : std::vector<vpImagePoint>{};
     std::vector<vpFeaturePoint> features;
+    std::vector<vpPoint> seen;  // the servoed points in the world frame, as this frame shows them
     if (found) {
-      const std::optional<vpHomogeneousMatrix> pose =
-          options.depth == DepthSource::pose    ? marker_pose_from_detection(detection, artwork, plate, camera)
+      const std::optional<vpHomogeneousMatrix> estimated =
+          options.depth == DepthSource::pose || options.model == PointModel::pose
+              ? marker_pose_from_detection(detection, artwork, plate, camera)
+              : std::nullopt;
+      const std::optional<vpHomogeneousMatrix> depth_pose =
+          options.depth == DepthSource::pose    ? estimated
           : options.depth == DepthSource::truth ? std::optional<vpHomogeneousMatrix>(camera_T_marker)
                                                 : std::nullopt;
-      features = to_feature_points(used, camera, point_depths(options, pose, plate_points));
+      features = to_feature_points(used, camera, point_depths(options, depth_pose, plate_points));
+      // Without a pose estimate (the solver failed) the frame falls back to its features.
+      seen = options.model == PointModel::pose && estimated ? points_in_world(world_T_camera * *estimated, plate_points)
+                                                            : world_points(features, world_T_camera);
     }
     if (k == 0) {
       if (!found)
@@ -281,8 +318,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     vpColVector velocity(robot->dof(), 0.0);
     if (move_time > 0) {
       if (found) {
-        const ServoStep servo =
-            controller->step(*robot, predictor.predict(world_points(features, world_T_camera)), move_time);
+        const ServoStep servo = controller->step(*robot, predictor.predict(seen), move_time, depths_of(features));
         velocity = servo.velocity;
         step.saturated = servo.limited;
       } else {

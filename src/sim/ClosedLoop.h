@@ -34,6 +34,18 @@ enum class DepthSource { fixed, pose, truth };
 std::vector<std::string> depth_source_names();  ///< "z", "pose", "true"
 DepthSource parse_depth_source(const std::string &name);
 
+/// The servoed points in 3-D that the prediction extrapolates and the step is planned on.
+/// pose: the plate points placed by the marker pose estimated from the detection (the four
+/// reference points and the plate geometry, src/sim/MarkerPose). features: the feature points
+/// back-projected to their depth Z. With the fixed depth, the features of a plate seen at an
+/// angle back-project to a flat, distorted copy of it that no camera pose sees as the first
+/// frame did; a step planned to convergence on that model turns the camera the wrong way (the
+/// free camera loses the marker on the project's fast motion), so pose is the default.
+enum class PointModel { pose, features };
+
+std::vector<std::string> point_model_names();  ///< "pose", "features"
+PointModel parse_point_model(const std::string &name);
+
 /// How the servo step shares a motion among the joints: it has the least sum (qd_i / w_i)^2.
 /// equal: w_i = 1. velocity: w_i = qd_max_i / qd_min (by how fast each joint can move).
 /// sqrt_velocity: the square root of that.
@@ -54,8 +66,10 @@ struct ClosedLoopOptions {
   bool tau_per_frame = false;   ///< each frame's measured detection time is its delay (then `tau` is unused)
   RobotKind robot = RobotKind::pa10;
   Prediction predict = Prediction::feed_forward;
+  /// The depth of the features, which vpServo's interaction matrix is evaluated with.
   DepthSource depth = DepthSource::fixed;
-  double z = 0.5;               ///< metres, for DepthSource::fixed
+  double z = 0.5;               ///< metres, for DepthSource::fixed: the image Jacobian's depth
+  PointModel model = PointModel::pose;
   JointWeights joint_weights = JointWeights::equal;
   /// The servo step (gain, task evaluations, damping, limits, joint-limit avoidance); its
   /// weights are set from `joint_weights`.
