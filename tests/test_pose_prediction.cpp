@@ -2,6 +2,8 @@
 // projections.
 
 #include <cmath>
+#include <utility>
+
 
 #include <gtest/gtest.h>
 #include <visp3/core/vpThetaUVector.h>
@@ -47,6 +49,47 @@ TEST(MarkerPose, RecoversThePoseFromExactProjections)
     EXPECT_LT(rotation_angle(*estimate, camera_T_marker), 1e-6);
   }
   EXPECT_FALSE(marker_pose_from_detection(MarkerDetection::not_found(), artwork, plate, scene_camera()).has_value());
+}
+
+// The thin-line marker as the loop's first frame shows it: exactly face-on, its corners an
+// axis-aligned rectangle to 1e-6 px. OpenCV 4.6's IPPE fails on that view (rotation vectors of
+// 1e8 rad, refined to a pose tilted by 5 degrees, 2.3 px off); the estimate must still be exact.
+TEST(MarkerPose, RecoversAnExactlyFaceOnSquareView)
+{
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::thinline);
+  const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
+  MarkerDetection detection;
+  detection.found = true;
+  for (const auto &[u, v] : {std::pair<double, double>{656.897824, 602.962400}, {367.102163, 602.962400},
+                             {367.102163, 313.201406}, {656.897824, 313.201406}})
+    detection.points.emplace_back(v, u);
+  const auto estimate = marker_pose_from_detection(detection, artwork, plate, scene_camera());
+  ASSERT_TRUE(estimate.has_value());
+  const vpHomogeneousMatrix face_on(0, 0, 0, 0, M_PI, 0);
+  EXPECT_LT(rotation_angle(*estimate, vpHomogeneousMatrix(estimate->getTranslationVector(), face_on.getRotationMatrix())),
+            1e-3);
+}
+
+// With an expected pose the estimate is refined from it, unless that ends worse than the
+// solvers' own best: a wrong guess does not pull the pose off.
+TEST(MarkerPose, StartsNearTheExpectedPoseButNeverEndsWorse)
+{
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
+  const vpHomogeneousMatrix camera_T_marker(0.04, -0.03, 0.6, 0.61, 0.2, 0.9);
+  MarkerDetection detection;
+  detection.found = true;
+  for (const cv::Point2d &a : artwork.reference_points) {
+    cv::Point2d pixel;
+    ASSERT_TRUE(project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, a), pixel));
+    detection.points.emplace_back(pixel.y, pixel.x);
+  }
+  for (const vpHomogeneousMatrix &guess : {camera_T_marker, camera_T_marker * vpHomogeneousMatrix(0.1, 0, 0.2, 1.2, -0.8, 2.0)}) {
+    const auto estimate = marker_pose_from_detection(detection, artwork, plate, scene_camera(), guess);
+    ASSERT_TRUE(estimate.has_value());
+    EXPECT_LT(translation_distance(*estimate, camera_T_marker), 1e-6);
+    EXPECT_LT(rotation_angle(*estimate, camera_T_marker), 1e-6);
+  }
 }
 
 }  // namespace

@@ -258,6 +258,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   MarkerDetection previous;
   std::optional<ServoController> controller;  // made once the first frame gives the desired features
   TargetPredictor predictor(options.predict);
+  std::optional<vpHomogeneousMatrix> last_world_T_marker;  // the last frame's pose estimate
   vpColVector last_velocity(robot->dof(), 0.0);
   double sum_sq = 0, detect_ms_sum = 0, tau_sum = 0;
 
@@ -277,10 +278,16 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     std::vector<vpFeaturePoint> features;
     std::vector<vpPoint> seen;  // the servoed points in the world frame, as this frame shows them
     if (found) {
+      // Near where the last estimate puts the marker now: the pose does not flip between the
+      // two solutions of a plate seen nearly face-on.
+      const std::optional<vpHomogeneousMatrix> near =
+          last_world_T_marker ? std::optional<vpHomogeneousMatrix>(world_T_camera.inverse() * *last_world_T_marker)
+                              : std::nullopt;
       const std::optional<vpHomogeneousMatrix> estimated =
           options.depth == DepthSource::pose || options.model == PointModel::pose
-              ? marker_pose_from_detection(detection, artwork, plate, camera)
+              ? marker_pose_from_detection(detection, artwork, plate, camera, near)
               : std::nullopt;
+      last_world_T_marker = estimated ? std::optional<vpHomogeneousMatrix>(world_T_camera * *estimated) : std::nullopt;
       const std::optional<vpHomogeneousMatrix> depth_pose =
           options.depth == DepthSource::pose    ? estimated
           : options.depth == DepthSource::truth ? std::optional<vpHomogeneousMatrix>(camera_T_marker)
@@ -323,6 +330,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
         step.saturated = servo.limited;
       } else {
         predictor.forget();
+        last_world_T_marker.reset();
         velocity = options.lost_decay * last_velocity;
       }
       velocity = robot->set_velocity(velocity, move_time);

@@ -15,10 +15,15 @@ namespace vservo {
 
 /// camera_T_marker from the detected p1..p4 and where those points lie on the plate
 /// (artwork.reference_points through the plate geometry): OpenCV's IPPE solver for planar
-/// targets, which handles the two-fold ambiguity of a plane seen by four points. nullopt when
-/// the detection has no four points or the solver fails.
+/// targets and its SQPnP solver, their solutions refined by Levenberg-Marquardt, the one with
+/// the smallest reprojection error kept. A small plate seen nearly face-on is ambiguous: its two solutions,
+/// tilted either way, reproject within a tenth of a pixel of each other, so detection noise picks
+/// one at random. With `near` (where the marker is expected, e.g. the last estimate carried by
+/// the camera's motion) the solution refined from it is kept unless it reprojects more than 0.1 px
+/// worse. nullopt when the detection has no four points or the solver fails.
 std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetection &detection,
                                                               const MarkerArtwork &artwork, const Plate &plate,
-                                                              const vpCameraParameters &camera);
+                                                              const vpCameraParameters &camera,
+                                                              const std::optional<vpHomogeneousMatrix> &near = {});
 
 }  // namespace vservo
