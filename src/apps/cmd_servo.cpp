@@ -97,8 +97,8 @@ int run_servo(const Arguments &args)
              "the servoed points in 3-D that the prediction and the step work on: placed by the marker pose "
              "estimated from the detection, or the features back-projected to their depth",
              "pose")
-      .value("gain", "G", "fraction of the predicted feature error one step removes (vpServo's lambda x move time)",
-             "1")
+      .value("servo-gain", "G",
+             "fraction of the predicted feature error one step removes (vpServo's lambda x move time)", "1")
       .value("iterations", "N", "task evaluations per step on the predicted points (1 = one classical IBVS step)",
              "3")
       .value("joint-limit-avoidance", "on|off", "secondary task pulling a joint out of its activation zone", "on")
@@ -138,9 +138,9 @@ int run_servo(const Arguments &args)
   options.z = cl.positive_number("z");
   options.joint_weights = parse_joint_weights(cl.choice("joint-weights", joint_weights_names()));
   ServoStepOptions &step = options.step;
-  step.gain = cl.positive_number("gain");
+  step.gain = cl.positive_number("servo-gain");
   if (step.gain > 1)
-    throw UsageError("servo: --gain must be in (0, 1], got '" + cl.text("gain") + "'");
+    throw UsageError("servo: --servo-gain must be in (0, 1], got '" + cl.text("servo-gain") + "'");
   const double iterations = cl.positive_number("iterations");
   if (iterations != std::floor(iterations) || iterations > 20)
     throw UsageError("servo: --iterations must be a whole number from 1 to 20, got '" + cl.text("iterations") + "'");
