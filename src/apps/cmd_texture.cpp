@@ -1,5 +1,5 @@
 // vservo texture --marker M --out FILE.png: writes a marker's artwork (or the default
-// background) as the renderer uses it.
+// background) as the renderer uses it; --print FILE.pdf writes it to print at true size.
 
 #include <filesystem>
 #include <iostream>
@@ -11,8 +11,27 @@
 #include "sim/BackgroundTexture.h"
 #include "sim/MarkerTextures.h"
 #include "sim/OutputFiles.h"
+#include "sim/PlateGeometry.h"
+#include "sim/PrintableMarker.h"
 
 namespace vservo::cli {
+namespace {
+
+void write_print(const std::filesystem::path &path, const vpImage<vpRGBa> &artwork, const std::string &marker)
+{
+  if (path.extension() != ".pdf")
+    throw UsageError("texture: --print writes a PDF; FILE must end in .pdf, got '" + path.string() + "'");
+  prepare_output_directory(path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+  const double side_mm = kMarkerPlateSizeM * 1000.0;
+  const std::string caption = "vservo " + marker + " marker on its " + std::to_string(static_cast<int>(side_mm)) +
+                              " mm plate: print at actual size (100 %), no fit-to-page; cut along the grey frame.";
+  AtomicTextFile pdf(path);
+  pdf.stream() << printable_marker_pdf(artwork, side_mm, caption);
+  pdf.commit();
+  std::cout << "wrote " << path.string() << " (" << side_mm << " x " << side_mm << " mm on A3 at 100 %)\n";
+}
+
+}  // namespace
 
 int run_texture(const Arguments &args)
 {
@@ -24,17 +43,29 @@ int run_texture(const Arguments &args)
   cl.value("marker", names + "background", "what to write")
       .value("texture", "IMG", "for --marker texture: the picture (default: visp-images-data Klimt)", std::nullopt,
              true)
-      .value("out", "FILE", "output image; the extension selects the format (.png, .ppm, .jpg)");
+      .value("out", "FILE", "output image; the extension selects the format (.png, .ppm, .jpg)", std::nullopt, true)
+      .value("print", "FILE.pdf",
+             "the marker's artwork on an A3 PDF page at true size (the 250 mm plate) with a 100 mm ruler; "
+             "print it at 100 % (docs/webcam.md)",
+             std::nullopt, true);
   if (!cl.parse(args))
     return 0;
   std::vector<std::string> choices = marker_kind_names();
   choices.push_back("background");
   const std::string what = cl.choice("marker", choices);
-  const std::filesystem::path out = cl.text("out");
-  prepare_output_directory(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
+  if (!cl.has("out") && !cl.has("print"))
+    throw UsageError("texture: give --out FILE, --print FILE.pdf or both");
+  if (cl.has("print") && what == "background")
+    throw UsageError("texture: --print is for markers; 'background' is the simulator's wall");
 
   const vpImage<vpRGBa> image =
       what == "background" ? draw_default_background() : make_marker_artwork(parse_marker_kind(what), cl.has("texture") ? cl.text("texture") : "").image;
+  if (cl.has("print"))
+    write_print(cl.text("print"), image, what);
+  if (!cl.has("out"))
+    return 0;
+  const std::filesystem::path out = cl.text("out");
+  prepare_output_directory(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
   // Written under a temporary name with the same extension (it selects the format), then
   // renamed: an interrupted run never leaves a truncated image under the final name.
   const std::filesystem::path partial = out.parent_path() / ("." + out.stem().string() + ".partial" + out.extension().string());
