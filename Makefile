@@ -12,8 +12,9 @@ SHARED    ?= ../shared/data
 PYTHON    := /usr/bin/python3
 VSERVO    := $(BUILD_DIR)/src/apps/vservo
 
+# xvfb: the tests of the --display window run it on a display of their own.
 DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeigen3-dev \
-                libapriltag-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy
+                libapriltag-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy xvfb
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

@@ -13,9 +13,10 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr together
 };
 
-inline CommandResult run_vservo(const std::string &arguments)
+/// `environment` goes before the command, e.g. "DISPLAY=:5" or "env -u DISPLAY".
+inline CommandResult run_vservo(const std::string &arguments, const std::string &environment = "")
 {
-  const std::string command = std::string(VSERVO_VSERVO_BINARY) + " " + arguments + " 2>&1 </dev/null";
+  const std::string command = environment + " " + VSERVO_VSERVO_BINARY + " " + arguments + " 2>&1 </dev/null";
   FILE *pipe = ::popen(command.c_str(), "r");
   std::string output;
   char buffer[4096];

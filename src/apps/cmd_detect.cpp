@@ -1,5 +1,5 @@
-// vservo detect: runs a marker detector on images, directories of images or videos and
-// writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y).
+// vservo detect: runs a marker detector on images, directories of images, videos or a live
+// camera and writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y).
 
 #include <chrono>
 #include <filesystem>
@@ -13,12 +13,19 @@
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
+#include "apps/DetectionWindow.h"
 #include "apps/DetectorOptions.h"
+#include "apps/InterruptRequest.h"
 #include "features/DetectorFactory.h"
+#include "sim/CameraFrameSource.h"
+#include "sim/CameraParameterFile.h"
 #include "sim/DetectionCsv.h"
 #include "sim/DetectionEvaluation.h"
 #include "sim/FrameSource.h"
+#include "sim/MarkerPose.h"
 #include "sim/OutputFiles.h"
+#include "sim/Scene.h"
+#include "sim/UndistortedPoints.h"
 
 namespace vservo::cli {
 namespace {
@@ -63,6 +70,21 @@ void write_annotation(const std::filesystem::path &dir, const std::string &frame
   std::filesystem::rename(partial, target);
 }
 
+/// The marker printed by `vservo texture --print` (its artwork on the 250 mm plate): where the
+/// window's pose of the marker comes from.
+struct PrintedMarker {
+  MarkerArtwork artwork;
+  Plate plate;
+};
+
+PrintedMarker printed_marker(const std::string &marker, const std::string &texture)
+{
+  PrintedMarker printed{make_marker_artwork(parse_marker_kind(marker), texture), {}};
+  printed.plate.artwork_size =
+      cv::Size(static_cast<int>(printed.artwork.image.getWidth()), static_cast<int>(printed.artwork.image.getHeight()));
+  return printed;
+}
+
 }  // namespace
 
 int run_detect(const Arguments &args)
@@ -72,14 +94,29 @@ int run_detect(const Arguments &args)
                  "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y (points in the ground-truth order,\n"
                  "pixels with (0,0) the centre of the top-left pixel; empty cells when not found; found =\n"
                  "'unreadable' for a frame that could not be read). INPUT: image files, directories (their\n"
-                 "images in sorted order) or video files (frames named <video>#<index>, from 0).");
+                 "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
+                 "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
+                 "they come, to FILE.csv.partial-<pid> until the run ends. Try it: docs/webcam.md.");
   cl.value("marker", "NAME", "marker detector: " + joined(detector_names()))
       .value("config", "FILE", "detector parameters (YAML, see data/config/<marker>.yml); default: built-in", std::nullopt,
              true)
       .flag("track", "tracking mode: search around the previous frame's result first")
+      .value("camera", "N|/dev/videoN",
+             "read a camera (an index or a device; a video file is read the same way) instead of INPUT, in "
+             "tracking mode; frames named camera<N>#<index>",
+             std::nullopt, true)
+      .value("frames", "K", "stop after K frames", std::nullopt, true)
+      .flag("display", "show each frame with the detected points, their order, the centre and the detection time "
+                       "in a ViSP window (vpDisplayX, else vpDisplayOpenCV); a click or q stops")
+      .value("camera-params", "FILE.xml",
+             "calibrated camera (ViSP's camera XML, its model with distortion when given): adds the undistorted "
+             "points ud_cx,ud_cy,ud_p1x..ud_p4y after p4y; default: the course camera (f = 823 px, principal point "
+             "(512, 384), no distortion), no extra columns",
+             std::nullopt, true)
+      .value("camera-name", "NAME", "the camera's <name> in --camera-params", kDefaultCameraName)
       .value("annotate", "DIR", "also write each frame with the detected points drawn to DIR", std::nullopt, true)
       .value("out", "FILE.csv", "the detections CSV")
-      .positionals("INPUT", "image files, directories of images, video files", 1);
+      .positionals("INPUT", "image files, directories of images, video files (none with --camera)", 0);
   declare_detector_parameter_options(cl);
   if (!cl.parse(args))
     return 0;
@@ -87,7 +124,29 @@ int run_detect(const Arguments &args)
   const std::string marker = cl.choice("marker", detector_names());
   std::unique_ptr<MarkerDetector> detector =
       make_detector(marker, cl.has("config") ? cl.text("config") : "", detector_parameter_overrides(cl));
-  FrameSource frames(cl.positional_values());
+  const bool live = cl.has("camera");
+  if (live == !cl.positional_values().empty())
+    throw UsageError(live ? "detect: give --camera or INPUT files, not both"
+                          : "detect: expected at least 1 INPUT (or --camera N)");
+  long frame_limit = -1;
+  if (cl.has("frames") && (frame_limit = cl.integer("frames")) < 1)
+    throw UsageError("detect: --frames must be a whole number >= 1, got '" + cl.text("frames") + "'");
+  std::optional<CameraCalibration> calibration;
+  if (cl.has("camera-params"))
+    calibration = load_camera_parameters(cl.text("camera-params"), cl.text("camera-name"));
+  const vpCameraParameters camera = calibration ? calibration->camera : scene_camera();
+  std::optional<FrameSource> files;
+  std::optional<CameraFrameSource> camera_frames;
+  if (live)
+    camera_frames.emplace(cl.text("camera"));
+  else
+    files.emplace(cl.positional_values());
+  std::optional<DetectionWindow> window;
+  std::optional<PrintedMarker> printed;
+  if (cl.flag_set("display")) {
+    window.emplace("vservo detect --marker " + marker);
+    printed = printed_marker(marker, marker == "texture" && cl.has("reference") ? cl.text("reference") : "");
+  }
   const std::filesystem::path out_path = cl.text("out");
   prepare_output_directory(out_path.parent_path().empty() ? "." : out_path.parent_path());
   std::filesystem::path annotate_dir;
@@ -95,15 +154,24 @@ int run_detect(const Arguments &args)
     annotate_dir = cl.text("annotate");
     prepare_output_directory(annotate_dir);
   }
-  const bool track = cl.flag_set("track");
+  const bool track = cl.flag_set("track") || live;
 
   AtomicTextFile csv(out_path);
-  csv.stream() << kDetectionHeader << '\n';
+  csv.stream() << kDetectionHeader << (calibration ? std::string(",") + kUndistortedHeader : "") << '\n';
   std::size_t count = 0, found = 0, unreadable = 0;
   std::vector<double> times;
   MarkerDetection previous;
   auto last_progress = std::chrono::steady_clock::now();
-  while (std::optional<Frame> frame = frames.next()) {
+  const InterruptRequest interrupt;
+  std::string stopped_by;
+  while (true) {
+    if (interrupt.requested() || (frame_limit > 0 && static_cast<long>(count) >= frame_limit)) {
+      stopped_by = interrupt.requested() ? "Ctrl-C" : "--frames";
+      break;
+    }
+    std::optional<Frame> frame = live ? camera_frames->next() : files->next();
+    if (!frame)
+      break;
     ++count;
     DetectionRecord record;
     if (frame->image.empty()) {
@@ -113,6 +181,8 @@ int run_detect(const Arguments &args)
       std::cerr << "detect: unreadable frame " << frame->name << ": " << frame->error << '\n';
       previous = MarkerDetection::not_found();
     } else {
+      if (calibration)
+        check_calibrated_size(*calibration, frame->image.size(), frame->name);
       const auto start = std::chrono::steady_clock::now();
       const MarkerDetection detection = track ? detector->track(frame->image, previous) : detector->detect(frame->image);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -122,15 +192,30 @@ int run_detect(const Arguments &args)
       record = to_detection_record(frame->name, detection, ms);
       if (!annotate_dir.empty())
         write_annotation(annotate_dir, frame->name, annotated(frame->image, record));
+      if (window && !window->show(frame->image, record,
+                                  marker_pose_from_detection(detection, printed->artwork, printed->plate, camera),
+                                  camera))
+        stopped_by = "the window";
     }
-    write_detection_row(csv.stream(), record);
+    if (calibration)
+      write_detection_row(csv.stream(), record, undistorted_record(record, camera));
+    else
+      write_detection_row(csv.stream(), record);
+    csv.stream().flush();
+    if (!stopped_by.empty())
+      break;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_progress > std::chrono::seconds(2)) {
-      std::cerr << "detect: " << count << " frames done, " << frames.expected_count() << " to go\n";
+      std::cerr << "detect: " << count << " frames done, "
+                << (live ? std::string("Ctrl-C to stop") : std::to_string(files->expected_count()) + " to go") << '\n';
       last_progress = now;
     }
   }
   csv.commit();
+  if (stopped_by.empty() && interrupt.requested())
+    stopped_by = "Ctrl-C";  // it ended a camera read that was waiting
+  if (!stopped_by.empty())
+    std::cerr << "detect: stopped by " << stopped_by << " after " << count << " frames\n";
   const RuntimeStats runtime = runtime_stats(times);
   std::cerr << "detect: " << count << " frames, " << found << " found, " << (count - found - unreadable)
             << " not found, " << unreadable << " unreadable; median " << runtime.median << " ms per frame; wrote "

@@ -7,10 +7,10 @@
 #include <optional>
 
 #include <visp3/core/vpImageConvert.h>
-#include <visp3/gui/vpDisplayX.h>
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
+#include "apps/DisplayWindow.h"
 #include "apps/PlotScripts.h"
 #include "features/DetectorFactory.h"
 #include "robot/Pa10Model.h"
@@ -47,21 +47,21 @@ ImageDegradation degradation_from(const CommandLine &cl)
   return d;
 }
 
-// A ViSP window showing the annotated camera view, when an X display is available.
+// A ViSP window showing the annotated camera view (open_display_window's errors when none opens).
 class LoopDisplay {
 public:
   void show(const LoopFrame &frame)
   {
     vpImageConvert::convert(annotate_loop_frame(frame), image_);
     if (!display_)
-      display_ = std::make_unique<vpDisplayX>(image_, -1, -1, "vservo closed loop", vpDisplay::SCALE_AUTO);
+      display_ = open_display_window(image_, "vservo closed loop");
     vpDisplay::display(image_);
     vpDisplay::flush(image_);
   }
 
 private:
   vpImage<vpRGBa> image_;
-  std::unique_ptr<vpDisplayX> display_;
+  std::unique_ptr<vpDisplay> display_;
 };
 
 }  // namespace
@@ -122,7 +122,7 @@ int run_servo(const Arguments &args)
       .value("blur", "SIGMA_PX", "Gaussian blur of every frame", "0")
       .value("noise", "SIGMA", "additive Gaussian sensor noise, grey levels", "0")
       .value("video", "FILE.avi", "write the camera view with detected points and targets drawn", std::nullopt, true)
-      .flag("display", "show the camera view in a ViSP window (when DISPLAY is set)")
+      .flag("display", "show the camera view in a ViSP window (vpDisplayX, else vpDisplayOpenCV)")
       .value("out", "DIR", "output directory (created when missing)");
   if (!cl.parse(args))
     return 0;
@@ -201,7 +201,7 @@ int run_servo(const Arguments &args)
   if (!optional_text(cl, "video").empty())
     video.emplace(optional_text(cl, "video"), std::max(1.0, 1.0 / options.dt));
 
-  const bool show = cl.flag_set("display") && std::getenv("DISPLAY") != nullptr;
+  const bool show = cl.flag_set("display");
   LoopDisplay display;
   const std::size_t total = motion.world_T_marker.size();
   const std::size_t progress_every = std::max<std::size_t>(1, total / 10);

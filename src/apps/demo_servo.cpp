@@ -1,10 +1,12 @@
 // vservo-demo-<marker>: the closed loop for one marker on the project's fast motion, with
 // tau measured on this machine and dt chosen from it (`vservo servo --dt auto --tau auto`),
-// the feed-forward delay compensation, a video, and a ViSP window when DISPLAY is set.
+// the feed-forward delay compensation, a video, and a ViSP window when there is a display
+// (DISPLAY or WAYLAND_DISPLAY set).
 // Writes out/demo-<marker>/ under the current directory. Extra arguments are passed on to
 // `vservo servo` (e.g. --predict none, --points 2).
 
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -32,9 +34,10 @@ int main(int argc, char **argv)
       {"--dt", "auto"},      {"--tau", "auto"},
       {"--predict", "ff"},   {"--video", out + "/loop.avi"},
       {"--display", ""},     {"--out", out}};
+  const bool has_display = std::getenv("DISPLAY") != nullptr || std::getenv("WAYLAND_DISPLAY") != nullptr;
   std::vector<std::string> args;
   for (const auto &[option, value] : defaults) {
-    if (std::find(extra.begin(), extra.end(), option) != extra.end())
+    if (std::find(extra.begin(), extra.end(), option) != extra.end() || (option == "--display" && !has_display))
       continue;
     args.push_back(option);
     if (!value.empty())

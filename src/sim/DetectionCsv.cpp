@@ -1,5 +1,6 @@
 #include "sim/DetectionCsv.h"
 
+#include <fstream>
 #include <iomanip>
 #include <stdexcept>
 
@@ -8,6 +9,7 @@
 namespace vservo {
 
 const char *const kDetectionHeader = "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y";
+const char *const kUndistortedHeader = "ud_cx,ud_cy,ud_p1x,ud_p1y,ud_p2x,ud_p2y,ud_p3x,ud_p3y,ud_p4x,ud_p4y";
 
 namespace {
 
@@ -26,12 +28,13 @@ const char *status_cell(DetectionStatus status)
   return "0";
 }
 
-DetectionRecord parse_row(const std::vector<std::string> &cells, const std::filesystem::path &path, std::size_t line)
+DetectionRecord parse_row(const std::vector<std::string> &cells, const std::string &header,
+                          const std::filesystem::path &path, std::size_t line)
 {
-  const std::vector<std::string> names = csv::split_cells(kDetectionHeader);
-  if (cells.size() != kColumns)
+  const std::vector<std::string> names = csv::split_cells(header);
+  if (cells.size() != names.size())
     csv::fail(path, line,
-              "expected " + std::to_string(kColumns) + " comma-separated cells (" + kDetectionHeader + "), got " +
+              "expected " + std::to_string(names.size()) + " comma-separated cells (" + header + "), got " +
                   std::to_string(cells.size()));
   DetectionRecord r;
   r.frame = cells[0];
@@ -53,7 +56,7 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::file
   } else if (!cells[2].empty()) {
     csv::fail(path, line, "an unreadable frame has an empty 'ms' cell, got '" + cells[2] + "'");
   }
-  for (std::size_t k = 3; k < kColumns; ++k) {
+  for (std::size_t k = 3; k < names.size(); ++k) {
     if (r.status != DetectionStatus::found) {
       if (!cells[k].empty())
         csv::fail(path, line, "column '" + names[k] + "' must be empty when found is " + cells[1]);
@@ -62,6 +65,8 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::file
     const std::optional<double> v = csv::finite_number(cells[k]);
     if (!v)
       csv::fail(path, line, "column '" + names[k] + "' must be a finite number when found=1, got '" + cells[k] + "'");
+    if (k >= kColumns)
+      continue;  // an undistorted cell: checked, not kept
     const std::size_t point = (k - 3) / 2, axis = (k - 3) % 2;
     cv::Point2d &target = point == 0 ? r.center : r.points[point - 1];
     (axis == 0 ? target.x : target.y) = *v;
@@ -69,13 +74,9 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::file
   return r;
 }
 
-}  // namespace
-
-void write_detection_row(std::ostream &out, const DetectionRecord &r)
+/// ",cx,cy,p1x,...,p4y" of a found record, ten empty cells otherwise.
+void write_point_cells(std::ostream &out, const DetectionRecord &r)
 {
-  out << r.frame << ',' << status_cell(r.status) << ',';
-  if (r.ms)
-    out << std::fixed << std::setprecision(4) << *r.ms;
   if (r.status == DetectionStatus::found) {
     out << std::fixed << std::setprecision(4) << ',' << r.center.x << ',' << r.center.y;
     for (const cv::Point2d &p : r.points)
@@ -83,6 +84,42 @@ void write_detection_row(std::ostream &out, const DetectionRecord &r)
   } else {
     out << std::string(kColumns - 3, ',');
   }
+}
+
+void write_frame_cells(std::ostream &out, const DetectionRecord &r)
+{
+  out << r.frame << ',' << status_cell(r.status) << ',';
+  if (r.ms)
+    out << std::fixed << std::setprecision(4) << *r.ms;
+}
+
+/// kDetectionHeader followed by kUndistortedHeader when the file's first non-blank line is that.
+std::string header_of(const std::filesystem::path &path)
+{
+  const std::string extended = std::string(kDetectionHeader) + "," + kUndistortedHeader;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (!csv::trimmed(line).empty())
+      return csv::split_cells(csv::trimmed(line)) == csv::split_cells(extended) ? extended : kDetectionHeader;
+  return kDetectionHeader;
+}
+
+}  // namespace
+
+void write_detection_row(std::ostream &out, const DetectionRecord &r)
+{
+  write_frame_cells(out, r);
+  write_point_cells(out, r);
+  out.unsetf(std::ios::floatfield);
+  out << '\n';
+}
+
+void write_detection_row(std::ostream &out, const DetectionRecord &r, const DetectionRecord &undistorted)
+{
+  write_frame_cells(out, r);
+  write_point_cells(out, r);
+  write_point_cells(out, undistorted);
   out.unsetf(std::ios::floatfield);
   out << '\n';
 }
@@ -90,8 +127,9 @@ void write_detection_row(std::ostream &out, const DetectionRecord &r)
 std::vector<DetectionRecord> load_detections(const std::filesystem::path &path)
 {
   std::vector<DetectionRecord> records;
-  csv::read_table(path, "detections", kDetectionHeader, [&](const std::vector<std::string> &cells, std::size_t line) {
-    records.push_back(parse_row(cells, path, line));
+  const std::string header = header_of(path);
+  csv::read_table(path, "detections", header, [&](const std::vector<std::string> &cells, std::size_t line) {
+    records.push_back(parse_row(cells, header, path, line));
   });
   return records;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The detections CSV: frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y. `found` is 1, 0 or
-// `unreadable`; the other cells are empty when nothing was found.
+// `unreadable`; the other cells are empty when nothing was found. With a calibrated camera
+// (`vservo detect --camera-params`) the same points undistorted follow: ud_cx,ud_cy,ud_p1x..ud_p4y.
 
 #include <filesystem>
 #include <ostream>
@@ -12,11 +13,17 @@
 namespace vservo {
 
 extern const char *const kDetectionHeader;
+/// The columns after p4y when the points are also given undistorted.
+extern const char *const kUndistortedHeader;
 
 void write_detection_row(std::ostream &out, const DetectionRecord &record);
+/// The row followed by the centre and points of `undistorted` (the same frame's record).
+void write_detection_row(std::ostream &out, const DetectionRecord &record, const DetectionRecord &undistorted);
 
-/// Strict reader: exact header, 13 cells per row, found in {1, 0, unreadable}, numbers where
-/// the row says found. Accepts CRLF and blanks. Throws std::runtime_error "file:line: expected ...".
+/// Strict reader: exact header (kDetectionHeader, or it followed by kUndistortedHeader, whose
+/// cells are checked like the others and not returned), 13 (or 23) cells per row, found in
+/// {1, 0, unreadable}, numbers where the row says found. Accepts CRLF and blanks. Throws
+/// std::runtime_error "file:line: expected ...".
 std::vector<DetectionRecord> load_detections(const std::filesystem::path &path);
 
 /// DIR/per_frame.csv of `vservo eval`:

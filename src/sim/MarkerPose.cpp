@@ -4,6 +4,8 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "sim/UndistortedPoints.h"
+
 namespace vservo {
 
 std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetection &detection,
@@ -17,7 +19,7 @@ std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetect
   for (std::size_t i = 0; i < 4; ++i) {
     const vpColVector p = plate_point(plate, artwork.reference_points[i]);
     object.emplace_back(p[0], p[1], 0.0);
-    image.emplace_back(detection.points[i].get_u(), detection.points[i].get_v());
+    image.push_back(undistorted_pixel(camera, cv::Point2d(detection.points[i].get_u(), detection.points[i].get_v())));
   }
   const cv::Matx33d K(camera.get_px(), 0, camera.get_u0(), 0, camera.get_py(), camera.get_v0(), 0, 0, 1);
   cv::Vec3d rvec, tvec;

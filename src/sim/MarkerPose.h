@@ -15,7 +15,8 @@ namespace vservo {
 
 /// camera_T_marker from the detected p1..p4 and where those points lie on the plate
 /// (artwork.reference_points through the plate geometry): OpenCV's IPPE solver for planar
-/// targets, which handles the two-fold ambiguity of a plane seen by four points. nullopt when
+/// targets, which handles the two-fold ambiguity of a plane seen by four points; with a
+/// distortion model the points are undistorted first (undistorted_pixel). nullopt when
 /// the detection has no four points or the solver fails.
 std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetection &detection,
                                                               const MarkerArtwork &artwork, const Plate &plate,

@@ -1,0 +1,19 @@
+#pragma once
+// Opening a ViSP window for `--display`: vpDisplayX, with vpDisplayOpenCV (highgui, which
+// also reaches a Wayland session) as the fallback.
+
+#include <memory>
+#include <string>
+
+#include <visp3/core/vpDisplay.h>
+#include <visp3/core/vpImage.h>
+#include <visp3/core/vpRGBa.h>
+
+namespace vservo::cli {
+
+/// A window showing `image` (scaled down to fit the screen when larger). Throws
+/// std::runtime_error, one line saying which displays were tried and why none opened, when
+/// there is no display (DISPLAY and WAYLAND_DISPLAY unset) or none accepts a window.
+std::unique_ptr<vpDisplay> open_display_window(vpImage<vpRGBa> &image, const std::string &title);
+
+}  // namespace vservo::cli

@@ -1,0 +1,38 @@
+#pragma once
+// A calibrated camera read from ViSP's camera XML file (vpXmlParserCamera), the format ViSP's
+// calibration example writes.
+
+#include <filesystem>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <visp3/core/vpCameraParameters.h>
+
+namespace vservo {
+
+/// One camera of the file: its intrinsics and the image size they were calibrated for.
+struct CameraCalibration {
+  /// perspectiveProjWithDistortion (px, py, u0, v0, kud, kdu) when the file has that model
+  /// for the camera, else perspectiveProjWithoutDistortion.
+  vpCameraParameters camera;
+  std::string name;
+  /// 0 when the file does not say.
+  unsigned width = 0;
+  unsigned height = 0;
+};
+
+/// The name ViSP's calibration example gives the camera it writes (its --camera-name default).
+inline const char *const kDefaultCameraName = "Camera";
+
+/// Reads the camera `camera_name` of the XML file `path` (any image size). Throws
+/// std::runtime_error naming the file and the camera when the file is missing, is not a ViSP
+/// camera file, or holds no perspective model for a camera of that name.
+CameraCalibration load_camera_parameters(const std::filesystem::path &path,
+                                         const std::string &camera_name = kDefaultCameraName);
+
+/// Throws std::runtime_error when `frame_size` is not the calibration's image size (a
+/// calibration without a size fits every frame); `frame` names the frame in the message.
+void check_calibrated_size(const CameraCalibration &calibration, const cv::Size &frame_size,
+                           const std::string &frame);
+
+}  // namespace vservo
