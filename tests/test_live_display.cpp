@@ -13,6 +13,7 @@
 #include <visp3/core/vpImageConvert.h>
 
 #include "LiveTestSupport.h"
+#include "SharedData.h"
 #include "apps/DetectionWindow.h"
 #include "features/DetectorFactory.h"
 #include "sim/DetectionCsv.h"
@@ -126,6 +127,14 @@ TEST(DetectionWindow, WithoutADisplayCommandsFailWithOneLine)
   EXPECT_EQ(std::count(detect.output.begin(), detect.output.end(), '\n'), 1) << detect.output;
   EXPECT_NE(detect.output.find("--display: no display"), std::string::npos) << detect.output;
   EXPECT_FALSE(fs::exists(dir / "d.csv"));
+
+  const test::CommandResult servo =
+      test::run_vservo("servo --marker color --motion " + (test::source_dir() / "data/motions/slow.txt").string() +
+                           " --dt 0.1 --tau 0.003 --display --out " + (dir / "servo").string(),
+                       no_display);
+  EXPECT_EQ(servo.exit_code, 1) << servo.output;
+  EXPECT_EQ(std::count(servo.output.begin(), servo.output.end(), '\n'), 1) << servo.output;
+  EXPECT_NE(servo.output.find("--display: no display"), std::string::npos) << servo.output;
 
   // An unreachable X server: vpDisplayX's error, still one line.
   const test::CommandResult unreachable =

@@ -173,6 +173,9 @@ int run_detect(const Arguments &args)
     if (!frame)
       break;
     ++count;
+    if (live && count == 1)
+      std::cerr << "detect: camera " << cl.text("camera") << ": " << frame->image.cols << " x " << frame->image.rows
+                << " px frames; Ctrl-C" << (window ? ", q in the window" : "") << " or --frames K stops\n";
     DetectionRecord record;
     if (frame->image.empty()) {
       ++unreadable;
