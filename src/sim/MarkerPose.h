@@ -1,6 +1,6 @@
 #pragma once
 // The marker's 6-D pose from a detection (its four reference points and the plate geometry):
-// the feature depths of `--depth pose`.
+// the feature depths of `--depth pose` and the points the closed loop plans on (`--model pose`).
 
 #include <optional>
 
