@@ -215,24 +215,26 @@ report-tracking:
 	  > /dev/null
 	$(PYTHON) tools/gtest_table.py $(OUT_DIR)/verification.json $(OUT_DIR)/verification.csv
 
-# Closed loop: every marker on the fast motions and the colour marker on every motion (dt and tau
-# measured, feed-forward), and the simple compensation against the two predictions at the same dt
-# and tau on the fast motions.
+# Closed loop: every marker on the fast motions and the colour marker on every motion, with the
+# defaults (dt and tau measured), and without prediction against the two predictions at the same dt
+# and tau on the fast motions; the ideal loops for the colour marker's servoed points.
 FAST_MOTIONS := $(filter %Fast.txt %fast.txt,$(MOTIONS))
 report-loop:
 	@set -e; for run in $(foreach m,$(LOOP_MARKERS),$(addprefix $(m):,$(FAST_MOTIONS))) \
-	    $(addprefix color:,$(filter-out $(FAST_MOTIONS),$(MOTIONS))); do \
+	    $(addprefix color:,$(filter-out $(FAST_MOTIONS),$(SERVO_MOTIONS))); do \
 	  m=$${run%%:*}; f=$${run#*:}; dir=$(OUT_DIR)/loop/$$m-$$(basename $$f .txt); \
-	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict ff --out $$dir > /dev/null; \
+	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --out $$dir > /dev/null; \
 	  echo "loop: $$dir"; \
 	done
 	@set -e; for f in $(FAST_MOTIONS); do for p in none ff pose; do \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p \
+	  depth=; [ $$p = pose ] && depth="--depth pose"; \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
 	    --out $(OUT_DIR)/compare/color-$$(basename $$f .txt)-$$p > /dev/null; \
 	done; done
 	$(PYTHON) tools/collect_runs.py $(OUT_DIR)/loop/runs.csv $(OUT_DIR)/loop/*/
 	$(PYTHON) tools/collect_runs.py --compare $(OUT_DIR)/compare/runs.csv $(OUT_DIR)/compare/*/
-	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --out $(OUT_DIR)/compare/bound.csv $(MOTIONS) > /dev/null
+	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/loop/color-fast/servo_points.csv \
+	  --out $(OUT_DIR)/compare/bound.csv $(SERVO_MOTIONS) > /dev/null
 
 clean:
 	rm -rf $(BUILD_DIR) $(OUT_DIR)
