@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -20,14 +19,37 @@ namespace fs = std::filesystem;
 
 constexpr double kMmPerPoint = 25.4 / 72.0;
 
-std::vector<double> numbers_after(const std::string &text, const std::string &pattern)
+// The PDF's operators are plain "number number ... keyword" text: a token reader is enough
+// (std::regex is avoided: GCC 12 warns inside <regex> in the sanitizer build).
+std::vector<double> numbers_after(const std::string &text, const std::string &prefix, std::size_t count)
 {
-  std::smatch match;
-  if (!std::regex_search(text, match, std::regex(pattern)))
+  const std::size_t at = text.find(prefix);
+  if (at == std::string::npos)
+    return {};
+  std::istringstream in(text.substr(at + prefix.size(), 200));
+  std::vector<double> values(count);
+  for (double &value : values)
+    if (!(in >> value))
+      return {};
+  return values;
+}
+
+std::vector<double> numbers_before(const std::string &text, const std::string &suffix, std::size_t count)
+{
+  const std::size_t at = text.find(suffix);
+  if (at == std::string::npos)
+    return {};
+  const std::size_t line_start = text.rfind('\n', at);
+  std::istringstream in(text.substr(line_start == std::string::npos ? 0 : line_start + 1,
+                                    at - (line_start == std::string::npos ? 0 : line_start + 1)));
+  std::vector<std::string> tokens;
+  for (std::string token; in >> token;)
+    tokens.push_back(token);
+  if (tokens.size() < count)
     return {};
   std::vector<double> values;
-  for (std::size_t k = 1; k < match.size(); ++k)
-    values.push_back(std::stod(match[k]));
+  for (std::size_t k = tokens.size() - count; k < tokens.size(); ++k)
+    values.push_back(std::stod(tokens[k]));
   return values;
 }
 
@@ -40,14 +62,16 @@ TEST(PrintableMarker, ThePlateIs250mmOnAnA3Page)
   const std::string pdf = test::file_text(dir / "m.pdf");
   ASSERT_EQ(pdf.rfind("%PDF-", 0), 0u);
 
-  const std::string number = R"(([0-9]+(?:\.[0-9]+)?))";
-  const std::vector<double> box = numbers_after(pdf, R"(/MediaBox \[0 0 )" + number + " " + number + R"(\])");
+  const std::vector<double> box = numbers_after(pdf, "/MediaBox [0 0 ", 2);
   ASSERT_EQ(box.size(), 2u);
   EXPECT_NEAR(box[0] * kMmPerPoint, 297.0, 0.01);
   EXPECT_NEAR(box[1] * kMmPerPoint, 420.0, 0.01);
   // "a 0 0 d e f cm /Marker Do": the image's unit square scaled to a x d points at (e, f).
-  const std::vector<double> placed = numbers_after(
-      pdf, number + " 0 0 " + number + " " + number + " " + number + R"( cm /Marker Do)");
+  const std::vector<double> matrix = numbers_before(pdf, " cm /Marker Do", 6);
+  ASSERT_EQ(matrix.size(), 6u);
+  EXPECT_EQ(matrix[1], 0.0);
+  EXPECT_EQ(matrix[2], 0.0);
+  const std::vector<double> placed = {matrix[0], matrix[3], matrix[4], matrix[5]};
   ASSERT_EQ(placed.size(), 4u);
   EXPECT_NEAR(placed[0] * kMmPerPoint, 250.0, 0.01);
   EXPECT_NEAR(placed[1] * kMmPerPoint, 250.0, 0.01);
@@ -58,8 +82,8 @@ TEST(PrintableMarker, ThePlateIs250mmOnAnA3Page)
   // The image's samples are the artwork's pixels, one per pixel, top row first.
   const cv::Mat artwork = cv::imread((dir / "m.png").string(), cv::IMREAD_COLOR);
   ASSERT_EQ(artwork.size(), cv::Size(250, 250));
-  const std::vector<double> dims = numbers_after(pdf, R"(/Width ([0-9]+) /Height ([0-9]+))");
-  ASSERT_EQ(dims, (std::vector<double>{250, 250}));
+  EXPECT_EQ(numbers_after(pdf, "/Width ", 1), std::vector<double>{250});
+  EXPECT_EQ(numbers_after(pdf, "/Height ", 1), std::vector<double>{250});
   const std::size_t stream = pdf.find("stream\n", pdf.find("/Subtype /Image")) + 7;
   ASSERT_LT(stream + 250 * 250 * 3, pdf.size());
   std::size_t mismatches = 0;
@@ -71,7 +95,7 @@ TEST(PrintableMarker, ThePlateIs250mmOnAnA3Page)
   EXPECT_EQ(mismatches, 0u);
 
   // Every cross-reference entry points at its object, as a reader seeks them.
-  const std::size_t xref = static_cast<std::size_t>(numbers_after(pdf, R"(startxref\n([0-9]+))").at(0));
+  const std::size_t xref = static_cast<std::size_t>(numbers_after(pdf, "startxref\n", 1).at(0));
   ASSERT_EQ(pdf.compare(xref, 4, "xref"), 0);
   std::istringstream table(pdf.substr(xref));
   std::string word;
