@@ -16,6 +16,7 @@
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/core/vpPoseVector.h>
 
+#include "ShippedConfig.h"
 #include "features/AprilTagMarkerDetector.h"
 #include "features/DetectorFactory.h"
 #include "sim/MarkerTextures.h"
@@ -24,6 +25,16 @@ namespace vservo {
 namespace {
 
 const std::filesystem::path kBenchmark = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark";
+
+/// visp-images-data is a required dependency (make deps installs it): without it the checks
+/// against ViSP's benchmark fail rather than skip.
+::testing::AssertionResult benchmark_installed()
+{
+  if (std::filesystem::is_directory(kBenchmark))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "visp-images-data (a required dependency, make deps) is not installed: "
+                                       << kBenchmark;
+}
 
 struct BenchmarkFamily {
   const char *file;    ///< name in the benchmark's files
@@ -78,8 +89,7 @@ AprilTagParams benchmark_params(const BenchmarkFamily &f, int id)
 
 TEST(AprilTag, BenchmarkCornersWithinHalfAPixelForEveryFamily)
 {
-  if (!std::filesystem::is_directory(kBenchmark))
-    GTEST_SKIP() << "visp-images-data not installed: " << kBenchmark;
+  ASSERT_TRUE(benchmark_installed());
   for (const BenchmarkFamily &f : kFamilies) {
     SCOPED_TRACE(f.family);
     const cv::Mat image = cv::imread((kBenchmark / "640x480" / (std::string(f.file) + "_640x480.png")).string(),
@@ -116,8 +126,7 @@ TEST(AprilTag, BenchmarkCornersWithinHalfAPixelForEveryFamily)
 
 TEST(AprilTag, BenchmarkPoseOfTag0ForEveryFamily)
 {
-  if (!std::filesystem::is_directory(kBenchmark))
-    GTEST_SKIP() << "visp-images-data not installed: " << kBenchmark;
+  ASSERT_TRUE(benchmark_installed());
   for (const BenchmarkFamily &f : kFamilies) {
     SCOPED_TRACE(f.family);
     const cv::Mat image = cv::imread((kBenchmark / "640x480" / (std::string(f.file) + "_640x480.png")).string(),
@@ -141,8 +150,7 @@ TEST(AprilTag, BenchmarkPoseOfTag0ForEveryFamily)
 
 TEST(AprilTag, EveryFamilyFindsItsFiveTagsAt1920x1080)
 {
-  if (!std::filesystem::is_directory(kBenchmark))
-    GTEST_SKIP() << "visp-images-data not installed: " << kBenchmark;
+  ASSERT_TRUE(benchmark_installed());
   for (const BenchmarkFamily &f : kFamilies) {
     const cv::Mat image = cv::imread((kBenchmark / "1920x1080" / (std::string(f.file) + "_1920x1080.png")).string(),
                                      cv::IMREAD_GRAYSCALE);
@@ -184,9 +192,9 @@ TEST(AprilTag, WarpedTagGivesTheCornersThroughTheHomographyInTheDocumentedOrder)
 
 TEST(AprilTag, OtherIdsAndEmptyFramesAreNotFound)
 {
+  ASSERT_TRUE(benchmark_installed());
   const cv::Mat image = cv::imread((kBenchmark / "640x480" / "tag36_11_640x480.png").string(), cv::IMREAD_GRAYSCALE);
-  if (image.empty())
-    GTEST_SKIP() << "visp-images-data not installed";
+  ASSERT_FALSE(image.empty()) << kBenchmark / "640x480" / "tag36_11_640x480.png";
   AprilTagParams p;
   p.tag_id = 7;  // the benchmark shows ids 0..4
   EXPECT_FALSE(AprilTagMarkerDetector(p).detect(image).found);
@@ -204,8 +212,9 @@ TEST(AprilTag, FactoryAppliesCommandLineOverrides)
   EXPECT_THROW(make_detector("apriltag", "", {{"reference", "x.png"}}), std::runtime_error);
 }
 
-TEST(AprilTag, ShippedConfigEqualsTheDefaults)
+TEST(AprilTag, ShippedConfigHoldsEveryParameterAtItsDefault)
 {
+  test::expect_every_parameter_in_shipped_config("apriltag", "AprilTagParams");
   EXPECT_TRUE(load_apriltag_params(std::string(VSERVO_SOURCE_DIR) + "/data/config/apriltag.yml") == AprilTagParams{});
 }
 

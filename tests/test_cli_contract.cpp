@@ -1,6 +1,7 @@
 // Every vservo command (as listed by `vservo --help`) has --help and rejects unknown
 // options with one line and a non-zero exit.
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@ std::vector<std::string> listed_commands()
 TEST(CliContract, TopLevelHelpListsTheCommands)
 {
   const std::vector<std::string> commands = listed_commands();
+  ASSERT_FALSE(commands.empty()) << "no command listed under 'commands:' in: " << test::run_vservo("--help").output;
   for (const char *expected : {"fk", "track", "sweep", "make-motion"})
     EXPECT_NE(std::find(commands.begin(), commands.end(), expected), commands.end()) << expected;
   EXPECT_NE(test::run_vservo("").exit_code, 0);
@@ -43,7 +45,10 @@ TEST(CliContract, TopLevelHelpListsTheCommands)
 
 TEST(CliContract, EveryCommandHasHelpAndRejectsUnknownOptions)
 {
-  for (const std::string &command : listed_commands()) {
+  const std::vector<std::string> commands = listed_commands();
+  // An empty list (help text that no longer parses) would check nothing.
+  ASSERT_GE(commands.size(), 4u) << test::run_vservo("--help").output;
+  for (const std::string &command : commands) {
     const test::CommandResult help = test::run_vservo(command + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
     EXPECT_NE(help.output.find("usage: vservo " + command), std::string::npos) << command << ": " << help.output;

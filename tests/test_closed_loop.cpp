@@ -66,16 +66,8 @@ ClosedLoopRun run(Scene &scene, MarkerDetector &detector, const MarkerMotion &mo
   return run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);
 }
 
-bool has_color_detector()
-{
-  const std::vector<std::string> names = detector_names();
-  return std::find(names.begin(), names.end(), "color") != names.end();
-}
-
 TEST(ClosedLoop, DeterministicForFixedTau)
 {
-  if (!has_color_detector())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   Scene scene;
   const MarkerMotion motion = straight_motion({0.01, 0.0, 0.005}, 12);
   ClosedLoopOptions options;
@@ -104,8 +96,6 @@ TEST(ClosedLoop, DeterministicForFixedTau)
 
 TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
 {
-  if (!has_color_detector())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   Scene scene;
   const MarkerMotion motion = straight_motion({0.01, 0.0, 0.0}, 20);
   BlindFramesDetector detector({6, 7, 8, 9});
@@ -137,8 +127,6 @@ TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
 
 TEST(ClosedLoop, VelocityAndJointLimitsHold)
 {
-  if (!has_color_detector())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   Scene scene;
   // The elbow (joint 4) starts 0.02 rad from its limit, the marker 0.5 m ahead of the camera
   // (facing it: its z axis towards the camera, as in the scene)
@@ -178,8 +166,6 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
 
 TEST(ClosedLoop, RejectsTauNotBelowDt)
 {
-  if (!has_color_detector())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   Scene scene;
   const auto detector = make_detector("color");
   ClosedLoopOptions options;
@@ -204,8 +190,6 @@ ClosedLoopRun constant_velocity_run(Prediction prediction)
 
 TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
 {
-  if (!has_color_detector())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   const ClosedLoopRun plain = constant_velocity_run(Prediction::none);
   const ClosedLoopRun ff = constant_velocity_run(Prediction::feed_forward);
   EXPECT_TRUE(plain.summary.tracked);
@@ -218,8 +202,6 @@ TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
 
 TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
 {
-  if (!has_color_detector())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   const ClosedLoopRun ff = constant_velocity_run(Prediction::feed_forward);
   const ClosedLoopRun pose = constant_velocity_run(Prediction::pose);
   EXPECT_TRUE(pose.summary.tracked);
@@ -240,9 +222,6 @@ TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
 // that point.
 TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
 {
-  const std::vector<std::string> names = detector_names();
-  if (std::find(names.begin(), names.end(), "apriltag") == names.end())
-    GTEST_SKIP() << "the AprilTag detector is not built";
   MarkerMotion motion = load_motion_file(test::source_dir() / "data" / "motions" / "medium.txt");
   motion.world_T_marker.resize(120);  // past step 101 and the pitch's end
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::apriltag);
@@ -280,9 +259,6 @@ TEST(ClosedLoop, DtAutoIsTheSmallestGridStepOfAtLeastThreeTau)
 TEST(ClosedLoop, TexturedMarkerTracksTheCourseFastMotionAtDtAuto)
 {
   VSERVO_REQUIRE_SHARED("motions/MarkerMotionFast.txt");
-  const std::vector<std::string> names = detector_names();
-  if (std::find(names.begin(), names.end(), "texture") == names.end())
-    GTEST_SKIP() << "the texture detector is not built";
   const MarkerMotion motion = load_motion_file(test::shared_data_dir() / "motions" / "MarkerMotionFast.txt");
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::texture);
   SceneRenderer renderer(artwork.image, draw_default_background());

@@ -11,7 +11,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "SharedData.h"
+#include "RealSequence.h"
+#include "ScratchDir.h"
+#include "ShippedConfig.h"
 #include "features/ColorMarkerDetector.h"
 #include "features/ColorMarkerLayout.h"
 #include "features/ColorSegmentation.h"
@@ -254,16 +256,16 @@ TEST(ColorMarkerDetector, ADiscPartlyHiddenGivesNotFoundRatherThanAPointOff)
   EXPECT_GT(worst_unchecked, 3.0) << "the occluders must be large enough to matter";
 }
 
-TEST(ColorMarkerParams, ShippedYamlHoldsTheDefaults)
+TEST(ColorMarkerParams, ShippedYamlHoldsEveryParameterAtItsDefault)
 {
+  test::expect_every_parameter_in_shipped_config("color", "ColorMarkerParams");
   EXPECT_TRUE(load_color_marker_params((test::source_dir() / "data/config/color.yml").string()) == ColorMarkerParams{});
 }
 
-std::string write_temp(const std::string &name, const std::string &text)
+std::string write_file(const std::filesystem::path &path, const std::string &text)
 {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
   std::ofstream(path) << text;
-  return path;
+  return path.string();
 }
 
 void expect_error_mentions(const std::string &path, const std::string &what)
@@ -279,21 +281,22 @@ void expect_error_mentions(const std::string &path, const std::string &what)
 
 TEST(ColorMarkerParams, BadFilesAreReportedByNameAndKey)
 {
-  const std::string partial = write_temp("vservo_color_partial.yml", "%YAML:1.0\nscan_step: 2\n");
+  const std::filesystem::path dir = test::scratch_dir();
+  const std::string partial = write_file(dir / "partial.yml", "%YAML:1.0\nscan_step: 2\n");
   const ColorMarkerParams p = load_color_marker_params(partial);
   EXPECT_EQ(p.scan_step, 2);
   EXPECT_EQ(p.ring_scale, ColorMarkerParams{}.ring_scale);
-  expect_error_mentions(write_temp("vservo_color_typo.yml", "%YAML:1.0\nscan_stpe: 2\n"), "scan_stpe");
-  expect_error_mentions(write_temp("vservo_color_text.yml", "%YAML:1.0\nring_scale: wide\n"), "ring_scale");
-  expect_error_mentions(write_temp("vservo_color_range.yml", "%YAML:1.0\nscan_step: 0\n"), "scan_step");
-  expect_error_mentions(write_temp("vservo_color_syntax.yml", "scan_step: [\n"), "YAML");
+  expect_error_mentions(write_file(dir / "typo.yml", "%YAML:1.0\nscan_stpe: 2\n"), "scan_stpe");
+  expect_error_mentions(write_file(dir / "text.yml", "%YAML:1.0\nring_scale: wide\n"), "ring_scale");
+  expect_error_mentions(write_file(dir / "range.yml", "%YAML:1.0\nscan_step: 0\n"), "scan_step");
+  expect_error_mentions(write_file(dir / "syntax.yml", "scan_step: [\n"), "YAML");
   expect_error_mentions("/nonexistent/color.yml", "no such file");
   EXPECT_THROW(make_detector("color", "/nonexistent/color.yml"), std::runtime_error);
 }
 
 TEST(ColorMarkerParams, CommandLineOverridesReplaceFileValues)
 {
-  const std::string file = write_temp("vservo_color_override.yml", "%YAML:1.0\nscan_step: 2\nring_scale: 1.5\n");
+  const std::string file = write_file(test::scratch_dir() / "override.yml", "%YAML:1.0\nscan_step: 2\nring_scale: 1.5\n");
   const ColorMarkerParams p = load_color_marker_params(file, {{"scan_step", "3"}});
   EXPECT_EQ(p.scan_step, 3);
   EXPECT_EQ(p.ring_scale, 1.5);
@@ -302,67 +305,73 @@ TEST(ColorMarkerParams, CommandLineOverridesReplaceFileValues)
   EXPECT_EQ(load_color_marker_params("") == ColorMarkerParams{}, true);
 }
 
-// Real frames: a few of each colour sequence against the ground truth, and frames of the other
-// markers, which must not produce a detection.
+// Real frames: a few of each colour sequence against the ground truth, every frame tracked
+// and detected in full, and frames of the other markers, which must not produce a detection.
 TEST(ColorMarkerRealFrames, MatchTheGroundTruth)
 {
-  VSERVO_REQUIRE_SHARED("real/marker_color_hard");
-  VSERVO_REQUIRE_SHARED("real/marker_color");
-  const auto real = test::shared_data_dir() / "real";
+  VSERVO_REQUIRE_SHARED("real");
+  const std::vector<std::pair<std::string, std::string>> frames = {{"marker_color", "marker_color_01.png"},
+                                                                   {"marker_color", "marker_color_23.png"},
+                                                                   {"marker_color_hard", "marker_color_hard_21.png"},
+                                                                   {"marker_color_hard", "marker_color_hard_49.png"}};
   ColorMarkerDetector detector;
-  for (const std::string sequence : {"marker_color", "marker_color_hard"}) {
-    for (const GroundTruthFrame &truth : load_ground_truth(real / "ground_truth" / (sequence + ".csv"))) {
-      const std::string frame = truth.frame;
-      if (frame != "marker_color_01.png" && frame != "marker_color_23.png" && frame != "marker_color_hard_21.png" &&
-          frame != "marker_color_hard_49.png")
-        continue;
-      ASSERT_TRUE(truth.trusted && truth.geometry);
-      const MarkerDetection d = detector.detect(cv::imread((real / sequence / frame).string()));
-      ASSERT_TRUE(d.found) << frame;
-      for (int k = 0; k < 4; ++k)
-        EXPECT_LT(std::hypot(d.points[k].get_u() - truth.geometry->points[k].x,
-                             d.points[k].get_v() - truth.geometry->points[k].y),
-                  0.3)
-            << frame << " p" << k + 1;
-    }
+  std::size_t checked = 0;
+  for (const auto &[sequence, frame] : frames) {
+    const GroundTruthFrame truth = test::ground_truth_row(test::real_ground_truth(sequence), sequence, frame);
+    ASSERT_TRUE(truth.trusted && truth.geometry) << frame;
+    const MarkerDetection d = detector.detect(test::read_real_frame(sequence, frame));
+    ASSERT_TRUE(d.found) << frame;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_LT(std::hypot(d.points[k].get_u() - truth.geometry->points[k].x,
+                           d.points[k].get_v() - truth.geometry->points[k].y),
+                0.3)
+          << frame << " p" << k + 1;
+    ++checked;
   }
+  EXPECT_EQ(checked, frames.size());
 }
 
 TEST(ColorMarkerRealFrames, TrackingFromThePreviousFrameGivesTheFullFrameResult)
 {
-  VSERVO_REQUIRE_SHARED("real/marker_color_hard");
-  VSERVO_REQUIRE_SHARED("real/marker_color");
+  VSERVO_REQUIRE_SHARED("real");
   ColorMarkerDetector detector;
   for (const std::string sequence : {"marker_color", "marker_color_hard"}) {
-    std::vector<std::filesystem::path> frames;
-    for (const auto &entry : std::filesystem::directory_iterator(test::shared_data_dir() / "real" / sequence))
-      frames.push_back(entry.path());
-    std::sort(frames.begin(), frames.end());
+    std::size_t frames = 0, found = 0;
     MarkerDetection previous;
-    for (const auto &path : frames) {
-      const cv::Mat frame = cv::imread(path.string());
+    for (const GroundTruthFrame &truth : test::real_ground_truth(sequence)) {
+      const cv::Mat frame = test::read_real_frame(sequence, truth.frame);
       const MarkerDetection full = detector.detect(frame), tracked = detector.track(frame, previous);
-      ASSERT_EQ(full.found, tracked.found) << path;
+      ++frames;
+      found += full.found;
+      ASSERT_EQ(full.found, tracked.found) << truth.frame;
       for (std::size_t k = 0; k < full.points.size(); ++k) {
-        EXPECT_NEAR(tracked.points[k].get_u(), full.points[k].get_u(), 1e-9) << path;
-        EXPECT_NEAR(tracked.points[k].get_v(), full.points[k].get_v(), 1e-9) << path;
+        EXPECT_NEAR(tracked.points[k].get_u(), full.points[k].get_u(), 1e-9) << truth.frame;
+        EXPECT_NEAR(tracked.points[k].get_v(), full.points[k].get_v(), 1e-9) << truth.frame;
       }
       previous = tracked;
     }
+    // Every frame of the colour sequences is trusted and found: the comparison is never found against found.
+    EXPECT_EQ(frames, test::real_sequence_counts(sequence).frames) << sequence;
+    EXPECT_EQ(found, test::real_sequence_counts(sequence).trusted) << sequence;
   }
 }
 
 TEST(ColorMarkerRealFrames, NoDetectionOnTheOtherMarkers)
 {
-  VSERVO_REQUIRE_SHARED("real/marker_corny_hard");
-  const auto real = test::shared_data_dir() / "real";
+  VSERVO_REQUIRE_SHARED("real");
+  const std::vector<std::pair<std::string, std::string>> frames = {
+      {"marker_corny_hard", "marker_corny_hard_21.png"},
+      {"marker_thinline_hard", "marker_thinline_hard_01.png"},
+      {"marker_thickline", "marker_thickline_01.png"},
+      {"marker_thickline_hard", "marker_thickline_hard_25.png"}};
   ColorMarkerDetector detector;
-  for (const char *frame : {"marker_corny_hard/marker_corny_hard_21.png", "marker_thinline_hard/marker_thinline_hard_01.png",
-                            "marker_thickline/marker_thickline_01.png", "marker_thickline_hard/marker_thickline_hard_25.png"}) {
-    const cv::Mat image = cv::imread((real / frame).string());
-    ASSERT_FALSE(image.empty()) << frame;
-    EXPECT_FALSE(detector.detect(image).found) << frame;
+  std::size_t checked = 0;
+  for (const auto &[sequence, frame] : frames) {
+    test::ground_truth_row(test::real_ground_truth(sequence), sequence, frame);  // the frame is one of the sequence's
+    EXPECT_FALSE(detector.detect(test::read_real_frame(sequence, frame)).found) << frame;
+    ++checked;
   }
+  EXPECT_EQ(checked, frames.size());
 }
 
 }  // namespace

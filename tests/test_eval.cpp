@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ScratchDir.h"
 #include "sim/DetectionCsv.h"
 #include "sim/DetectionEvaluation.h"
 #include "sim/GroundTruth.h"
@@ -49,7 +50,7 @@ std::string detections_text()
 
 TEST(Evaluation, HandMadePairGivesTheHandComputedFigures)
 {
-  const fs::path dir = fs::temp_directory_path();
+  const fs::path dir = test::scratch_dir();
   const auto truth = load_ground_truth(write_file(dir / "vservo_eval_gt.csv", ground_truth_text()));
   const auto detections = load_detections(write_file(dir / "vservo_eval_det.csv", detections_text()));
   const EvaluationSummary s = evaluate(detections, truth, 5.0).summary;
@@ -79,7 +80,7 @@ TEST(Evaluation, HandMadePairGivesTheHandComputedFigures)
 
 TEST(Evaluation, ToleranceDecidesSuccess)
 {
-  const fs::path dir = fs::temp_directory_path();
+  const fs::path dir = test::scratch_dir();
   const auto truth = load_ground_truth(write_file(dir / "vservo_eval_gt.csv", ground_truth_text()));
   const auto detections = load_detections(write_file(dir / "vservo_eval_det.csv", detections_text()));
   EXPECT_EQ(evaluate(detections, truth, 6.5).summary.successes, 2u);
@@ -99,7 +100,7 @@ TEST(DetectionCsv, WrittenRowsReadBack)
     write_detection_row(out, r);
   EXPECT_NE(out.str().find("g.png,0,0.5000,,,,,,,,,,\n"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("h.png,unreadable,,,,,,,,,,,\n"), std::string::npos) << out.str();
-  const auto back = load_detections(write_file(fs::temp_directory_path() / "vservo_det_rt.csv", out.str()));
+  const auto back = load_detections(write_file(test::scratch_dir() / "rt.csv", out.str()));
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[0].status, DetectionStatus::found);
   EXPECT_DOUBLE_EQ(back[0].points[3].y, 60.125);
@@ -110,7 +111,7 @@ TEST(DetectionCsv, WrittenRowsReadBack)
 
 TEST(DetectionCsv, ErrorsNameFileAndLine)
 {
-  const fs::path path = fs::temp_directory_path() / "vservo_det_bad.csv";
+  const fs::path path = test::scratch_dir() / "bad.csv";
   const std::string header = std::string(kDetectionHeader) + "\n";
   const std::pair<std::string, std::string> cases[] = {
       {header + "a.png,yes,1,,,,,,,,,,\n", ":2: column 'found' must be 1, 0 or unreadable"},
@@ -132,9 +133,7 @@ TEST(DetectionCsv, ErrorsNameFileAndLine)
 
 TEST(EvalCommand, WritesSummaryPerFrameCsvAndPlots)
 {
-  const fs::path dir = fs::temp_directory_path() / "vservo_eval_cmd";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::scratch_dir();
   const fs::path gt = write_file(dir / "gt.csv", ground_truth_text());
   const fs::path det = write_file(dir / "det.csv", detections_text());
   const std::string command = std::string(VSERVO_VSERVO_BINARY) + " eval --detections " + det.string() + " --gt " +

@@ -1,6 +1,7 @@
 // Frame input: directories in sorted order, videos frame by frame, and every unreadable frame
 // reported by name; and vservo detect end to end on such inputs.
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "SharedData.h"
+#include "RealSequence.h"
+#include "ScratchDir.h"
 #include "sim/DetectionCsv.h"
 #include "sim/FrameSource.h"
 
@@ -21,21 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string &name)
-{
-  const fs::path dir = fs::temp_directory_path() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 cv::Mat test_image(int value) { return cv::Mat(48, 64, CV_8UC3, cv::Scalar(value, 255 - value, 40)); }
 
 /// A directory with good images, a zero-byte PNG, a truncated PNG, a truncated JPEG and a text
-/// file with an image name.
+/// file with an image name, in the test's scratch folder.
 fs::path mixed_directory()
 {
-  const fs::path dir = fresh_dir("vservo_frames");
+  const fs::path dir = test::scratch_dir("frames");
   cv::imwrite((dir / "b_good.png").string(), test_image(10));
   cv::imwrite((dir / "a_good.png").string(), test_image(200));
   std::ofstream(dir / "c_empty.png");
@@ -75,16 +69,16 @@ TEST(FrameSource, ReadsADirectoryInOrderAndReportsEveryBadFrame)
 TEST(FrameSource, MissingInputsAreErrors)
 {
   EXPECT_THROW(FrameSource({"/nonexistent/frames"}), std::runtime_error);
-  EXPECT_THROW(FrameSource({fresh_dir("vservo_frames_empty").string()}), std::runtime_error);
+  EXPECT_THROW(FrameSource({test::scratch_dir("empty").string()}), std::runtime_error);
 }
 
 TEST(FrameSource, VideoFramesAreNamedByIndex)
 {
-  const fs::path video = fresh_dir("vservo_video") / "clip.avi";
+  const fs::path video = test::scratch_dir() / "clip.avi";
   {
+    // OpenCV's own MJPG/AVI writer is always built (the loop video needs it): not a reason to skip.
     cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
-    if (!writer.isOpened())
-      GTEST_SKIP() << "OpenCV cannot write MJPG/AVI here";
+    ASSERT_TRUE(writer.isOpened()) << "OpenCV cannot write MJPG/AVI: " << video;
     for (int k = 0; k < 5; ++k)
       writer.write(test_image(40 * k));
   }
@@ -112,7 +106,7 @@ std::string read_text(const fs::path &path)
 TEST(DetectCommand, RecordsUnreadableFramesAndNamesThem)
 {
   const fs::path dir = mixed_directory();
-  const fs::path out = fresh_dir("vservo_detect_out");
+  const fs::path out = test::scratch_dir("out");
   ASSERT_EQ(run("detect --marker color --out " + (out / "d.csv").string() + " " + dir.string(), out / "log.txt"), 0)
       << read_text(out / "log.txt");
   const auto records = load_detections(out / "d.csv");
@@ -129,34 +123,46 @@ TEST(DetectCommand, RecordsUnreadableFramesAndNamesThem)
 TEST(DetectCommand, RealFramesWithTrackingAndAnnotation)
 {
   VSERVO_REQUIRE_SHARED("real/marker_color");
-  const fs::path frames = test::shared_data_dir() / "real/marker_color";
-  const fs::path out = fresh_dir("vservo_detect_real");
-  const std::string inputs = (frames / "marker_color_01.png").string() + " " + (frames / "marker_color_03.png").string();
-  ASSERT_EQ(run("detect --marker color --out " + (out / "full.csv").string() + " " + inputs, out / "log1.txt"), 0);
+  const std::vector<GroundTruthFrame> truth = test::real_ground_truth("marker_color");
+  const std::vector<std::string> names{"marker_color_01.png", "marker_color_03.png"};
+  std::string inputs;
+  for (const std::string &name : names) {
+    ASSERT_TRUE(test::ground_truth_row(truth, "marker_color", name).trusted) << name;
+    test::read_real_frame("marker_color", name);
+    inputs += " " + (test::real_data_dir() / "marker_color" / name).string();
+  }
+  const fs::path out = test::scratch_dir();
+  ASSERT_EQ(run("detect --marker color --out " + (out / "full.csv").string() + inputs, out / "log1.txt"), 0);
   ASSERT_EQ(run("detect --marker color --track --annotate " + (out / "img").string() + " --out " +
-                    (out / "track.csv").string() + " " + inputs,
+                    (out / "track.csv").string() + inputs,
                 out / "log2.txt"),
             0);
   const auto full = load_detections(out / "full.csv"), tracked = load_detections(out / "track.csv");
-  ASSERT_EQ(full.size(), 2u);
-  ASSERT_EQ(tracked.size(), 2u);
-  for (std::size_t f = 0; f < 2; ++f) {
+  ASSERT_EQ(full.size(), names.size());
+  ASSERT_EQ(tracked.size(), names.size());
+  for (std::size_t f = 0; f < names.size(); ++f) {
+    EXPECT_EQ(full[f].frame, names[f]);
     ASSERT_EQ(full[f].status, DetectionStatus::found);
     ASSERT_EQ(tracked[f].status, DetectionStatus::found);
     for (int k = 0; k < 4; ++k)
       EXPECT_NEAR(cv::norm(full[f].points[k] - tracked[f].points[k]), 0.0, 1e-4) << "4 decimals in the CSV";
+    EXPECT_TRUE(fs::exists(out / "img" / names[f])) << names[f];
   }
-  EXPECT_TRUE(fs::exists(out / "img/marker_color_01.png"));
-  EXPECT_TRUE(fs::exists(out / "img/marker_color_03.png"));
 }
 
 TEST(DetectCommand, BadCommandLinesFailWithOneLine)
 {
-  const fs::path out = fresh_dir("vservo_detect_bad");
-  EXPECT_NE(run("detect --marker nosuch --out " + (out / "d.csv").string() + " " + out.string(), out / "log.txt"), 0);
-  EXPECT_NE(read_text(out / "log.txt").find("color"), std::string::npos) << "lists the valid markers";
-  EXPECT_NE(run("detect --marker color --out " + (out / "d.csv").string() + " /nonexistent.png", out / "log.txt"), 0);
-  EXPECT_NE(read_text(out / "log.txt").find("/nonexistent.png"), std::string::npos);
+  const fs::path out = test::scratch_dir();
+  const std::pair<std::string, std::string> cases[] = {
+      {"detect --marker nosuch --out " + (out / "d.csv").string() + " " + out.string(), "color"},  // lists the valid markers
+      {"detect --marker color --out " + (out / "d.csv").string() + " /nonexistent.png", "/nonexistent.png"},
+  };
+  for (const auto &[arguments, expected] : cases) {
+    EXPECT_NE(run(arguments, out / "log.txt"), 0) << arguments;
+    const std::string log = read_text(out / "log.txt");
+    EXPECT_NE(log.find(expected), std::string::npos) << arguments << " printed: " << log;
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << arguments << " printed: " << log;
+  }
   EXPECT_FALSE(fs::exists(out / "d.csv")) << "no output file for a failed run";
 }
 

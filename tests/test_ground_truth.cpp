@@ -1,13 +1,16 @@
 // The ground-truth CSV reader: the format of ../shared/data/real/ground_truth/README.md, strictly.
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "SharedData.h"
+#include "RealSequence.h"
+#include "ScratchDir.h"
 #include "sim/GroundTruth.h"
 
 namespace vservo {
@@ -18,17 +21,16 @@ const std::string kRow =
     "4.852021121e-05,-9.225137175e-05,1,774.690,273.817,685.512,185.683,860.435,186.986,864.277,362.344,687.658,"
     "361.976";
 
-std::filesystem::path write_file(const std::string &name, const std::string &text)
+std::filesystem::path write_file(const std::filesystem::path &path, const std::string &text)
 {
-  const auto path = std::filesystem::temp_directory_path() / name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
 
-/// The message of the error load_ground_truth throws for `text`, or "" when it does not throw.
-std::string error_for(const std::string &text)
+/// The message of the error load_ground_truth throws for `text` written to `path`, or "" when it does not throw.
+std::string error_for(const std::filesystem::path &path, const std::string &text)
 {
-  const auto path = write_file("vservo_gt_error.csv", text);
+  write_file(path, text);
   try {
     load_ground_truth(path);
   } catch (const std::runtime_error &e) {
@@ -41,7 +43,7 @@ TEST(GroundTruth, ReadsRowsWithCrlfBlanksAndEmptyGeometry)
 {
   const std::string text = std::string(kGroundTruthHeader) + "\r\n" + kRow + "  \r\n" +
                            "f02.png,0,0,,,,,,,,,,,,,,,,,,,,\r\n\r\n";
-  const auto frames = load_ground_truth(write_file("vservo_gt_ok.csv", text));
+  const auto frames = load_ground_truth(write_file(test::scratch_dir() / "ok.csv", text));
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[0].frame, "f01.png");
   EXPECT_TRUE(frames[0].visible && frames[0].trusted);
@@ -58,19 +60,28 @@ TEST(GroundTruth, ReadsRowsWithCrlfBlanksAndEmptyGeometry)
 
 TEST(GroundTruth, WriteThenReadGivesTheSameRows)
 {
-  const std::string text = std::string(kGroundTruthHeader) + "\n" + kRow + "\nf02.png,1,0,,,,,,,,,,,,,,,,,,,,\n";
-  const auto frames = load_ground_truth(write_file("vservo_gt_in.csv", text));
+  // Rows with ecc and geometry, neither, and ecc alone.
+  const std::string text = std::string(kGroundTruthHeader) + "\n" + kRow + "\nf02.png,1,0,,,,,,,,,,,,,,,,,,,,\n" +
+                           "f03.png,0,0,0.875" + std::string(19, ',') + "\n";
+  const auto dir = test::scratch_dir();
+  const auto frames = load_ground_truth(write_file(dir / "in.csv", text));
   std::ostringstream out;
   write_ground_truth(out, frames);
-  const auto again = load_ground_truth(write_file("vservo_gt_out.csv", out.str()));
+  const auto again = load_ground_truth(write_file(dir / "out.csv", out.str()));
+  ASSERT_EQ(frames.size(), 3u);
   ASSERT_EQ(again.size(), frames.size());
   for (std::size_t k = 0; k < frames.size(); ++k) {
     EXPECT_EQ(again[k].frame, frames[k].frame);
     EXPECT_EQ(again[k].visible, frames[k].visible);
     EXPECT_EQ(again[k].trusted, frames[k].trusted);
+    ASSERT_EQ(again[k].ecc.has_value(), frames[k].ecc.has_value());
+    if (frames[k].ecc) {
+      EXPECT_NEAR(*again[k].ecc, *frames[k].ecc, 1e-9);
+    }
     ASSERT_EQ(again[k].geometry.has_value(), frames[k].geometry.has_value());
     if (!frames[k].geometry)
       continue;
+    EXPECT_NEAR(cv::norm(again[k].geometry->center - frames[k].geometry->center), 0.0, 1e-3);
     for (int i = 0; i < 9; ++i)
       EXPECT_NEAR(again[k].geometry->artwork_to_image(i / 3, i % 3), frames[k].geometry->artwork_to_image(i / 3, i % 3),
                   1e-9 * std::abs(frames[k].geometry->artwork_to_image(i / 3, i % 3)) + 1e-15);
@@ -82,7 +93,7 @@ TEST(GroundTruth, WriteThenReadGivesTheSameRows)
 TEST(GroundTruth, ErrorsNameFileLineAndWhatWasExpected)
 {
   const std::string header = std::string(kGroundTruthHeader) + "\n";
-  const std::string file = (std::filesystem::temp_directory_path() / "vservo_gt_error.csv").string();
+  const std::string file = (test::scratch_dir() / "error.csv").string();
   struct Case {
     std::string text, line, expected;
   };
@@ -98,25 +109,32 @@ TEST(GroundTruth, ErrorsNameFileLineAndWhatWasExpected)
       {"", ":1:", "empty file"},
   };
   for (const Case &c : cases) {
-    const std::string message = error_for(c.text);
+    const std::string message = error_for(file, c.text);
     EXPECT_NE(message.find(file + c.line), std::string::npos) << message;
     EXPECT_NE(message.find(c.expected), std::string::npos) << message;
   }
   EXPECT_THROW(load_ground_truth("/nonexistent/gt.csv"), std::runtime_error);
 }
 
+/// Every sequence's ground truth against its frame folder (the same frames, rows in the file)
+/// and the counts of the course data as curated; no other CSV in the folder.
 TEST(GroundTruth, ReadsTheRealSequencesFiles)
 {
-  VSERVO_REQUIRE_SHARED("real/ground_truth/marker_color.csv");
-  const auto dir = test::shared_data_dir() / "real/ground_truth";
-  const auto color = load_ground_truth(dir / "marker_color.csv");
-  ASSERT_EQ(color.size(), 15u);
-  EXPECT_EQ(color.front().frame, "marker_color_01.png");
-  for (const auto &entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() == ".csv") {
-      EXPECT_NO_THROW(load_ground_truth(entry.path())) << entry.path();
-    }
+  VSERVO_REQUIRE_SHARED("real/ground_truth");
+  std::set<std::string> expected, present;
+  for (const test::RealSequenceCounts &counts : test::kRealSequences) {
+    SCOPED_TRACE(counts.sequence);
+    expected.insert(std::string(counts.sequence) + ".csv");
+    const std::vector<GroundTruthFrame> rows = test::real_ground_truth(counts.sequence);
+    EXPECT_EQ(rows.size(), counts.frames);
+    EXPECT_EQ(std::count_if(rows.begin(), rows.end(), [](const GroundTruthFrame &r) { return r.trusted; }),
+              static_cast<long>(counts.trusted));
+    EXPECT_EQ(rows.front().frame, std::string(counts.sequence) + "_01.png");
   }
+  for (const auto &entry : std::filesystem::directory_iterator(test::real_data_dir() / "ground_truth"))
+    if (entry.path().extension() == ".csv")
+      present.insert(entry.path().filename().string());
+  EXPECT_EQ(present, expected);
 }
 
 }  // namespace

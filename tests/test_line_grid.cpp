@@ -17,7 +17,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "SharedData.h"
+#include "RealSequence.h"
+#include "ScratchDir.h"
+#include "ShippedConfig.h"
 #include "features/DetectorFactory.h"
 #include "features/GreySampler.h"
 #include "features/LineGridDetector.h"
@@ -349,9 +351,10 @@ TEST(StripeRefinement, IntersectionOfTwoLines)
   EXPECT_FALSE(intersect({1, 0, -3}, {1, 0, 4}).has_value());
 }
 
-TEST(LineGridParams, ShippedConfigsAreTheDefaults)
+TEST(LineGridParams, ShippedConfigsHoldEveryParameterAtItsDefault)
 {
   for (const std::string name : {"thinline", "thickline"}) {
+    test::expect_every_parameter_in_shipped_config(name, "LineGridParams");
     const auto path = test::source_dir() / "data" / "config" / (name + ".yml");
     EXPECT_TRUE(load_line_grid_params(path.string(), default_line_grid_params("thinline")) ==
                 default_line_grid_params(name))
@@ -361,8 +364,7 @@ TEST(LineGridParams, ShippedConfigsAreTheDefaults)
 
 TEST(LineGridParams, BadFilesAndValuesNameTheProblem)
 {
-  const auto dir = std::filesystem::temp_directory_path() / "vservo_line_grid_params";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratch_dir();
   const auto write = [&](const std::string &name, const std::string &text) {
     const auto path = dir / name;
     std::ofstream(path) << text;
@@ -396,19 +398,18 @@ TEST(LineGridParams, BadFilesAndValuesNameTheProblem)
 /// the plate, and thickline_hard_33, whose bar's Hough peak runs diagonally into the background.
 TEST(LineGridRealFrames, EveryTrustedFrameIsFoundWithinTheGoals)
 {
-  const std::vector<std::string> sequences = {"marker_thinline", "marker_thinline_hard", "marker_thickline",
-                                               "marker_thickline_hard"};
-  for (const std::string &sequence : sequences)
-    VSERVO_REQUIRE_SHARED("real/" + sequence);
-  const auto real = test::shared_data_dir() / "real";
-  for (const std::string &sequence : sequences) {
+  VSERVO_REQUIRE_SHARED("real");
+  for (const std::string sequence : {"marker_thinline", "marker_thinline_hard", "marker_thickline",
+                                     "marker_thickline_hard"}) {
     const std::string marker = sequence.rfind("marker_thinline", 0) == 0 ? "thinline" : "thickline";
     const std::unique_ptr<MarkerDetector> detector = make_detector(marker);
     std::vector<double> errors;
-    for (const GroundTruthFrame &row : load_ground_truth(real / "ground_truth" / (sequence + ".csv"))) {
+    std::size_t trusted = 0;
+    for (const GroundTruthFrame &row : test::real_ground_truth(sequence)) {
       if (!row.trusted)
         continue;
-      const MarkerDetection d = detector->detect(cv::imread((real / sequence / row.frame).string()));
+      ++trusted;
+      const MarkerDetection d = detector->detect(test::read_real_frame(sequence, row.frame));
       ASSERT_TRUE(d.found && d.points.size() == 4) << row.frame;
       for (int k = 0; k < 4; ++k) {
         const cv::Point2d truth = row.geometry->points[k];
@@ -416,7 +417,8 @@ TEST(LineGridRealFrames, EveryTrustedFrameIsFoundWithinTheGoals)
         EXPECT_LT(errors.back(), 1.0) << row.frame << " p" << k + 1;
       }
     }
-    ASSERT_FALSE(errors.empty()) << sequence;
+    ASSERT_EQ(trusted, test::real_sequence_counts(sequence).trusted) << sequence;
+    ASSERT_EQ(errors.size(), 4 * trusted) << sequence;
     std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
     EXPECT_LE(errors[errors.size() / 2], 0.5) << sequence;
   }
@@ -424,19 +426,25 @@ TEST(LineGridRealFrames, EveryTrustedFrameIsFoundWithinTheGoals)
 
 TEST(LineGridRealFrames, NoDetectionOnTheOtherMarkers)
 {
-  VSERVO_REQUIRE_SHARED("real/marker_color_hard");
-  VSERVO_REQUIRE_SHARED("real/marker_corny_hard");
-  const auto real = test::shared_data_dir() / "real";
+  VSERVO_REQUIRE_SHARED("real");
   const std::unique_ptr<MarkerDetector> thin = make_detector("thinline"), thick = make_detector("thickline");
-  for (const char *frame : {"marker_color_hard/marker_color_hard_21.png", "marker_corny_hard/marker_corny_hard_21.png",
-                            "marker_corny/marker_corny_05.png"}) {
-    const cv::Mat image = cv::imread((real / frame).string());
-    ASSERT_FALSE(image.empty()) << frame;
-    EXPECT_FALSE(thin->detect(image).found) << frame;
-    EXPECT_FALSE(thick->detect(image).found) << frame;
+  // (sequence, frame, the detectors that must not find anything there)
+  const std::vector<std::tuple<std::string, std::string, std::vector<MarkerDetector *>>> frames = {
+      {"marker_color_hard", "marker_color_hard_21.png", {thin.get(), thick.get()}},
+      {"marker_corny_hard", "marker_corny_hard_21.png", {thin.get(), thick.get()}},
+      {"marker_corny", "marker_corny_05.png", {thin.get(), thick.get()}},
+      {"marker_thickline_hard", "marker_thickline_hard_25.png", {thin.get()}},
+      {"marker_thinline_hard", "marker_thinline_hard_25.png", {thick.get()}}};
+  std::size_t checked = 0;
+  for (const auto &[sequence, frame, detectors] : frames) {
+    test::ground_truth_row(test::real_ground_truth(sequence), sequence, frame);  // the frame is one of the sequence's
+    const cv::Mat image = test::read_real_frame(sequence, frame);
+    for (MarkerDetector *detector : detectors) {
+      EXPECT_FALSE(detector->detect(image).found) << detector->name() << " on " << frame;
+      ++checked;
+    }
   }
-  EXPECT_FALSE(thin->detect(cv::imread((real / "marker_thickline_hard/marker_thickline_hard_25.png").string())).found);
-  EXPECT_FALSE(thick->detect(cv::imread((real / "marker_thinline_hard/marker_thinline_hard_25.png").string())).found);
+  EXPECT_EQ(checked, 8u);
 }
 
 }  // namespace

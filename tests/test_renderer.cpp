@@ -319,9 +319,6 @@ TEST(SceneRenderer, AprilTagCornersFoundWhereTheExactProjectionSays)
 
 TEST(SceneRenderer, ColorDetectorFindsRenderedDiscsAtTheExactProjection)
 {
-  const std::vector<std::string> names = detector_names();
-  if (std::find(names.begin(), names.end(), "color") == names.end())
-    GTEST_SKIP() << "the colour-marker detector is not built yet";
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
   SceneRenderer renderer(artwork.image, draw_default_background());
   const auto detector = make_detector("color");

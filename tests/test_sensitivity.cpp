@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "CommandRunner.h"
+#include "ScratchDir.h"
 #include "sim/BackgroundTexture.h"
 #include "sim/CsvCells.h"
 #include "sim/SensitivityReport.h"
@@ -152,8 +153,7 @@ TEST(SensitivityCsv, EmptyCellsForUndefinedFigures)
 
 TEST(SensitivityCommand, TinySweepWritesTheContractFiles)
 {
-  const fs::path dir = fs::temp_directory_path() / "vservo-test-sensitivity";
-  fs::remove_all(dir);
+  const fs::path dir = test::scratch_dir() / "out";
   const auto r = run_vservo("sensitivity --marker color --factors noise_sigma --values 0,40 --samples 1 --out " +
                             dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -186,12 +186,13 @@ TEST(SensitivityCommand, TinySweepWritesTheContractFiles)
 
 TEST(SensitivityCommand, RejectsUnknownFactorsAndMarkers)
 {
-  const auto factor = run_vservo("sensitivity --marker color --factors tilt --out /tmp/vservo-test-x");
+  const std::string out = " --out " + (test::scratch_dir() / "out").string();
+  const auto factor = run_vservo("sensitivity --marker color --factors tilt" + out);
   EXPECT_EQ(factor.exit_code, 2);
   EXPECT_NE(factor.output.find("tilt_x_deg"), std::string::npos) << factor.output;  // lists the factors
-  const auto values = run_vservo("sensitivity --marker color --values 1,2 --out /tmp/vservo-test-x");
+  const auto values = run_vservo("sensitivity --marker color --values 1,2" + out);
   EXPECT_EQ(values.exit_code, 2);
-  const auto marker = run_vservo("sensitivity --marker colour --out /tmp/vservo-test-x");
+  const auto marker = run_vservo("sensitivity --marker colour" + out);
   EXPECT_EQ(marker.exit_code, 2);
 }
 

@@ -2,6 +2,7 @@
 // ground truth is the exact projection and loads with the real sequences' loader, the
 // degradations keep the geometry, specs are checked, and everything is deterministic.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -12,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "CommandRunner.h"
+#include "ScratchDir.h"
 #include "SharedData.h"
 #include "sim/BackgroundTexture.h"
 #include "sim/DetectionCsv.h"
@@ -29,14 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::run_vservo;
-
-fs::path fresh_dir(const std::string &name)
-{
-  const fs::path dir = fs::temp_directory_path() / ("vservo-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string file_bytes(const fs::path &path)
 {
@@ -217,7 +211,7 @@ TEST(SequenceSpec, EveryCommittedSpecLoadsAndEachMarkerHasEasyAndHard)
 
 TEST(SequenceSpec, ErrorsNameTheFileAndTheKey)
 {
-  const fs::path dir = fresh_dir("spec-errors");
+  const fs::path dir = test::scratch_dir();
   const auto message = [&](const std::string &body) {
     try {
       load_sequence_spec(write_spec(dir, "bad", body));
@@ -263,7 +257,7 @@ TEST(SequencePlan, HardSpecHasOccludedAndOutOfViewFramesMarkedInvisible)
 
 TEST(SynthCommand, GroundTruthLoadsWithTheRealLoaderAndIsTheProjectArtworksH)
 {
-  const fs::path dir = fresh_dir("synth-hard");
+  const fs::path dir = test::scratch_dir();
   const auto r = run_vservo("synth --marker thinline --spec " +
                             (test::source_dir() / "data" / "sequences" / "thinline_hard.yml").string() +
                             " --frames 6 --out " + dir.string());
@@ -290,7 +284,7 @@ TEST(SynthCommand, GroundTruthLoadsWithTheRealLoaderAndIsTheProjectArtworksH)
 
 TEST(SynthCommand, SameSpecAndSeedGiveIdenticalFramesAndGroundTruth)
 {
-  const fs::path dir = fresh_dir("synth-determinism");
+  const fs::path dir = test::scratch_dir();
   const std::string body =
       "frames: 2\nseed: 5\nbackground: clutter\nroll_deg: [-90, 90]\ntilt_x_deg: [0, 40]\nnoise_sigma: [5, 8]\n"
       "motion_blur_px: [2, 6]\ngradient: [0.2, 0.4]\njpeg_quality: [50, 80]\nocclusion_probability: 1\n";
@@ -310,7 +304,7 @@ TEST(SynthCommand, SameSpecAndSeedGiveIdenticalFramesAndGroundTruth)
 
 TEST(SynthCommand, ColourMarkerEasySequenceDetectsAndEvaluates)
 {
-  const fs::path dir = fresh_dir("synth-color-easy");
+  const fs::path dir = test::scratch_dir();
   const fs::path spec = test::source_dir() / "data" / "sequences" / "color_easy.yml";
   ASSERT_EQ(run_vservo("synth --marker color --spec " + spec.string() + " --frames 5 --out " + (dir / "frames").string())
                 .exit_code,
@@ -330,12 +324,21 @@ TEST(SynthCommand, ColourMarkerEasySequenceDetectsAndEvaluates)
 
 TEST(SynthCommand, RejectsBadInputWithOneLine)
 {
-  const auto r = run_vservo("synth --marker colour --spec x.yml --out /tmp/x");
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("colour"), std::string::npos);
-  const auto missing = run_vservo("synth --marker color --spec /nonexistent/spec.yml --out /tmp/vservo-test-x");
-  EXPECT_EQ(missing.exit_code, 1);
-  EXPECT_NE(missing.output.find("/nonexistent/spec.yml"), std::string::npos);
+  const fs::path dir = test::scratch_dir();
+  const std::string out = " --out " + (dir / "out").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"synth --marker colour --spec x.yml" + out, "colour"},
+      {"synth --marker color --spec /nonexistent/spec.yml" + out, "/nonexistent/spec.yml"},
+  };
+  for (const auto &[arguments, expected] : cases) {
+    const test::CommandResult r = run_vservo(arguments);
+    EXPECT_NE(r.exit_code, 0) << arguments;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << arguments << " printed: " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << arguments << " printed: " << r.output;
+    if (expected == "/nonexistent/spec.yml") {
+      EXPECT_EQ(r.exit_code, 1) << "a failure while running, not a bad command line";
+    }
+  }
 }
 
 }  // namespace

@@ -14,7 +14,8 @@
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 
-#include "SharedData.h"
+#include "RealSequence.h"
+#include "ShippedConfig.h"
 #include "features/DetectorFactory.h"
 #include "features/TextureMarkerDetector.h"
 #include "sim/BackgroundTexture.h"
@@ -134,11 +135,11 @@ TEST(TextureMarker, FramesWithoutTheMarkerAreNotFound)
     EXPECT_FALSE(detector.detect(frame).found);
   }
   // Another textured picture on the plate: keypoints galore, none of them the marker's.
+  // visp-images-data is a required dependency (make deps): its absence is a failure, not a skip.
   const std::string solvay = "/usr/share/visp-images-data/ViSP-images/Solvay/Solvay_conference_1927_Version2_640x440.png";
-  if (std::filesystem::exists(solvay)) {
-    SyntheticScene other(make_marker_artwork(MarkerKind::texture, solvay), draw_cluttered_background(5));
-    EXPECT_FALSE(detector.detect(other.render(view(1.2, 20, false), {}, 7, "f.png").image).found);
-  }
+  ASSERT_TRUE(std::filesystem::is_regular_file(solvay)) << "visp-images-data not installed: " << solvay;
+  SyntheticScene other(make_marker_artwork(MarkerKind::texture, solvay), draw_cluttered_background(5));
+  EXPECT_FALSE(detector.detect(other.render(view(1.2, 20, false), {}, 7, "f.png").image).found);
   EXPECT_FALSE(detector.detect(cv::Mat(768, 1024, CV_8UC3, cv::Scalar(128, 128, 128))).found);
 }
 
@@ -176,6 +177,7 @@ TEST(TextureMarker, TrackingFollowsAMoveAndAgreesWithFullDetection)
 
 TEST(TextureMarker, ParametersFromYamlAndOverrides)
 {
+  test::expect_every_parameter_in_shipped_config("texture", "TextureMarkerParams");
   EXPECT_TRUE(load_texture_marker_params(std::string(VSERVO_SOURCE_DIR) + "/data/config/texture.yml") ==
               TextureMarkerParams{});
   const TextureMarkerParams p = load_texture_marker_params("", {{"features", "akaze"}, {"min_inliers", "20"}});
@@ -192,35 +194,37 @@ TEST(TextureMarker, ParametersFromYamlAndOverrides)
 /// the reference.
 TEST(TextureMarker, RealFramesMatchTheGroundTruth)
 {
-  VSERVO_REQUIRE_SHARED("real/marker_corny_hard");
-  const auto data = test::shared_data_dir();
+  VSERVO_REQUIRE_SHARED("markers/Marker3.ppm");
   TextureMarkerParams params;
-  params.reference = (data / "markers" / "Marker3.ppm").string();
+  params.reference = (test::shared_data_dir() / "markers" / "Marker3.ppm").string();
   TextureMarkerDetector detector(read_texture_reference(params.reference), params);
   for (const std::string sequence : {"marker_corny", "marker_corny_hard"}) {
-    const std::vector<GroundTruthFrame> truth = load_ground_truth(data / "real" / "ground_truth" / (sequence + ".csv"));
     std::vector<double> errors;
-    for (const GroundTruthFrame &gt : truth) {
+    std::size_t trusted = 0;
+    for (const GroundTruthFrame &gt : test::real_ground_truth(sequence)) {
       if (!gt.trusted)
         continue;
-      const MarkerDetection d = detector.detect(cv::imread((data / "real" / sequence / gt.frame).string()));
+      ++trusted;
+      const MarkerDetection d = detector.detect(test::read_real_frame(sequence, gt.frame));
       ASSERT_TRUE(d.found) << gt.frame;
       for (int k = 0; k < 4; ++k)
         errors.push_back(std::hypot(d.points[k].get_u() - gt.geometry->points[k].x,
                                     d.points[k].get_v() - gt.geometry->points[k].y));
       errors.push_back(std::hypot(d.center.get_u() - gt.geometry->center.x, d.center.get_v() - gt.geometry->center.y));
     }
-    ASSERT_FALSE(errors.empty()) << sequence;
+    ASSERT_EQ(trusted, test::real_sequence_counts(sequence).trusted) << sequence;
+    ASSERT_EQ(errors.size(), 5 * trusted) << sequence;
     std::sort(errors.begin(), errors.end());
     EXPECT_LE(errors[errors.size() / 2], 0.5) << sequence;
     EXPECT_LE(errors.back(), 1.5) << sequence;
   }
-  for (const std::string other : {"marker_color/marker_color_01.png", "marker_thinline_hard/marker_thinline_hard_25.png",
-                                  "marker_thickline/marker_thickline_15.png"}) {
-    const cv::Mat frame = cv::imread((data / "real" / other).string());
-    if (!frame.empty()) {
-      EXPECT_FALSE(detector.detect(frame).found) << other;
-    }
+  const std::vector<std::pair<std::string, std::string>> others = {
+      {"marker_color", "marker_color_01.png"},
+      {"marker_thinline_hard", "marker_thinline_hard_25.png"},
+      {"marker_thickline", "marker_thickline_15.png"}};
+  for (const auto &[sequence, frame] : others) {
+    test::ground_truth_row(test::real_ground_truth(sequence), sequence, frame);  // the frame is one of the sequence's
+    EXPECT_FALSE(detector.detect(test::read_real_frame(sequence, frame)).found) << frame;
   }
 }
 
