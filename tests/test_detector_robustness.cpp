@@ -1,15 +1,30 @@
-// Property tests: every registered detector, on random and adversarial images, never
-// crashes and never reports a point that is non-finite or outside the image.
+// Property tests: every registered detector, on random and adversarial images and on its
+// marker under stress (cut by the image border, tiny, steeply tilted, occluded, noisy), never
+// crashes and never reports a point that is non-finite or outside the image; and the stressed
+// markers and the fuzz corpus's markers are found often enough that found answers are checked.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <map>
 #include <memory>
 #include <random>
+#include <set>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "SharedData.h"
 #include "features/DetectorFactory.h"
+#include "fuzz/FuzzImage.h"
+#include "sim/BackgroundTexture.h"
+#include "sim/MarkerTextures.h"
+#include "sim/SyntheticScene.h"
 
 namespace vservo {
 namespace {
@@ -158,6 +173,137 @@ TEST(DetectorRobustness, TrackingModeWithAPreviousAnswerOutsideTheImage)
       expect_sane(answer_of([&] { return detector->track(image, bogus); }, what), image, what);
     }
   }
+}
+
+/// One view of a marker under one kind of stress.
+struct StressedView {
+  std::string stress;
+  MarkerView view;
+  SyntheticConditions conditions;
+};
+
+/// A polygon over the part of the plate near `at` (0..1 along p1->p2 and p1->p4), `size` of
+/// the plate's side across, from the view's exact ground truth.
+Occluder occluder_over(const SyntheticScene &scene, const MarkerView &view, cv::Point2d at, double size)
+{
+  const std::array<cv::Point2d, 4> p = scene.ground_truth(view, "f.png").geometry->points;
+  const auto on_plate = [&](double a, double b) { return p[0] + a * (p[1] - p[0]) + b * (p[3] - p[0]); };
+  const double h = size / 2;
+  return {{on_plate(at.x - h, at.y - h), on_plate(at.x + h, at.y - h), on_plate(at.x + h, at.y + h),
+           on_plate(at.x - h, at.y + h)}};
+}
+
+/// Three to five views per kind of stress, from mild to where detectors give up.
+std::vector<StressedView> stressed_views(const SyntheticScene &scene)
+{
+  std::vector<StressedView> views;
+  const auto add = [&](const std::string &stress, const MarkerView &view, const SyntheticConditions &conditions = {}) {
+    views.push_back({stress, view, conditions});
+  };
+  for (const cv::Point2d centre : {cv::Point2d(140, 384), cv::Point2d(100, 384), cv::Point2d(924, 700),
+                                   cv::Point2d(512, 60)}) {
+    MarkerView view;
+    view.distance_m = 0.8;
+    view.centre_px = centre;
+    view.roll_deg = 10;
+    add("cut by the border", view);
+  }
+  for (const double distance : {1.6, 2.2, 3.0}) {
+    MarkerView view;
+    view.distance_m = distance;
+    view.roll_deg = 25;
+    add("tiny", view);
+  }
+  for (const auto &[tilt_x, tilt_y] : {std::pair(60.0, 0.0), std::pair(70.0, 0.0), std::pair(0.0, 65.0),
+                                       std::pair(50.0, 50.0)}) {
+    MarkerView view;
+    view.distance_m = 0.6;
+    view.tilt_x_deg = tilt_x;
+    view.tilt_y_deg = tilt_y;
+    add("steeply tilted", view);
+  }
+  for (const auto &[at, size] : {std::pair(cv::Point2d(0.5, 0.5), 0.12), std::pair(cv::Point2d(0.5, 0.9), 0.2),
+                                 std::pair(cv::Point2d(1.0, 1.0), 0.3)}) {
+    MarkerView view;
+    view.roll_deg = 15;
+    SyntheticConditions conditions;
+    conditions.occluders.push_back(occluder_over(scene, view, at, size));
+    add("partly occluded", view, conditions);
+  }
+  for (const auto &[sigma, blur, jpeg] : {std::tuple(15.0, 0.0, 0), std::tuple(30.0, 1.0, 0), std::tuple(20.0, 1.5, 20),
+                                          std::tuple(50.0, 0.0, 0)}) {
+    MarkerView view;
+    view.roll_deg = 35;
+    view.tilt_x_deg = 20;
+    SyntheticConditions conditions;
+    conditions.sensor.noise_sigma = sigma;
+    conditions.sensor.blur_sigma_px = blur;
+    conditions.jpeg_quality = jpeg;
+    add("noisy", view, conditions);
+  }
+  return views;
+}
+
+TEST(DetectorRobustness, MarkersUnderStressAreOftenFoundAndAlwaysInsideTheImage)
+{
+  std::map<std::string, int> found_by_stress;
+  int views = 0, found = 0;
+  std::uint64_t frame_index = 0;
+  for (const std::string &name : marker_kind_names()) {
+    SyntheticScene scene(make_marker_artwork(parse_marker_kind(name)), draw_default_background());
+    const std::unique_ptr<MarkerDetector> detector = make_detector(name);
+    int found_here = 0;
+    for (const StressedView &stressed : stressed_views(scene)) {
+      const SyntheticFrame frame = scene.render(stressed.view, stressed.conditions, ++frame_index, "f.png");
+      const std::string what = name + ", " + stressed.stress + " (view " + std::to_string(frame_index) + ")";
+      const MarkerDetection d = answer_of([&] { return detector->detect(frame.image); }, what);
+      expect_sane(d, frame.image, what);
+      ++views;
+      found_here += d.found;
+      found_by_stress[stressed.stress] += d.found;
+    }
+    EXPECT_GE(found_here, 6) << name << ": too few stressed views found to check found answers";
+    found += found_here;
+  }
+  for (const auto &[stress, count] : found_by_stress)
+    EXPECT_GE(count, 3) << stress << ": found on too few views to check found answers";
+  std::cout << "checked " << views << " views of the five markers under stress (cut by the border, tiny, steeply "
+            << "tilted, occluded, noisy): " << found << " found, every point finite and inside the image\n";
+}
+
+/// The fuzz corpus of the detectors (tests/fuzz/corpus/detectors): its marker inputs are found
+/// by their marker's detector, so the fuzz target's mutations start from found answers.
+TEST(DetectorRobustness, FuzzCorpusHoldsFindableMarkersUnderStress)
+{
+  auto detectors = all_detectors();
+  const std::vector<std::string> kinds = marker_kind_names();
+  std::map<std::string, int> found_by_marker;
+  int inputs = 0;
+  for (const auto &entry : std::filesystem::directory_iterator(test::source_dir() / "tests/fuzz/corpus/detectors")) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const cv::Mat image = fuzz::image_from(bytes.data(), bytes.size());
+    const int marker = fuzz::marker_of(bytes.data(), bytes.size());
+    ++inputs;
+    for (auto &detector : detectors) {
+      const std::string what = detector->name() + " on " + entry.path().filename().string();
+      const MarkerDetection d = answer_of([&] { return detector->detect(image); }, what);
+      expect_sane(d, image, what);
+      if (marker >= 0 && detector->name() == kinds.at(marker))
+        found_by_marker[detector->name()] += d.found;
+    }
+  }
+  EXPECT_GE(inputs, 30);
+  for (const std::string &name : kinds)
+    EXPECT_GE(found_by_marker[name], 2) << "too few inputs of the corpus show a " << name << " marker its detector finds";
+}
+
+TEST(DetectorFactory, EveryMarkerKindHasItsDetector)
+{
+  const std::vector<std::string> names = detector_names(), kinds = marker_kind_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), std::set<std::string>(kinds.begin(), kinds.end()));
+  for (const std::string &name : names)
+    EXPECT_EQ(make_detector(name)->name(), name);
 }
 
 TEST(DetectorRobustness, EmptyImageIsNotFound)

@@ -1,33 +1,18 @@
-// Fuzz target: every registered detector, on an image made from the input bytes, either
-// reports "not found" or points that are finite and inside the image.
+// Fuzz target: every registered detector, on an image made from the input bytes (raw pixels
+// or a marker under stress, FuzzImage.h), either reports "not found" or points that are
+// finite and inside the image.
 
-#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "FuzzImage.h"
 #include "FuzzTarget.h"
 #include "features/DetectorFactory.h"
 
 namespace {
-
-// Layout of an input: width byte, height byte, channel byte, then pixel bytes repeated
-// over the image. Small images keep every detector fast enough for many runs a second.
-cv::Mat image_from(const std::uint8_t *data, std::size_t size)
-{
-  const int width = 1 + (size > 0 ? data[0] : 0) % 256;
-  const int height = 1 + (size > 1 ? data[1] : 0) % 192;
-  const bool colour = size > 2 ? (data[2] & 1) != 0 : true;
-  cv::Mat image(height, width, colour ? CV_8UC3 : CV_8UC1);
-  const std::size_t header = std::min<std::size_t>(size, 3);
-  const std::size_t payload = size - header;
-  const std::size_t total = image.total() * image.elemSize();
-  for (std::size_t i = 0; i < total; ++i)
-    image.data[i] = payload ? data[header + i % payload] : 0;
-  return image;
-}
 
 bool inside(const vpImagePoint &p, const cv::Mat &image)
 {
@@ -45,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
       all.push_back(vservo::make_detector(name));
     return all;
   }();
-  const cv::Mat image = image_from(data, size);
+  const cv::Mat image = vservo::fuzz::image_from(data, size);
   for (const auto &detector : detectors) {
     const vservo::MarkerDetection result = detector->detect(image);
     if (!result.found) {
