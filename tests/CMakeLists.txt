@@ -38,6 +38,13 @@ set(VSERVO_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${VSERVO_TEST_TMPDIR})
 gtest_discover_tests(vservo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
+# Every real-data test against fake copies of ../shared/data (no data, an empty folder, ground
+# truth with headers only, empty frame folders): each must skip or fail naming what is missing.
+add_test(NAME fake_shared_data
+  COMMAND ${VSERVO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fake_shared_data.py $<TARGET_FILE:vservo_tests>)
+set_tests_properties(fake_shared_data PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}" SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
+
 # The report generator and checker (Python, Debian's interpreter).
 add_test(NAME report_tools
   COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
