@@ -169,7 +169,8 @@ readme: sweep bench servo-matrix
 
 # The report: every experiment into $(REPORT_DATA), then docs/report/*.md filled from what the run
 # wrote (tools/make_report.py) and checked (tools/check_report.py). The four experiment groups are
-# independent and run two at a time, one per core.
+# independent and run two at a time, one per core. detection/detection.csv is the one output the run
+# may leave out (report-detection writes it only with the course data): the only path an {{if}} may test.
 REPORT_DIR  ?= $(OUT_DIR)/report
 REPORT_DATA := $(REPORT_DIR)/data
 REPORT_MAKE := $(MAKE) --no-print-directory OUT_DIR=$(REPORT_DATA)
@@ -182,7 +183,7 @@ report: deps $(BUILD_DIR)/CMakeCache.txt
 	$(PYTHON) tools/synthetic_table.py $(REPORT_DATA)/synth > $(REPORT_DATA)/synth/table.md
 	tail -n +2 docs/FILES.md > $(REPORT_DATA)/FILES.md
 	$(PYTHON) tools/make_report.py --data $(REPORT_DATA) --templates docs/report --out $(REPORT_DIR)/REPORT.md \
-	  --words 2000-4000
+	  --optional detection/detection.csv --words 2000-4000
 	$(PYTHON) tools/check_report.py $(REPORT_DIR)/REPORT.md
 
 # Real sequences when $(SHARED)/real exists: the benchmark's tables and per-frame evaluations (CSV)

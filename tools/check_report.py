@@ -1,29 +1,93 @@
 #!/usr/bin/env python3
-"""Checks a generated report: no placeholder left unfilled, every referenced figure present.
+"""Checks a generated report: no placeholder left unfilled, every referenced figure present,
+no "nan", "inf" or empty table cell, and every number either filled from the run or typed in
+the template line the report's line came from (REPORT.sources.json, written by
+tools/make_report.py beside the report, says which spans were filled and from which line).
 
 Exit status 0 when the report is complete; otherwise one line per problem (line number and
 what is wrong) and exit status 1.
 """
 
 import argparse
+import json
 import os
 import re
 import sys
 
+from make_report import PLACEHOLDER, sources_path
+
 IMAGE = re.compile(r"!\[[^\]]*\]\(([^)\s]+)\)")
+NUMBER = re.compile(r"(?<![\w.])[-+−]?\d+(?:[.,]\d+)*(?:[eE][-+]?\d+)?")
+NOT_FINITE = re.compile(r"(?<![\w.])[-+−]?(?:nan|inf|infinity)(?!\w)", re.IGNORECASE)
+CELL_SEPARATOR = re.compile(r"(?<!\\)\|")
+
+
+def unfilled_text(line, filled):
+    """`line` with its filled spans blanked."""
+    for start, end in filled:
+        line = line[:start] + " " * (end - start) + line[end:]
+    return line
+
+
+class Templates:
+    """Template lines by (path, line number), each read once, with placeholders blanked."""
+
+    def __init__(self):
+        self.files = {}
+
+    def literal(self, path, number):
+        if path not in self.files:
+            with open(path) as f:
+                self.files[path] = f.read().split("\n")
+        return PLACEHOLDER.sub(" ", self.files[path][number - 1])
+
+
+def empty_cells(line):
+    """True when a Markdown table row has a cell with nothing in it."""
+    if not line.lstrip().startswith("|"):
+        return False
+    cells = CELL_SEPARATOR.split(line.strip())[1:-1]
+    return any(not cell.strip() for cell in cells)
+
+
+def number_problems(path, lines, sources):
+    """Numbers of the report that were neither filled from the run nor typed in their template line."""
+    if len(sources) != len(lines):
+        return [f"{path}: {len(lines)} lines but {len(sources)} in {sources_path(path)}: edited after make_report.py?"]
+    found, templates = [], Templates()
+    for number, (line, source) in enumerate(zip(lines, sources), start=1):
+        typed = unfilled_text(line, source["filled"])
+        allowed = NUMBER.findall(templates.literal(source["template"], source["line"])) if source["line"] else []
+        for value in NUMBER.findall(typed):
+            if value in allowed:
+                allowed.remove(value)
+                continue
+            origin = f"{source['template']}:{source['line']}" if source["line"] else "no template line"
+            found.append(f"{path}:{number}: {value} was not filled from the run and is not typed in {origin}")
+    return found
 
 
 def problems(path):
     found = []
     base = os.path.dirname(os.path.abspath(path))
     with open(path) as f:
-        for number, line in enumerate(f, start=1):
-            if "{{" in line or "}}" in line:
-                found.append(f"{path}:{number}: unfilled placeholder: {line.strip()}")
-            for target in IMAGE.findall(line):
-                if not os.path.isfile(os.path.join(base, target)):
-                    found.append(f"{path}:{number}: figure {target} does not exist")
-    return found
+        lines = f.read().split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    for number, line in enumerate(lines, start=1):
+        if "{{" in line or "}}" in line:
+            found.append(f"{path}:{number}: unfilled placeholder: {line.strip()}")
+        for target in IMAGE.findall(line):
+            if not os.path.isfile(os.path.join(base, target)):
+                found.append(f"{path}:{number}: figure {target} does not exist")
+        for value in NOT_FINITE.findall(line):
+            found.append(f"{path}:{number}: '{value}' is not a finite number")
+        if empty_cells(line):
+            found.append(f"{path}:{number}: empty table cell: {line.strip()}")
+    if not os.path.isfile(sources_path(path)):
+        return found + [f"{path}: {sources_path(path)} is missing (make_report.py writes it beside the report)"]
+    with open(sources_path(path)) as f:
+        return found + number_problems(path, lines, json.load(f))
 
 
 def main():
@@ -35,7 +99,8 @@ def main():
         print(problem, file=sys.stderr)
     if found:
         sys.exit(1)
-    print(f"check_report: {args.report}: every placeholder filled, every figure present")
+    print(f"check_report: {args.report}: every placeholder filled, every figure present, every number from the run "
+          f"or its template, no nan, inf or empty cell")
 
 
 if __name__ == "__main__":
