@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -23,10 +22,14 @@ inline std::set<std::string> parameter_names(const std::string &params_module)
   const std::filesystem::path path = source_dir() / "src" / "features" / (params_module + ".cpp");
   std::ifstream in(path);
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // A plain search, not std::regex: GCC 12 warns (maybe-uninitialized) inside <regex> in the sanitizer build.
   std::set<std::string> names;
-  const std::regex visit(R"re(\bvisit\("(\w+)")re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), visit); it != std::sregex_iterator(); ++it)
-    names.insert((*it)[1]);
+  const std::string opening = "visit(\"";
+  for (std::size_t at = text.find(opening); at != std::string::npos; at = text.find(opening, at + 1)) {
+    const std::size_t begin = at + opening.size(), end = text.find('"', begin);
+    if (end != std::string::npos)
+      names.insert(text.substr(begin, end - begin));
+  }
   return names;
 }
 
