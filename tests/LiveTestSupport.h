@@ -23,18 +23,17 @@
 #include "sim/BackgroundTexture.h"
 #include "sim/MarkerTextures.h"
 #include "CommandRunner.h"
+#include "ScratchDir.h"
 #include "sim/SyntheticScene.h"
 
 extern char **environ;
 
 namespace vservo::test {
 
+/// The test's own scratch folder (ScratchDir.h) with an empty sub-folder `name`.
 inline std::filesystem::path fresh_directory(const std::string &name)
 {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return scratch_dir(name);
 }
 
 inline std::string file_text(const std::filesystem::path &path)

@@ -68,8 +68,7 @@ TEST(CameraInput, AMissingCameraIsOneLineNamingIt)
 
 TEST(CameraInput, AVideoReadAsTheCameraGivesTheRowsOfDetectOnTheVideo)
 {
-  if (marker_video().empty())
-    GTEST_SKIP() << "OpenCV cannot write MJPG/AVI here";
+  ASSERT_FALSE(marker_video().empty()) << "OpenCV cannot write MJPG/AVI here (libopencv-dev's videoio is required)";
   const fs::path dir = test::fresh_directory("vservo_camera_rows");
   const test::CommandResult files = test::run_vservo("detect --marker color --track --out " +
                                                      (dir / "files.csv").string() + " " + marker_video().string());
@@ -101,8 +100,8 @@ TEST(CameraInput, CtrlCEndsTheRunWithACompleteCsv)
   const fs::path dir = test::fresh_directory("vservo_camera_interrupt");
   const fs::path video = dir / "long.avi";
   const int total = 600;
-  if (!test::write_video(video, test::colour_marker_frames(4), total))
-    GTEST_SKIP() << "OpenCV cannot write MJPG/AVI here";
+  ASSERT_TRUE(test::write_video(video, test::colour_marker_frames(4), total))
+      << "OpenCV cannot write MJPG/AVI here (libopencv-dev's videoio is required)";
   const fs::path out = dir / "c.csv";
   test::BackgroundVservo run({"detect", "--marker", "color", "--camera", video.string(), "--out", out.string()},
                              dir / "log.txt");

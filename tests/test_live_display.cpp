@@ -57,8 +57,10 @@ bool is_colour(const vpRGBa &pixel, const vpColor &colour)
 TEST(DetectionWindow, DrawsThePointsAndTheCentreOverTheFrame)
 {
   const XvfbServer xvfb;
+  ASSERT_TRUE(std::filesystem::exists(XvfbServer::kBinary))
+      << "Xvfb (Debian package xvfb, a dependency `make deps` installs) is missing: " << XvfbServer::kBinary;
   if (xvfb.display().empty())
-    GTEST_SKIP() << "Xvfb (Debian package xvfb) not installed or not starting: " << XvfbServer::kBinary;
+    GTEST_SKIP() << "Xvfb is installed but did not start a display here: " << XvfbServer::kBinary;
   const DisplayVariable display(xvfb.display());
   const cv::Mat frame = test::colour_marker_frames(1).front();
   const MarkerDetection detection = make_detector("color")->detect(frame);
@@ -77,7 +79,7 @@ TEST(DetectionWindow, DrawsThePointsAndTheCentreOverTheFrame)
   ASSERT_EQ(shown.getHeight(), static_cast<unsigned>(frame.rows));
   cv::Mat shown_bgr;
   vpImageConvert::convert(shown, shown_bgr);
-  cv::imwrite((fs::temp_directory_path() / "vservo_detection_window.png").string(), shown_bgr);
+  cv::imwrite((test::scratch_dir() / "vservo_detection_window.png").string(), shown_bgr);
 
   // The frame's own pixels there are the marker's red, blue and green: none is the overlay's colour.
   for (int k = 0; k < 4; ++k) {
@@ -100,13 +102,15 @@ TEST(DetectionWindow, DrawsThePointsAndTheCentreOverTheFrame)
 TEST(DetectionWindow, DetectCommandOpensItOnEveryFrame)
 {
   const XvfbServer xvfb;
+  ASSERT_TRUE(std::filesystem::exists(XvfbServer::kBinary))
+      << "Xvfb (Debian package xvfb, a dependency `make deps` installs) is missing: " << XvfbServer::kBinary;
   if (xvfb.display().empty())
-    GTEST_SKIP() << "Xvfb (Debian package xvfb) not installed or not starting: " << XvfbServer::kBinary;
+    GTEST_SKIP() << "Xvfb is installed but did not start a display here: " << XvfbServer::kBinary;
   const fs::path dir = test::fresh_directory("vservo_display_frames");
   const std::vector<cv::Mat> frames = test::colour_marker_frames(3);
   for (std::size_t k = 0; k < frames.size(); ++k)
     cv::imwrite((dir / ("f" + std::to_string(k) + ".png")).string(), frames[k]);
-  const fs::path csv = fs::temp_directory_path() / "vservo_display_detections.csv";
+  const fs::path csv = dir.parent_path() / "detections.csv";
   const test::CommandResult run = test::run_vservo(
       "detect --marker color --display --out " + csv.string() + " " + dir.string(), "DISPLAY=" + xvfb.display());
   ASSERT_EQ(run.exit_code, 0) << run.output;

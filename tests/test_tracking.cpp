@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "CommandRunner.h"
+#include "ScratchDir.h"
 #include "SharedData.h"
 #include "robot/Pa10Kinematics.h"
 #include "sim/TrackingExperiment.h"
@@ -26,10 +27,11 @@ std::string first_line(const std::filesystem::path &file)
   return line;
 }
 
+// A folder that does not exist yet, inside the test's own scratch folder.
 std::filesystem::path fresh_dir(const std::string &name)
 {
-  const auto dir = std::filesystem::temp_directory_path() / ("vservo-test-" + name);
-  std::filesystem::remove_all(dir);
+  const std::filesystem::path dir = test::scratch_dir(name);
+  std::filesystem::remove(dir);
   return dir;
 }
 
