@@ -13,7 +13,7 @@ PYTHON    := /usr/bin/python3
 VSERVO    := $(BUILD_DIR)/src/apps/vservo
 
 DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeigen3-dev \
-                libapriltag-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy
+                libapriltag-dev libgtest-dev libbenchmark-dev zlib1g-dev python3-matplotlib python3-numpy
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

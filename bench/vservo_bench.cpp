@@ -25,6 +25,7 @@
 #include "features/ColorMarkerDetector.h"
 #include "features/DetectorFactory.h"
 #include "features/TextureMarkerDetector.h"
+#include "sim/CsvCells.h"
 #include "sim/DetectionCsv.h"
 #include "sim/DetectionEvaluation.h"
 #include "sim/FrameSource.h"
@@ -187,7 +188,7 @@ void write_marker_csv(std::ostream &out, const std::string &detector, const std:
   for (const MarkerRow &row : rows) {
     const vservo::EvaluationSummary &s = row.evaluation.summary;
     const bool errors = s.point_error.count > 0;
-    out << detector << ',' << variant << ',' << row.sequence << ',' << s.frames << ',' << s.trusted << ','
+    out << detector << ',' << variant << ',' << vservo::csv::cell(row.sequence) << ',' << s.frames << ',' << s.trusted << ','
         << s.successes << ',' << (errors ? fixed(s.point_error.median, 4) : "") << ','
         << (errors ? fixed(s.point_error.max, 4) : "") << ',' << fixed(s.runtime.mean, 4) << ','
         << fixed(s.runtime.std, 4) << ',' << fixed(s.runtime.median, 4) << ','
@@ -196,12 +197,21 @@ void write_marker_csv(std::ostream &out, const std::string &detector, const std:
   }
 }
 
+/// The files of --csv DIR; frame_errors.png is the plot `make report` adds to the same folder
+/// (tools/plot_frame_errors.py), so that a second run recognises it.
+std::vector<vservo::OutputKind> csv_output_kinds()
+{
+  return {vservo::csv_kind("detection.csv", "detector,variant,sequence"),
+          vservo::csv_kind("false_positives.csv", "detector,sequence,frames,found"),
+          vservo::csv_kind("apriltag_benchmark.csv", "family,resolution"),
+          vservo::csv_kind("*/per_frame.csv", "frame,visible,trusted,found"), vservo::image_kind("frame_errors.png")};
+}
+
 /// DIR/<sequence>/per_frame.csv for every row, as `vservo eval` writes it.
-void write_per_frame_csvs(const fs::path &dir, const std::vector<MarkerRow> &rows)
+void write_per_frame_csvs(const vservo::OutputDirectory &dir, const std::vector<MarkerRow> &rows)
 {
   for (const MarkerRow &row : rows) {
-    vservo::prepare_output_directory(dir / row.sequence);
-    vservo::AtomicTextFile file(dir / row.sequence / "per_frame.csv");
+    vservo::AtomicTextFile file(dir.file(row.sequence + "/per_frame.csv"));
     vservo::write_per_frame_csv(file.stream(), row.evaluation.frames);
     file.commit();
   }
@@ -257,6 +267,7 @@ int main(int argc, char **argv)
                  "");
   cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real")
       .value("repeats", "N", "timed runs per frame (the median is reported)", "7")
+      .within({1, 1000, ""})
       .repeated("marker", "NAME", "only this detector (repeatable); default: every registered one", true)
       .value("reference", "IMG", "the texture marker's artwork; default: DIR/../markers/Marker3.ppm", std::nullopt, true)
       .value("csv", "DIR", "also write the marker tables to DIR/detection.csv, each sequence's frames to "
@@ -266,22 +277,21 @@ int main(int argc, char **argv)
     if (!cl.parse(std::vector<std::string>(argv + 1, argv + argc)))
       return 0;
     const long repeats = cl.integer("repeats");
-    if (repeats < 1)
-      throw vservo::cli::UsageError("vservo_bench: --repeats must be at least 1");
     const fs::path real = cl.text("real");
     if (!fs::is_directory(real))
       throw std::runtime_error("--real " + real.string() + ": not a directory");
+    std::optional<vservo::OutputDirectory> csv_dir;
     std::optional<vservo::AtomicTextFile> detection_csv;
     std::optional<vservo::AtomicTextFile> false_positive_csv;
     std::optional<vservo::AtomicTextFile> apriltag_csv;
     if (cl.has("csv")) {
-      vservo::prepare_output_directory(cl.text("csv"));
-      detection_csv.emplace(fs::path(cl.text("csv")) / "detection.csv");
+      csv_dir.emplace(cl.text("csv"), "vservo_bench", csv_output_kinds(), "--csv");
+      detection_csv.emplace(csv_dir->file("detection.csv"));
       detection_csv->stream() << "detector,variant,sequence,frames,trusted,success,median_err_px,max_err_px,mean_ms,"
                                  "std_ms,median_ms,baseline_ms,speed_ratio\n";
-      false_positive_csv.emplace(fs::path(cl.text("csv")) / "false_positives.csv");
+      false_positive_csv.emplace(csv_dir->file("false_positives.csv"));
       false_positive_csv->stream() << "detector,sequence,frames,found\n";
-      apriltag_csv.emplace(fs::path(cl.text("csv")) / "apriltag_benchmark.csv");
+      apriltag_csv.emplace(csv_dir->file("apriltag_benchmark.csv"));
       apriltag_csv->stream() << "family,resolution,tags_found,max_corner_err_px,median_ms\n";
     }
     const std::vector<Sequence> sequences = find_sequences(real);
@@ -318,7 +328,7 @@ int main(int argc, char **argv)
       print_marker_table("**Marker `" + name + "`**", rows);
       if (detection_csv) {
         write_marker_csv(detection_csv->stream(), name, "", rows);
-        write_per_frame_csvs(cl.text("csv"), rows);
+        write_per_frame_csvs(*csv_dir, rows);
       }
       if (name == "texture") {
         for (const Sequence &sequence : sequences)
@@ -347,11 +357,12 @@ int main(int argc, char **argv)
     print_false_positives(false_positives);
     if (detection_csv) {
       for (const FalsePositiveRow &row : false_positives)
-        false_positive_csv->stream() << row.detector << ',' << row.sequence << ',' << row.frames << ',' << row.found
+        false_positive_csv->stream() << row.detector << ',' << vservo::csv::cell(row.sequence) << ',' << row.frames << ',' << row.found
                                      << '\n';
       detection_csv->commit();
       false_positive_csv->commit();
       apriltag_csv->commit();
+      csv_dir->commit();
     }
     return 0;
   } catch (const vservo::cli::UsageError &e) {

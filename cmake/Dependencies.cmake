@@ -3,6 +3,7 @@ find_package(VISP REQUIRED COMPONENTS visp_core visp_vision visp_vs visp_robot v
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio features2d calib3d flann video)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(apriltag REQUIRED CONFIG PATHS /usr/share/apriltag/cmake)
+find_package(ZLIB REQUIRED)  # the CRC of the PNG text chunk that tags vservo's images
 if(VSERVO_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -16,7 +16,10 @@ function(vservo_test_settings target)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     VSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    VSERVO_VSERVO_BINARY="$<TARGET_FILE:vservo>")
+    VSERVO_VSERVO_BINARY="$<TARGET_FILE:vservo>"
+    VSERVO_DEMO_BINARY="$<TARGET_FILE:vservo-demo-color>"
+    VSERVO_BENCH_BINARY="$<$<TARGET_EXISTS:vservo_bench>:$<TARGET_FILE:vservo_bench>>"
+    VSERVO_PYTHON_INTERPRETER="${VSERVO_PYTHON}")
   add_dependencies(${target} vservo)
   vservo_configure_target(${target})
 endfunction()

@@ -13,9 +13,10 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr together
 };
 
-inline CommandResult run_vservo(const std::string &arguments)
+/// Runs a shell command line; stdin is /dev/null.
+inline CommandResult run_command(const std::string &command_line)
 {
-  const std::string command = std::string(VSERVO_VSERVO_BINARY) + " " + arguments + " 2>&1 </dev/null";
+  const std::string command = command_line + " 2>&1 </dev/null";
   FILE *pipe = ::popen(command.c_str(), "r");
   std::string output;
   char buffer[4096];
@@ -23,6 +24,11 @@ inline CommandResult run_vservo(const std::string &arguments)
     output += buffer;
   const int status = pipe ? ::pclose(pipe) : -1;
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+inline CommandResult run_vservo(const std::string &arguments)
+{
+  return run_command(std::string(VSERVO_VSERVO_BINARY) + " " + arguments);
 }
 
 }  // namespace vservo::test

@@ -116,7 +116,7 @@ TEST(DetectionCsv, ErrorsNameFileAndLine)
       {header + "a.png,yes,1,,,,,,,,,,\n", ":2: column 'found' must be 1, 0 or unreadable"},
       {header + "a.png,1,1,1,2,3\n", ":2: expected 13"},
       {header + "a.png,0,1,5,,,,,,,,,\n", ":2: column 'cx' must be empty"},
-      {header + "a.png,1,1,1,2,3,4,5,6,7,8,x,11\n", ":2: column 'p4x' must be a finite number"},
+      {header + "a.png,1,1,1,2,3,4,5,6,7,8,x,11\n", ":2: column 'p4x': expected a decimal number"},
       {"frame,found\n", ":1: expected the header"},
   };
   for (const auto &[text, expected] : cases) {

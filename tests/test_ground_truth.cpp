@@ -90,7 +90,7 @@ TEST(GroundTruth, ErrorsNameFileLineAndWhatWasExpected)
       {"frame,visible\n" + kRow + "\n", ":1:", "header"},
       {header + kRow + "\nf02.png,1,1\n", ":3:", "23 comma-separated cells"},
       {header + "f02.png,2,0,,,,,,,,,,,,,,,,,,,,\n", ":2:", "'visible' must be 0 or 1"},
-      {header + "f02.png,1,0,high,,,,,,,,,,,,,,,,,,,\n", ":2:", "'ecc' must be a finite number"},
+      {header + "f02.png,1,0,high,,,,,,,,,,,,,,,,,,,\n", ":2:", "column 'ecc': expected a decimal number"},
       {header + "f02.png,1,0,,1,0,0,0,1,0,0,0,1,,,,,,,,,,\n", ":2:", "all filled or all empty"},
       {header + "f02.png,1,1,,,,,,,,,,,,,,,,,,,,\n", ":2:", "trusted=1 requires"},
       {header + kRow + "\n" + kRow + "\n", ":3:", "appears twice"},

@@ -37,15 +37,16 @@ TEST(MotionFile, ParsesTabsSpacesCrlfTrailingBlanksAndBlankLines)
 
 TEST(MotionFile, ErrorsNameFileLineAndWhatWasExpected)
 {
-  EXPECT_EQ(error_of("0 0 0 0 0 0\n1 2 3 4 5\n"), "motion.txt:2: expected 6 columns 'X Y Z Roll Pitch Yaw', got 5");
-  EXPECT_EQ(error_of("0 0 0 0 0 0 7\n"), "motion.txt:1: expected 6 columns 'X Y Z Roll Pitch Yaw', got 7");
-  EXPECT_EQ(error_of("\n\n0 0 abc 0 0 0\n"), "motion.txt:3: column 3 (Z): expected a number, got 'abc'");
-  EXPECT_EQ(error_of("0 0 0 nan 0 0\n"), "motion.txt:1: column 4 (Roll): expected a finite number, got 'nan'");
-  EXPECT_EQ(error_of("0 0 0 0 inf 0\n"), "motion.txt:1: column 5 (Pitch): expected a finite number, got 'inf'");
-  EXPECT_EQ(error_of("0 0 0 0 0 1e999\n"), "motion.txt:1: column 6 (Yaw): expected a number, got '1e999'");
-  EXPECT_EQ(error_of("0 0 0 0 0 1.5x\n"), "motion.txt:1: column 6 (Yaw): expected a number, got '1.5x'");
-  EXPECT_EQ(error_of(""), "motion.txt: no poses (expected lines 'X Y Z Roll Pitch Yaw')");
-  EXPECT_EQ(error_of(" \r\n\t\n"), "motion.txt: no poses (expected lines 'X Y Z Roll Pitch Yaw')");
+  EXPECT_EQ(error_of("0 0 0 0 0 0\n1 2 3 4 5\n"),
+            "motion.txt:2: expected 6 columns 'X Y Z Roll Pitch Yaw', got 5: '1 2 3 4 5'");
+  EXPECT_EQ(error_of("0 0 0 0 0 0 7\n"), "motion.txt:1: expected 6 columns 'X Y Z Roll Pitch Yaw', got 7: '0 0 0 0 0 0 7'");
+  EXPECT_EQ(error_of("\n\n0 0 abc 0 0 0\n"), "motion.txt:3: column 3 (Z): expected a decimal number, got 'abc'");
+  EXPECT_EQ(error_of("0 0 0 nan 0 0\n"), "motion.txt:1: column 4 (Roll): expected a decimal number, got 'nan'");
+  EXPECT_EQ(error_of("0 0 0 0 inf 0\n"), "motion.txt:1: column 5 (Pitch): expected a decimal number, got 'inf'");
+  EXPECT_EQ(error_of("0 0 0 0 0 1e999\n"), "motion.txt:1: column 6 (Yaw): '1e999' is too large (overflow: beyond 1.8e308)");
+  EXPECT_EQ(error_of("0 0 0 0 0 1.5x\n"), "motion.txt:1: column 6 (Yaw): expected a decimal number, got '1.5x'");
+  EXPECT_EQ(error_of(""), "motion.txt:1: empty file (expected lines 'X Y Z Roll Pitch Yaw')");
+  EXPECT_EQ(error_of(" \r\n\t\n"), "motion.txt:2: no poses (expected lines 'X Y Z Roll Pitch Yaw')");
 }
 
 TEST(MotionFile, MissingFileIsNamed)
@@ -54,7 +55,7 @@ TEST(MotionFile, MissingFileIsNamed)
     load_motion_file("/nonexistent/motion.txt");
     FAIL() << "no error";
   } catch (const std::runtime_error &e) {
-    EXPECT_STREQ(e.what(), "cannot open motion file /nonexistent/motion.txt");
+    EXPECT_STREQ(e.what(), "motion file /nonexistent/motion.txt: no such file");
   }
 }
 

@@ -89,15 +89,15 @@ TEST(VservoCommand, BadArgumentsGiveOneLineAndANonZeroExit)
 {
   const std::pair<std::string, std::string> cases[] = {
       {"fk 0 0 0", "expected at least 7 Q argument(s), got 3"},
-      {"fk 0 0 0 0 0 0 x", "joint angle Q7 must be a finite number in radians, got 'x'"},
-      {"track --motion M --points 1 --dt 0 --out /tmp/x", "--dt must be > 0"},
-      {"track --motion M --points 1 --dt nan --out /tmp/x", "--dt expects a finite number"},
+      {"fk 0 0 0 0 0 0 x", "joint angle Q7: expected a decimal number, got 'x'"},
+      {"track --motion M --points 1 --dt 0 --out /tmp/x", "--dt must be in 0.001..10 s"},
+      {"track --motion M --points 1 --dt nan --out /tmp/x", "--dt S (time step per pose, seconds): expected a decimal number, got 'nan'"},
       {"track --motion M --points 4 --dt 1 --out /tmp/x", "--points must be 1, 2 or 3, got '4'"},
       {"track --motion M --points 1 --dt 1", "missing --out DIR"},
       {"track --motion M --points 1 --dt 1 --out /tmp/x --limit soft", "--limit must be one of scale, clamp"},
       {"track --bogus 1", "unknown option --bogus"},
       {"track --motion /nonexistent.txt --points 1 --dt 1 --out " + fresh_dir("badmotion").string(),
-       "cannot open motion file /nonexistent.txt"},
+       "motion file /nonexistent.txt: no such file"},
       {"nonsense", "unknown command 'nonsense'"},
   };
   for (const auto &[arguments, expected] : cases) {

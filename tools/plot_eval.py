@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from vservo_csv import column, number, read_rows  # noqa: E402
+from vservo_csv import column, number, read_rows, save_figure  # noqa: E402
 
 
 def main():
@@ -43,7 +43,7 @@ def main():
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, ncol=3)
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "errors.png"), dpi=110)
+    save_figure(fig, os.path.join(out_dir, "errors.png"), 110)
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(9, 3.2))
@@ -55,7 +55,7 @@ def main():
     ax.set_ylim(bottom=0)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "runtime.png"), dpi=110)
+    save_figure(fig, os.path.join(out_dir, "runtime.png"), 110)
     plt.close(fig)
 
 

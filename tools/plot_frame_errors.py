@@ -17,7 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from vservo_csv import number, read_rows  # noqa: E402
+from vservo_csv import number, read_rows, save_figure  # noqa: E402
 
 
 def main():
@@ -50,7 +50,7 @@ def main():
     for ax in axes[-1, :]:
         ax.set_xlabel("trusted frame (sequence order)", fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, 110)
 
 
 if __name__ == "__main__":

@@ -17,7 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from vservo_csv import number, read_rows  # noqa: E402
+from vservo_csv import number, read_rows, save_figure  # noqa: E402
 
 MARKER_COLOURS = {"color": "tab:red", "thinline": "tab:blue", "thickline": "tab:purple",
                   "texture": "tab:orange", "apriltag": "black"}
@@ -61,7 +61,7 @@ def factor_figure(factor, markers, path):
     bottom.set_ylabel("median point error [px]")
     bottom.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, 100)
     plt.close(fig)
 
 
@@ -85,7 +85,7 @@ def main():
     fig.suptitle("Success rate against each factor (one at a time from the nominal view; dashed: 90 %)", y=0.995)
     fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.97), ncol=len(labels))
     fig.tight_layout(rect=(0, 0, 1, 0.93))
-    fig.savefig(os.path.join(out_dir, "overview.png"), dpi=90)
+    save_figure(fig, os.path.join(out_dir, "overview.png"), 90)
     plt.close(fig)
 
 

@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from vservo_csv import column, number, read_rows  # noqa: E402
+from vservo_csv import column, number, read_rows, save_figure  # noqa: E402
 
 
 def plot_error(rows, t, path):
@@ -29,7 +29,7 @@ def plot_error(rows, t, path):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize="small")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, 110)
     plt.close(fig)
 
 
@@ -46,7 +46,7 @@ def plot_scaled(rows, t, limits, prefix, limit_of, ylabel, title, path):
     ax.grid(True, alpha=0.3)
     ax.legend(ncol=7, fontsize="small", loc="lower center")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, 110)
     plt.close(fig)
 
 

@@ -12,7 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from vservo_csv import number, read_rows  # noqa: E402
+from vservo_csv import number, read_rows, save_figure  # noqa: E402
 
 
 def main():
@@ -54,7 +54,7 @@ def main():
         ax.set_ylabel("max tracking error [px]")
     fig.suptitle("Image-Jacobian tracking: max error against dt (x: tracking lost)")
     fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    save_figure(fig, args.out, 110)
     plt.close(fig)
 
 

@@ -13,7 +13,7 @@ import numpy as np
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from vservo_csv import column, read_rows  # noqa: E402
+from vservo_csv import column, read_rows, save_figure  # noqa: E402
 
 
 def plot_joints(rows, t, path):
@@ -26,7 +26,7 @@ def plot_joints(rows, t, path):
     ax.grid(True, alpha=0.3)
     ax.legend(ncol=7, fontsize="small", loc="upper center")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, 110)
     plt.close(fig)
 
 
@@ -46,7 +46,7 @@ def plot_tool_pose(rows, t, path):
         ax.grid(True, alpha=0.3)
     top.set_title("Tool pose in world")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, 110)
     plt.close(fig)
 
 
@@ -63,7 +63,7 @@ def plot_error(rows, t, path):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize="small")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, 110)
     plt.close(fig)
 
 

@@ -20,6 +20,21 @@ def column(rows, name):
     return [number(r[name]) for r in rows]
 
 
+def save_figure(fig, path, dpi):
+    """Saves a figure as PNG under a temporary name, then renames it: an interrupted plot never
+    leaves a truncated image. The PNG carries the tag "Software: vservo" that vservo's own
+    images carry, by which a later run recognises its previous output (src/sim/TaggedImage.h)."""
+    directory, name = os.path.split(path)
+    stem, extension = os.path.splitext(name)
+    temporary = os.path.join(directory, f".{stem}.partial-{os.getpid()}{extension}")
+    try:
+        fig.savefig(temporary, dpi=dpi, format="png", metadata={"Software": "vservo"})
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+
+
 def servo_run(run_dir):
     """The one-row summary.csv and limits.csv of a `vservo servo` run directory, as dicts."""
     return (read_rows(os.path.join(run_dir, "summary.csv"))[0],

@@ -1,4 +1,4 @@
-add_library(vservo_cli STATIC CommandLine.cpp PlotScripts.cpp TrackingArguments.cpp)
+add_library(vservo_cli STATIC CommandLine.cpp PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vservo_cli PUBLIC vservo_sim)
 target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}"

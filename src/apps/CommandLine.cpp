@@ -1,15 +1,24 @@
 #include "apps/CommandLine.h"
 
-#include <cerrno>
-#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
-#include "sim/CsvCells.h"
+#include "features/DecimalNumber.h"
+#include "features/TextInput.h"
 
 namespace vservo::cli {
 
-std::optional<double> parse_finite_double(const std::string &text) { return csv::finite_number(text); }
+std::optional<double> parse_finite_double(const std::string &text) { return parse_decimal(text).value; }
+
+double checked_number(const std::string &text, const ValidRange &range, const std::string &what)
+{
+  const DecimalNumber number = parse_decimal(text);
+  if (!number.value)
+    throw UsageError(what + ": " + number.problem);
+  if (!range.contains(*number.value))
+    throw UsageError(what + " must be in " + range.text() + ", got " + quoted_excerpt(text));
+  return *number.value;
+}
 
 std::vector<std::string> split_list(const std::string &text, char separator)
 {
@@ -39,7 +48,7 @@ CommandLine &CommandLine::value(const std::string &name, const std::string &valu
                                 std::optional<std::string> default_value, bool optional)
 {
   order_.push_back(name);
-  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional};
+  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt};
   return *this;
 }
 
@@ -47,14 +56,22 @@ CommandLine &CommandLine::repeated(const std::string &name, const std::string &v
                                    bool optional)
 {
   order_.push_back(name);
-  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional};
+  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt};
   return *this;
 }
 
 CommandLine &CommandLine::flag(const std::string &name, const std::string &help)
 {
   order_.push_back(name);
-  options_[name] = Option{Kind::flag, "", help, std::nullopt, true};
+  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt};
+  return *this;
+}
+
+CommandLine &CommandLine::within(const ValidRange &range)
+{
+  if (order_.empty())
+    throw std::logic_error("within() before any option of " + command_);
+  options_.at(order_.back()).range = range;
   return *this;
 }
 
@@ -87,7 +104,7 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     const bool looks_like_option = arg.size() > 2 && arg.compare(0, 2, "--") == 0;
     if (!looks_like_option) {
       if (!takes_positionals_)
-        throw UsageError(command_ + ": unexpected argument '" + arg + "' (see " + invocation_ + " --help)");
+        throw UsageError(command_ + ": unexpected argument " + quoted_excerpt(arg) + " (see " + invocation_ + " --help)");
       positional_values_.push_back(arg);
       continue;
     }
@@ -108,8 +125,11 @@ bool CommandLine::parse(const std::vector<std::string> &args)
       continue;
     }
     if (!inline_value) {
-      if (i + 1 >= args.size())
-        throw UsageError(command_ + ": --" + name + " needs a value: " + option.value_name);
+      // "--dt --out X" means that --dt's value was forgotten, not that it is "--out".
+      const bool next_is_option = i + 1 < args.size() && args[i + 1].size() > 2 && args[i + 1].compare(0, 2, "--") == 0;
+      if (i + 1 >= args.size() || next_is_option)
+        throw UsageError(command_ + ": --" + name + " needs a value " + option.value_name + " (" + option.help + ")" +
+                         (next_is_option ? ", got the option " + args[i + 1] : std::string()));
       inline_value = args[++i];
     }
     if (option.kind == Kind::value && !values_[name].empty())
@@ -152,7 +172,11 @@ std::string CommandLine::help() const
     else
       left += "\n" + std::string(28, ' ');
     out << left << option.help;
-    if (option.default_value)
+    if (option.range && option.default_value)
+      out << " (" << option.range->text() << "; default: " << *option.default_value << ")";
+    else if (option.range)
+      out << " (" << option.range->text() << ")";
+    else if (option.default_value)
       out << " (default: " << *option.default_value << ")";
     out << '\n';
   }
@@ -193,34 +217,53 @@ std::vector<std::string> CommandLine::all(const std::string &name) const
   return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
+void CommandLine::check_range(const std::string &name, double value) const
+{
+  const Option &option = declared(name);
+  if (option.range && !option.range->contains(value))
+    throw UsageError(command_ + ": --" + name + " must be in " + option.range->text() + " (" + option.help +
+                     "), got " + quoted_excerpt(text(name)));
+}
+
 double CommandLine::number(const std::string &name) const
 {
-  const std::string raw = text(name);
-  const auto value = parse_finite_double(raw);
-  if (!value)
-    throw UsageError(command_ + ": --" + name + " expects a finite number (" + declared(name).help + "), got '" +
-                     raw + "'");
-  return *value;
+  const DecimalNumber value = parse_decimal(text(name));
+  if (!value.value)
+    throw UsageError(command_ + ": --" + name + " " + declared(name).value_name + " (" + declared(name).help + "): " +
+                     value.problem);
+  check_range(name, *value.value);
+  return *value.value;
 }
 
 double CommandLine::positive_number(const std::string &name) const
 {
   const double value = number(name);
   if (!(value > 0))
-    throw UsageError(command_ + ": --" + name + " must be > 0 (" + declared(name).help + "), got '" + text(name) +
-                     "'");
+    throw UsageError(command_ + ": --" + name + " must be > 0 (" + declared(name).help + "), got " +
+                     quoted_excerpt(text(name)));
   return value;
+}
+
+std::optional<double> CommandLine::number_unless(const std::string &name, const std::string &word) const
+{
+  if (text(name) == word)
+    return std::nullopt;
+  const DecimalNumber value = parse_decimal(text(name));
+  if (!value.value)
+    throw UsageError(command_ + ": --" + name + " " + declared(name).value_name + " (" + declared(name).help +
+                     "): expected '" + word + "' or a decimal number, got " + quoted_excerpt(text(name)));
+  check_range(name, *value.value);
+  return value.value;
 }
 
 long CommandLine::integer(const std::string &name) const
 {
-  const std::string raw = text(name);
-  char *end = nullptr;
-  errno = 0;
-  const long value = std::strtol(raw.c_str(), &end, 10);
-  if (raw.empty() || end != raw.c_str() + raw.size() || errno == ERANGE)
-    throw UsageError(command_ + ": --" + name + " expects a whole number, got '" + raw + "'");
-  return value;
+  const WholeNumber value = parse_whole_number(text(name));
+  if (!value.value)
+    throw UsageError(command_ + ": --" + name + " " + declared(name).value_name + " (" + declared(name).help + "): " +
+                     value.problem);
+  check_range(name, static_cast<double>(*value.value));
+  return *value.value;
 }
 
 std::string CommandLine::choice(const std::string &name, const std::vector<std::string> &choices) const
@@ -232,7 +275,7 @@ std::string CommandLine::choice(const std::string &name, const std::vector<std::
       return raw;
     listed += (listed.empty() ? "" : ", ") + c;
   }
-  throw UsageError(command_ + ": --" + name + " must be one of " + listed + ", got '" + raw + "'");
+  throw UsageError(command_ + ": --" + name + " must be one of " + listed + ", got " + quoted_excerpt(raw));
 }
 
 }  // namespace vservo::cli

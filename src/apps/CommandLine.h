@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/ValidRange.h"
+
 namespace vservo::cli {
 
 /// Thrown for a bad command line; the message is printed as-is on one line.
@@ -34,6 +36,9 @@ public:
   CommandLine &flag(const std::string &name, const std::string &help);
   /// Positional arguments (a name for the help text; at least `min_count` of them).
   CommandLine &positionals(const std::string &value_name, const std::string &help, std::size_t min_count);
+  /// The valid range of the option declared last: number() and integer() refuse values
+  /// outside it, and the help text states it.
+  CommandLine &within(const ValidRange &range);
 
   /// Parses argv (without the program and command names). Returns false when --help was
   /// given (the help text has been printed); throws UsageError on a bad command line.
@@ -47,9 +52,13 @@ public:
   std::vector<std::string> all(const std::string &name) const;
   const std::vector<std::string> &positional_values() const { return positional_values_; }
 
-  /// A finite number; `what` tells the user what the number is for.
+  /// A decimal number (features/DecimalNumber.h), within the option's range when it has one;
+  /// else a UsageError naming the option, what it is for and what was given.
   double number(const std::string &name) const;
   double positive_number(const std::string &name) const;
+  /// nullopt when the option's value is `word` (e.g. "auto"), else number(name).
+  std::optional<double> number_unless(const std::string &name, const std::string &word) const;
+  /// A whole number, within the option's range when it has one.
   long integer(const std::string &name) const;
   /// One of the listed words; the error lists them.
   std::string choice(const std::string &name, const std::vector<std::string> &choices) const;
@@ -62,9 +71,11 @@ private:
     std::string help;
     std::optional<std::string> default_value;
     bool optional;
+    std::optional<ValidRange> range;
   };
 
   const Option &declared(const std::string &name) const;
+  void check_range(const std::string &name, double value) const;
 
   std::string command_;
   std::string invocation_;  ///< how a user runs it: "vservo detect", "vservo_bench"
@@ -79,8 +90,12 @@ private:
   std::vector<std::string> positional_values_;
 };
 
-/// Parses a whole string as a finite double; nullopt for anything else ("1.5x", "nan", "").
+/// Parses a whole string as a decimal number; nullopt for anything else ("1.5x", "0x10", "nan", "").
 std::optional<double> parse_finite_double(const std::string &text);
+
+/// `text` as a decimal number within `range`, or a UsageError "WHAT: ..." (`what` names the
+/// argument: "fk: Q3", "sensitivity: --values").
+double checked_number(const std::string &text, const ValidRange &range, const std::string &what);
 
 /// Splits "1,3" into {"1", "3"}.
 std::vector<std::string> split_list(const std::string &text, char separator = ',');

@@ -1,14 +1,16 @@
 // vservo detect: runs a marker detector on images, directories of images or videos and
 // writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y).
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "apps/CommandLine.h"
@@ -19,6 +21,7 @@
 #include "sim/DetectionEvaluation.h"
 #include "sim/FrameSource.h"
 #include "sim/OutputFiles.h"
+#include "sim/TaggedImage.h"
 
 namespace vservo::cli {
 namespace {
@@ -52,15 +55,37 @@ cv::Mat annotated(const cv::Mat &image, const DetectionRecord &r)
   return out;
 }
 
-void write_annotation(const std::filesystem::path &dir, const std::string &frame, const cv::Mat &image)
+/// The annotated image's file name for a frame, unique within the run: "a.png" stays a.png, a
+/// video frame "clip.avi#7" becomes clip.avi#7.png, a frame named by its path
+/// ("../x/dirA/a.png", when two inputs share a name) becomes x_dirA_a.png.
+std::string annotation_name(const std::string &frame, std::set<std::string> &used)
 {
-  // "a.png" stays a.png; a video frame "clip.avi#7" becomes clip.avi#7.png.
-  const std::filesystem::path name(frame);
-  const std::filesystem::path target = dir / ((is_image_file_name(name) ? name.stem().string() : frame) + ".png");
-  const std::filesystem::path partial = dir / (target.stem().string() + ".partial.png");
-  if (!cv::imwrite(partial.string(), image))
-    throw std::runtime_error("cannot write annotated frame " + partial.string());
-  std::filesystem::rename(partial, target);
+  const std::filesystem::path path(frame);
+  std::string name;
+  for (const std::filesystem::path &part : path.parent_path())
+    if (part != "." && part != ".." && part != "/")
+      name += part.string() + "_";
+  name += is_image_file_name(path) ? path.stem().string() : path.filename().string();
+  // A leading dot would hide the file (and make it no "*.png" of a later run).
+  name.erase(0, name.find_first_not_of('.'));
+  std::string unique = name + ".png";
+  for (int k = 2; !used.insert(unique).second; ++k)
+    unique = name + "-" + std::to_string(k) + ".png";
+  return unique;
+}
+
+/// Refuses an annotation directory that is, or holds, one of the inputs: the new annotations
+/// would replace it.
+void check_annotation_directory(const std::filesystem::path &dir, const std::vector<std::string> &inputs)
+{
+  std::error_code error;
+  const std::filesystem::path annotate = std::filesystem::weakly_canonical(std::filesystem::absolute(dir), error);
+  for (const std::string &input : inputs) {
+    const std::filesystem::path path = std::filesystem::weakly_canonical(std::filesystem::absolute(input), error);
+    if (std::mismatch(annotate.begin(), annotate.end(), path.begin(), path.end()).first == annotate.end())
+      throw UsageError("detect: --annotate " + dir.string() + " holds the input " + input +
+                       "; give the annotations a directory of their own");
+  }
 }
 
 }  // namespace
@@ -89,11 +114,12 @@ int run_detect(const Arguments &args)
       make_detector(marker, cl.has("config") ? cl.text("config") : "", detector_parameter_overrides(cl));
   FrameSource frames(cl.positional_values());
   const std::filesystem::path out_path = cl.text("out");
-  prepare_output_directory(out_path.parent_path().empty() ? "." : out_path.parent_path());
-  std::filesystem::path annotate_dir;
+  check_replaceable(out_path, detections_output_kind(), "vservo detect", "--out");
+  std::optional<OutputDirectory> annotations;
+  std::set<std::string> annotation_names;
   if (cl.has("annotate")) {
-    annotate_dir = cl.text("annotate");
-    prepare_output_directory(annotate_dir);
+    check_annotation_directory(cl.text("annotate"), cl.positional_values());
+    annotations.emplace(cl.text("annotate"), "vservo detect", std::vector<OutputKind>{image_kind("*.png")}, "--annotate");
   }
   const bool track = cl.flag_set("track");
 
@@ -120,8 +146,9 @@ int run_detect(const Arguments &args)
       times.push_back(ms);
       found += detection.found ? 1 : 0;
       record = to_detection_record(frame->name, detection, ms);
-      if (!annotate_dir.empty())
-        write_annotation(annotate_dir, frame->name, annotated(frame->image, record));
+      if (annotations)
+        write_tagged_image(annotations->file(annotation_name(frame->name, annotation_names)),
+                           annotated(frame->image, record));
     }
     write_detection_row(csv.stream(), record);
     const auto now = std::chrono::steady_clock::now();
@@ -131,6 +158,8 @@ int run_detect(const Arguments &args)
     }
   }
   csv.commit();
+  if (annotations)
+    annotations->commit();
   const RuntimeStats runtime = runtime_stats(times);
   std::cerr << "detect: " << count << " frames, " << found << " found, " << (count - found - unreadable)
             << " not found, " << unreadable << " unreadable; median " << runtime.median << " ms per frame; wrote "

@@ -1,5 +1,6 @@
 // vservo eval: compares a detections CSV with a ground-truth CSV.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +20,8 @@ namespace {
 
 std::string formatted(const char *format, double value)
 {
+  if (!std::isfinite(value))
+    throw std::runtime_error("a computed figure of the evaluation is not finite; nothing was written");
   char text[64];
   std::snprintf(text, sizeof text, format, value);
   return text;
@@ -62,12 +65,13 @@ int run_eval(const Arguments &args)
   cl.value("detections", "FILE.csv", "detections CSV written by vservo detect")
       .value("gt", "GT.csv", "ground-truth CSV (format: ../shared/data/real/ground_truth/README.md)")
       .value("tolerance", "PX", "largest point error of a success, pixels", "5")
+      .within(valid::tolerance_px)
       .value("out", "DIR", "output directory", "out/eval");
   if (!cl.parse(args))
     return 0;
   const double tolerance = cl.positive_number("tolerance");
   const std::filesystem::path dir = cl.text("out");
-  prepare_output_directory(dir);
+  OutputDirectory out(dir, "vservo eval", eval_output_kinds());
 
   const Evaluation evaluation =
       evaluate(load_detections(cl.text("detections")), load_ground_truth(cl.text("gt")), tolerance);
@@ -75,18 +79,19 @@ int run_eval(const Arguments &args)
     throw std::runtime_error("no frame of " + cl.text("detections") + " appears in " + cl.text("gt") +
                              " (frames are matched by file name)");
   const std::string text = summary_text(evaluation.summary);
-  std::cout << text;
 
-  AtomicTextFile summary(dir / "summary.txt");
+  AtomicTextFile summary(out.file("summary.txt"));
   summary.stream() << "detections: " << cl.text("detections") << "\nground truth: " << cl.text("gt") << '\n' << text;
   summary.commit();
-  AtomicTextFile summary_csv(dir / "summary.csv");
+  AtomicTextFile summary_csv(out.file("summary.csv"));
   write_summary_csv(summary_csv.stream(), evaluation.summary);
   summary_csv.commit();
-  AtomicTextFile per_frame(dir / "per_frame.csv");
+  AtomicTextFile per_frame(out.file("per_frame.csv"));
   write_per_frame_csv(per_frame.stream(), evaluation.frames);
   per_frame.commit();
-  run_plot_script("plot_eval.py", {(dir / "per_frame.csv").string(), dir.string(), formatted("%g", tolerance)});
+  std::cout << text;
+  run_plot_script("plot_eval.py", {out.file("per_frame.csv").string(), out.staging().string(), formatted("%g", tolerance)});
+  out.commit();
   std::cerr << "eval: wrote " << (dir / "summary.txt").string() << ", " << (dir / "summary.csv").string() << ", "
             << (dir / "per_frame.csv").string()
             << " and plots in " << dir.string() << '\n';

@@ -1,6 +1,8 @@
 // vservo fk Q1..Q7: the camera frame in world for one joint configuration.
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
@@ -13,21 +15,19 @@ int run_fk(const Arguments &args)
 {
   CommandLine cl("fk", "Prints one line 'x y z roll pitch yaw' (metres, radians; R = Rz(roll) Ry(pitch) Rx(yaw))\n"
                        "of the camera frame in world for the joint angles Q1..Q7 in radians.");
-  cl.positionals("Q", "seven joint angles in radians", kPa10Joints);
+  cl.positionals("Q", "seven joint angles in radians, each in " + valid::joint_angle_rad.text(), kPa10Joints);
   if (!cl.parse(args))
     return 0;
   const auto &values = cl.positional_values();
   if (values.size() != kPa10Joints)
     throw UsageError("fk: expected exactly 7 joint angles in radians, got " + std::to_string(values.size()));
   JointVector q{};
-  for (int i = 0; i < kPa10Joints; ++i) {
-    const auto value = parse_finite_double(values[i]);
-    if (!value)
-      throw UsageError("fk: joint angle Q" + std::to_string(i + 1) + " must be a finite number in radians, got '" +
-                       values[i] + "'");
-    q[i] = *value;
-  }
+  for (int i = 0; i < kPa10Joints; ++i)
+    q[i] = checked_number(values[i], valid::joint_angle_rad, "fk: joint angle Q" + std::to_string(i + 1));
   const XyzRpy pose = xyz_rpy_from_pose(world_T_camera(make_pa10_model(), q));
+  for (const double value : pose)
+    if (!std::isfinite(value))
+      throw std::runtime_error("the computed camera pose is not finite; nothing was printed");
   std::printf("%.6f %.6f %.6f %.6f %.6f %.6f\n", pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]);
   return 0;
 }

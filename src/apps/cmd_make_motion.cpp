@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
@@ -22,15 +23,20 @@ int run_make_motion(const Arguments &args)
   if (!cl.parse(args))
     return 0;
   const std::filesystem::path out_dir = cl.text("out");
-  prepare_output_directory(out_dir);
-  const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
   const std::pair<const char *, int> speeds[] = {{"slow", 500}, {"medium", 166}, {"fast", 49}};
+  std::vector<OutputKind> kinds;
+  for (const auto &[name, count] : speeds)
+    kinds.push_back({std::string(name) + ".txt", motion_file(), "a motion file"});
+  OutputDirectory out(out_dir, "vservo make-motion", kinds);
+  const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
   for (const auto &[name, count] : speeds) {
-    AtomicTextFile file(out_dir / (std::string(name) + ".txt"));
+    AtomicTextFile file(out.file(std::string(name) + ".txt"));
     write_motion(file.stream(), sample_motion(start, project_motion_path(), count));
     file.commit();
-    std::cout << "wrote " << file.path().string() << " (" << count << " poses)\n";
   }
+  out.commit();
+  for (const auto &[name, count] : speeds)
+    std::cout << "wrote " << (out_dir / (std::string(name) + ".txt")).string() << " (" << count << " poses)\n";
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
+#include "apps/ProgressLine.h"
 #include "features/DetectorFactory.h"
 #include "sim/BackgroundTexture.h"
 #include "sim/MarkerTextures.h"
@@ -49,12 +50,10 @@ std::vector<SensitivityFactor> selected_factors(const CommandLine &cl)
     if (factors.size() != 1)
       throw UsageError("sensitivity: --values needs exactly one factor in --factors");
     std::vector<double> values;
-    for (const std::string &text : split_list(cl.text("values"))) {
-      const std::optional<double> v = parse_finite_double(text);
-      if (!v)
-        throw UsageError("sensitivity: --values: expected numbers separated by commas, got '" + text + "'");
-      values.push_back(*v);
-    }
+    for (const std::string &text : split_list(cl.text("values")))
+      values.push_back(checked_number(text, factors[0].range, "sensitivity: --values (" + factors[0].name + ")"));
+    if (values.empty())
+      throw UsageError("sensitivity: --values: expected numbers separated by commas, got ''");
     // The nominal always runs too: the table's walk starts there.
     bool has_nominal = false;
     for (const double v : values)
@@ -77,6 +76,19 @@ std::vector<std::string> selected_markers(const std::string &choice)
     markers.push_back(name);
   }
   return markers;
+}
+
+/// The views the study renders: refused beyond kMaxWorkItems before any work.
+void check_view_count(const std::vector<SensitivityFactor> &factors, std::size_t markers, int samples)
+{
+  std::size_t views = 0;
+  for (const SensitivityFactor &f : factors)
+    views += f.values.size() * (f.cross_grid.empty() ? static_cast<std::size_t>(samples) : f.cross_grid.size());
+  views *= markers;
+  if (views > static_cast<std::size_t>(kMaxWorkItems))
+    throw UsageError("sensitivity: " + std::to_string(views) + " views to render (" + std::to_string(markers) +
+                     " marker(s), --samples " + std::to_string(samples) + "), more than " +
+                     std::to_string(kMaxWorkItems) + ": lower --samples or choose --factors or one --marker");
 }
 
 std::unique_ptr<MarkerDetector> detector_for(const std::string &marker, const std::string &texture)
@@ -107,10 +119,15 @@ int run_sensitivity(const Arguments &args)
       .value("texture", "IMG", "picture of the texture marker (with all: of the texture marker only)", "", true)
       .value("background", "IMG", "background texture (default: the project's own)", "", true)
       .value("samples", "N", "jittered samples per setting", "5")
+      .within({1, 1000, ""})
       .value("factors", "LIST", "comma-separated factors to run (default: all)", std::nullopt, true)
-      .value("values", "LIST", "values to sweep instead of the built-in ones (one factor only)", std::nullopt, true)
+      .value("values", "LIST",
+             "values to sweep instead of the built-in ones (one factor only; the same ranges as a synth spec)",
+             std::nullopt, true)
       .value("seed", "N", "seed of the jitter and noise", "1")
+      .within(valid::seed)
       .value("tolerance", "PX", "largest point error of a success, pixels", "5")
+      .within(valid::tolerance_px)
       .value("out", "DIR", "output directory", std::nullopt, true);
   if (!cl.parse(args))
     return 0;
@@ -126,19 +143,14 @@ int run_sensitivity(const Arguments &args)
   const std::string choice = cl.choice("marker", choices);
   SensitivityOptions options;
   options.factors = selected_factors(cl);
-  const long samples = cl.integer("samples");
-  if (samples < 1 || samples > 1000)
-    throw UsageError("sensitivity: --samples must be 1..1000, got " + std::to_string(samples));
-  options.samples = static_cast<int>(samples);
-  const long seed = cl.integer("seed");
-  if (seed < 0)
-    throw UsageError("sensitivity: --seed must be >= 0");
-  options.seed = static_cast<std::uint64_t>(seed);
+  options.samples = static_cast<int>(cl.integer("samples"));
+  options.seed = static_cast<std::uint64_t>(cl.integer("seed"));
   options.tolerance_px = cl.positive_number("tolerance");
-  const std::filesystem::path dir = cl.text("out");
-  prepare_output_directory(dir);
-
   const std::vector<std::string> markers = selected_markers(choice);
+  check_view_count(options.factors, markers.size(), options.samples);
+  const std::filesystem::path dir = cl.text("out");
+  OutputDirectory out(dir, "vservo sensitivity", sensitivity_output_kinds());
+
   const vpImage<vpRGBa> background = load_background(cl.text("background"));
   std::size_t settings = 0;
   for (const SensitivityFactor &f : options.factors)
@@ -151,29 +163,22 @@ int run_sensitivity(const Arguments &args)
     const std::unique_ptr<MarkerDetector> detector = detector_for(marker, texture);
     const auto start = std::chrono::steady_clock::now();
     std::size_t done = 0;
-    std::string last_factor;
+    ProgressLine progress("sensitivity: " + marker, settings, "settings");
     const std::vector<SensitivityRow> marker_rows =
-        run_sensitivity(scene, *detector, marker, options, [&](const SensitivityRow &row) {
-          ++done;
-          if (row.factor != last_factor || done == settings) {
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::fprintf(stderr, "sensitivity: %s: %s (setting %zu / %zu, %.1f s)\n", marker.c_str(),
-                         row.factor.c_str(), done, settings, s);
-            last_factor = row.factor;
-          }
-        });
+        run_sensitivity(scene, *detector, marker, options, [&](const SensitivityRow &) { progress.update(++done); });
     rows.insert(rows.end(), marker_rows.begin(), marker_rows.end());
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "sensitivity: %s: %zu settings in %.1f s\n", marker.c_str(), settings, s);
   }
 
-  AtomicTextFile csv(dir / "sensitivity.csv");
+  AtomicTextFile csv(out.file("sensitivity.csv"));
   write_sensitivity_csv(csv.stream(), rows);
   csv.commit();
-  AtomicTextFile table(dir / "stops_working_at.md");
+  AtomicTextFile table(out.file("stops_working_at.md"));
   write_stops_working_markdown(table.stream(), options.factors, markers, rows);
   table.commit();
-  run_plot_script("plot_sensitivity.py", {(dir / "sensitivity.csv").string(), dir.string()});
+  run_plot_script("plot_sensitivity.py", {out.file("sensitivity.csv").string(), out.staging().string()});
+  out.commit();
   std::cout << "wrote " << (dir / "sensitivity.csv").string() << ", " << (dir / "stops_working_at.md").string()
             << " and plots in " << dir.string() << '\n';
   return 0;

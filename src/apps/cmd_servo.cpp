@@ -11,6 +11,7 @@
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
+#include "apps/ProgressLine.h"
 #include "features/DetectorFactory.h"
 #include "robot/Pa10Model.h"
 #include "sim/BackgroundTexture.h"
@@ -40,8 +41,6 @@ ImageDegradation degradation_from(const CommandLine &cl)
   d.illumination_gain = cl.number("gain");
   d.blur_sigma_px = cl.number("blur");
   d.noise_sigma = cl.number("noise");
-  if (d.illumination_gain < 0 || d.blur_sigma_px < 0 || d.noise_sigma < 0)
-    throw UsageError("servo: --gain, --blur and --noise must be >= 0");
   return d;
 }
 
@@ -74,27 +73,35 @@ int run_servo(const Arguments &args)
   cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
+      .within(valid::time_step_s)
       .value("points", "1|2|3", "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4", "3")
       .value("tau", "auto|S", "detection delay: auto = the detector's measured mean time, or seconds", "auto")
+      .within(valid::detection_delay_s)
       .value("predict", "none|ff|pose",
              "delay compensation beyond dt - tau: ff = feed-forward of the marker's image motion, pose = "
              "constant-velocity extrapolation of the marker's estimated 6-D pose, reached by inverse kinematics",
              "none")
       .value("joint-limit-avoidance", "on|off", "null-space gradient keeping the joints away from their limits", "on")
       .value("joint-limit-gain", "RAD2_PER_S", "gain of the joint-limit avoidance gradient", "0.5")
+      .within(valid::joint_limit_gain)
       .value("joint-weights", "velocity|sqrt-velocity|equal",
              "servo step of least norm in joint steps scaled by the velocity limit, by its square root, or unscaled",
              "velocity")
       .value("limit", "scale|clamp", "velocity limiting: scale the whole step or clamp joints one by one", "scale")
       .value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
+      .within(valid::jacobian_depth_m)
       .value("damping", "PX_PER_RAD",
              "damp singular values of the image-to-joint Jacobian below this (0 = pure pseudo-inverse)", "30")
+      .within(valid::damping_px_per_rad)
       .value("texture", "IMG", "marker artwork instead of the project's own (e.g. ../shared/data/markers/Marker1.ppm)", std::nullopt, true)
       .value("background", "IMG", "background texture (default: the project's own)", std::nullopt, true)
       .value("config", "YAML", "detector parameter file (default: compiled-in defaults)", std::nullopt, true)
       .value("gain", "G", "illumination gain applied to every frame", "1")
+      .within(valid::illumination_gain)
       .value("blur", "SIGMA_PX", "Gaussian blur of every frame", "0")
+      .within(valid::blur_sigma_px)
       .value("noise", "SIGMA", "additive Gaussian sensor noise, grey levels", "0")
+      .within(valid::noise_sigma)
       .value("video", "FILE.avi", "write the camera view with detected points and targets drawn", std::nullopt, true)
       .flag("display", "show the camera view in a ViSP window (when DISPLAY is set)")
       .value("out", "DIR", "output directory (created when missing)");
@@ -108,34 +115,25 @@ int run_servo(const Arguments &args)
   options.predict = parse_prediction(cl.choice("predict", prediction_names()));
   options.joint_limit_avoidance = cl.choice("joint-limit-avoidance", {"on", "off"}) == "on";
   options.joint_limit_gain = cl.number("joint-limit-gain");
-  if (options.joint_limit_gain < 0)
-    throw UsageError("servo: --joint-limit-gain must be >= 0, got '" + cl.text("joint-limit-gain") + "'");
   options.joint_weights = parse_joint_weights(cl.choice("joint-weights", joint_weights_names()));
   options.limit = cl.choice("limit", {"scale", "clamp"}) == "scale" ? LimitMode::scale : LimitMode::clamp;
   options.z = cl.positive_number("z");
   options.damping = cl.number("damping");
-  if (options.damping < 0)
-    throw UsageError("servo: --damping must be >= 0, got '" + cl.text("damping") + "'");
   const std::string dt_text = cl.text("dt");
   const std::string tau_text = cl.text("tau");
-  std::optional<double> dt;
-  if (dt_text != "auto") {
-    dt = parse_finite_double(dt_text);
-    if (!dt || *dt <= 0)
-      throw UsageError("servo: --dt must be a number of seconds > 0 or 'auto', got '" + dt_text + "'");
-  }
-  std::optional<double> tau;
-  if (tau_text != "auto") {
-    tau = parse_finite_double(tau_text);
-    if (!tau || *tau < 0)
-      throw UsageError("servo: --tau must be a number of seconds >= 0 or 'auto', got '" + tau_text + "'");
+  const std::optional<double> dt = cl.number_unless("dt", "auto");
+  std::optional<double> tau = cl.number_unless("tau", "auto");
+  if (tau) {
     if (dt && *tau >= *dt)
       throw UsageError("servo: --tau " + tau_text + " must be smaller than --dt " + dt_text +
                        " (the arm moves during dt - tau)");
   }
   const ImageDegradation degradation = degradation_from(cl);
   const std::filesystem::path out_dir = cl.text("out");
-  prepare_output_directory(out_dir);
+  OutputDirectory out(out_dir, "vservo servo", servo_output_kinds());
+  const std::filesystem::path video_path = optional_text(cl, "video");
+  if (!video_path.empty() && !out.holds(video_path))
+    check_replaceable(video_path, {"*.avi", avi_video(), "an AVI video"}, "vservo servo", "--video");
   std::optional<LoopVideoWriter> video;
   const MarkerMotion motion = load_motion_file(cl.text("motion"));
 
@@ -155,34 +153,33 @@ int run_servo(const Arguments &args)
   options.dt = dt ? *dt : dt_for_tau(*tau);
   if (!dt)
     std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
-  if (!optional_text(cl, "video").empty())
-    video.emplace(optional_text(cl, "video"), std::max(1.0, 1.0 / options.dt));
+  if (!video_path.empty())
+    video.emplace(out.holds(video_path) ? out.file(video_path.filename().string()) : video_path,
+                  std::max(1.0, 1.0 / options.dt));
 
   const bool show = cl.flag_set("display") && std::getenv("DISPLAY") != nullptr;
   LoopDisplay display;
   const std::size_t total = motion.world_T_marker.size();
-  const std::size_t progress_every = std::max<std::size_t>(1, total / 10);
+  ProgressLine progress("servo", total, "steps");
   const LoopObserver observer = [&](const LoopFrame &frame) {
     if (video)
       video->write(frame);
     if (show)
       display.show(frame);
-    if ((frame.step + 1) % progress_every == 0 || frame.step + 1 == static_cast<int>(total))
-      std::cerr << "\r  step " << frame.step + 1 << "/" << total << std::flush;
+    progress.update(static_cast<std::size_t>(frame.step + 1));
   };
   const ClosedLoopRun run = run_closed_loop(motion, artwork, renderer, *detector, options, observer);
-  std::cerr << '\n';
 
-  AtomicTextFile steps(out_dir / "steps.csv");
+  AtomicTextFile steps(out.file("steps.csv"));
   write_servo_steps(steps.stream(), run.steps);
   steps.commit();
-  AtomicTextFile summary(out_dir / "summary.csv");
+  AtomicTextFile summary(out.file("summary.csv"));
   write_servo_summary(summary.stream(), {run.summary});
   summary.commit();
-  AtomicTextFile limits(out_dir / "limits.csv");
+  AtomicTextFile limits(out.file("limits.csv"));
   write_servo_limits(limits.stream(), {run.summary});
   limits.commit();
-  AtomicTextFile joint_limits(out_dir / "joint_limits.csv");
+  AtomicTextFile joint_limits(out.file("joint_limits.csv"));
   write_joint_limits(joint_limits.stream(), make_pa10_model().limits);
   joint_limits.commit();
 
@@ -194,8 +191,11 @@ int run_servo(const Arguments &args)
             << ", smallest joint-limit margin " << s.min_joint_margin * 100 << " % of the range (joint "
             << s.min_margin_joint << "), joint-limit avoidance " << (s.joint_limit_avoidance ? "on" : "off")
             << ", detector " << s.mean_detect_ms << " ms/frame\n";
-  run_plot_script("plot_servo.py", {(out_dir / "steps.csv").string(), (out_dir / "joint_limits.csv").string(),
-                                    out_dir.string()});
+  run_plot_script("plot_servo.py", {out.file("steps.csv").string(), out.file("joint_limits.csv").string(),
+                                    out.staging().string()});
+  if (video)
+    video->finish();
+  out.commit();
   std::cout << "wrote " << (out_dir / "steps.csv").string() << ", summary.csv, limits.csv and plots in "
             << out_dir.string() << (video ? " and the video " + optional_text(cl, "video") : std::string()) << '\n';
   return 0;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
@@ -21,10 +22,24 @@ struct DtSchedule {
   double min = 0.005;
 };
 
-/// dt values from `from` down in `step` to `step`; below it (in steps of step/10, down to
-/// `min`) the sweep goes on only while tracking holds.
-std::vector<double> coarse_dts(const DtSchedule &s)
+std::string shortest(double value)
 {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+/// dt values from `from` down in `step` to `step`; below it (in steps of step/10, down to
+/// `min`) the sweep goes on only while tracking holds. Refuses a schedule whose runs (each dt
+/// `runs_per_dt` times, for every motion and point count) would exceed kMaxWorkItems.
+std::vector<double> coarse_dts(const DtSchedule &s, std::size_t runs_per_dt)
+{
+  const double count = std::floor((s.from - s.step) / s.step + 1e-9) + 1;
+  if (count * static_cast<double>(runs_per_dt) > kMaxWorkItems)
+    throw UsageError("sweep: --dt-step " + shortest(s.step) + " from --dt-from " +
+                     shortest(s.from) + " gives " + std::to_string(static_cast<long long>(count)) + " values of dt, " +
+                     std::to_string(static_cast<long long>(count * runs_per_dt)) + " runs with the motions and point "
+                     "counts, more than " + std::to_string(kMaxWorkItems) + ": choose a larger --dt-step");
   std::vector<double> dts;
   for (int k = 0;; ++k) {
     const double dt = std::round((s.from - k * s.step) * 1e9) / 1e9;
@@ -52,9 +67,9 @@ int run_sweep(const Arguments &args)
                  "(maximum tracking error against dt per motion and point count).");
   cl.repeated("motion", "FILE", "marker motion file (repeat for several)")
       .value("points", "LIST", "point counts to run, comma-separated", "1,3")
-      .value("dt-from", "S", "largest time step", "1.0")
-      .value("dt-step", "S", "decrement of the time step", "0.05")
-      .value("dt-min", "S", "smallest time step tried below dt-step", "0.005")
+      .value("dt-from", "S", "largest time step", "1.0").within(valid::time_step_s)
+      .value("dt-step", "S", "decrement of the time step", "0.05").within(valid::time_step_s)
+      .value("dt-min", "S", "smallest time step tried below dt-step", "0.005").within(valid::time_step_s)
       .value("out", "DIR", "output directory (created when missing)");
   declare_tracking_options(cl);
   if (!cl.parse(args))
@@ -62,22 +77,23 @@ int run_sweep(const Arguments &args)
   const TrackingOptions base = tracking_options_from(cl);
   DtSchedule schedule{cl.positive_number("dt-from"), cl.positive_number("dt-step"), cl.positive_number("dt-min")};
   if (schedule.step > schedule.from)
-    throw UsageError("sweep: --dt-step must not exceed --dt-from");
+    throw UsageError("sweep: --dt-step " + cl.text("dt-step") + " must not exceed --dt-from " + cl.text("dt-from"));
   std::vector<int> point_counts;
   for (const std::string &p : split_list(cl.text("points")))
     point_counts.push_back(parse_point_count("sweep", p));
   const std::filesystem::path out_dir = cl.text("out");
-  prepare_output_directory(out_dir);
+  OutputDirectory out(out_dir, "vservo sweep", sweep_output_kinds());
   std::vector<MarkerMotion> motions;
   for (const std::string &path : cl.all("motion"))
     motions.push_back(load_motion_file(path));
 
   std::vector<TrackingSummary> rows;
+  const std::vector<double> dts = coarse_dts(schedule, motions.size() * point_counts.size());
   for (const MarkerMotion &motion : motions) {
     for (const int points : point_counts) {
       TrackingOptions options = base;
       options.points = points;
-      for (const double dt : coarse_dts(schedule)) {
+      for (const double dt : dts) {
         options.dt = dt;
         rows.push_back(run_tracking(motion, options).summary);
         report(rows.back());
@@ -92,10 +108,11 @@ int run_sweep(const Arguments &args)
       }
     }
   }
-  AtomicTextFile sweep(out_dir / "sweep.csv");
+  AtomicTextFile sweep(out.file("sweep.csv"));
   write_sweep(sweep.stream(), rows);
   sweep.commit();
-  run_plot_script("plot_sweep.py", {(out_dir / "sweep.csv").string(), (out_dir / "sweep.png").string()});
+  run_plot_script("plot_sweep.py", {out.file("sweep.csv").string(), out.file("sweep.png").string()});
+  out.commit();
   std::cout << "wrote " << (out_dir / "sweep.csv").string() << " (" << rows.size() << " runs) and "
             << (out_dir / "sweep.png").string() << '\n';
   return 0;

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "sim/BackgroundTexture.h"
@@ -20,20 +18,9 @@
 #include "sim/SequencePlan.h"
 #include "sim/SequenceSpec.h"
 #include "sim/SyntheticScene.h"
+#include "sim/TaggedImage.h"
 
 namespace vservo::cli {
-namespace {
-
-void write_png(const std::filesystem::path &path, const cv::Mat &image)
-{
-  // Under a temporary name, then renamed: an interrupted run leaves no truncated frame.
-  const std::filesystem::path partial = path.parent_path() / ("." + path.stem().string() + ".partial.png");
-  if (!cv::imwrite(partial.string(), image))
-    throw std::runtime_error("cannot write frame " + partial.string());
-  std::filesystem::rename(partial, path);
-}
-
-}  // namespace
 
 int run_synth(const Arguments &args)
 {
@@ -51,34 +38,32 @@ int run_synth(const Arguments &args)
       .value("background", "IMG", "background texture instead of the spec's", "", true)
       .value("frames", "N", "render only the first N frames of the sequence (the same frames as a full run)",
              std::nullopt, true)
+      .within({1, 10000, ""})
       .value("out", "DIR", "output directory");
   if (!cl.parse(args))
     return 0;
   const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
   const std::filesystem::path spec_path = cl.text("spec");
   const SequenceSpec spec = load_sequence_spec(spec_path);
+  const long first_frames = cl.has("frames") ? cl.integer("frames") : 0;  // 0: all
   const std::filesystem::path dir = cl.text("out");
-  prepare_output_directory(dir);
+  OutputDirectory out(dir, "vservo synth", synth_output_kinds());
 
   SyntheticScene scene(make_marker_artwork(kind, cl.text("texture")),
                        cl.text("background").empty() ? sequence_background(spec, spec_path.parent_path())
                                                       : load_background(cl.text("background")));
   std::vector<PlannedFrame> plan = plan_sequence(spec, scene, spec_path.stem().string());
-  if (cl.has("frames")) {
-    const long first = cl.integer("frames");
-    if (first < 1)
-      throw UsageError("synth: --frames must be >= 1, got " + std::to_string(first));
-    plan.resize(std::min(plan.size(), static_cast<std::size_t>(first)));
-  }
+  if (first_frames > 0)
+    plan.resize(std::min(plan.size(), static_cast<std::size_t>(first_frames)));
 
   std::vector<GroundTruthFrame> truth;
-  AtomicTextFile conditions(dir / "conditions.csv");
+  AtomicTextFile conditions(out.file("conditions.csv"));
   conditions.stream() << kSequenceConditionsHeader << '\n';
   std::size_t visible = 0, occluded = 0, out_of_view = 0;
   auto last_progress = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < plan.size(); ++k) {
     const SyntheticFrame frame = scene.render(plan[k].view, plan[k].conditions, k, plan[k].name);
-    write_png(dir / plan[k].name, frame.image);
+    write_tagged_image(out.file(plan[k].name), frame.image);
     write_conditions_row(conditions.stream(), plan[k], frame.truth);
     truth.push_back(frame.truth);
     visible += frame.truth.visible ? 1 : 0;
@@ -90,10 +75,11 @@ int run_synth(const Arguments &args)
       last_progress = now;
     }
   }
-  AtomicTextFile gt(dir / "ground_truth.csv");
+  AtomicTextFile gt(out.file("ground_truth.csv"));
   write_ground_truth(gt.stream(), truth);
   gt.commit();
   conditions.commit();
+  out.commit();
   std::cerr << "synth: " << plan.size() << " frames of " << marker_kind_name(kind) << " (" << visible << " visible, "
             << occluded << " occluded, " << out_of_view << " moved onto the border) in " << dir.string()
             << "; ground truth " << (dir / "ground_truth.csv").string() << '\n';

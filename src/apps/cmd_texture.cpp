@@ -4,13 +4,14 @@
 #include <filesystem>
 #include <iostream>
 
-#include <visp3/io/vpImageIo.h>
+#include <visp3/core/vpImageConvert.h>
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "sim/BackgroundTexture.h"
 #include "sim/MarkerTextures.h"
 #include "sim/OutputFiles.h"
+#include "sim/TaggedImage.h"
 
 namespace vservo::cli {
 
@@ -24,27 +25,22 @@ int run_texture(const Arguments &args)
   cl.value("marker", names + "background", "what to write")
       .value("texture", "IMG", "for --marker texture: the picture (default: visp-images-data Klimt)", std::nullopt,
              true)
-      .value("out", "FILE", "output image; the extension selects the format (.png, .ppm, .jpg)");
+      .value("out", "FILE", "output image; the extension selects the format (.png, .ppm, .jpg, .jpeg)");
   if (!cl.parse(args))
     return 0;
   std::vector<std::string> choices = marker_kind_names();
   choices.push_back("background");
   const std::string what = cl.choice("marker", choices);
   const std::filesystem::path out = cl.text("out");
-  prepare_output_directory(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
+  if (!is_taggable_image_name(out))
+    throw UsageError("texture: --out " + out.string() + ": the extension must be .png, .ppm, .jpg or .jpeg");
+  check_replaceable(out, image_kind(out.filename().string()), "vservo texture", "--out");
 
   const vpImage<vpRGBa> image =
       what == "background" ? draw_default_background() : make_marker_artwork(parse_marker_kind(what), cl.has("texture") ? cl.text("texture") : "").image;
-  // Written under a temporary name with the same extension (it selects the format), then
-  // renamed: an interrupted run never leaves a truncated image under the final name.
-  const std::filesystem::path partial = out.parent_path() / ("." + out.stem().string() + ".partial" + out.extension().string());
-  try {
-    vpImageIo::write(image, partial.string());
-  } catch (const vpException &e) {
-    std::filesystem::remove(partial);
-    throw std::runtime_error("cannot write '" + out.string() + "': " + e.getStringMessage());
-  }
-  std::filesystem::rename(partial, out);
+  cv::Mat bgr;
+  vpImageConvert::convert(image, bgr);
+  write_tagged_image(out, bgr);
   std::cout << "wrote " << out.string() << " (" << image.getWidth() << " x " << image.getHeight() << ")\n";
   return 0;
 }

@@ -19,7 +19,7 @@ int run_track(const Arguments &args)
                           "joints, the tool pose and the tracking error against time.");
   cl.value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("points", "1|3", "tracked points: 1 = marker origin, 3 = three plate corners (2 = two of them)")
-      .value("dt", "S", "time step per pose, seconds")
+      .value("dt", "S", "time step per pose, seconds").within(valid::time_step_s)
       .value("out", "DIR", "output directory (created when missing)");
   declare_tracking_options(cl);
   if (!cl.parse(args))
@@ -28,14 +28,14 @@ int run_track(const Arguments &args)
   options.points = parse_point_count("track", cl.text("points"));
   options.dt = cl.positive_number("dt");
   const std::filesystem::path out_dir = cl.text("out");
-  prepare_output_directory(out_dir);
+  OutputDirectory out(out_dir, "vservo track", track_output_kinds());
   const MarkerMotion motion = load_motion_file(cl.text("motion"));
 
   const TrackingRun run = run_tracking(motion, options);
-  AtomicTextFile steps(out_dir / "steps.csv");
+  AtomicTextFile steps(out.file("steps.csv"));
   write_tracking_steps(steps.stream(), run.steps);
   steps.commit();
-  AtomicTextFile summary(out_dir / "summary.csv");
+  AtomicTextFile summary(out.file("summary.csv"));
   write_tracking_summary(summary.stream(), {run.summary});
   summary.commit();
 
@@ -44,7 +44,8 @@ int run_track(const Arguments &args)
             << s.max_err_px << " px, rms " << s.rms_err_px << " px, after the move max " << s.max_err_after_px
             << " px, saturated steps " << s.saturated_steps << "/" << run.steps.size() << ", "
             << (s.tracked ? "tracked" : "LOST (a point left the image)") << '\n';
-  run_plot_script("plot_tracking.py", {(out_dir / "steps.csv").string(), out_dir.string()});
+  run_plot_script("plot_tracking.py", {out.file("steps.csv").string(), out.staging().string()});
+  out.commit();
   std::cout << "wrote " << (out_dir / "steps.csv").string() << ", " << (out_dir / "summary.csv").string()
             << " and plots in " << out_dir.string() << '\n';
   return 0;

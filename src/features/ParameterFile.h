@@ -7,12 +7,16 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <opencv2/core.hpp>
+
+#include "features/TextInput.h"
+#include "features/YamlFile.h"
 
 namespace vservo {
 
@@ -34,35 +38,40 @@ void parse_value(const std::string &text, const std::string &key, std::string &f
 
 }  // namespace parameter_file
 
-/// Reads `path` into `params` (keys not in the file keep their values). `what` names the
-/// file's role in messages ("texture-marker config"). Throws std::runtime_error naming the
-/// file and the key for a missing file, an unknown key or a value of the wrong type.
+/// Reads `file` into `params` (keys not in the file keep their values). Throws
+/// std::runtime_error "WHAT PATH:LINE: ..." for an unknown key or a value of the wrong type.
 template <class Params, class ForEachField>
-void read_parameter_file(const std::string &path, const std::string &what, Params &params, ForEachField for_each_field)
+void read_parameters(const YamlFile &file, Params &params, ForEachField for_each_field)
 {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error(what + " " + path + ": no such file");
+  const cv::FileNode root = file.root();
+  std::set<std::string> known;
   try {
-    const cv::FileStorage storage(path, cv::FileStorage::READ);
-    const cv::FileNode root = storage.root();
-    if (!root.isMap())
-      throw std::invalid_argument("expected a YAML map of parameter: value lines");
-    std::set<std::string> known;
     for_each_field(params, [&](const char *key, auto &field) {
       known.insert(key);
       const cv::FileNode node = root[key];
       if (!node.empty())
         parameter_file::read_value(node, key, field);
     });
-    for (const cv::FileNode &node : root)
-      if (!known.count(node.name()))
-        throw std::invalid_argument("unknown parameter '" + node.name() + "'");
-  } catch (const cv::Exception &e) {
-    throw std::runtime_error(what + " " + path + ": not a valid OpenCV YAML file (it must start with %YAML:1.0): " +
-                             e.err);
-  } catch (const std::invalid_argument &e) {
-    throw std::runtime_error(what + " " + path + ": " + e.what());
+  } catch (const YamlKeyError &e) {
+    file.fail(e.key(), e.what());
   }
+  for (const cv::FileNode &node : root)
+    if (!known.count(node.name()))
+      file.fail(node.name(), "unknown parameter " + quoted_excerpt(node.name()));
+}
+
+/// The parameter a validation message starts with ("scan_step must be 1..16"), or "".
+template <class Params, class ForEachField>
+std::string parameter_named_in(const std::string &message, Params &params, ForEachField for_each_field)
+{
+  std::string found;
+  for_each_field(params, [&](const char *key, const auto &) {
+    const std::string name = key;
+    if (found.empty() && message.compare(0, name.size(), name) == 0 &&
+        (message.size() == name.size() || message[name.size()] == ' ' || message[name.size()] == ':'))
+      found = name;
+  });
+  return found;
 }
 
 /// Applies `overrides` to `params`; throws std::invalid_argument for an unknown key or a
@@ -92,13 +101,20 @@ template <class Params, class ForEachField, class Validate>
 Params load_parameters(Params params, const std::string &path, const std::string &config, const std::string &marker,
                        const ParameterOverrides &overrides, ForEachField for_each_field, Validate validate)
 {
-  if (!path.empty())
-    read_parameter_file(path, config, params, for_each_field);
+  std::optional<YamlFile> file;
+  if (!path.empty()) {
+    file.emplace(path, config);
+    read_parameters(*file, params, for_each_field);
+  }
   try {
     apply_overrides(overrides, "the " + marker, params, for_each_field);
     validate(params);
   } catch (const std::invalid_argument &e) {
-    throw std::runtime_error((path.empty() ? marker : config + " " + path) + ": " + e.what());
+    // A value from the file is placed at its line; one from the command line is not.
+    const std::string key = parameter_named_in(e.what(), params, for_each_field);
+    if (file && !overrides.count(key))
+      file->fail(key, e.what());
+    throw std::runtime_error((file ? config + " " + path : marker) + ": " + e.what());
   }
   return params;
 }

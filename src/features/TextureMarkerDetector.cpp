@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "features/ImageInput.h"
 #include "features/TiltedViews.h"
 
 namespace vservo {
@@ -98,15 +99,7 @@ std::array<cv::Point2d, 5> mapped(const cv::Matx33d &h, const cv::Size &referenc
 
 std::string default_texture_reference() { return "/usr/share/visp-images-data/ViSP-images/Klimt/Klimt.ppm"; }
 
-cv::Mat read_texture_reference(const std::string &path)
-{
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error("texture reference " + path + ": no such file");
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-  if (image.empty())
-    throw std::runtime_error("texture reference " + path + ": not a readable image");
-  return image;
-}
+cv::Mat read_texture_reference(const std::string &path) { return read_image_file(path, "texture reference"); }
 
 TextureMarkerDetector::TextureMarkerDetector(const cv::Mat &reference, const TextureMarkerParams &params)
     : params_(params)

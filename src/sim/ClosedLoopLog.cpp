@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iomanip>
 
+#include "sim/CsvCells.h"
+
 namespace vservo {
 namespace {
 
@@ -15,7 +17,8 @@ void write_number(std::ostream &out, double value)
 
 void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 {
-  out << s.marker << ',' << s.motion << ',' << s.dt << ',' << s.tau << ',' << s.predict << ',' << s.points;
+  out << csv::cell(s.marker) << ',' << csv::cell(s.motion) << ',' << s.dt << ',' << s.tau << ',' << csv::cell(s.predict)
+      << ',' << s.points;
 }
 
 }  // namespace
@@ -70,6 +73,18 @@ void write_joint_limits(std::ostream &out, const JointLimits &limits)
   for (int i = 0; i < kPa10Joints; ++i)
     out << i + 1 << ',' << limits.position_min[i] << ',' << limits.position_max[i] << ',' << limits.velocity_max[i]
         << '\n';
+}
+
+std::vector<OutputKind> servo_output_kinds()
+{
+  return {csv_kind("steps.csv", "step,t,found"),
+          csv_kind("summary.csv", "marker,motion,dt,tau,predict,points,max_err_px"),
+          csv_kind("limits.csv", "marker,motion,dt,tau,predict,points,joint_limit_avoidance"),
+          csv_kind("joint_limits.csv", "joint,q_min,q_max"),
+          image_kind("error.png"),
+          image_kind("joints.png"),
+          image_kind("velocities.png"),
+          {"*.avi", avi_video(), "an AVI video"}};
 }
 
 }  // namespace vservo

@@ -6,6 +6,7 @@
 
 #include "robot/Pa10Model.h"
 #include "sim/ClosedLoop.h"
+#include "sim/OutputFiles.h"
 
 namespace vservo {
 
@@ -22,5 +23,9 @@ void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> 
 
 /// joint_limits.csv: joint,q_min,q_max,qd_max (rad, rad/s), for scaling the plots.
 void write_joint_limits(std::ostream &out, const JointLimits &limits);
+
+/// The files `vservo servo` writes into its output directory: the CSVs above, the plots of
+/// tools/plot_servo.py and the video (*.avi) when --video names a file inside it.
+std::vector<OutputKind> servo_output_kinds();
 
 }  // namespace vservo

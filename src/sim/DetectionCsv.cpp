@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "features/TextInput.h"
 #include "sim/CsvCells.h"
 
 namespace vservo {
@@ -44,27 +45,22 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::file
   else if (cells[1] == "unreadable")
     r.status = DetectionStatus::unreadable;
   else
-    csv::fail(path, line, "column 'found' must be 1, 0 or unreadable, got '" + cells[1] + "'");
+    csv::fail(path, line, "column 'found' must be 1, 0 or unreadable, got " + quoted_excerpt(cells[1]));
 
-  if (r.status != DetectionStatus::unreadable) {
-    r.ms = csv::finite_number(cells[2]);
-    if (!r.ms)
-      csv::fail(path, line, "column 'ms' must be a finite number, got '" + cells[2] + "'");
-  } else if (!cells[2].empty()) {
-    csv::fail(path, line, "an unreadable frame has an empty 'ms' cell, got '" + cells[2] + "'");
-  }
+  if (r.status != DetectionStatus::unreadable)
+    r.ms = csv::number_in(cells[2], "ms", valid::runtime_ms, path, line);
+  else if (!cells[2].empty())
+    csv::fail(path, line, "an unreadable frame has an empty 'ms' cell, got " + quoted_excerpt(cells[2]));
   for (std::size_t k = 3; k < kColumns; ++k) {
     if (r.status != DetectionStatus::found) {
       if (!cells[k].empty())
         csv::fail(path, line, "column '" + names[k] + "' must be empty when found is " + cells[1]);
       continue;
     }
-    const std::optional<double> v = csv::finite_number(cells[k]);
-    if (!v)
-      csv::fail(path, line, "column '" + names[k] + "' must be a finite number when found=1, got '" + cells[k] + "'");
+    const double v = csv::number_in(cells[k], names[k], valid::pixel_coordinate_px, path, line);
     const std::size_t point = (k - 3) / 2, axis = (k - 3) % 2;
     cv::Point2d &target = point == 0 ? r.center : r.points[point - 1];
-    (axis == 0 ? target.x : target.y) = *v;
+    (axis == 0 ? target.x : target.y) = v;
   }
   return r;
 }
@@ -73,7 +69,7 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::file
 
 void write_detection_row(std::ostream &out, const DetectionRecord &r)
 {
-  out << r.frame << ',' << status_cell(r.status) << ',';
+  out << csv::cell(r.frame) << ',' << status_cell(r.status) << ',';
   if (r.ms)
     out << std::fixed << std::setprecision(4) << *r.ms;
   if (r.status == DetectionStatus::found) {
@@ -100,7 +96,7 @@ void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &
 {
   out << "frame,visible,trusted,found,e1,e2,e3,e4,max_error,success,ms\n";
   for (const FrameEvaluation &f : frames) {
-    out << f.frame << ',' << (f.visible ? 1 : 0) << ',' << (f.trusted ? 1 : 0) << ',' << status_cell(f.status);
+    out << csv::cell(f.frame) << ',' << (f.visible ? 1 : 0) << ',' << (f.trusted ? 1 : 0) << ',' << status_cell(f.status);
     out << std::fixed << std::setprecision(4);
     if (f.errors) {
       double worst = 0.0;
@@ -137,6 +133,16 @@ void write_summary_csv(std::ostream &out, const EvaluationSummary &s)
     out << ",,,";
   out.unsetf(std::ios::floatfield);
   out << '\n';
+}
+
+OutputKind detections_output_kind() { return csv_kind("*.csv", "frame,found,ms"); }
+
+std::vector<OutputKind> eval_output_kinds()
+{
+  return {{"summary.txt", text_starting("detections: "), "a text starting 'detections: '"},
+          csv_kind("summary.csv", "frames,visible,trusted,success"),
+          csv_kind("per_frame.csv", "frame,visible,trusted,found"), image_kind("errors.png"),
+          image_kind("runtime.png")};
 }
 
 }  // namespace vservo

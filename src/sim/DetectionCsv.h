@@ -8,6 +8,7 @@
 
 #include "sim/DetectionEvaluation.h"
 #include "sim/DetectionRecord.h"
+#include "sim/OutputFiles.h"
 
 namespace vservo {
 
@@ -27,5 +28,12 @@ void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &
 /// frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,
 /// median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms (empty cells when undefined).
 void write_summary_csv(std::ostream &out, const EvaluationSummary &summary);
+
+/// The detections CSV as an output of `vservo detect` (recognised by its header).
+OutputKind detections_output_kind();
+
+/// The files `vservo eval` writes into its output directory: summary.txt, summary.csv,
+/// per_frame.csv and the plots of tools/plot_eval.py.
+std::vector<OutputKind> eval_output_kinds();
 
 }  // namespace vservo

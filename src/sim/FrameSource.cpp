@@ -1,84 +1,20 @@
 #include "sim/FrameSource.h"
 
 #include <algorithm>
-#include <array>
-#include <cctype>
-#include <fstream>
+#include <map>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "features/SilencedStderr.h"
+
 namespace vservo {
-namespace {
-
-std::string lower_extension(const std::filesystem::path &path)
-{
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
-/// The last bytes of a file, to recognise truncation: OpenCV decodes a cut-off JPEG with a
-/// warning only, filling the missing rows with grey.
-std::string file_tail(const std::filesystem::path &path, std::size_t count)
-{
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  const std::streamoff size = in.tellg();
-  const std::streamoff start = std::max<std::streamoff>(0, size - static_cast<std::streamoff>(count));
-  in.seekg(start);
-  std::string tail(static_cast<std::size_t>(size - start), '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  return tail;
-}
-
-std::string truncation_error(const std::filesystem::path &path)
-{
-  const std::string ext = lower_extension(path);
-  if (ext == ".png") {
-    // A PNG ends with the 12-byte IEND chunk.
-    const std::string tail = file_tail(path, 12);
-    if (tail.size() < 12 || tail.compare(4, 4, "IEND") != 0)
-      return "truncated PNG (no IEND chunk at the end)";
-  } else if (ext == ".jpg" || ext == ".jpeg") {
-    const std::string tail = file_tail(path, 2);
-    if (tail.size() < 2 || static_cast<unsigned char>(tail[0]) != 0xFF || static_cast<unsigned char>(tail[1]) != 0xD9)
-      return "truncated JPEG (no end-of-image marker)";
-  }
-  return "";
-}
-
-}  // namespace
-
-bool is_image_file_name(const std::filesystem::path &path)
-{
-  static const std::array<const char *, 8> extensions{".png", ".jpg", ".jpeg", ".ppm", ".pgm", ".bmp", ".tif", ".tiff"};
-  const std::string ext = lower_extension(path);
-  return std::find(extensions.begin(), extensions.end(), ext) != extensions.end();
-}
 
 Frame read_image_frame(const std::filesystem::path &path)
 {
   Frame frame;
   frame.name = path.filename().string();
-  std::error_code error;
-  const auto size = std::filesystem::file_size(path, error);
-  if (error) {
-    frame.error = "cannot read: " + error.message();
-    return frame;
-  }
-  if (size == 0) {
-    frame.error = "empty file (0 bytes)";
-    return frame;
-  }
-  frame.error = truncation_error(path);
-  if (!frame.error.empty())
-    return frame;
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (image.empty())
-    frame.error = "not a readable image";
-  else
-    frame.image = image;
+  frame.image = decode_image_file(path, frame.error);
   return frame;
 }
 
@@ -97,24 +33,49 @@ FrameSource::FrameSource(const std::vector<std::string> &inputs)
         throw std::runtime_error("input directory " + text + " holds no image files (png, jpg, ppm, pgm, bmp, tif)");
       std::sort(images.begin(), images.end());
       for (const auto &image : images)
-        inputs_.push_back({image, false});
+        inputs_.push_back({image, false, ""});
       expected_ += images.size();
     } else if (is_image_file_name(path)) {
-      inputs_.push_back({path, false});
+      inputs_.push_back({path, false, ""});
       ++expected_;
     } else {
-      inputs_.push_back({path, true});
+      inputs_.push_back({path, true, ""});
+      const SilencedStderr quiet;
       cv::VideoCapture probe(path.string());
       if (probe.isOpened())
         expected_ += static_cast<std::size_t>(std::max(0.0, probe.get(cv::CAP_PROP_FRAME_COUNT)));
     }
+  }
+  name_inputs();
+}
+
+void FrameSource::name_inputs()
+{
+  // A file given twice (directly and through its directory, or twice by name) would give two
+  // rows of one frame: refused. Files of the same name in different folders are named by
+  // their path as given, so that every frame name of the run is unique.
+  std::map<std::filesystem::path, std::string> seen;
+  std::map<std::string, int> base_count;
+  for (const Input &input : inputs_) {
+    std::error_code error;
+    const std::filesystem::path real = std::filesystem::weakly_canonical(input.path, error);
+    const auto [previous, inserted] = seen.emplace(error ? input.path : real, input.path.string());
+    if (!inserted)
+      throw std::runtime_error("input " + input.path.string() + " is given twice (also as " + previous->second + ")");
+    ++base_count[input.path.filename().string()];
+  }
+  for (Input &input : inputs_) {
+    const std::string base = input.path.filename().string();
+    input.name = base_count[base] > 1 ? input.path.lexically_normal().string() : base;
   }
 }
 
 std::optional<Frame> FrameSource::next_video_frame()
 {
   const Input &input = inputs_[position_];
-  const std::string base = input.path.filename().string();
+  const std::string &base = input.name;
+  // FFmpeg prints decoding warnings per damaged frame; the frame is reported by name instead.
+  const SilencedStderr quiet;
   if (!video_open_) {
     video_.open(input.path.string());
     video_index_ = 0;
@@ -159,7 +120,10 @@ std::optional<Frame> FrameSource::next()
     return next_video_frame();
   if (expected_ > 0)
     --expected_;
-  return read_image_frame(inputs_[position_++].path);
+  const Input &input = inputs_[position_++];
+  Frame frame = read_image_frame(input.path);
+  frame.name = input.name;
+  return frame;
 }
 
 }  // namespace vservo

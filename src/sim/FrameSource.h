@@ -10,10 +10,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "features/ImageInput.h"
+
 namespace vservo {
 
 struct Frame {
-  /// File name without directory, or `<video file name>#<index>` (index from 0) for video frames.
+  /// File name without directory, or `<video file name>#<index>` (index from 0) for video frames;
+  /// when two inputs of one run share a file name, the path as given instead (names are unique).
   std::string name;
   /// 8-bit BGR; empty when the frame could not be read (then `error` says why).
   cv::Mat image;
@@ -21,11 +24,13 @@ struct Frame {
 };
 
 /// Reads the inputs in the order given; a directory contributes its image files sorted by
-/// name. A frame that cannot be read (unreadable, zero bytes, truncated PNG/JPEG, a video
-/// that ends before its declared frame count) is returned with `error` set, never skipped.
+/// name. A frame that cannot be read (unreadable, zero bytes, not the format its extension
+/// says, truncated PNG/JPEG, a video that ends before its declared frame count) is returned
+/// with `error` set, never skipped. The libraries' own warnings are kept off the console.
 class FrameSource {
 public:
-  /// Throws std::runtime_error for an input that does not exist or a directory without images.
+  /// Throws std::runtime_error for an input that does not exist, a directory without images
+  /// or a file given twice.
   explicit FrameSource(const std::vector<std::string> &inputs);
 
   /// The next frame, or nullopt after the last.
@@ -38,7 +43,9 @@ private:
   struct Input {
     std::filesystem::path path;
     bool video = false;
+    std::string name;  ///< the frame name (a video's frames add #index)
   };
+  void name_inputs();
   std::optional<Frame> next_video_frame();
 
   std::vector<Input> inputs_;
@@ -49,9 +56,6 @@ private:
   long video_index_ = 0;
   long video_declared_ = 0;
 };
-
-/// True for the file extensions read as single images (png, jpg, jpeg, ppm, pgm, bmp, tif, tiff).
-bool is_image_file_name(const std::filesystem::path &path);
 
 /// Reads one image as 8-bit BGR; on failure the frame's image is empty and `error` says why.
 Frame read_image_frame(const std::filesystem::path &path);

@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "features/TextInput.h"
 #include "sim/CsvCells.h"
 
 namespace vservo {
@@ -27,15 +28,12 @@ public:
   {
     if (cell == "0" || cell == "1")
       return cell == "1";
-    fail("column '" + column + "' must be 0 or 1, got '" + cell + "'");
+    fail("column '" + column + "' must be 0 or 1, got " + quoted_excerpt(cell));
   }
 
-  double number(const std::string &cell, const std::string &column) const
+  double number(const std::string &cell, const std::string &column, const ValidRange &range) const
   {
-    const std::optional<double> value = csv::finite_number(cell);
-    if (!value)
-      fail("column '" + column + "' must be a finite number, got '" + cell + "'");
-    return *value;
+    return csv::number_in(cell, column, range, path_, line_);
   }
 
 private:
@@ -56,7 +54,7 @@ GroundTruthFrame parse_row(const std::vector<std::string> &cells, const RowParse
   row.visible = parser.flag(cells[1], names[1]);
   row.trusted = parser.flag(cells[2], names[2]);
   if (!cells[3].empty())
-    row.ecc = parser.number(cells[3], names[3]);
+    row.ecc = parser.number(cells[3], names[3], valid::alignment_ecc);
 
   std::size_t empty = 0;
   for (std::size_t k = kFirstGeometryColumn; k < kColumns; ++k)
@@ -66,8 +64,9 @@ GroundTruthFrame parse_row(const std::vector<std::string> &cells, const RowParse
                 std::to_string(empty) + " empty of " + std::to_string(kColumns - kFirstGeometryColumn));
   if (empty == 0) {
     double v[kColumns];
+    // h11..h33, then the points cx..p4y.
     for (std::size_t k = kFirstGeometryColumn; k < kColumns; ++k)
-      v[k] = parser.number(cells[k], names[k]);
+      v[k] = parser.number(cells[k], names[k], k < 13 ? valid::homography_entry : valid::pixel_coordinate_px);
     GroundTruthGeometry g;
     g.artwork_to_image = cv::Matx33d(v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12]);
     g.center = cv::Point2d(v[13], v[14]);
@@ -95,7 +94,7 @@ void write_ground_truth(std::ostream &out, const std::vector<GroundTruthFrame> &
 {
   out << kGroundTruthHeader << '\n';
   for (const GroundTruthFrame &f : frames) {
-    out << f.frame << ',' << (f.visible ? 1 : 0) << ',' << (f.trusted ? 1 : 0) << ',';
+    out << csv::cell(f.frame) << ',' << (f.visible ? 1 : 0) << ',' << (f.trusted ? 1 : 0) << ',';
     if (f.ecc)
       out << std::setprecision(6) << *f.ecc;
     if (f.geometry) {

@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "features/SilencedStderr.h"
+#include "sim/OutputFiles.h"
 #include "sim/Scene.h"
 
 namespace vservo {
@@ -27,13 +29,36 @@ cv::Mat annotate_loop_frame(const LoopFrame &frame)
 }
 
 LoopVideoWriter::LoopVideoWriter(const std::filesystem::path &path, double frames_per_second)
+    : path_(path), temporary_(temporary_path(path))
 {
-  writer_.open(path.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), frames_per_second,
+  if (path.extension() != ".avi")
+    throw std::runtime_error("video " + path.string() + ": the name must end in .avi (a Motion-JPEG AVI)");
+  const SilencedStderr quiet;
+  writer_.open(temporary_.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), frames_per_second,
                cv::Size(kImageWidth, kImageHeight));
   if (!writer_.isOpened())
     throw std::runtime_error("cannot open video '" + path.string() + "' for writing (Motion-JPEG .avi)");
 }
 
+LoopVideoWriter::~LoopVideoWriter()
+{
+  if (!finished_) {
+    writer_.release();
+    std::error_code ignored;
+    std::filesystem::remove(temporary_, ignored);
+  }
+}
+
 void LoopVideoWriter::write(const LoopFrame &frame) { writer_.write(annotate_loop_frame(frame)); }
+
+void LoopVideoWriter::finish()
+{
+  writer_.release();
+  std::error_code error;
+  std::filesystem::rename(temporary_, path_, error);
+  if (error)
+    throw std::runtime_error("cannot rename " + temporary_.string() + " to " + path_.string() + ": " + error.message());
+  finished_ = true;
+}
 
 }  // namespace vservo

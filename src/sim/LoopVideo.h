@@ -15,15 +15,26 @@ namespace vservo {
 /// projections (small blue dots) and the step number drawn on it.
 cv::Mat annotate_loop_frame(const LoopFrame &frame);
 
-/// Motion-JPEG .avi of annotated loop frames.
+/// Motion-JPEG .avi of annotated loop frames, written under a temporary name (sim/OutputFiles.h)
+/// and renamed into place by finish(): an interrupted run never leaves a broken video where a
+/// good one was. Destroyed without finish(), it removes the temporary.
 class LoopVideoWriter {
 public:
-  /// Throws naming the file when OpenCV cannot open it for writing.
+  /// Throws naming the file when its name does not end in .avi or OpenCV cannot open it.
   LoopVideoWriter(const std::filesystem::path &path, double frames_per_second);
+  ~LoopVideoWriter();
+  LoopVideoWriter(const LoopVideoWriter &) = delete;
+  LoopVideoWriter &operator=(const LoopVideoWriter &) = delete;
+
   void write(const LoopFrame &frame);
+  /// Closes the video and renames it to its final name.
+  void finish();
 
 private:
+  std::filesystem::path path_;
+  std::filesystem::path temporary_;
   cv::VideoWriter writer_;
+  bool finished_ = false;
 };
 
 }  // namespace vservo

@@ -1,12 +1,13 @@
 #include "sim/MotionFile.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "features/DecimalNumber.h"
+#include "features/TextInput.h"
+#include "sim/ValidRange.h"
 
 namespace vservo {
 namespace {
@@ -19,16 +20,14 @@ std::runtime_error line_error(const std::string &source, std::size_t line, const
 double parse_field(const std::string &field, const std::string &source, std::size_t line, int column)
 {
   static const char *names[] = {"X", "Y", "Z", "Roll", "Pitch", "Yaw"};
-  char *end = nullptr;
-  errno = 0;
-  const double value = std::strtod(field.c_str(), &end);
-  if (end != field.c_str() + field.size() || field.empty() || errno == ERANGE)
-    throw line_error(source, line, std::string("column ") + std::to_string(column + 1) + " (" + names[column] +
-                                       "): expected a number, got '" + field + "'");
-  if (!std::isfinite(value))
-    throw line_error(source, line, std::string("column ") + std::to_string(column + 1) + " (" + names[column] +
-                                       "): expected a finite number, got '" + field + "'");
-  return value;
+  const std::string where = std::string("column ") + std::to_string(column + 1) + " (" + names[column] + "): ";
+  const DecimalNumber number = parse_decimal(field);
+  if (!number.value)
+    throw line_error(source, line, where + number.problem);
+  const ValidRange &range = column < 3 ? valid::motion_position_m : valid::motion_angle_rad;
+  if (!range.contains(*number.value))
+    throw line_error(source, line, where + "expected " + range.text() + ", got " + quoted_excerpt(field));
+  return *number.value;
 }
 
 }  // namespace
@@ -41,6 +40,8 @@ MarkerMotion parse_motion(std::istream &in, const std::string &source)
   std::size_t line_number = 0;
   while (std::getline(in, text)) {
     ++line_number;
+    if (line_number == 1)
+      strip_utf8_bom(text);
     if (!text.empty() && text.back() == '\r')
       text.pop_back();
     std::istringstream fields(text);
@@ -51,7 +52,12 @@ MarkerMotion parse_motion(std::istream &in, const std::string &source)
       continue;
     if (columns.size() != 6)
       throw line_error(source, line_number,
-                       "expected 6 columns 'X Y Z Roll Pitch Yaw', got " + std::to_string(columns.size()));
+                       "expected 6 columns 'X Y Z Roll Pitch Yaw', got " + std::to_string(columns.size()) + ": " +
+                           quoted_excerpt(text));
+    if (motion.poses.size() == static_cast<std::size_t>(kMaxWorkItems))
+      throw line_error(source, line_number,
+                       "more than " + std::to_string(kMaxWorkItems) + " poses; a run is limited to " +
+                           std::to_string(kMaxWorkItems) + " time steps (split the motion into several files)");
     XyzRpy pose{};
     for (int c = 0; c < 6; ++c)
       pose[c] = parse_field(columns[c], source, line_number, c);
@@ -61,15 +67,15 @@ MarkerMotion parse_motion(std::istream &in, const std::string &source)
   if (in.bad())
     throw std::runtime_error(source + ": read error after line " + std::to_string(line_number));
   if (motion.poses.empty())
-    throw std::runtime_error(source + ": no poses (expected lines 'X Y Z Roll Pitch Yaw')");
+    throw line_error(source, std::max<std::size_t>(line_number, 1),
+                     std::string(line_number == 0 ? "empty file" : "no poses") +
+                         " (expected lines 'X Y Z Roll Pitch Yaw')");
   return motion;
 }
 
 MarkerMotion load_motion_file(const std::filesystem::path &path)
 {
-  std::ifstream in(path);
-  if (!in)
-    throw std::runtime_error("cannot open motion file " + path.string());
+  std::istringstream in(read_text_input(path, "motion file"));
   return parse_motion(in, path.string());
 }
 

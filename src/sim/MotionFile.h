@@ -19,9 +19,11 @@ struct MarkerMotion {
   std::vector<vpHomogeneousMatrix> world_T_marker;
 };
 
-/// Reads a motion file. Blank lines, trailing blanks and CRLF line endings are accepted; a
-/// line with another column count, a non-number, NaN or inf is an error "file:line: ...".
-/// An empty file is an error too.
+/// Reads a motion file. Blank lines, trailing blanks, CRLF line endings and a UTF-8 BOM are
+/// accepted; a line with another column count, anything but a decimal number (hexadecimal,
+/// NaN, inf), a position outside valid::motion_position_m or an angle outside
+/// valid::motion_angle_rad is an error "file:line: ...", and so are an empty file and more
+/// than kMaxWorkItems poses.
 MarkerMotion load_motion_file(const std::filesystem::path &path);
 
 /// The same from a stream; `source` names it in error messages.

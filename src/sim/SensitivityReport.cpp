@@ -1,8 +1,10 @@
 #include "sim/SensitivityReport.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 
 namespace vservo {
 
@@ -13,6 +15,8 @@ namespace {
 
 std::string number(double v, const char *format = "%g")
 {
+  if (!std::isfinite(v))
+    throw std::runtime_error("the sensitivity study computed a value that is not finite; nothing was written");
   char text[32];
   std::snprintf(text, sizeof text, format, v);
   return text;
@@ -94,6 +98,13 @@ void write_stops_working_markdown(std::ostream &out, const std::vector<Sensitivi
     }
     out << '\n';
   }
+}
+
+std::vector<OutputKind> sensitivity_output_kinds()
+{
+  return {csv_kind("sensitivity.csv", "marker,factor,value"),
+          {"stops_working_at.md", text_starting("| factor"), "a Markdown table starting '| factor'"},
+          image_kind("*.png")};
 }
 
 }  // namespace vservo

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/OutputFiles.h"
 #include "sim/SensitivitySweep.h"
 
 namespace vservo {
@@ -36,5 +37,9 @@ StopsWorkingAt stops_working_at(const SensitivityFactor &factor, const std::vect
 void write_stops_working_markdown(std::ostream &out, const std::vector<SensitivityFactor> &factors,
                                   const std::vector<std::string> &markers, const std::vector<SensitivityRow> &rows,
                                   double threshold = 0.9);
+
+/// The files `vservo sensitivity` writes into its output directory: sensitivity.csv,
+/// stops_working_at.md and the plots of tools/plot_sensitivity.py (*.png).
+std::vector<OutputKind> sensitivity_output_kinds();
 
 }  // namespace vservo

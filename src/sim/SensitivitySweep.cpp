@@ -68,19 +68,19 @@ std::size_t factor_index(const std::string &name)
 std::vector<SensitivityFactor> sensitivity_factors()
 {
   return {
-      {"position_u", 512, kGridU, kGridV},
-      {"position_v", 384, kGridV, kGridU},
-      {"roll_deg", 0, steps(0, 360, 30), {}},
-      {"tilt_x_deg", 0, {0, 10, 20, 30, 40, 50, 60, 70, 80, 85}, {}},
-      {"tilt_y_deg", 0, {0, 10, 20, 30, 40, 50, 60, 70, 80, 85}, {}},
-      {"distance_m", 0.5, {0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.7, 1.0, 1.3, 1.6, 2.0, 2.5}, {}},
-      {"gain", 1, {0.1, 0.2, 0.3, 0.5, 0.7, 1, 1.5, 2, 2.5, 3}, {}},
-      {"gamma", 1, {0.3, 0.4, 0.5, 0.7, 1, 1.5, 2, 2.5, 3}, {}},
-      {"gradient", 0, steps(0, 1, 0.1), {}},
-      {"blur_sigma_px", 0, {0, 0.5, 1, 1.5, 2, 3, 4, 5, 6}, {}},
-      {"motion_blur_px", 0, {0, 2, 5, 10, 15, 20, 25, 30, 40}, {}},
-      {"noise_sigma", 0, {0, 2, 5, 10, 15, 20, 25, 30, 40}, {}},
-      {"jpeg_quality", 100, {100, 90, 80, 70, 60, 50, 40, 30, 20, 10, 5}, {}},
+      {"position_u", 512, kGridU, kGridV, valid::image_position_px},
+      {"position_v", 384, kGridV, kGridU, valid::image_position_px},
+      {"roll_deg", 0, steps(0, 360, 30), {}, valid::roll_deg},
+      {"tilt_x_deg", 0, {0, 10, 20, 30, 40, 50, 60, 70, 80, 85}, {}, valid::tilt_deg},
+      {"tilt_y_deg", 0, {0, 10, 20, 30, 40, 50, 60, 70, 80, 85}, {}, valid::tilt_deg},
+      {"distance_m", 0.5, {0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.7, 1.0, 1.3, 1.6, 2.0, 2.5}, {}, valid::marker_distance_m},
+      {"gain", 1, {0.1, 0.2, 0.3, 0.5, 0.7, 1, 1.5, 2, 2.5, 3}, {}, valid::illumination_gain},
+      {"gamma", 1, {0.3, 0.4, 0.5, 0.7, 1, 1.5, 2, 2.5, 3}, {}, valid::gamma},
+      {"gradient", 0, steps(0, 1, 0.1), {}, valid::illumination_gradient},
+      {"blur_sigma_px", 0, {0, 0.5, 1, 1.5, 2, 3, 4, 5, 6}, {}, valid::blur_sigma_px},
+      {"motion_blur_px", 0, {0, 2, 5, 10, 15, 20, 25, 30, 40}, {}, valid::motion_blur_px},
+      {"noise_sigma", 0, {0, 2, 5, 10, 15, 20, 25, 30, 40}, {}, valid::noise_sigma},
+      {"jpeg_quality", 100, {100, 90, 80, 70, 60, 50, 40, 30, 20, 10, 5}, {}, valid::jpeg_quality},
   };
 }
 

@@ -11,6 +11,7 @@
 
 #include "features/MarkerDetector.h"
 #include "sim/SyntheticScene.h"
+#include "sim/ValidRange.h"
 
 namespace vservo {
 
@@ -23,6 +24,8 @@ struct SensitivityFactor {
   /// For position_u / position_v: the other coordinate's grid; each value is then sampled
   /// once at every grid point of the other coordinate instead of `samples` times.
   std::vector<double> cross_grid;
+  /// The values the factor may take: the same range as the quantity in a sequence spec.
+  ValidRange range;
 };
 
 /// position_u, position_v, roll_deg, tilt_x_deg, tilt_y_deg, distance_m, gain, gamma,

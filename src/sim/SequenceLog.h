@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "sim/GroundTruth.h"
+#include "sim/OutputFiles.h"
 #include "sim/SequencePlan.h"
 
 namespace vservo {
@@ -13,5 +14,9 @@ namespace vservo {
 extern const char *const kSequenceConditionsHeader;
 
 void write_conditions_row(std::ostream &out, const PlannedFrame &frame, const GroundTruthFrame &truth);
+
+/// The files `vservo synth` writes into its output directory: ground_truth.csv,
+/// conditions.csv and the frames (*.png).
+std::vector<OutputKind> synth_output_kinds();
 
 }  // namespace vservo

@@ -54,11 +54,12 @@ struct SequenceSpec {
   double out_of_view_probability = 0.0;
 };
 
-/// Reads and checks a spec. Throws std::runtime_error "FILE: key 'k': expected ..., got ..."
-/// for an unreadable file, an unknown key or a value out of its domain.
+/// Reads and checks a spec. Throws std::runtime_error "FILE:LINE: key 'k': expected ..., got
+/// ..." for an unreadable file, an unknown key or a value out of its domain (sim/ValidRange.h:
+/// the same ranges as every other input of the same quantity).
 SequenceSpec load_sequence_spec(const std::filesystem::path &path);
 
-/// Checks the values' domains; throws std::invalid_argument naming the key.
+/// Checks the values' domains; throws YamlKeyError (a std::invalid_argument) naming the key.
 void validate_sequence_spec(const SequenceSpec &spec);
 
 }  // namespace vservo

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iomanip>
 
+#include "sim/CsvCells.h"
+
 namespace vservo {
 namespace {
 
@@ -41,7 +43,7 @@ void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary
   out << "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked\n";
   out << std::setprecision(10);
   for (const TrackingSummary &s : summaries)
-    out << s.motion << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
+    out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
         << s.max_err_after_px << ',' << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << '\n';
 }
 
@@ -50,8 +52,19 @@ void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summarie
   out << "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked\n";
   out << std::setprecision(10);
   for (const TrackingSummary &s : summaries)
-    out << s.motion << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
+    out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
         << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << '\n';
+}
+
+std::vector<OutputKind> track_output_kinds()
+{
+  return {csv_kind("steps.csv", "step,t,q1"), csv_kind("summary.csv", "motion,points,dt,max_err_px"),
+          image_kind("joints.png"), image_kind("tool_pose.png"), image_kind("error.png")};
+}
+
+std::vector<OutputKind> sweep_output_kinds()
+{
+  return {csv_kind("sweep.csv", "motion,points,dt,max_err_px"), image_kind("sweep.png")};
 }
 
 }  // namespace vservo

@@ -4,6 +4,7 @@
 #include <ostream>
 #include <vector>
 
+#include "sim/OutputFiles.h"
 #include "sim/TrackingExperiment.h"
 
 namespace vservo {
@@ -16,5 +17,12 @@ void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary
 
 /// sweep.csv: motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked
 void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summaries);
+
+/// The files `vservo track` writes into its output directory: the CSVs above and the plots
+/// of tools/plot_tracking.py.
+std::vector<OutputKind> track_output_kinds();
+
+/// The files of `vservo sweep`: sweep.csv and tools/plot_sweep.py's sweep.png.
+std::vector<OutputKind> sweep_output_kinds();
 
 }  // namespace vservo

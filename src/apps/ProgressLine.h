@@ -1,0 +1,27 @@
+#pragma once
+// Progress of a long run on stderr: a line at most every two seconds and one at the end, so
+// that a run of minutes is never silent and a short one prints a single line.
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+
+namespace vservo::cli {
+
+class ProgressLine {
+public:
+  /// "LABEL: DONE / TOTAL UNIT (S s)", e.g. "servo: 120 / 500 steps (2.1 s)".
+  ProgressLine(std::string label, std::size_t total, std::string unit);
+
+  /// Reports that `done` items are finished.
+  void update(std::size_t done);
+
+private:
+  std::string label_;
+  std::size_t total_;
+  std::string unit_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace vservo::cli

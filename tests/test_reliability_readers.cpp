@@ -1,0 +1,179 @@
+// Every file reader of the project, fed what a careless or unlucky user gives it: a directory,
+// an empty file, a file starting with a UTF-8 byte-order mark (accepted), a hexadecimal number,
+// a value out of range and random bytes. Each bad input is refused with one line that names the
+// file and, where the file has lines, the line; the BOM file reads like the file without it.
+
+#include <cctype>
+#include <functional>
+#include <iostream>
+#include <regex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "ScratchDirectory.h"
+#include "features/DetectorFactory.h"
+#include "features/TextureMarkerDetector.h"
+#include "sim/DetectionCsv.h"
+#include "sim/FrameSource.h"
+#include "sim/GroundTruth.h"
+#include "sim/ImageFile.h"
+#include "sim/MotionFile.h"
+#include "sim/SequenceSpec.h"
+
+namespace vservo {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TextReader {
+  std::string name;
+  std::string file_name;
+  std::function<void(const fs::path &)> read;
+  std::string valid;         ///< a good file
+  std::string hexadecimal;   ///< a good file but for one number written in hexadecimal, on line `bad_line`
+  std::string out_of_range;  ///< a good file but for one value outside its range, on line `bad_line`
+  int bad_line;
+};
+
+const std::string kGtRow = "f.png,1,1,0.9,1,0,0,0,1,0,0,0,1,5,5,1,1,9,1,9,9,1,9";
+
+std::vector<TextReader> text_readers()
+{
+  const std::string gt = std::string(kGroundTruthHeader) + "\n";
+  const std::string det = std::string(kDetectionHeader) + "\n";
+  return {
+      {"motion file", "m.txt", [](const fs::path &p) { load_motion_file(p); }, "0 0 0 0 0 0\n0 0 0.1 0 0 0\n",
+       "0 0 0 0 0 0\n0 0 0x10 0 0 0\n", "0 0 0 0 0 0\n0 0 1000 0 0 0\n", 2},
+      {"ground truth", "gt.csv", [](const fs::path &p) { load_ground_truth(p); }, gt + kGtRow + "\n",
+       gt + "f.png,1,1,0.9,0x1,0,0,0,1,0,0,0,1,5,5,1,1,9,1,9,9,1,9\n",
+       gt + "f.png,1,1,0.9,1,0,0,0,1,0,0,0,1,5,5,1e308,1,9,1,9,9,1,9\n", 2},
+      {"detections", "d.csv", [](const fs::path &p) { load_detections(p); }, det + "f.png,0,1.5,,,,,,,,,,\n",
+       det + "f.png,0,0x1,,,,,,,,,,\n", det + "f.png,0,-3,,,,,,,,,,\n", 2},
+      {"sequence spec", "s.yml", [](const fs::path &p) { load_sequence_spec(p); }, "%YAML:1.0\nframes: 3\n",
+       "%YAML:1.0\nframes: 0x10\n", "%YAML:1.0\ndistance_m: [0.01, 3]\n", 2},
+      {"detector config", "c.yml", [](const fs::path &p) { make_detector("color", p.string()); },
+       "%YAML:1.0\nscan_step: 4\n", "%YAML:1.0\nscan_step: 0x4\n", "%YAML:1.0\nscan_step: 99\n", 2},
+  };
+}
+
+struct ImageReader {
+  std::string name;
+  std::function<void(const fs::path &)> read;
+};
+
+std::vector<ImageReader> image_readers()
+{
+  return {
+      {"marker texture", [](const fs::path &p) { read_colour_image(p.string(), "marker texture"); }},
+      {"texture reference", [](const fs::path &p) { read_texture_reference(p.string()); }},
+      {"detect frame", [](const fs::path &p) {
+         const Frame frame = read_image_frame(p);
+         if (!frame.error.empty())
+           throw std::runtime_error(p.string() + ": " + frame.error);
+       }},
+  };
+}
+
+/// The reader's one-line message for `path`, or "" when it read the file.
+std::string message_of(const std::function<void(const fs::path &)> &read, const fs::path &path)
+{
+  try {
+    read(path);
+    return "";
+  } catch (const std::exception &e) {
+    return e.what();
+  }
+}
+
+bool printable_single_line(const std::string &text)
+{
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return false;
+  return true;
+}
+
+/// The file name and, when `line` > 0, "PATH:LINE:"; any line when `line` is -1.
+bool names_file_and_line(const std::string &message, const fs::path &path, int line)
+{
+  if (line == 0)
+    return message.find(path.string()) != std::string::npos;
+  if (line > 0)
+    return message.find(path.string() + ":" + std::to_string(line) + ":") != std::string::npos;
+  return std::regex_search(message, std::regex(std::regex_replace(path.string(), std::regex(R"([.^$|()\[\]{}*+?\\])"),
+                                                                   R"(\$&)") +
+                                                ":[0-9]+:"));
+}
+
+TEST(ReliabilityReaders, EveryTextReaderRefusesBadInputsWithFileAndLine)
+{
+  const test::ScratchDirectory dir("readers-text");
+  std::size_t tried = 0, failures = 0;
+  for (const TextReader &reader : text_readers()) {
+    const auto expect_refused = [&](const std::string &what, const fs::path &path, int line) {
+      ++tried;
+      const std::string message = message_of(reader.read, path);
+      const bool ok = !message.empty() && printable_single_line(message) && names_file_and_line(message, path, line);
+      failures += ok ? 0 : 1;
+      EXPECT_TRUE(ok) << reader.name << ", " << what << ": '" << message << "'";
+    };
+    const fs::path file = dir / reader.file_name;
+    ASSERT_EQ(message_of(reader.read, test::write_bytes(file, reader.valid)), "") << reader.name;
+    ++tried;
+    EXPECT_EQ(message_of(reader.read, test::write_bytes(file, "\xEF\xBB\xBF" + reader.valid)), "")
+        << reader.name << " with a UTF-8 BOM";
+    fs::create_directories(dir / "a_directory");
+    expect_refused("a directory", dir / "a_directory", 0);
+    EXPECT_NE(message_of(reader.read, dir / "a_directory").find("is a directory"), std::string::npos);
+    expect_refused("an empty file", test::write_bytes(file, ""), 1);
+    expect_refused("a hexadecimal number", test::write_bytes(file, reader.hexadecimal), reader.bad_line);
+    EXPECT_NE(message_of(reader.read, file).find("0x"), std::string::npos) << reader.name;
+    expect_refused("a value out of range", test::write_bytes(file, reader.out_of_range), reader.bad_line);
+    for (unsigned seed = 1; seed <= 20; ++seed)
+      expect_refused("random bytes " + std::to_string(seed), test::write_bytes(file, test::random_bytes(300, seed)), -1);
+  }
+  std::cout << "checked " << tried << " inputs on " << text_readers().size()
+            << " text readers (motion file, ground truth, detections, sequence spec, detector config): BOM accepted, "
+               "directory, empty, hexadecimal, out-of-range and random-byte files refused with file:line, "
+            << failures << " failures\n";
+}
+
+TEST(ReliabilityReaders, EveryImageReaderRefusesBadFilesNamingThem)
+{
+  const test::ScratchDirectory dir("readers-image");
+  const fs::path good = dir / "good.png";
+  ASSERT_TRUE(cv::imwrite(good.string(), cv::Mat(40, 40, CV_8UC3, cv::Scalar(10, 200, 30))));
+  std::string corrupt_header = test::read_bytes(good);
+  corrupt_header[1] = 'X';
+  const std::vector<std::pair<std::string, fs::path>> bad{
+      {"is a directory", dir / "folder.png"},
+      {"empty file", test::write_bytes(dir / "empty.png", "")},
+      {"not a PNG file", test::write_bytes(dir / "text.png", "this is text, not an image\n")},
+      {"not a PNG file", test::write_bytes(dir / "header.png", corrupt_header)},
+      {"not a JPEG file", test::write_bytes(dir / "random.jpg", test::random_bytes(2000, 7))},
+      {"truncated PNG", test::write_bytes(dir / "cut.png", test::read_bytes(good).substr(0, 60))},
+  };
+  fs::create_directories(dir / "folder.png");
+  std::size_t tried = 0, failures = 0;
+  for (const ImageReader &reader : image_readers()) {
+    EXPECT_EQ(message_of(reader.read, good), "") << reader.name;
+    for (const auto &[expected, path] : bad) {
+      ++tried;
+      const std::string message = message_of(reader.read, path);
+      const bool ok = message.find(path.string()) != std::string::npos &&
+                      message.find(expected) != std::string::npos && printable_single_line(message);
+      failures += ok ? 0 : 1;
+      EXPECT_TRUE(ok) << reader.name << ": '" << message << "', expected '" << expected << "'";
+    }
+  }
+  std::cout << "checked " << tried << " bad image files on " << image_readers().size()
+            << " image readers (texture, texture reference, detect frame): each named with what is wrong, "
+            << failures << " failures\n";
+}
+
+}  // namespace
+}  // namespace vservo
