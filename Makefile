@@ -57,7 +57,7 @@ test-sanitize: deps
 # libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
 # (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := motion_file ground_truth detectors
+FUZZ_TARGETS := motion_file ground_truth sequence_spec detectors
 fuzz: deps
 	@command -v clang++ >/dev/null || { $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev; }
@@ -75,13 +75,14 @@ fuzz: deps
 	  echo "libFuzzer $$t: $$(grep -E '^Done' $(BUILD_DIR)-fuzz/fuzz_$$t.log), no crash" >> $(OUT_DIR)/fuzz.txt.partial; \
 	done; mv $(OUT_DIR)/fuzz.txt.partial $(OUT_DIR)/fuzz.txt
 
-# The figures of README's Reliability section: what the property tests checked and a
-# longer replay of every fuzz target.
+# The figures of README's Reliability section: what the property tests and the reliability
+# tests (bad inputs per command and reader, foreign outputs, killed runs) checked, and a longer
+# replay of every fuzz target.
 RELIABILITY_RUNS ?= 20000
 reliability: build
 	mkdir -p $(OUT_DIR)
 	{ $(BUILD_DIR)/tests/vservo_tests \
-	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:Soak.*' \
+	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:Soak.*:Reliability*' \
 	    | grep '^checked'; \
 	  for t in $(FUZZ_TARGETS); do \
 	    $(BUILD_DIR)/tests/fuzz/replay_$$t --runs $(RELIABILITY_RUNS) --max-len 8192 tests/fuzz/corpus/$$t; \
@@ -105,19 +106,22 @@ servo-matrix: build
 	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
 	@set -e; for m in $(SERVO_MARKERS); do for f in $(MOTIONS); do for p in none ff; do \
 	  dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict $$p --out $$dir > $$dir/run.log 2>&1 \
-	    || { cat $$dir/run.log; exit 1; }; \
+	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
+	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --tau auto --predict $$p --out $$dir > $$log 2>&1 \
+	    || { cat $$log; exit 1; }; \
 	done; done; done
 	@set -e; for f in $(MOTIONS); do for p in none ff pose; do \
 	  dir=$(OUT_DIR)/servo-compare/$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p --out $$dir > $$dir/run.log 2>&1 \
-	    || { cat $$dir/run.log; exit 1; }; \
+	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p --out $$dir > $$log 2>&1 \
+	    || { cat $$log; exit 1; }; \
 	done; done
 	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --out $(OUT_DIR)/servo-bound.csv $(MOTIONS)
 	@set -e; mkdir -p $(OUT_DIR)/servo-jla; for f in $(FAST_MOTIONS); do for j in on off; do \
 	  dir=$(OUT_DIR)/servo-jla/$$(basename $$f .txt)-$$j; echo "servo: $$dir"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --joint-limit-avoidance $$j \
-	    --out $$dir > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
+	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --joint-limit-avoidance $$j \
+	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
 	done; done
 	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-ff/error.png docs/figures/closed_loop_$${m}_fast_ff_error.png; done
 	for p in none ff pose; do cp $(OUT_DIR)/servo-compare/fast-$$p/error.png docs/figures/closed_loop_color_fast_$${p}_error.png; done

@@ -139,8 +139,8 @@ std::string command_line(const CommandCase &c, const NumericOption &option, cons
 std::vector<BadRun> bad_runs(const std::vector<CommandCase> &cases)
 {
   // Every class of bad value on the first option of each command (each goes through the shared
-  // parser, which tests/test_command_line.cpp checks class by class); on the others the two
-  // sides of the range and a missing value. A process start costs a third of a second here.
+  // parser, which tests/test_reliability_numbers.cpp checks class by class); on the others the two
+  // sides of the range and a missing value: every run is a process start, loading ViSP and OpenCV.
   const std::vector<std::string> every_class{"abc", "1.5x", "0x10", "1e999", "1e-400", "nan", "inf", ""};
   std::vector<BadRun> runs;
   for (const CommandCase &c : cases) {

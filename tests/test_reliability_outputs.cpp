@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <functional>
 #include <map>
@@ -21,6 +22,7 @@
 
 #include "CommandRunner.h"
 #include "ScratchDirectory.h"
+#include "sim/OutputFiles.h"
 
 extern char **environ;
 
@@ -134,6 +136,41 @@ TEST(ReliabilityOutputs, NoCommandReplacesAFileItDidNotWrite)
   }
   std::cout << "checked " << tried << " runs of every writing command against a file it did not write: refused in "
             << "one line, nothing changed, " << failures << " failures\n";
+}
+
+TEST(ReliabilityOutputs, ANonFiniteResultIsAnErrorAndNothingIsWritten)
+{
+  const test::ScratchDirectory dir("non-finite");
+  for (const double value : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    AtomicTextFile file(dir / "results.csv");
+    file.stream() << "a,b\n1," << value << '\n';
+    try {
+      file.commit();
+      ADD_FAILURE() << value << " was written";
+    } catch (const std::runtime_error &e) {
+      EXPECT_NE(std::string(e.what()).find((dir / "results.csv").string() + ": a computed value is not finite"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(test::directory_contents(dir.path()).empty()) << "a results file or a temporary was left";
+}
+
+TEST(ReliabilityOutputs, AnOutputDirectoryTakesOnlyItsDeclaredFiles)
+{
+  const test::ScratchDirectory dir("declared");
+  OutputDirectory out(dir / "run", "vservo test", {csv_kind("steps.csv", "step,t")});
+  EXPECT_THROW(out.file("other.csv"), std::logic_error);
+  EXPECT_TRUE(out.holds(dir / "run" / "loop.avi"));
+  EXPECT_FALSE(out.holds(dir / "loop.avi"));
+  test::write_bytes(out.file("steps.csv"), "step,t\n0,0\n");
+  out.commit();
+  EXPECT_EQ(test::read_bytes(dir / "run" / "steps.csv"), "step,t\n0,0\n");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir / "run");
+  EXPECT_THROW(OutputDirectory(".", "vservo test", {csv_kind("steps.csv", "step,t")}), std::runtime_error);
+  EXPECT_THROW(OutputDirectory("..", "vservo test", {csv_kind("steps.csv", "step,t")}), std::runtime_error);
+  fs::current_path(cwd);
 }
 
 TEST(ReliabilityOutputs, RerunReplacesItsOwnOutputAndLeavesNoStaleFile)

@@ -7,6 +7,7 @@
 #include <functional>
 #include <iostream>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "CommandRunner.h"
 #include "ScratchDirectory.h"
 #include "features/DetectorFactory.h"
 #include "features/TextureMarkerDetector.h"
@@ -173,6 +175,35 @@ TEST(ReliabilityReaders, EveryImageReaderRefusesBadFilesNamingThem)
   std::cout << "checked " << tried << " bad image files on " << image_readers().size()
             << " image readers (texture, texture reference, detect frame): each named with what is wrong, "
             << failures << " failures\n";
+}
+
+TEST(ReliabilityReaders, DetectReportsEachBadFrameInItsRowGoesOnAndKeepsLibraryNoiseOff)
+{
+  const test::ScratchDirectory dir("readers-batch");
+  const cv::Mat image(60, 80, CV_8UC3, cv::Scalar(40, 90, 160));
+  fs::create_directories(dir / "frames");
+  ASSERT_TRUE(cv::imwrite((dir / "frames" / "a.png").string(), image));
+  ASSERT_TRUE(cv::imwrite((dir / "frames" / "c.png").string(), image));
+  std::string corrupt = test::read_bytes(dir / "frames" / "a.png");
+  corrupt[0] = 'X';
+  test::write_bytes(dir / "frames" / "b.png", corrupt);
+  test::write_bytes(dir / "clip.avi", test::random_bytes(5000, 3));  // a video that will not open
+  const test::CommandResult run = test::run_vservo("detect --marker color --out '" + (dir / "d.csv").string() + "' '" +
+                                                   (dir / "frames").string() + "' '" + (dir / "clip.avi").string() +
+                                                   "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::vector<DetectionRecord> rows = load_detections(dir / "d.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].frame, "b.png");
+  EXPECT_EQ(rows[1].status, DetectionStatus::unreadable);
+  EXPECT_EQ(rows[2].frame, "c.png");  // the frame after the bad one is still processed
+  EXPECT_NE(rows[2].status, DetectionStatus::unreadable);
+  EXPECT_EQ(rows[3].status, DetectionStatus::unreadable);
+  EXPECT_NE(run.output.find("b.png: not a PNG file"), std::string::npos) << run.output;
+  // Only vservo's own lines: no OpenCV, FFmpeg or GStreamer warning about the video.
+  std::istringstream lines(run.output);
+  for (std::string line; std::getline(lines, line);)
+    EXPECT_EQ(line.rfind("detect: ", 0), 0u) << "not a line of vservo's: " << line;
 }
 
 }  // namespace

@@ -13,9 +13,10 @@ ProgressLine::ProgressLine(std::string label, std::size_t total, std::string uni
 void ProgressLine::update(std::size_t done)
 {
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_ < std::chrono::seconds(2) && done != total_)
+  if (now - last_ < std::chrono::seconds(2) && !(done == total_ && printed_))
     return;
   last_ = now;
+  printed_ = true;
   std::fprintf(stderr, "%s: %zu / %zu %s (%.1f s)\n", label_.c_str(), done, total_, unit_.c_str(),
                std::chrono::duration<double>(now - start_).count());
 }

@@ -1,6 +1,6 @@
 #pragma once
-// Progress of a long run on stderr: a line at most every two seconds and one at the end, so
-// that a run of minutes is never silent and a short one prints a single line.
+// Progress of a long run on stderr: a line every two seconds and one at the end, so that a run
+// of minutes is never silent; a run shorter than two seconds prints nothing.
 
 #include <chrono>
 #include <cstddef>
@@ -22,6 +22,7 @@ private:
   std::string unit_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;
+  bool printed_ = false;
 };
 
 }  // namespace vservo::cli

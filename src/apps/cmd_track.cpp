@@ -6,6 +6,7 @@
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
+#include "apps/ProgressLine.h"
 #include "apps/TrackingArguments.h"
 #include "sim/OutputFiles.h"
 #include "sim/TrackingLog.h"
@@ -31,7 +32,8 @@ int run_track(const Arguments &args)
   OutputDirectory out(out_dir, "vservo track", track_output_kinds());
   const MarkerMotion motion = load_motion_file(cl.text("motion"));
 
-  const TrackingRun run = run_tracking(motion, options);
+  ProgressLine progress("track", motion.world_T_marker.size(), "steps");
+  const TrackingRun run = run_tracking(motion, options, [&](std::size_t done) { progress.update(done); });
   AtomicTextFile steps(out.file("steps.csv"));
   write_tracking_steps(steps.stream(), run.steps);
   steps.commit();

@@ -58,7 +58,8 @@ bool all_in_image(const std::vector<ProjectedPoint> &points)
 
 }  // namespace
 
-TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options)
+TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options,
+                         const std::function<void(std::size_t)> &progress)
 {
   if (!(options.dt > 0) || !std::isfinite(options.dt))
     throw std::invalid_argument("time step dt must be a finite number > 0 s");
@@ -126,6 +127,8 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
     sum_squared += step.err_max_px * step.err_max_px;
     ++measured;
     run.summary.saturated_steps += step.saturated ? 1 : 0;
+    if (progress)
+      progress(k + 1);
     if (step.lost) {
       run.summary.tracked = false;
       break;

@@ -2,6 +2,7 @@
 // The "tracking points with the image Jacobian" experiment: the marker follows a motion
 // file, the arm follows the marker with one image-Jacobian step per pose.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,9 @@ struct TrackingRun {
 
 /// Runs the experiment: q = q0, marker at the first pose, targets = the points' pixels
 /// there; then for every pose: move the marker, measure, step the arm, measure again.
-/// Stops after the first step where tracking is lost (that step is recorded).
-TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options);
+/// Stops after the first step where tracking is lost (that step is recorded). `progress`, when
+/// given, is called after each step with the number of steps done.
+TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options,
+                         const std::function<void(std::size_t)> &progress = {});
 
 }  // namespace vservo

@@ -2,9 +2,10 @@
 #  - replay_<name>: with any compiler, driven by replay_main.cpp (a bounded, deterministic
 #    run over the corpus and its mutations); ctest runs it, so `make test` fuzzes a little;
 #  - fuzz_<name>: with clang and VSERVO_FUZZ=ON, a real libFuzzer binary (`make fuzz`).
-set(VSERVO_FUZZ_TARGETS motion_file ground_truth detectors)
+set(VSERVO_FUZZ_TARGETS motion_file ground_truth sequence_spec detectors)
 set(VSERVO_FUZZ_REPLAY_RUNS_motion_file 20000)
 set(VSERVO_FUZZ_REPLAY_RUNS_ground_truth 3000)
+set(VSERVO_FUZZ_REPLAY_RUNS_sequence_spec 3000)
 set(VSERVO_FUZZ_REPLAY_RUNS_detectors 3000)
 
 foreach(name IN LISTS VSERVO_FUZZ_TARGETS)

@@ -3,24 +3,15 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
-
-#include <unistd.h>
 
 #include "FuzzTarget.h"
 #include "sim/GroundTruth.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-  // The loader reads files, so each input goes through one per-process scratch file.
-  static const std::filesystem::path scratch =
-      std::filesystem::temp_directory_path() / ("vservo-fuzz-gt-" + std::to_string(::getpid()) + ".csv");
-  {
-    std::ofstream out(scratch, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(size));
-  }
+  const std::filesystem::path scratch = fuzz_input_file(data, size, "gt", ".csv");
   try {
     for (const vservo::GroundTruthFrame &row : vservo::load_ground_truth(scratch)) {
       VSERVO_FUZZ_CHECK(!row.frame.empty());
