@@ -74,12 +74,17 @@ std::string annotation_name(const std::string &frame, std::set<std::string> &use
   return unique;
 }
 
-/// Refuses an annotation directory that is, or holds, one of the inputs: the new annotations
-/// would replace it.
-void check_annotation_directory(const std::filesystem::path &dir, const std::vector<std::string> &inputs)
+/// Refuses an annotation directory that is, or holds, one of the inputs or the detections CSV:
+/// the new annotations replace it whole.
+void check_annotation_directory(const std::filesystem::path &dir, const std::vector<std::string> &inputs,
+                                const std::filesystem::path &csv)
 {
   std::error_code error;
   const std::filesystem::path annotate = std::filesystem::weakly_canonical(std::filesystem::absolute(dir), error);
+  const std::filesystem::path out = std::filesystem::weakly_canonical(std::filesystem::absolute(csv), error);
+  if (std::mismatch(annotate.begin(), annotate.end(), out.begin(), out.end()).first == annotate.end())
+    throw UsageError("detect: --out " + csv.string() + " lies inside --annotate " + dir.string() +
+                     "; put the CSV beside the annotations");
   for (const std::string &input : inputs) {
     const std::filesystem::path path = std::filesystem::weakly_canonical(std::filesystem::absolute(input), error);
     if (std::mismatch(annotate.begin(), annotate.end(), path.begin(), path.end()).first == annotate.end())
@@ -118,7 +123,7 @@ int run_detect(const Arguments &args)
   std::optional<OutputDirectory> annotations;
   std::set<std::string> annotation_names;
   if (cl.has("annotate")) {
-    check_annotation_directory(cl.text("annotate"), cl.positional_values());
+    check_annotation_directory(cl.text("annotate"), cl.positional_values(), out_path);
     annotations.emplace(cl.text("annotate"), "vservo detect", std::vector<OutputKind>{image_kind("*.png")}, "--annotate");
   }
   const bool track = cl.flag_set("track");

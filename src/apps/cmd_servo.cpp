@@ -132,8 +132,8 @@ int run_servo(const Arguments &args)
   const std::filesystem::path out_dir = cl.text("out");
   OutputDirectory out(out_dir, "vservo servo", servo_output_kinds());
   const std::filesystem::path video_path = optional_text(cl, "video");
-  if (!video_path.empty() && !out.holds(video_path))
-    check_replaceable(video_path, {"*.avi", avi_video(), "an AVI video"}, "vservo servo", "--video");
+  const std::filesystem::path video_file =
+      video_path.empty() ? video_path : out.place(video_path, {"*.avi", avi_video(), "an AVI video"}, "--video");
   std::optional<LoopVideoWriter> video;
   const MarkerMotion motion = load_motion_file(cl.text("motion"));
 
@@ -154,8 +154,7 @@ int run_servo(const Arguments &args)
   if (!dt)
     std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
   if (!video_path.empty())
-    video.emplace(out.holds(video_path) ? out.file(video_path.filename().string()) : video_path,
-                  std::max(1.0, 1.0 / options.dt));
+    video.emplace(video_file, std::max(1.0, 1.0 / options.dt));
 
   const bool show = cl.flag_set("display") && std::getenv("DISPLAY") != nullptr;
   LoopDisplay display;

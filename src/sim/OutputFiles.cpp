@@ -289,6 +289,24 @@ bool OutputDirectory::holds(const fs::path &file) const
   return !error && resolved.parent_path() == target_;
 }
 
+bool OutputDirectory::contains(const fs::path &file) const
+{
+  std::error_code error;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(file), error);
+  return !error && std::mismatch(target_.begin(), target_.end(), resolved.begin(), resolved.end()).first == target_.end();
+}
+
+fs::path OutputDirectory::place(const fs::path &file, const OutputKind &kind, const std::string &option) const
+{
+  if (holds(file) && kind_of(file.filename().string()))
+    return this->file(file.filename().string());
+  if (contains(file))
+    throw std::runtime_error(option + " " + file.string() + " lies inside " + dir_.string() +
+                             ", which is replaced whole; name a file directly in it or outside it");
+  check_replaceable(file, kind, command_, option);
+  return file;
+}
+
 void OutputDirectory::commit()
 {
   std::error_code error;

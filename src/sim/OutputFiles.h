@@ -116,6 +116,13 @@ public:
   const std::filesystem::path &path() const { return dir_; }
   /// True when `file` lies directly in this directory (e.g. a video named inside --out).
   bool holds(const std::filesystem::path &file) const;
+  /// True when `file` lies in this directory or below it.
+  bool contains(const std::filesystem::path &file) const;
+  /// Where to write `file`, an output the user named by `option` (e.g. --video): directly in
+  /// this directory, its staged path (it is then one of the set, and must match a kind); outside
+  /// it, `file` itself after check_replaceable() with `kind`; deeper inside, refused (the swap
+  /// of the directory would take it away).
+  std::filesystem::path place(const std::filesystem::path &file, const OutputKind &kind, const std::string &option) const;
 
   /// Puts the staged files in place of the directory's contents in one rename and removes the
   /// previous run's files. Throws std::logic_error when a staged file matches no kind.
