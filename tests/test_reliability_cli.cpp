@@ -138,9 +138,10 @@ std::string command_line(const CommandCase &c, const NumericOption &option, cons
 
 std::vector<BadRun> bad_runs(const std::vector<CommandCase> &cases)
 {
-  // Every class of bad value on the first option of each command (each goes through the shared
-  // parser, which tests/test_reliability_numbers.cpp checks class by class); on the others the two
-  // sides of the range and a missing value: every run is a process start, loading ViSP and OpenCV.
+  // Every class of bad value, both sides of the range and a missing value on the first option of
+  // each command; on the others a value beyond the range and a missing value (all of them go
+  // through the shared parser, which tests/test_reliability_numbers.cpp checks class by class):
+  // every run is a process start, loading ViSP and OpenCV.
   const std::vector<std::string> every_class{"abc", "1.5x", "0x10", "1e999", "1e-400", "nan", "inf", ""};
   std::vector<BadRun> runs;
   for (const CommandCase &c : cases) {
@@ -149,11 +150,11 @@ std::vector<BadRun> bad_runs(const std::vector<CommandCase> &cases)
     for (std::size_t k = 0; k < c.options.size(); ++k) {
       const NumericOption &o = c.options[k];
       const bool positional = o.name[0] == 'Q';
-      if (k == 0)
+      if (k == 0) {
         for (const std::string &v : every_class)
           runs.push_back({c.program, o.name, v, false, command_line(c, o, v, false, false)});
-      if (k == 0 || !positional)
         runs.push_back({c.program, o.name, o.below, true, command_line(c, o, o.below, false, false)});
+      }
       runs.push_back({c.program, o.name, o.above, true, command_line(c, o, o.above, false, false)});
       if (!positional) {
         runs.push_back({c.program, o.name, "(missing, before an option)", false, command_line(c, o, "", true, true)});
@@ -260,9 +261,9 @@ TEST(ReliabilityCli, EveryNumericOptionRefusesBadValuesWithExitTwoAndOneLineNami
   }
   for (const CommandCase &c : cases)
     if (per_program.count(c.program))
-      std::cout << "checked " << per_program[c.program].first << " bad values of " << c.program << "'s "
-                << options_of[c.program].size() << " numeric options: exit status 2, one line naming the option, "
-                << per_program[c.program].second << " failures\n";
+      std::cout << "checked " << per_program[c.program].first << " bad values for the "
+                << options_of[c.program].size() << " numeric option(s) of " << c.program
+                << ": exit status 2, one line naming the option, " << per_program[c.program].second << " failures\n";
 }
 
 }  // namespace

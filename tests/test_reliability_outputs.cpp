@@ -109,7 +109,9 @@ std::vector<ForeignCase> foreign_cases()
 TEST(ReliabilityOutputs, NoCommandReplacesAFileItDidNotWrite)
 {
   std::size_t tried = 0, failures = 0;
+  std::map<std::string, int> per_command;  // in the order of the first word of `what`
   for (const ForeignCase &c : foreign_cases()) {
+    ++per_command[c.what.substr(0, c.what.find(':'))];
     const test::ScratchDirectory dir("foreign");
     const fs::path foreign = c.foreign(dir.path());
     const std::string before = test::read_bytes(foreign);
@@ -130,12 +132,16 @@ TEST(ReliabilityOutputs, NoCommandReplacesAFileItDidNotWrite)
     const test::CommandResult run = test::run_command(std::string(VSERVO_BENCH_BINARY) + " --real " + q(dir / "real") +
                                                       " --csv " + q(dir / "csv"));
     ++tried;
+    ++per_command["vservo_bench"];
     const bool ok = run.exit_code != 0 && test::read_bytes(foreign) == "the user's own file\n";
     failures += ok ? 0 : 1;
     EXPECT_TRUE(ok) << "vservo_bench --csv: " << run.output;
   }
-  std::cout << "checked " << tried << " runs of every writing command against a file it did not write: refused in "
-            << "one line, nothing changed, " << failures << " failures\n";
+  std::string counts;
+  for (const auto &[command, count] : per_command)
+    counts += (counts.empty() ? "" : ", ") + command + " " + std::to_string(count);
+  std::cout << "checked " << tried << " runs of the writing commands against a file they did not write (" << counts
+            << "): refused in one line, nothing changed, " << failures << " failures\n";
 }
 
 TEST(ReliabilityOutputs, ANonFiniteResultIsAnErrorAndNothingIsWritten)

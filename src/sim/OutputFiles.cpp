@@ -49,7 +49,8 @@ void remove_stale(const fs::path &dir, const std::string &prefix, const std::str
         name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
       continue;
     const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-    if (digits.find_first_not_of("0123456789") != std::string::npos || process_alive(std::stol(digits)))
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos ||
+        process_alive(std::stol(digits)))
       continue;
     std::error_code ignored;
     fs::remove_all(it->path(), ignored);
