@@ -6,10 +6,10 @@
 // option cannot be left out.
 
 #include <atomic>
+#include <cctype>
 #include <iostream>
 #include <map>
 #include <mutex>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -166,6 +166,21 @@ std::vector<BadRun> bad_runs(const std::vector<CommandCase> &cases)
   return runs;
 }
 
+/// The "--name" words of a message.
+std::vector<std::string> option_names(const std::string &text)
+{
+  std::vector<std::string> names;
+  for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at + 2)) {
+    std::size_t end = at + 2;
+    while (end < text.size() && (std::islower(static_cast<unsigned char>(text[end])) || text[end] == '-'))
+      ++end;
+    if (end > at + 2)
+      names.push_back(text.substr(at, end - at));
+    at = end - 2;
+  }
+  return names;
+}
+
 /// What is wrong with the run's result, or "".
 std::string problem_of(const BadRun &run, const test::CommandResult &result)
 {
@@ -176,12 +191,10 @@ std::string problem_of(const BadRun &run, const test::CommandResult &result)
     return "not one line";
   if (result.output.find(named) == std::string::npos)
     return "the message does not name " + named;
-  if (run.range) {
-    static const std::regex option_name(R"(--[a-z][a-z-]*)");
-    for (std::sregex_iterator it(result.output.begin(), result.output.end(), option_name), end; it != end; ++it)
-      if (it->str() != named)
-        return "a range error that also names " + it->str();
-  }
+  if (run.range)
+    for (const std::string &other : option_names(result.output))
+      if (other != named)
+        return "a range error that also names " + other;
   return "";
 }
 
@@ -194,11 +207,15 @@ std::set<std::string> numeric_options_in_help(const std::string &program)
   const test::CommandResult help = test::run_command(binary_of(program) + " --help");
   std::set<std::string> options;
   std::istringstream lines(help.output);
-  static const std::regex option_line(R"(^  --([a-z][a-z-]*) (\S+))");
   for (std::string line; std::getline(lines, line);) {
-    std::smatch match;
-    if (std::regex_search(line, match, option_line) && numeric_values.count(match[2]))
-      options.insert(match[1]);
+    // "  --name VALUE   help"
+    if (line.compare(0, 4, "  --") != 0)
+      continue;
+    std::istringstream words(line.substr(4));
+    std::string name, value;
+    words >> name >> value;
+    if (numeric_values.count(value))
+      options.insert(name);
   }
   return options;
 }

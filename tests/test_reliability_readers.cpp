@@ -6,7 +6,6 @@
 #include <cctype>
 #include <functional>
 #include <iostream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -99,16 +98,19 @@ bool printable_single_line(const std::string &text)
   return true;
 }
 
-/// The file name and, when `line` > 0, "PATH:LINE:"; any line when `line` is -1.
+/// The file name and, when `line` > 0, "PATH:LINE:"; "PATH:<some line>:" when `line` is -1.
 bool names_file_and_line(const std::string &message, const fs::path &path, int line)
 {
-  if (line == 0)
-    return message.find(path.string()) != std::string::npos;
+  const std::size_t at = message.find(path.string());
+  if (at == std::string::npos || line == 0)
+    return at != std::string::npos;
   if (line > 0)
     return message.find(path.string() + ":" + std::to_string(line) + ":") != std::string::npos;
-  return std::regex_search(message, std::regex(std::regex_replace(path.string(), std::regex(R"([.^$|()\[\]{}*+?\\])"),
-                                                                   R"(\$&)") +
-                                                ":[0-9]+:"));
+  std::size_t end = at + path.string().size();
+  if (end >= message.size() || message[end] != ':')
+    return false;
+  const std::size_t digits_end = message.find_first_not_of("0123456789", end + 1);
+  return digits_end != std::string::npos && digits_end > end + 1 && message[digits_end] == ':';
 }
 
 TEST(ReliabilityReaders, EveryTextReaderRefusesBadInputsWithFileAndLine)

@@ -1,6 +1,6 @@
 #include "features/YamlFile.h"
 
-#include <regex>
+#include <cctype>
 #include <sstream>
 #include <vector>
 
@@ -48,13 +48,24 @@ std::vector<std::string> scalars(const std::string &value)
   return items;
 }
 
+bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+/// YAML's special floats: .inf, -.Inf, .NaN, ...
+bool special_float(const std::string &scalar)
+{
+  const std::string unsigned_part = scalar.substr(!scalar.empty() && (scalar[0] == '+' || scalar[0] == '-') ? 1 : 0);
+  for (const char *word : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"})
+    if (unsigned_part == word)
+      return true;
+  return false;
+}
+
 /// Why an unquoted scalar is not acceptable, or "".
 std::string scalar_problem(const std::string &scalar)
 {
   if (scalar.empty() || scalar.front() == '"' || scalar.front() == '\'')
     return "";
-  static const std::regex special_float(R"([+-]?\.(inf|Inf|INF|nan|NaN|NAN))");
-  if (std::regex_match(scalar, special_float))
+  if (special_float(scalar))
     return "expected a decimal number, got " + quoted_excerpt(scalar);
   if (!looks_numeric(scalar))
     return "";
@@ -63,8 +74,8 @@ std::string scalar_problem(const std::string &scalar)
     return number.problem.rfind("expected", 0) == 0
                ? quoted_excerpt(scalar) + " is neither a decimal number nor quoted text (write text in quotes)"
                : number.problem;
-  static const std::regex leading_zero(R"([+-]?0[0-9].*)");
-  if (std::regex_match(scalar, leading_zero))
+  const std::size_t first = scalar[0] == '+' || scalar[0] == '-' ? 1 : 0;
+  if (scalar.size() > first + 1 && scalar[first] == '0' && digit(scalar[first + 1]))
     return "leading zero in " + quoted_excerpt(scalar) + " (YAML reads it as an octal number); leave it out";
   return "";
 }
@@ -72,12 +83,15 @@ std::string scalar_problem(const std::string &scalar)
 /// "(12): Missing ':'" (how OpenCV's parser reports) as line 12 and the text after it.
 bool opencv_parse_error(const std::string &func, std::size_t &line, std::string &text)
 {
-  static const std::regex pattern(R"(\((\d+)\): (.*))");
-  std::smatch match;
-  if (!std::regex_search(func, match, pattern))
+  const std::size_t open = func.find('(');
+  const std::size_t close = func.find("): ", open);
+  if (open == std::string::npos || close == std::string::npos || close == open + 1 || close - open > 10)
     return false;
-  line = std::stoul(match[1]);
-  text = match[2];
+  const std::string digits = func.substr(open + 1, close - open - 1);
+  if (digits.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  line = std::stoul(digits);
+  text = func.substr(close + 3);
   return true;
 }
 

@@ -299,8 +299,12 @@ bool OutputDirectory::contains(const fs::path &file) const
 
 fs::path OutputDirectory::place(const fs::path &file, const OutputKind &kind, const std::string &option) const
 {
-  if (holds(file) && kind_of(file.filename().string()))
+  if (holds(file)) {
+    if (!kind_of(file.filename().string()))
+      throw std::runtime_error(option + " " + file.string() + " is not among the files " + command_ + " keeps in " +
+                               dir_.string() + " (expected " + kind.description + ")");
     return this->file(file.filename().string());
+  }
   if (contains(file))
     throw std::runtime_error(option + " " + file.string() + " lies inside " + dir_.string() +
                              ", which is replaced whole; name a file directly in it or outside it");
