@@ -9,6 +9,20 @@
 #include "features/SilencedStderr.h"
 
 namespace vservo {
+namespace {
+
+/// Opens `path` with FFmpeg, else OpenCV's own Motion-JPEG AVI reader. These read vservo's
+/// videos (Motion-JPEG AVI) and every common container; the other backends OpenCV would try
+/// on a file that neither reads (GStreamer, ...) load plugins that print and, on failure, leak.
+bool open_video(cv::VideoCapture &video, const std::filesystem::path &path)
+{
+  for (const int backend : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG})
+    if (video.open(path.string(), backend))
+      return true;
+  return false;
+}
+
+}  // namespace
 
 Frame read_image_frame(const std::filesystem::path &path)
 {
@@ -41,8 +55,8 @@ FrameSource::FrameSource(const std::vector<std::string> &inputs)
     } else {
       inputs_.push_back({path, true, ""});
       const SilencedStderr quiet;
-      cv::VideoCapture probe(path.string());
-      if (probe.isOpened())
+      cv::VideoCapture probe;
+      if (open_video(probe, path))
         expected_ += static_cast<std::size_t>(std::max(0.0, probe.get(cv::CAP_PROP_FRAME_COUNT)));
     }
   }
@@ -77,7 +91,7 @@ std::optional<Frame> FrameSource::next_video_frame()
   // FFmpeg prints decoding warnings per damaged frame; the frame is reported by name instead.
   const SilencedStderr quiet;
   if (!video_open_) {
-    video_.open(input.path.string());
+    open_video(video_, input.path);
     video_index_ = 0;
     if (!video_.isOpened()) {
       ++position_;
