@@ -14,7 +14,7 @@ VSERVO    := $(BUILD_DIR)/src/apps/vservo
 
 # xvfb: the tests of the --display window run it on a display of their own.
 DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeigen3-dev \
-                libapriltag-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy xvfb
+                libapriltag-dev libgtest-dev libbenchmark-dev zlib1g-dev python3-matplotlib python3-numpy xvfb
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -58,7 +58,7 @@ test-sanitize: deps
 # libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
 # (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := motion_file ground_truth detectors
+FUZZ_TARGETS := motion_file ground_truth sequence_spec detectors
 fuzz: deps
 	@command -v clang++ >/dev/null || { $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev; }
@@ -76,13 +76,14 @@ fuzz: deps
 	  echo "libFuzzer $$t: $$(grep -E '^Done' $(BUILD_DIR)-fuzz/fuzz_$$t.log), no crash" >> $(OUT_DIR)/fuzz.txt.partial; \
 	done; mv $(OUT_DIR)/fuzz.txt.partial $(OUT_DIR)/fuzz.txt
 
-# The figures of README's Reliability section: what the property tests checked and a
-# longer replay of every fuzz target.
+# The figures of README's Reliability section: what the property tests and the reliability
+# tests (bad inputs per command and reader, foreign outputs, killed runs) checked, and a longer
+# replay of every fuzz target.
 RELIABILITY_RUNS ?= 20000
 reliability: build
 	mkdir -p $(OUT_DIR)
 	{ $(BUILD_DIR)/tests/vservo_tests \
-	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:Soak.*' \
+	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:Soak.*:Reliability*' \
 	    | grep '^checked'; \
 	  for t in $(FUZZ_TARGETS); do \
 	    $(BUILD_DIR)/tests/fuzz/replay_$$t --runs $(RELIABILITY_RUNS) --max-len 8192 tests/fuzz/corpus/$$t; \
@@ -106,24 +107,28 @@ SERVO_MARKERS := color thinline thickline texture apriltag
 SERVO_MOTIONS := $(MOTIONS) data/motions/smooth.txt data/motions/smooth_fast.txt
 SERVO_ROBOTS  := pa10 camera
 servo-matrix: build
-	rm -rf $(OUT_DIR)/servo $(OUT_DIR)/servo-compare && mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
+	rm -rf $(OUT_DIR)/servo $(OUT_DIR)/servo-compare $(OUT_DIR)/logs/servo $(OUT_DIR)/logs/servo-compare
+	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
 	@set -e; total=$$(( $(words $(SERVO_MARKERS)) * $(words $(SERVO_MOTIONS)) * $(words $(SERVO_ROBOTS)) * 2 )); n=0; \
 	for m in $(SERVO_MARKERS); do for f in $(SERVO_MOTIONS); do for r in $(SERVO_ROBOTS); do for p in default none; do \
 	  n=$$((n + 1)); dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$r-$$p; echo "servo [$$n/$$total]: $$dir"; \
+	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
 	  predict=; [ $$p = none ] && predict="--predict none"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker $$m --motion $$f --dt auto --robot $$r $$predict --out $$dir \
-	    > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
+	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --robot $$r $$predict --out $$dir \
+	    > $$log 2>&1 || { cat $$log; exit 1; }; \
 	done; done; done; done
 	@set -e; for f in $(SERVO_MOTIONS); do for p in none ff pose; do \
 	  dir=$(OUT_DIR)/servo-compare/$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
+	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
 	  depth=; [ $$p = pose ] && depth="--depth pose"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
-	    --out $$dir > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
+	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
 	done; done
 	@set -e; for n in 3 4; do for d in 0.5 1 3 10; do for f in data/motions/slow.txt data/motions/fast.txt; do \
 	  dir=$(OUT_DIR)/servo-compare/points$$n-damping$$d-$$(basename $$f .txt); echo "servo: $$dir"; \
-	  mkdir -p $$dir; $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d \
-	    --out $$dir > $$dir/run.log 2>&1 || { cat $$dir/run.log; exit 1; }; \
+	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
+	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d \
+	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
 	done; done; done
 	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/servo-compare/fast-ff/servo_points.csv \
 	  --out $(OUT_DIR)/servo-bound.csv $(SERVO_MOTIONS)

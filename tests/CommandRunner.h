@@ -13,10 +13,10 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr together
 };
 
-/// `environment` goes before the command, e.g. "DISPLAY=:5" or "env -u DISPLAY".
-inline CommandResult run_vservo(const std::string &arguments, const std::string &environment = "")
+/// Runs a shell command line; stdin is /dev/null.
+inline CommandResult run_command(const std::string &command_line)
 {
-  const std::string command = environment + " " + VSERVO_VSERVO_BINARY + " " + arguments + " 2>&1 </dev/null";
+  const std::string command = command_line + " 2>&1 </dev/null";
   FILE *pipe = ::popen(command.c_str(), "r");
   std::string output;
   char buffer[4096];
@@ -24,6 +24,12 @@ inline CommandResult run_vservo(const std::string &arguments, const std::string 
     output += buffer;
   const int status = pipe ? ::pclose(pipe) : -1;
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+/// `environment` goes before the command, e.g. "DISPLAY=:5" or "env -u DISPLAY".
+inline CommandResult run_vservo(const std::string &arguments, const std::string &environment = "")
+{
+  return run_command(environment + " " + VSERVO_VSERVO_BINARY + " " + arguments);
 }
 
 }  // namespace vservo::test

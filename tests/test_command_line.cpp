@@ -1,6 +1,8 @@
 // The option parser every command and benchmark binary uses.
 #include "apps/CommandLine.h"
 
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 namespace {
@@ -36,6 +38,17 @@ TEST(CommandLine, RepeatedOptionKeepsEveryValueInOrder)
   ASSERT_TRUE(cl.parse({"--marker", "color", "--marker=texture", "--dt", "0.1"}));
   EXPECT_EQ(cl.all("marker"), (std::vector<std::string>{"color", "texture"}));
   EXPECT_DOUBLE_EQ(cl.number("dt"), 0.1);
+}
+
+TEST(CommandLine, AnOptionDeclaredTwiceIsAProgrammingError)
+{
+  CommandLine value("test", "two --gain options");
+  value.value("gain", "G", "illumination gain", "1");
+  EXPECT_THROW(value.value("gain", "G", "servo gain", "1"), std::logic_error);
+  EXPECT_THROW(value.flag("gain", "a switch"), std::logic_error);
+  EXPECT_THROW(value.repeated("gain", "G", "several gains"), std::logic_error);
+  ASSERT_TRUE(value.parse({}));
+  EXPECT_EQ(value.text("gain"), "1");
 }
 
 TEST(CommandLine, SingleValueOptionGivenTwiceIsAnError)

@@ -5,6 +5,7 @@ namespace vservo::cli {
 void declare_tracking_options(CommandLine &cl)
 {
   cl.value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
+      .within(valid::jacobian_depth_m)
       .flag("true-depth", "use each point's true depth instead of --z")
       .value("robot", "pa10|camera", "the PA10 carrying the camera, or a free-flying camera without limits", "pa10")
       .value("limit", "scale|clamp|bounded",
@@ -13,8 +14,10 @@ void declare_tracking_options(CommandLine &cl)
              "scale")
       .value("damping", "PX_PER_RAD",
              "singular values of the image-to-joint Jacobian below this are damped (0 = pure pseudo-inverse)", "1")
+      .within(valid::damping_px_per_rad)
       .value("lost-px", "PX", "tracking counts as lost when a point's error exceeds this (or it leaves the image)",
-             "200");
+             "200")
+      .within(valid::lost_error_px);
 }
 
 TrackingOptions tracking_options_from(const CommandLine &cl)
@@ -26,8 +29,6 @@ TrackingOptions tracking_options_from(const CommandLine &cl)
   options.limit = parse_step_limit(cl.choice("limit", {"scale", "clamp", "bounded"}));
   options.damping = cl.number("damping");
   options.lost_px = cl.positive_number("lost-px");
-  if (options.damping < 0)
-    throw UsageError("--damping must be >= 0, got '" + cl.text("damping") + "'");
   return options;
 }
 

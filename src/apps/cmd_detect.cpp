@@ -1,14 +1,16 @@
 // vservo detect: runs a marker detector on images, directories of images, videos or a live
 // camera and writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y).
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "apps/CommandLine.h"
@@ -26,6 +28,7 @@
 #include "sim/OutputFiles.h"
 #include "sim/Scene.h"
 #include "sim/UndistortedPoints.h"
+#include "sim/TaggedImage.h"
 
 namespace vservo::cli {
 namespace {
@@ -59,15 +62,42 @@ cv::Mat annotated(const cv::Mat &image, const DetectionRecord &r)
   return out;
 }
 
-void write_annotation(const std::filesystem::path &dir, const std::string &frame, const cv::Mat &image)
+/// The annotated image's file name for a frame, unique within the run: "a.png" stays a.png, a
+/// video frame "clip.avi#7" becomes clip.avi#7.png, a frame named by its path
+/// ("../x/dirA/a.png", when two inputs share a name) becomes x_dirA_a.png.
+std::string annotation_name(const std::string &frame, std::set<std::string> &used)
 {
-  // "a.png" stays a.png; a video frame "clip.avi#7" becomes clip.avi#7.png.
-  const std::filesystem::path name(frame);
-  const std::filesystem::path target = dir / ((is_image_file_name(name) ? name.stem().string() : frame) + ".png");
-  const std::filesystem::path partial = dir / (target.stem().string() + ".partial.png");
-  if (!cv::imwrite(partial.string(), image))
-    throw std::runtime_error("cannot write annotated frame " + partial.string());
-  std::filesystem::rename(partial, target);
+  const std::filesystem::path path(frame);
+  std::string name;
+  for (const std::filesystem::path &part : path.parent_path())
+    if (part != "." && part != ".." && part != "/")
+      name += part.string() + "_";
+  name += is_image_file_name(path) ? path.stem().string() : path.filename().string();
+  // A leading dot would hide the file (and make it no "*.png" of a later run).
+  name.erase(0, name.find_first_not_of('.'));
+  std::string unique = name + ".png";
+  for (int k = 2; !used.insert(unique).second; ++k)
+    unique = name + "-" + std::to_string(k) + ".png";
+  return unique;
+}
+
+/// Refuses an annotation directory that is, or holds, one of the inputs or the detections CSV:
+/// the new annotations replace it whole.
+void check_annotation_directory(const std::filesystem::path &dir, const std::vector<std::string> &inputs,
+                                const std::filesystem::path &csv)
+{
+  std::error_code error;
+  const std::filesystem::path annotate = std::filesystem::weakly_canonical(std::filesystem::absolute(dir), error);
+  const std::filesystem::path out = std::filesystem::weakly_canonical(std::filesystem::absolute(csv), error);
+  if (std::mismatch(annotate.begin(), annotate.end(), out.begin(), out.end()).first == annotate.end())
+    throw UsageError("detect: --out " + csv.string() + " lies inside --annotate " + dir.string() +
+                     "; put the CSV beside the annotations");
+  for (const std::string &input : inputs) {
+    const std::filesystem::path path = std::filesystem::weakly_canonical(std::filesystem::absolute(input), error);
+    if (std::mismatch(annotate.begin(), annotate.end(), path.begin(), path.end()).first == annotate.end())
+      throw UsageError("detect: --annotate " + dir.string() + " holds the input " + input +
+                       "; give the annotations a directory of their own");
+  }
 }
 
 /// The marker printed by `vservo texture --print` (its artwork on the 250 mm plate): where the
@@ -96,7 +126,7 @@ int run_detect(const Arguments &args)
                  "'unreadable' for a frame that could not be read). INPUT: image files, directories (their\n"
                  "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
-                 "they come, to FILE.csv.partial-<pid> until the run ends. Try it: docs/webcam.md.");
+                 "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
   cl.value("marker", "NAME", "marker detector: " + joined(detector_names()))
       .value("config", "FILE", "detector parameters (YAML, see data/config/<marker>.yml); default: built-in", std::nullopt,
              true)
@@ -148,11 +178,12 @@ int run_detect(const Arguments &args)
     printed = printed_marker(marker, marker == "texture" && cl.has("reference") ? cl.text("reference") : "");
   }
   const std::filesystem::path out_path = cl.text("out");
-  prepare_output_directory(out_path.parent_path().empty() ? "." : out_path.parent_path());
-  std::filesystem::path annotate_dir;
+  check_replaceable(out_path, detections_output_kind(), "vservo detect", "--out");
+  std::optional<OutputDirectory> annotations;
+  std::set<std::string> annotation_names;
   if (cl.has("annotate")) {
-    annotate_dir = cl.text("annotate");
-    prepare_output_directory(annotate_dir);
+    check_annotation_directory(cl.text("annotate"), cl.positional_values(), out_path);
+    annotations.emplace(cl.text("annotate"), "vservo detect", std::vector<OutputKind>{image_kind("*.png")}, "--annotate");
   }
   const bool track = cl.flag_set("track") || live;
 
@@ -193,8 +224,9 @@ int run_detect(const Arguments &args)
       times.push_back(ms);
       found += detection.found ? 1 : 0;
       record = to_detection_record(frame->name, detection, ms);
-      if (!annotate_dir.empty())
-        write_annotation(annotate_dir, frame->name, annotated(frame->image, record));
+      if (annotations)
+        write_tagged_image(annotations->file(annotation_name(frame->name, annotation_names)),
+                           annotated(frame->image, record));
       if (window && !window->show(frame->image, record,
                                   marker_pose_from_detection(detection, printed->artwork, printed->plate, camera),
                                   camera))
@@ -215,6 +247,8 @@ int run_detect(const Arguments &args)
     }
   }
   csv.commit();
+  if (annotations)
+    annotations->commit();
   if (stopped_by.empty() && interrupt.requested())
     stopped_by = "Ctrl-C";  // it ended a camera read that was waiting
   if (!stopped_by.empty())

@@ -1,8 +1,8 @@
 // vservo make-motion: the project's own motion files, from its path generator.
 
-#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
@@ -11,6 +11,7 @@
 #include "sim/MotionGenerator.h"
 #include "sim/OutputFiles.h"
 #include "sim/Scene.h"
+#include "sim/ValidRange.h"
 
 namespace vservo::cli {
 
@@ -26,31 +27,31 @@ int run_make_motion(const Arguments &args)
                  "kinds and extent, in --poses poses.");
   cl.value("out", "DIR", "output directory", "data/motions")
       .value("seed", "N", "write two random motions from this seed instead of the project's", std::nullopt, true)
-      .value("poses", "N", "poses of each random motion (with --seed)", "120");
+      .within(valid::seed)
+      .value("poses", "N", "poses of each of the two random motions", "120")
+      .within({2.0, static_cast<double>(kMaxWorkItems), ""});
   if (!cl.parse(args))
     return 0;
   const std::filesystem::path out_dir = cl.text("out");
   const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
   std::vector<std::pair<std::string, std::vector<XyzRpy>>> motions;
+  const long poses = cl.integer("poses");
   if (cl.has("seed")) {
-    const double seed = cl.number("seed");
-    const double poses = cl.number("poses");
-    if (!(seed >= 0 && seed <= 4294967295.0 && seed == std::floor(seed)))
-      throw UsageError("make-motion: --seed must be a whole number from 0 to 4294967295, got '" + cl.text("seed") + "'");
-    if (!(poses >= 2 && poses <= 100000 && poses == std::floor(poses)))
-      throw UsageError("make-motion: --poses must be a whole number from 2 to 100000, got '" + cl.text("poses") + "'");
+    const long seed = cl.integer("seed");
+    const std::string tag = "_" + std::to_string(seed) + ".txt";
     const auto s = static_cast<unsigned int>(seed);
-    const int n = static_cast<int>(poses);
-    const std::string tag = "_" + cl.text("seed") + ".txt";
-    motions.emplace_back("random_piecewise" + tag, sample_motion(start, random_motion_path(s), n));
-    motions.emplace_back("random_smooth" + tag, sample_smooth_motion(start, random_smooth_path(s), n));
+    motions.emplace_back("random_piecewise" + tag, sample_motion(start, random_motion_path(s), static_cast<int>(poses)));
+    motions.emplace_back("random_smooth" + tag, sample_smooth_motion(start, random_smooth_path(s), static_cast<int>(poses)));
   } else {
     for (const auto &[name, count] : {std::pair<const char *, int>{"slow", 500}, {"medium", 166}, {"fast", 49}})
       motions.emplace_back(std::string(name) + ".txt", sample_motion(start, project_motion_path(), count));
     for (const auto &[name, count] : {std::pair<const char *, int>{"smooth", 240}, {"smooth_fast", 80}})
       motions.emplace_back(std::string(name) + ".txt", sample_smooth_motion(start, project_smooth_path(), count));
   }
-  prepare_output_directory(out_dir);
+  // File by file, not an OutputDirectory: the folder (data/motions) holds other motions that a
+  // swap of the whole folder would take away.
+  for (const auto &[name, poses] : motions)
+    check_replaceable(out_dir / name, {name, motion_file(), "a motion file"}, "vservo make-motion", "--out");
   for (const auto &[name, poses] : motions) {
     AtomicTextFile file(out_dir / name);
     write_motion(file.stream(), poses);

@@ -1,6 +1,5 @@
 // vservo servo: closed-loop visual servoing in simulation — render, detect, servo, repeat.
 
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,6 +11,7 @@
 #include "apps/Commands.h"
 #include "apps/DisplayWindow.h"
 #include "apps/PlotScripts.h"
+#include "apps/ProgressLine.h"
 #include "features/DetectorFactory.h"
 #include "robot/Pa10Model.h"
 #include "sim/BackgroundTexture.h"
@@ -42,8 +42,6 @@ ImageDegradation degradation_from(const CommandLine &cl)
   d.illumination_gain = cl.number("gain");
   d.blur_sigma_px = cl.number("blur");
   d.noise_sigma = cl.number("noise");
-  if (d.illumination_gain < 0 || d.blur_sigma_px < 0 || d.noise_sigma < 0)
-    throw UsageError("servo: --gain, --blur and --noise must be >= 0");
   return d;
 }
 
@@ -76,6 +74,7 @@ int run_servo(const Arguments &args)
   cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
+      .within(valid::time_step_s)
       .value("points", "1|2|3|4",
              "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4, 4 = p1..p4 (3 corners of the "
              "plate are near-singular for this camera, see docs/closed_loop.md)",
@@ -86,25 +85,31 @@ int run_servo(const Arguments &args)
              "detection delay: auto = the detector's mean time measured on this motion in tracking mode, frame = "
              "each frame's own measured detection time (the robot moves for dt - tau_k), or seconds",
              "auto")
+      .within(valid::detection_delay_s)
       .value("predict", "none|ff|pose",
              "delay compensation: where the servoed points will be at the next image; ff = each point moves on "
              "by its last displacement, pose = the points move on rigidly (constant-velocity marker pose)",
              "ff")
       .value("depth", "z|pose|true", "depth Z of each feature point, which the interaction matrix uses: --z, from "
              "the marker pose estimated from the detection, or the simulation's true depth", "z")
-      .value("z", "METRES", "depth assumed for --depth z (the image Jacobian's depth)", "0.5")
+      .value("z", "METRES", "depth in metres that the depth source 'z' assumes (the image Jacobian's depth)", "0.5")
+      .within(valid::jacobian_depth_m)
       .value("model", "pose|features",
              "the servoed points in 3-D that the prediction and the step work on: placed by the marker pose "
              "estimated from the detection, or the features back-projected to their depth",
              "pose")
       .value("servo-gain", "G",
              "fraction of the predicted feature error one step removes (vpServo's lambda x move time)", "1")
+      .within(valid::servo_gain)
       .value("iterations", "N", "task evaluations per step on the predicted points (1 = one classical IBVS step)",
              "3")
+      .within(valid::servo_iterations)
       .value("joint-limit-avoidance", "on|off", "secondary task pulling a joint out of its activation zone", "on")
       .value("joint-limit-zone", "FRACTION", "activation zone at each end of a joint's range, as a fraction of it",
              "0.1")
+      .within(valid::joint_limit_zone)
       .value("joint-limit-gain", "PER_S", "a joint d rad deep in its zone is pulled back at gain x d rad/s", "1")
+      .within(valid::joint_limit_gain)
       .value("joint-weights", "velocity|sqrt-velocity|equal",
              "among equally good steps, the least norm in joint rates scaled by the velocity limit, by its "
              "square root, or unscaled",
@@ -115,12 +120,16 @@ int run_servo(const Arguments &args)
              "bounded")
       .value("damping", "PX_PER_RAD",
              "damp singular values of the image-to-robot Jacobian below this (0 = pure pseudo-inverse)", "1")
+      .within(valid::damping_px_per_rad)
       .value("texture", "IMG", "marker artwork instead of the project's own (e.g. ../shared/data/markers/Marker1.ppm)", std::nullopt, true)
       .value("background", "IMG", "background texture (default: the project's own)", std::nullopt, true)
       .value("config", "YAML", "detector parameter file (default: compiled-in defaults)", std::nullopt, true)
       .value("gain", "G", "illumination gain applied to every frame", "1")
+      .within(valid::illumination_gain)
       .value("blur", "SIGMA_PX", "Gaussian blur of every frame", "0")
+      .within(valid::blur_sigma_px)
       .value("noise", "SIGMA", "additive Gaussian sensor noise, grey levels", "0")
+      .within(valid::noise_sigma)
       .value("video", "FILE.avi", "write the camera view with detected points and targets drawn", std::nullopt, true)
       .flag("display", "show the camera view in a ViSP window (vpDisplayX, else vpDisplayOpenCV)")
       .value("out", "DIR", "output directory (created when missing)");
@@ -138,46 +147,31 @@ int run_servo(const Arguments &args)
   options.z = cl.positive_number("z");
   options.joint_weights = parse_joint_weights(cl.choice("joint-weights", joint_weights_names()));
   ServoStepOptions &step = options.step;
-  step.gain = cl.positive_number("servo-gain");
-  if (step.gain > 1)
-    throw UsageError("servo: --servo-gain must be in (0, 1], got '" + cl.text("servo-gain") + "'");
-  const double iterations = cl.positive_number("iterations");
-  if (iterations != std::floor(iterations) || iterations > 20)
-    throw UsageError("servo: --iterations must be a whole number from 1 to 20, got '" + cl.text("iterations") + "'");
-  step.iterations = static_cast<int>(iterations);
+  step.gain = cl.number("servo-gain");
+  step.iterations = static_cast<int>(cl.integer("iterations"));
   step.limit = parse_step_limit(cl.choice("limit", step_limit_names()));
   step.joint_limit_avoidance = cl.choice("joint-limit-avoidance", {"on", "off"}) == "on";
   step.avoidance.zone = cl.number("joint-limit-zone");
-  if (!(step.avoidance.zone >= 0 && step.avoidance.zone < 0.5))
-    throw UsageError("servo: --joint-limit-zone must be in [0, 0.5), got '" + cl.text("joint-limit-zone") + "'");
   step.avoidance.gain = cl.number("joint-limit-gain");
-  if (step.avoidance.gain < 0)
-    throw UsageError("servo: --joint-limit-gain must be >= 0, got '" + cl.text("joint-limit-gain") + "'");
-  const double damping_px = cl.number("damping");
-  if (damping_px < 0)
-    throw UsageError("servo: --damping must be >= 0, got '" + cl.text("damping") + "'");
-  step.damping = damping_px / scene_camera().get_px();
+  step.damping = cl.number("damping") / scene_camera().get_px();
   const std::string dt_text = cl.text("dt");
   const std::string tau_text = cl.text("tau");
-  std::optional<double> dt;
-  if (dt_text != "auto") {
-    dt = parse_finite_double(dt_text);
-    if (!dt || *dt <= 0)
-      throw UsageError("servo: --dt must be a number of seconds > 0 or 'auto', got '" + dt_text + "'");
-  }
-  std::optional<double> tau;
+  const std::optional<double> dt = cl.number_unless("dt", "auto");
   options.tau_per_frame = tau_text == "frame";
-  if (tau_text != "auto" && tau_text != "frame") {
-    tau = parse_finite_double(tau_text);
-    if (!tau || *tau < 0)
-      throw UsageError("servo: --tau must be a number of seconds >= 0, 'auto' or 'frame', got '" + tau_text + "'");
-    if (dt && *tau >= *dt)
+  // A delay given in seconds; else measured below ("auto", "frame").
+  const bool tau_given = tau_text != "auto" && !options.tau_per_frame;
+  const double tau_s = tau_given ? cl.number("tau") : 0.0;
+  if (tau_given) {
+    if (dt && tau_s >= *dt)
       throw UsageError("servo: --tau " + tau_text + " must be smaller than --dt " + dt_text +
                        " (the arm moves during dt - tau)");
   }
   const ImageDegradation degradation = degradation_from(cl);
   const std::filesystem::path out_dir = cl.text("out");
-  prepare_output_directory(out_dir);
+  OutputDirectory out(out_dir, "vservo servo", servo_output_kinds());
+  const std::filesystem::path video_path = optional_text(cl, "video");
+  const std::filesystem::path video_file =
+      video_path.empty() ? video_path : out.place(video_path, {"*.avi", avi_video(), "an AVI video"}, "--video");
   std::optional<LoopVideoWriter> video;
   const MarkerMotion motion = load_motion_file(cl.text("motion"));
 
@@ -185,51 +179,50 @@ int run_servo(const Arguments &args)
   SceneRenderer renderer(artwork.image, load_background(optional_text(cl, "background")), degradation);
   const std::unique_ptr<MarkerDetector> detector = make_detector(marker_kind_name(kind), optional_text(cl, "config"));
 
-  if (!tau) {
-    tau = measure_detection_time(motion, renderer, *detector);
-    std::cout << "tau " << tau_text << ": the " << detector->name() << " detector takes " << *tau * 1e3
+  if (tau_given) {
+    options.tau = tau_s;
+  } else {
+    options.tau = measure_detection_time(motion, renderer, *detector);
+    std::cout << "tau " << tau_text << ": the " << detector->name() << " detector takes " << options.tau * 1e3
               << " ms on average on this motion in tracking mode (20 views)"
               << (options.tau_per_frame ? "; each frame's own time is its delay" : "") << "\n";
-    if (dt && *tau >= *dt)
-      throw std::runtime_error("measured detection time tau = " + std::to_string(*tau) + " s is not below --dt " +
+    if (dt && options.tau >= *dt)
+      throw std::runtime_error("measured detection time tau = " + std::to_string(options.tau) + " s is not below --dt " +
                                dt_text + ": choose a larger dt or --dt auto");
   }
-  options.tau = *tau;
-  options.dt = dt ? *dt : dt_for_tau(*tau);
+  options.dt = dt ? *dt : dt_for_tau(options.tau);
   if (!dt)
     std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
-  if (!optional_text(cl, "video").empty())
-    video.emplace(optional_text(cl, "video"), std::max(1.0, 1.0 / options.dt));
+  if (!video_path.empty())
+    video.emplace(video_file, std::max(1.0, 1.0 / options.dt));
 
   const bool show = cl.flag_set("display");
   LoopDisplay display;
   const std::size_t total = motion.world_T_marker.size();
-  const std::size_t progress_every = std::max<std::size_t>(1, total / 10);
+  ProgressLine progress("servo", total, "steps");
   const LoopObserver observer = [&](const LoopFrame &frame) {
     if (video)
       video->write(frame);
     if (show)
       display.show(frame);
-    if ((frame.step + 1) % progress_every == 0 || frame.step + 1 == static_cast<int>(total))
-      std::cerr << "\r  step " << frame.step + 1 << "/" << total << std::flush;
+    progress.update(static_cast<std::size_t>(frame.step + 1));
   };
   const ClosedLoopRun run = run_closed_loop(motion, artwork, renderer, *detector, options, observer);
-  std::cerr << '\n';
 
-  AtomicTextFile steps(out_dir / "steps.csv");
+  AtomicTextFile steps(out.file("steps.csv"));
   write_servo_steps(steps.stream(), run.steps);
   steps.commit();
-  AtomicTextFile summary(out_dir / "summary.csv");
+  AtomicTextFile summary(out.file("summary.csv"));
   write_servo_summary(summary.stream(), {run.summary});
   summary.commit();
-  AtomicTextFile limits(out_dir / "limits.csv");
+  AtomicTextFile limits(out.file("limits.csv"));
   write_servo_limits(limits.stream(), {run.summary});
   limits.commit();
-  AtomicTextFile servo_points(out_dir / "servo_points.csv");
+  AtomicTextFile servo_points(out.file("servo_points.csv"));
   write_servo_points(servo_points.stream(), servo_point_names(options.points),
                      servo_plate_points(artwork, renderer.marker_plate(), options.points));
   servo_points.commit();
-  AtomicTextFile joint_limits(out_dir / "joint_limits.csv");
+  AtomicTextFile joint_limits(out.file("joint_limits.csv"));
   write_joint_limits(joint_limits.stream(), make_pa10_model().limits);
   joint_limits.commit();
 
@@ -242,8 +235,11 @@ int run_servo(const Arguments &args)
             << ", smallest joint-limit margin " << s.min_joint_margin * 100 << " % of the range (joint "
             << s.min_margin_joint << "), joint-limit avoidance " << (s.joint_limit_avoidance ? "on" : "off")
             << ", detector " << s.mean_detect_ms << " ms/frame\n";
-  run_plot_script("plot_servo.py", {(out_dir / "steps.csv").string(), (out_dir / "joint_limits.csv").string(),
-                                    out_dir.string()});
+  run_plot_script("plot_servo.py", {out.file("steps.csv").string(), out.file("joint_limits.csv").string(),
+                                    out.staging().string()});
+  if (video)
+    video->finish();
+  out.commit();
   std::cout << "wrote " << (out_dir / "steps.csv").string() << ", summary.csv, limits.csv, servo_points.csv and plots in "
             << out_dir.string() << (video ? " and the video " + optional_text(cl, "video") : std::string()) << '\n';
   return 0;

@@ -2,9 +2,11 @@
 // background) as the renderer uses it; --print FILE.pdf writes it to print at true size.
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 
-#include <visp3/io/vpImageIo.h>
+#include <visp3/core/vpImageConvert.h>
 
 #include "apps/CommandLine.h"
 #include "apps/Commands.h"
@@ -13,17 +15,29 @@
 #include "sim/OutputFiles.h"
 #include "sim/PlateGeometry.h"
 #include "sim/PrintableMarker.h"
+#include "sim/TaggedImage.h"
 
 namespace vservo::cli {
 namespace {
+
+constexpr const char *kCaptionStart = "vservo ";
+
+// A PDF page of ours: a PDF whose page carries our caption.
+FileTell vservo_pdf()
+{
+  return [](const std::filesystem::path &file) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return text.rfind("%PDF-", 0) == 0 && text.find(std::string("(") + kCaptionStart) != std::string::npos;
+  };
+}
 
 void write_print(const std::filesystem::path &path, const vpImage<vpRGBa> &artwork, const std::string &marker)
 {
   if (path.extension() != ".pdf")
     throw UsageError("texture: --print writes a PDF; FILE must end in .pdf, got '" + path.string() + "'");
-  prepare_output_directory(path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
   const double side_mm = kMarkerPlateSizeM * 1000.0;
-  const std::string caption = "vservo " + marker + " marker on its " + std::to_string(static_cast<int>(side_mm)) +
+  const std::string caption = kCaptionStart + marker + " marker on its " + std::to_string(static_cast<int>(side_mm)) +
                               " mm plate: print at actual size (100 %), no fit-to-page; cut along the grey frame.";
   AtomicTextFile pdf(path);
   pdf.stream() << printable_marker_pdf(artwork, side_mm, caption);
@@ -57,6 +71,19 @@ int run_texture(const Arguments &args)
     throw UsageError("texture: give --out FILE, --print FILE.pdf or both");
   if (cl.has("print") && what == "background")
     throw UsageError("texture: --print is for markers; 'background' is the simulator's wall");
+  if (cl.has("out")) {
+    const std::filesystem::path out = cl.text("out");
+    if (!is_taggable_image_name(out))
+      throw UsageError("texture: --out " + out.string() + ": the extension must be .png, .ppm, .jpg or .jpeg");
+    check_replaceable(out, image_kind(out.filename().string()), "vservo texture", "--out");
+  }
+  if (cl.has("print")) {
+    const std::filesystem::path print = cl.text("print");
+    if (print.extension() != ".pdf")
+      throw UsageError("texture: --print writes a PDF; FILE must end in .pdf, got '" + print.string() + "'");
+    check_replaceable(print, {print.filename().string(), vservo_pdf(), "a PDF page vservo printed"}, "vservo texture",
+                      "--print");
+  }
 
   const vpImage<vpRGBa> image =
       what == "background" ? draw_default_background() : make_marker_artwork(parse_marker_kind(what), cl.has("texture") ? cl.text("texture") : "").image;
@@ -65,17 +92,9 @@ int run_texture(const Arguments &args)
   if (!cl.has("out"))
     return 0;
   const std::filesystem::path out = cl.text("out");
-  prepare_output_directory(out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path());
-  // Written under a temporary name with the same extension (it selects the format), then
-  // renamed: an interrupted run never leaves a truncated image under the final name.
-  const std::filesystem::path partial = out.parent_path() / ("." + out.stem().string() + ".partial" + out.extension().string());
-  try {
-    vpImageIo::write(image, partial.string());
-  } catch (const vpException &e) {
-    std::filesystem::remove(partial);
-    throw std::runtime_error("cannot write '" + out.string() + "': " + e.getStringMessage());
-  }
-  std::filesystem::rename(partial, out);
+  cv::Mat bgr;
+  vpImageConvert::convert(image, bgr);
+  write_tagged_image(out, bgr);
   std::cout << "wrote " << out.string() << " (" << image.getWidth() << " x " << image.getHeight() << ")\n";
   return 0;
 }

@@ -3,6 +3,7 @@
 // file, the robot follows the marker with one servo-task step per pose (exact projections
 // instead of detections).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,7 +68,9 @@ struct TrackingRun {
 /// Runs the experiment: the robot at q0, marker at the first pose, targets = the points'
 /// pixels there; then for every pose: move the marker, measure, one servo step (vpServo task,
 /// pixel error, pseudo-inverse, velocity limits over dt), measure again. Stops after the first
-/// step where tracking is lost (that step is recorded with the robot's true pose).
-TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options);
+/// step where tracking is lost (that step is recorded with the robot's true pose). `progress`,
+/// when given, is called after each step with the number of steps done.
+TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options,
+                         const std::function<void(std::size_t)> &progress = {});
 
 }  // namespace vservo
