@@ -83,7 +83,7 @@ RELIABILITY_RUNS ?= 20000
 reliability: build
 	mkdir -p $(OUT_DIR)
 	{ $(BUILD_DIR)/tests/vservo_tests \
-	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:Soak.*:Reliability*' \
+	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:JointLimitAvoidance.AJointInItsZone*:Soak.*:Reliability*' \
 	    | grep '^checked'; \
 	  for t in $(FUZZ_TARGETS); do \
 	    $(BUILD_DIR)/tests/fuzz/replay_$$t --runs $(RELIABILITY_RUNS) --max-len 8192 tests/fuzz/corpus/$$t; \
@@ -171,7 +171,7 @@ bench: build sensitivity
 	else echo "$(SHARED)/real not found: vservo_bench skipped"; fi
 
 # Re-runs what README.md's tables are made from, then refreshes its generated blocks.
-readme: sweep bench servo-matrix
+readme: sweep bench servo-matrix reliability
 	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
 	cp $(OUT_DIR)/sweep-all/sweep.png docs/figures/sweep.png
 	cp $(OUT_DIR)/track-fast-3pt/joints.png docs/figures/track_fast_3pt_joints.png
