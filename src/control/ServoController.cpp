@@ -142,6 +142,7 @@ ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoi
   const std::unique_ptr<ServoRobot> moved = robot.clone();
   // The copy keeps the robot's limits, so only a bounded step can be planned on it.
   const int evaluations = bounded ? options_.iterations : 1;
+  const vpColVector weights = options_.weights.empty() ? vpColVector() : vpColVector(options_.weights);
   for (int it = 0; it < evaluations; ++it) {
     const ServoRobot &at = *moved;
     std::vector<vpFeaturePoint> features = project_points(target, at.camera_pose());
@@ -161,9 +162,8 @@ ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoi
     }
     const vpColVector wanted = -1.0 * (e - (1 - options_.gain) * out.error);
     const vpColVector increment =
-        bounded ? bounded_least_squares(J, wanted, options_.weights, options_.damping, bounds.lower - total,
-                                        bounds.upper - total)
-                : damped_least_norm(J, wanted, options_.weights, options_.damping);
+        bounded ? bounded_least_squares(J, wanted, weights, options_.damping, bounds.lower - total, bounds.upper - total)
+                : damped_least_norm(J, wanted, weights, options_.damping);
     if (!bounded) {
       total = increment;
       break;

@@ -40,8 +40,10 @@ struct ServoStepOptions {
   /// Singular values of the (weighted) task Jacobian below this are damped (see
   /// BoundedLeastSquares.h); normalised image units per unit of robot motion.
   double damping = 0;
-  /// The step has the least sum (v_i / w_i)^2 among equally good ones; empty = all 1.
-  vpColVector weights;
+  /// The step has the least sum (v_i / w_i)^2 among equally good ones; empty = all 1. A
+  /// std::vector: ViSP 3.5 copies an empty vpColVector with memcpy from a null pointer, which
+  /// the sanitizer build rejects, and these options are copied before the weights are known.
+  std::vector<double> weights;
   StepLimit limit = StepLimit::bounded;
   bool joint_limit_avoidance = true;
   JointLimitAvoidanceOptions avoidance;

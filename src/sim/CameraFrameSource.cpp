@@ -8,6 +8,8 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/FrameSource.h"
+
 namespace vservo {
 namespace {
 
@@ -37,7 +39,9 @@ CameraFrameSource::CameraFrameSource(const std::string &camera)
   const QuietOpenCvLog quiet;
   if (is_index(camera)) {
     name_ = "camera" + camera;
-    capture_.open(std::stoi(camera));
+    // V4L2 only: OpenCV's other camera backends (one over libusb, GStreamer) print and leak
+    // when there is no such camera.
+    capture_.open(std::stoi(camera), cv::CAP_V4L2);
     if (!capture_.isOpened())
       throw std::runtime_error("camera " + camera + ": no camera opened (index " + camera + ", /dev/video" + camera +
                                " on Linux; `ls /dev/video*` lists the cameras)");
@@ -47,7 +51,10 @@ CameraFrameSource::CameraFrameSource(const std::string &camera)
   name_ = path.filename().string();
   if (!std::filesystem::exists(path))
     throw std::runtime_error("camera " + camera + ": no such device or file");
-  capture_.open(camera);
+  if (camera.rfind("/dev/", 0) == 0)
+    capture_.open(camera, cv::CAP_V4L2);
+  else
+    open_video(capture_, path);
   if (!capture_.isOpened())
     throw std::runtime_error("camera " + camera +
                              ": no camera opened (neither a camera device nor a video OpenCV reads)");

@@ -110,15 +110,15 @@ std::vector<double> depths_of(const std::vector<vpFeaturePoint> &features)
   return depths;
 }
 
-vpColVector joint_weights(JointWeights weights, const RobotLimits &limits)
+std::vector<double> joint_weights(JointWeights weights, const RobotLimits &limits)
 {
   switch (weights) {
   case JointWeights::equal:
     return {};
   case JointWeights::sqrt_velocity:
-    return velocity_limit_weights(limits, 0.5);
+    return velocity_limit_weights(limits, 0.5).toStdVector();
   case JointWeights::velocity:
-    return velocity_limit_weights(limits, 1.0);
+    return velocity_limit_weights(limits, 1.0).toStdVector();
   }
   throw std::logic_error("unhandled joint weights");
 }

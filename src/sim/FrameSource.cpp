@@ -9,11 +9,7 @@
 #include "features/SilencedStderr.h"
 
 namespace vservo {
-namespace {
 
-/// Opens `path` with FFmpeg, else OpenCV's own Motion-JPEG AVI reader. These read vservo's
-/// videos (Motion-JPEG AVI) and every common container; the other backends OpenCV would try
-/// on a file that neither reads (GStreamer, ...) load plugins that print and, on failure, leak.
 bool open_video(cv::VideoCapture &video, const std::filesystem::path &path)
 {
   for (const int backend : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG})
@@ -22,7 +18,6 @@ bool open_video(cv::VideoCapture &video, const std::filesystem::path &path)
   return false;
 }
 
-}  // namespace
 
 Frame read_image_frame(const std::filesystem::path &path)
 {

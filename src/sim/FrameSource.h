@@ -14,6 +14,11 @@
 
 namespace vservo {
 
+/// Opens `path` with FFmpeg, else OpenCV's own Motion-JPEG AVI reader. These read vservo's
+/// videos (Motion-JPEG AVI) and every common container; the other backends OpenCV would try
+/// on a file that neither reads (GStreamer, ...) load plugins that print and, on failure, leak.
+bool open_video(cv::VideoCapture &video, const std::filesystem::path &path);
+
 struct Frame {
   /// File name without directory, or `<video file name>#<index>` (index from 0) for video frames;
   /// when two inputs of one run share a file name, the path as given instead (names are unique).
