@@ -168,7 +168,7 @@ run-sensitivity:
 bench: build sensitivity
 	mkdir -p $(OUT_DIR)
 	$(BUILD_DIR)/bench/vservo_microbench --benchmark_min_time=0.2 | tee $(OUT_DIR)/microbench.txt
-	$(BUILD_DIR)/bench/vservo_bench $(addprefix --loop-motion ,$(MOTIONS)) --repeats 3 | tee $(OUT_DIR)/bench_loop_views.md
+	$(BUILD_DIR)/bench/vservo_bench $(addprefix --loop-motion ,$(SERVO_MOTIONS)) --repeats 3 | tee $(OUT_DIR)/bench_loop_views.md
 	@if [ -d $(SHARED)/real ]; then \
 	  $(BUILD_DIR)/bench/vservo_bench --real $(SHARED)/real | tee $(OUT_DIR)/bench_real.md; \
 	else echo "$(SHARED)/real not found: vservo_bench skipped"; fi

@@ -56,7 +56,13 @@ std::vector<cv::Mat> frames_of(const std::string &folder)
 // mode each frame starts from the previous frame's answer, as `vservo detect --track` does.
 void run(benchmark::State &state, bool tracking)
 {
-  cv::setNumThreads(1);
+  // One core, restored afterwards: the later benchmarks of this binary (the closed-loop step)
+  // run with OpenCV's default threads, as the loop itself does.
+  struct OneCore {
+    int before = cv::getNumThreads();
+    OneCore() { cv::setNumThreads(1); }
+    ~OneCore() { cv::setNumThreads(before); }
+  } const one_core;
   const LineSequence &sequence = kSequences.at(static_cast<std::size_t>(state.range(0)));
   const std::vector<cv::Mat> frames = frames_of(sequence.folder);
   if (frames.empty()) {

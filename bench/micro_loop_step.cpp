@@ -2,7 +2,8 @@
 // and background), detect (full frame, the colour detector), servo step with joint-limit
 // avoidance and velocity limiting. Measured as run_closed_loop on a one-pose motion, so it
 // is exactly the loop's code; the first frame is detected without tracking (the slower case).
-// The render alone is measured too, to split the step's time.
+// The render alone is measured too, to split the step's time. Both run with OpenCV's default
+// threads, as `vservo servo` does.
 
 #include <benchmark/benchmark.h>
 
