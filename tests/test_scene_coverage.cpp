@@ -1,6 +1,6 @@
 // The rendered scene fills the camera's view: no pixel is left unpainted in any frame the
 // PA10's camera sees while it follows a motion, nor at any view within 52 degrees of the
-// background's normal; past the background's horizon the renderer counts what it leaves.
+// background's normal, nor past the background's horizon (its mirror image fills the view there).
 // The truth is independent of the renderer's count: the project's background and colour
 // marker have no pure black pixel, so a black pixel is one nothing painted.
 
@@ -135,22 +135,34 @@ TEST(SceneCoverage, ViewsWithin52DegreesOfTheNormalAreFilled)
   }
 }
 
-// Looking past the plane's horizon the renderer leaves those pixels black and counts them. A
-// camera with its axis parallel to the plane, turned away from it by theta about its x axis,
-// sees the horizon at row v0 + f tan(theta) and nothing of the plane in the rows above.
-TEST(SceneCoverage, PixelsPastTheHorizonAreCounted)
+// Looking past the plane's horizon the view continues as the wall's mirror image in the
+// horizon line: nothing unpainted, nothing black. A camera with its axis parallel to the plane,
+// turned away from it by theta about its x axis, sees the horizon at row v0 + f tan(theta); with
+// theta = 0 the horizon is the principal row v0 = 384, and the ray of row v0 - k is the mirror
+// image of that of row v0 + k, so the two rows show the same texels.
+TEST(SceneCoverage, PastTheHorizonTheWallsMirrorImageFillsTheView)
 {
   SceneRenderer renderer(draw_color_marker(), draw_default_background());
   // Axis along the plane, image rows (down) towards it.
   const vpHomogeneousMatrix along = pose_from_xyz_rpy({0, 0, 0, 0, 0, deg_to_rad(90)});
-  for (const double horizon_row : {100.5, 467.5, 700.5}) {
+  for (const double horizon_row : {100.5, 384.0, 467.5, 700.5}) {
     const double theta = std::atan((horizon_row - kImageHeight / 2.0) / kFocalLengthPx);
     const vpHomogeneousMatrix camera =
         camera_over_background(1.5, along * pose_from_xyz_rpy({0, 0, 0, 0, 0, theta}));
     const cv::Mat view = renderer.render_bgr(camera, turned_away(camera));
-    const int expected = static_cast<int>(std::ceil(horizon_row)) * kImageWidth;
-    EXPECT_EQ(renderer.unpainted_pixels(), expected) << "horizon at row " << horizon_row;
-    EXPECT_EQ(black_pixels(view), expected) << "horizon at row " << horizon_row;
+    EXPECT_EQ(renderer.unpainted_pixels(), 0) << "horizon at row " << horizon_row;
+    EXPECT_EQ(black_pixels(view), 0) << "horizon at row " << horizon_row;
+    if (horizon_row != 384.0)
+      continue;
+    double worst = 0;
+    for (int k = 1; k < 384; ++k) {
+      cv::Mat difference;
+      cv::absdiff(view.row(384 - k), view.row(384 + k), difference);
+      double row_max = 0;
+      cv::minMaxLoc(difference.reshape(1), nullptr, &row_max);
+      worst = std::max(worst, row_max);
+    }
+    EXPECT_LE(worst, 2.0) << "rows mirrored about the horizon differ by up to " << worst << " grey levels";
   }
 }
 

@@ -108,6 +108,19 @@ cv::Vec3d background_side(const vpCameraParameters &camera, const vpHomogeneousM
 
 bool sees_background(const cv::Vec3d &side, int u, int v) { return side.dot(cv::Vec3d(u, v, 1.0)) > 0; }
 
+// Past the horizon a ray meets nothing. It is given the plane's point where its mirror image
+// in the plane (R = I - 2 n n^T, camera frame) meets it: the view continues as the wall's
+// reflection in the horizon line, the same texture with no edge there, as the two rays agree
+// on the horizon itself. The texture-to-image map of those pixels is K R K^-1 H.
+cv::Matx33d mirrored_past_horizon(const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_plane,
+                                  const cv::Matx33d &artwork_to_canvas)
+{
+  const cv::Vec3d n(camera_T_plane[0][2], camera_T_plane[1][2], camera_T_plane[2][2]);
+  const cv::Matx33d R = cv::Matx33d::eye() - 2.0 * n * n.t();
+  const cv::Matx33d K(camera.get_px(), 0, camera.get_u0(), 0, camera.get_py(), camera.get_v0(), 0, 0, 1);
+  return K * R * K.inv() * artwork_to_canvas;
+}
+
 // The pixels that see the plane form a half-plane of the image: its corners decide for a rectangle.
 bool background_fills(const cv::Vec3d &side, const cv::Rect &area)
 {
@@ -157,22 +170,25 @@ void warp_background_around(const cv::Mat &background, const cv::Matx33d &artwor
   }
 }
 
-// The background into the pixels of `hole` the marker left transparent, but for those marked
-// in `unseen` (empty: none).
-void fill_undrawn(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Rect &hole,
-                  const cv::Mat &unseen, cv::Mat &canvas)
+// The background into the pixels of `hole` the marker left transparent: through
+// `artwork_to_canvas`, or `mirrored` for those marked in `past_horizon` (empty: none).
+void fill_undrawn(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Matx33d &mirrored,
+                  const cv::Rect &hole, const cv::Mat &past_horizon, cv::Mat &canvas)
 {
   if (hole.empty())
     return;
   cv::Mat alpha;
   cv::extractChannel(canvas(hole), alpha, 3);
-  cv::Mat undrawn = alpha == 0;
-  if (!unseen.empty())
-    undrawn &= ~unseen;
+  const cv::Mat undrawn = alpha == 0;
   if (cv::countNonZero(undrawn) == 0)
     return;
   cv::Mat patch(hole.size(), CV_8UC4);
   warp_background(background, artwork_to_canvas, hole.tl(), patch);
+  if (!past_horizon.empty()) {
+    cv::Mat beyond(hole.size(), CV_8UC4);
+    warp_background(background, mirrored, hole.tl(), beyond);
+    beyond.copyTo(patch, past_horizon);
+  }
   patch.copyTo(canvas(hole), undrawn);
 }
 
@@ -221,16 +237,20 @@ void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, con
   // the background under it need not be drawn. Pixels there are marked transparent; any the
   // marker does not draw get the background afterwards.
   const cv::Rect cover = expected_marker_cover(camera_, camera_T_marker, marker_plate_);
+  const cv::Matx33d mirrored = mirrored_past_horizon(camera_, camera_T_background, background_to_canvas);
   warp_background_around(background_rgba_, background_to_canvas, cover, canvas_rgba);
+  if (!background_everywhere) {
+    cv::Mat beyond(canvas_rgba.size(), CV_8UC4);
+    warp_background(background_rgba_, mirrored, cv::Point(0, 0), beyond);
+    beyond.copyTo(canvas_rgba, beyond_horizon(side, whole));
+  }
   canvas_rgba(cover).setTo(cv::Scalar::all(0));
-  if (!background_everywhere)
-    canvas_rgba.setTo(cv::Scalar::all(0), beyond_horizon(side, whole));
   marker_.setCameraPosition(camera_T_marker);
   marker_.getImage(canvas_, camera_);
-  fill_undrawn(background_rgba_, background_to_canvas, cover,
+  fill_undrawn(background_rgba_, background_to_canvas, mirrored, cover,
                background_everywhere ? cv::Mat() : beyond_horizon(side, cover), canvas_rgba);
-  // With the plane seen everywhere every pixel is painted: the warp writes every pixel around
-  // `cover`, fill_undrawn() every one left in it.
+  // The warps write every pixel around `cover` (the plane or its mirror image past the
+  // horizon), fill_undrawn() every one left in it; the count checks that.
   unpainted_pixels_ = background_everywhere ? 0 : count_transparent(view_rgba());
 }
 
