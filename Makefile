@@ -49,14 +49,16 @@ MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/M
              $(SHARED)/motions/MarkerMotionFast.txt) data/motions/slow.txt data/motions/medium.txt data/motions/fast.txt
 
 # The whole suite built with -fsanitize=address,undefined (its own build directory).
-# The soak test (10^5 closed-loop steps) runs in `make test` only: under the sanitizers it takes
-# over 5 minutes and reaches no code the other closed-loop tests do not.
+# Two tests run in `make test` only, to keep CI under 30 minutes: the soak (10^5 closed-loop
+# steps; over 5 minutes under the sanitizers, and no code the other closed-loop tests do not
+# reach) and the table of bad values for every numeric option (some 250 runs of the commands,
+# 100 s; the parsers it reaches are run in-process by ReliabilityNumbers).
 test-sanitize: deps
 	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF
 	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS)
 	cd $(BUILD_DIR)-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan_suppressions.txt:print_suppressions=0 \
-	  ctest --output-on-failure -j $(JOBS) -E '^Soak\.'
+	  ctest --output-on-failure -j $(JOBS) -E '^(Soak\.|ReliabilityCli\.EveryNumericOption)'
 
 # libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
 # (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
