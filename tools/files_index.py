@@ -11,7 +11,8 @@ import subprocess
 
 FOLDERS = [
     ("src/features", "marker detectors: image in, ordered reference points out"),
-    ("src/robot", "PA10 model, kinematics, servo law, velocity limits"),
+    ("src/robot", "PA10 model, kinematics, Jacobians, velocity limits"),
+    ("src/control", "the servo task on vpServo, the robots it drives, limits, joint-limit avoidance, prediction"),
     ("src/sim", "scene, rendering, motion files, experiments, loops, CSV logs"),
     ("src/apps", "the vservo command line and the demo executables"),
     ("bench", "benchmark binaries"),
