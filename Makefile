@@ -75,7 +75,7 @@ fuzz: deps
 	  mkdir -p $(BUILD_DIR)-fuzz/corpus-$$t; \
 	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
 	  $(BUILD_DIR)-fuzz/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=8192 \
-	    $(BUILD_DIR)-fuzz/corpus-$$t tests/fuzz/corpus/$$t > $(BUILD_DIR)-fuzz/fuzz_$$t.log 2>&1 \
+	    -artifact_prefix=$(BUILD_DIR)-fuzz/artifact-$$t- $(BUILD_DIR)-fuzz/corpus-$$t tests/fuzz/corpus/$$t > $(BUILD_DIR)-fuzz/fuzz_$$t.log 2>&1 \
 	    || { tail -40 $(BUILD_DIR)-fuzz/fuzz_$$t.log; exit 1; }; \
 	  grep -E '^Done' $(BUILD_DIR)-fuzz/fuzz_$$t.log; \
 	  echo "libFuzzer $$t: $$(grep -E '^Done' $(BUILD_DIR)-fuzz/fuzz_$$t.log), no crash" >> $(OUT_DIR)/fuzz.txt.partial; \
