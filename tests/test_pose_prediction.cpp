@@ -4,7 +4,6 @@
 #include <cmath>
 #include <utility>
 
-
 #include <gtest/gtest.h>
 #include <visp3/core/vpThetaUVector.h>
 
@@ -29,6 +28,18 @@ double rotation_angle(const vpHomogeneousMatrix &a, const vpHomogeneousMatrix &b
   return std::sqrt(tu[0] * tu[0] + tu[1] * tu[1] + tu[2] * tu[2]);
 }
 
+// The detection a perfect detector gives: the artwork's reference points projected exactly.
+void detect_exactly(const MarkerArtwork &artwork, const Plate &plate, const vpHomogeneousMatrix &camera_T_marker,
+                    MarkerDetection &detection)
+{
+  detection.found = true;
+  for (const cv::Point2d &a : artwork.reference_points) {
+    cv::Point2d pixel;
+    ASSERT_TRUE(project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, a), pixel));
+    detection.points.emplace_back(pixel.y, pixel.x);
+  }
+}
+
 TEST(MarkerPose, RecoversThePoseFromExactProjections)
 {
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
@@ -37,12 +48,7 @@ TEST(MarkerPose, RecoversThePoseFromExactProjections)
   for (const vpHomogeneousMatrix &camera_T_marker :
        {vpHomogeneousMatrix(0, 0, 0.5, M_PI, 0, 0), vpHomogeneousMatrix(0.04, -0.03, 0.6, 0.61, 0.2, 0.9)}) {
     MarkerDetection detection;
-    detection.found = true;
-    for (const cv::Point2d &a : artwork.reference_points) {
-      cv::Point2d pixel;
-      ASSERT_TRUE(project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, a), pixel));
-      detection.points.emplace_back(pixel.y, pixel.x);
-    }
+    ASSERT_NO_FATAL_FAILURE(detect_exactly(artwork, plate, camera_T_marker, detection));
     const auto estimate = marker_pose_from_detection(detection, artwork, plate, scene_camera());
     ASSERT_TRUE(estimate.has_value());
     EXPECT_LT(translation_distance(*estimate, camera_T_marker), 1e-6);
@@ -78,12 +84,7 @@ TEST(MarkerPose, StartsNearTheExpectedPoseButNeverEndsWorse)
   const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
   const vpHomogeneousMatrix camera_T_marker(0.04, -0.03, 0.6, 0.61, 0.2, 0.9);
   MarkerDetection detection;
-  detection.found = true;
-  for (const cv::Point2d &a : artwork.reference_points) {
-    cv::Point2d pixel;
-    ASSERT_TRUE(project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, a), pixel));
-    detection.points.emplace_back(pixel.y, pixel.x);
-  }
+  ASSERT_NO_FATAL_FAILURE(detect_exactly(artwork, plate, camera_T_marker, detection));
   for (const vpHomogeneousMatrix &guess : {camera_T_marker, camera_T_marker * vpHomogeneousMatrix(0.1, 0, 0.2, 1.2, -0.8, 2.0)}) {
     const auto estimate = marker_pose_from_detection(detection, artwork, plate, scene_camera(), guess);
     ASSERT_TRUE(estimate.has_value());

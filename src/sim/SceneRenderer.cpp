@@ -171,9 +171,10 @@ void warp_background_around(const cv::Mat &background, const cv::Matx33d &artwor
 }
 
 // The background into the pixels of `hole` the marker left transparent: through
-// `artwork_to_canvas`, or `mirrored` for those marked in `past_horizon` (empty: none).
-void fill_undrawn(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Matx33d &mirrored,
-                  const cv::Rect &hole, const cv::Mat &past_horizon, cv::Mat &canvas)
+// `artwork_to_canvas`, or from `mirror_view` (the view past the horizon, over `hole`) for
+// those marked in `past_horizon` (empty: none).
+void fill_undrawn(const cv::Mat &background, const cv::Matx33d &artwork_to_canvas, const cv::Rect &hole,
+                  const cv::Mat &past_horizon, const cv::Mat &mirror_view, cv::Mat &canvas)
 {
   if (hole.empty())
     return;
@@ -184,11 +185,8 @@ void fill_undrawn(const cv::Mat &background, const cv::Matx33d &artwork_to_canva
     return;
   cv::Mat patch(hole.size(), CV_8UC4);
   warp_background(background, artwork_to_canvas, hole.tl(), patch);
-  if (!past_horizon.empty()) {
-    cv::Mat beyond(hole.size(), CV_8UC4);
-    warp_background(background, mirrored, hole.tl(), beyond);
-    beyond.copyTo(patch, past_horizon);
-  }
+  if (!past_horizon.empty())
+    mirror_view.copyTo(patch, past_horizon);
   patch.copyTo(canvas(hole), undrawn);
 }
 
@@ -237,18 +235,22 @@ void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, con
   // the background under it need not be drawn. Pixels there are marked transparent; any the
   // marker does not draw get the background afterwards.
   const cv::Rect cover = expected_marker_cover(camera_, camera_T_marker, marker_plate_);
-  const cv::Matx33d mirrored = mirrored_past_horizon(camera_, camera_T_background, background_to_canvas);
   warp_background_around(background_rgba_, background_to_canvas, cover, canvas_rgba);
+  // Past the horizon: which pixels, and the wall's mirror image there (warped once, for the
+  // whole view; the marker's rectangle takes its part of both below).
+  cv::Mat past_horizon, mirror_view;
   if (!background_everywhere) {
-    cv::Mat beyond(canvas_rgba.size(), CV_8UC4);
-    warp_background(background_rgba_, mirrored, cv::Point(0, 0), beyond);
-    beyond.copyTo(canvas_rgba, beyond_horizon(side, whole));
+    past_horizon = beyond_horizon(side, whole);
+    mirror_view.create(canvas_rgba.size(), CV_8UC4);
+    warp_background(background_rgba_, mirrored_past_horizon(camera_, camera_T_background, background_to_canvas),
+                    cv::Point(0, 0), mirror_view);
+    mirror_view.copyTo(canvas_rgba, past_horizon);
   }
   canvas_rgba(cover).setTo(cv::Scalar::all(0));
   marker_.setCameraPosition(camera_T_marker);
   marker_.getImage(canvas_, camera_);
-  fill_undrawn(background_rgba_, background_to_canvas, mirrored, cover,
-               background_everywhere ? cv::Mat() : beyond_horizon(side, cover), canvas_rgba);
+  fill_undrawn(background_rgba_, background_to_canvas, cover, past_horizon.empty() ? cv::Mat() : past_horizon(cover),
+               mirror_view.empty() ? cv::Mat() : mirror_view(cover), canvas_rgba);
   // The warps write every pixel around `cover` (the plane or its mirror image past the
   // horizon), fill_undrawn() every one left in it; the count checks that.
   unpainted_pixels_ = background_everywhere ? 0 : count_transparent(view_rgba());
