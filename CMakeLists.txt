@@ -18,12 +18,19 @@ option(VSERVO_FUZZ "Build libFuzzer targets (needs clang; see `make fuzz`)" OFF)
 
 include(cmake/Dependencies.cmake)
 include(cmake/CompilerOptions.cmake)
+include(cmake/VservoModule.cmake)
 
+# One folder, one module; each names the modules it may use, and comes after them.
 add_subdirectory(src/features)
 add_subdirectory(src/robot)
 add_subdirectory(src/control)
+add_subdirectory(src/io)
 add_subdirectory(src/sim)
+add_subdirectory(src/synth)
+add_subdirectory(src/eval)
+add_subdirectory(src/loop)
 add_subdirectory(src/apps)
+vservo_write_module_rules(${PROJECT_BINARY_DIR}/module_rules.txt)
 
 if(VSERVO_TESTS)
   enable_testing()

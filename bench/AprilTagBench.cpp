@@ -12,8 +12,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "features/AprilTagMarkerDetector.h"
-#include "sim/DetectionEvaluation.h"
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/features/AprilTagMarkerDetector.h>
 
 namespace vservo::bench {
 namespace {

@@ -2,7 +2,7 @@
 file(GLOB VSERVO_MICROBENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro_*.cpp)
 if(VSERVO_MICROBENCH_SOURCES)
   add_executable(vservo_microbench ${VSERVO_MICROBENCH_SOURCES})
-  target_link_libraries(vservo_microbench PRIVATE vservo_sim vservo_control vservo_features vservo_robot benchmark::benchmark_main)
+  target_link_libraries(vservo_microbench PRIVATE vservo_loop benchmark::benchmark_main)
   vservo_configure_target(vservo_microbench)
 endif()
 
@@ -10,5 +10,5 @@ endif()
 add_executable(vservo_bench vservo_bench.cpp ClassicalColorBaseline.cpp ClassicalLineBaseline.cpp TextureBaseline.cpp
                             TextureBench.cpp AprilTagBench.cpp LoopViewBench.cpp)
 target_include_directories(vservo_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vservo_bench PRIVATE vservo_cli vservo_sim vservo_features vservo_robot)
+target_link_libraries(vservo_bench PRIVATE vservo_loop vservo_eval vservo_synth)
 vservo_configure_target(vservo_bench)

@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "features/ColorMarkerLayout.h"
+#include <vservo/features/ColorMarkerLayout.h>
 
 namespace vservo::bench {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/MarkerDetection.h"
+#include <vservo/features/MarkerDetection.h>
 
 namespace vservo::bench {
 

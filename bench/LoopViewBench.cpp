@@ -12,15 +12,15 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/DetectorFactory.h"
-#include "robot/Pa10Kinematics.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/DetectionEvaluation.h"
-#include "sim/MarkerTextures.h"
-#include "sim/MotionFile.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
-#include "sim/SceneRenderer.h"
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/MotionFile.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
+#include <vservo/sim/SceneRenderer.h>
 
 namespace vservo::bench {
 namespace {

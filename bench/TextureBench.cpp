@@ -7,11 +7,11 @@
 #include <optional>
 #include <vector>
 
-#include "features/DetectorFactory.h"
-#include "sim/DetectionEvaluation.h"
-#include "sim/DetectionRecord.h"
-#include "sim/FrameSource.h"
-#include "sim/GroundTruth.h"
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/eval/DetectionRecord.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/io/FrameSource.h>
+#include <vservo/io/GroundTruth.h>
 
 namespace vservo::bench {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "features/MarkerDetector.h"
+#include <vservo/features/MarkerDetector.h>
 
 namespace vservo::bench {
 

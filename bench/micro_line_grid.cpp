@@ -15,7 +15,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "features/DetectorFactory.h"
+#include <vservo/features/DetectorFactory.h>
 
 namespace {
 

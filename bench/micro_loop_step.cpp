@@ -7,13 +7,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include "features/DetectorFactory.h"
-#include "robot/Pa10Kinematics.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/ClosedLoop.h"
-#include "sim/MarkerTextures.h"
-#include "sim/Scene.h"
-#include "sim/SceneRenderer.h"
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/loop/ClosedLoop.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/Scene.h>
+#include <vservo/sim/SceneRenderer.h>
 
 namespace {
 

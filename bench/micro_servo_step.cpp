@@ -5,8 +5,8 @@
 #include <benchmark/benchmark.h>
 #include <visp3/core/vpExponentialMap.h>
 
-#include "control/Pa10Robot.h"
-#include "control/ServoController.h"
+#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/ServoController.h>
 
 namespace {
 

@@ -22,16 +22,16 @@
 #include "LoopViewBench.h"
 #include "TextureBaseline.h"
 #include "TextureBench.h"
-#include "apps/CommandLine.h"
-#include "features/ColorMarkerDetector.h"
-#include "features/DetectorFactory.h"
-#include "features/TextureMarkerDetector.h"
-#include "sim/CsvCells.h"
-#include "sim/DetectionCsv.h"
-#include "sim/DetectionEvaluation.h"
-#include "sim/FrameSource.h"
-#include "sim/GroundTruth.h"
-#include "sim/OutputFiles.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/features/ColorMarkerDetector.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/features/TextureMarkerDetector.h>
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/CsvCells.h>
+#include <vservo/io/FrameSource.h>
+#include <vservo/io/GroundTruth.h>
+#include <vservo/io/OutputFiles.h>
 
 namespace {
 

@@ -12,7 +12,7 @@ file(GLOB VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test
 list(REMOVE_ITEM VSERVO_TEST_SOURCES ${VSERVO_VERIFICATION_SOURCES})
 
 function(vservo_test_settings target)
-  target_link_libraries(${target} PRIVATE vservo_sim vservo_control vservo_features vservo_robot vservo_cli GTest::gtest)
+  target_link_libraries(${target} PRIVATE vservo_cli GTest::gtest)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     VSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -52,5 +52,13 @@ set_tests_properties(fake_shared_data PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TE
 add_test(NAME report_tools
   COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
 set_tests_properties(report_tools PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
+
+# No file of a module includes a header of a module its CMakeLists does not list in DEPENDS; and
+# the check itself finds a planted forbidden include.
+add_test(NAME module_includes COMMAND ${CMAKE_COMMAND} -DRULES=${PROJECT_BINARY_DIR}/module_rules.txt
+                                      -P ${PROJECT_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake)
+add_test(NAME module_includes_finds_a_forbidden_include
+  COMMAND ${CMAKE_COMMAND} -DCHECKER=${PROJECT_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake
+          -DWORK_DIR=${VSERVO_TEST_TMPDIR}/module_includes -P ${CMAKE_CURRENT_SOURCE_DIR}/PlantedForbiddenInclude.cmake)
 
 add_subdirectory(fuzz)

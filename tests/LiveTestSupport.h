@@ -20,11 +20,11 @@
 
 #include <opencv2/videoio.hpp>
 
-#include "sim/BackgroundTexture.h"
-#include "sim/MarkerTextures.h"
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
 #include "CommandRunner.h"
 #include "ScratchDir.h"
-#include "sim/SyntheticScene.h"
+#include <vservo/synth/SyntheticScene.h>
 
 extern char **environ;
 

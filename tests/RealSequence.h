@@ -14,7 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "SharedData.h"
-#include "sim/GroundTruth.h"
+#include <vservo/io/GroundTruth.h>
 
 namespace vservo::test {
 

@@ -17,9 +17,9 @@
 #include <visp3/core/vpPoseVector.h>
 
 #include "ShippedConfig.h"
-#include "features/AprilTagMarkerDetector.h"
-#include "features/DetectorFactory.h"
-#include "sim/MarkerTextures.h"
+#include <vservo/features/AprilTagMarkerDetector.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/sim/MarkerTextures.h>
 
 namespace vservo {
 namespace {

@@ -14,15 +14,15 @@
 #include <visp3/core/vpMeterPixelConversion.h>
 
 #include "LiveTestSupport.h"
-#include "sim/CameraParameterFile.h"
-#include "sim/CsvCells.h"
-#include "sim/DetectionCsv.h"
-#include "sim/MarkerPose.h"
-#include "sim/MarkerTextures.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
-#include "sim/SyntheticView.h"
-#include "sim/UndistortedPoints.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/eval/UndistortedPoints.h>
+#include <vservo/io/CameraParameterFile.h>
+#include <vservo/io/CsvCells.h>
+#include <vservo/loop/MarkerPose.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
+#include <vservo/synth/SyntheticView.h>
 
 namespace vservo {
 namespace {

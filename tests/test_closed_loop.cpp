@@ -12,17 +12,17 @@
 
 #include <gtest/gtest.h>
 
-#include "features/DetectorFactory.h"
-#include "robot/Pa10Kinematics.h"
-#include "robot/Pa10Model.h"
-#include "robot/PoseConversion.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/ClosedLoop.h"
-#include "sim/MarkerTextures.h"
-#include "sim/MotionFile.h"
-#include "sim/MotionGenerator.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/loop/ClosedLoop.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/Pa10Model.h>
+#include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/MotionFile.h>
+#include <vservo/sim/MotionGenerator.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
 #include "SharedData.h"
 
 namespace vservo {

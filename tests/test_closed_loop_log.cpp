@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/ClosedLoopLog.h"
+#include <vservo/loop/ClosedLoopLog.h>
 
 namespace vservo {
 namespace {

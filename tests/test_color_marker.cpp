@@ -14,11 +14,11 @@
 #include "RealSequence.h"
 #include "ScratchDir.h"
 #include "ShippedConfig.h"
-#include "features/ColorMarkerDetector.h"
-#include "features/ColorMarkerLayout.h"
-#include "features/ColorSegmentation.h"
-#include "features/DetectorFactory.h"
-#include "sim/GroundTruth.h"
+#include <vservo/features/ColorMarkerDetector.h>
+#include <vservo/features/ColorMarkerLayout.h>
+#include <vservo/features/ColorSegmentation.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/io/GroundTruth.h>
 
 namespace vservo {
 namespace {

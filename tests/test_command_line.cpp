@@ -1,5 +1,5 @@
 // The option parser every command and benchmark binary uses.
-#include "apps/CommandLine.h"
+#include <vservo/io/CommandLine.h>
 
 #include <stdexcept>
 

@@ -20,11 +20,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "SharedData.h"
-#include "features/DetectorFactory.h"
+#include <vservo/features/DetectorFactory.h>
 #include "fuzz/FuzzImage.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/MarkerTextures.h"
-#include "sim/SyntheticScene.h"
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/synth/SyntheticScene.h>
 
 namespace vservo {
 namespace {

@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "ScratchDir.h"
-#include "sim/DetectionCsv.h"
-#include "sim/DetectionEvaluation.h"
-#include "sim/GroundTruth.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/io/GroundTruth.h>
 
 namespace vservo {
 namespace {

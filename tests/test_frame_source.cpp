@@ -15,8 +15,8 @@
 
 #include "RealSequence.h"
 #include "ScratchDir.h"
-#include "sim/DetectionCsv.h"
-#include "sim/FrameSource.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/io/FrameSource.h>
 
 namespace vservo {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "RealSequence.h"
 #include "ScratchDir.h"
-#include "sim/GroundTruth.h"
+#include <vservo/io/GroundTruth.h>
 
 namespace vservo {
 namespace {

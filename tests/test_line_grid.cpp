@@ -20,14 +20,14 @@
 #include "RealSequence.h"
 #include "ScratchDir.h"
 #include "ShippedConfig.h"
-#include "features/DetectorFactory.h"
-#include "features/GreySampler.h"
-#include "features/LineGridDetector.h"
-#include "features/LineGridGeometry.h"
-#include "features/StripeRefinement.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/GroundTruth.h"
-#include "sim/SyntheticScene.h"
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/features/GreySampler.h>
+#include <vservo/features/LineGridDetector.h>
+#include <vservo/features/LineGridGeometry.h>
+#include <vservo/features/StripeRefinement.h>
+#include <vservo/io/GroundTruth.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/synth/SyntheticScene.h>
 
 namespace vservo {
 namespace {

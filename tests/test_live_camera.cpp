@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "LiveTestSupport.h"
-#include "sim/CsvCells.h"
-#include "sim/DetectionCsv.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/io/CsvCells.h>
 
 namespace vservo {
 namespace {

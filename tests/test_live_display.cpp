@@ -15,12 +15,12 @@
 #include "LiveTestSupport.h"
 #include "SharedData.h"
 #include "apps/DetectionWindow.h"
-#include "features/DetectorFactory.h"
-#include "sim/DetectionCsv.h"
-#include "sim/MarkerPose.h"
-#include "sim/MarkerTextures.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/loop/MarkerPose.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

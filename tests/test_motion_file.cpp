@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "SharedData.h"
-#include "sim/MotionFile.h"
-#include "sim/MotionGenerator.h"
-#include "sim/Scene.h"
+#include <vservo/sim/MotionFile.h>
+#include <vservo/sim/MotionGenerator.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 #include <visp3/core/vpThetaUVector.h>
 
-#include "robot/DhTable.h"
-#include "robot/Pa10Kinematics.h"
-#include "robot/PoseConversion.h"
-#include "sim/Scene.h"
+#include <vservo/robot/DhTable.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

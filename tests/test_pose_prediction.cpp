@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 #include <visp3/core/vpThetaUVector.h>
 
-#include "robot/Pa10Kinematics.h"
-#include "robot/Pa10Model.h"
-#include "sim/MarkerPose.h"
-#include "sim/MarkerTextures.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
+#include <vservo/loop/MarkerPose.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/Pa10Model.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

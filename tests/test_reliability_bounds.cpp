@@ -11,8 +11,8 @@
 
 #include "CommandRunner.h"
 #include "ScratchDirectory.h"
-#include "sim/MotionFile.h"
-#include "sim/ValidRange.h"
+#include <vservo/io/ValidRange.h>
+#include <vservo/sim/MotionFile.h>
 
 namespace vservo {
 namespace {

@@ -12,9 +12,9 @@
 
 #include "CommandRunner.h"
 #include "ScratchDirectory.h"
-#include "sim/CsvCells.h"
-#include "sim/DetectionCsv.h"
-#include "sim/GroundTruth.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/io/CsvCells.h>
+#include <vservo/io/GroundTruth.h>
 
 namespace vservo {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/CommandLine.h"
-#include "features/DecimalNumber.h"
+#include <vservo/features/DecimalNumber.h>
+#include <vservo/io/CommandLine.h>
 
 namespace vservo {
 namespace {

@@ -22,7 +22,7 @@
 
 #include "CommandRunner.h"
 #include "ScratchDirectory.h"
-#include "sim/OutputFiles.h"
+#include <vservo/io/OutputFiles.h>
 
 extern char **environ;
 

@@ -16,14 +16,14 @@
 
 #include "CommandRunner.h"
 #include "ScratchDirectory.h"
-#include "features/DetectorFactory.h"
-#include "features/TextureMarkerDetector.h"
-#include "sim/DetectionCsv.h"
-#include "sim/FrameSource.h"
-#include "sim/GroundTruth.h"
-#include "sim/ImageFile.h"
-#include "sim/MotionFile.h"
-#include "sim/SequenceSpec.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/features/TextureMarkerDetector.h>
+#include <vservo/io/FrameSource.h>
+#include <vservo/io/GroundTruth.h>
+#include <vservo/io/ImageFile.h>
+#include <vservo/sim/MotionFile.h>
+#include <vservo/synth/SequenceSpec.h>
 
 namespace vservo {
 namespace {

@@ -13,14 +13,14 @@
 #include <visp3/detection/vpDetectorAprilTag.h>
 #include <visp3/robot/vpImageSimulator.h>
 
-#include "features/DetectorFactory.h"
-#include "robot/Pa10Kinematics.h"
-#include "robot/PoseConversion.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/MarkerTextures.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
-#include "sim/SceneRenderer.h"
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
+#include <vservo/sim/SceneRenderer.h>
 
 namespace vservo {
 namespace {

@@ -13,15 +13,15 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "robot/Pa10Kinematics.h"
-#include "robot/Pa10Model.h"
-#include "robot/PoseConversion.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/MarkerTextures.h"
-#include "sim/MotionFile.h"
-#include "sim/Scene.h"
-#include "sim/SceneRenderer.h"
-#include "sim/TrackingExperiment.h"
+#include <vservo/loop/TrackingExperiment.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/Pa10Model.h>
+#include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/MotionFile.h>
+#include <vservo/sim/Scene.h>
+#include <vservo/sim/SceneRenderer.h>
 #include "SharedData.h"
 
 namespace vservo {

@@ -11,11 +11,11 @@
 
 #include "CommandRunner.h"
 #include "ScratchDir.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/CsvCells.h"
-#include "sim/SensitivityReport.h"
-#include "sim/SensitivitySweep.h"
-#include "sim/SyntheticScene.h"
+#include <vservo/eval/SensitivityReport.h>
+#include <vservo/eval/SensitivitySweep.h>
+#include <vservo/io/CsvCells.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/synth/SyntheticScene.h>
 
 namespace vservo {
 namespace {

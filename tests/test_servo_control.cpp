@@ -10,14 +10,14 @@
 #include <gtest/gtest.h>
 #include <visp3/core/vpExponentialMap.h>
 
-#include "control/BoundedLeastSquares.h"
-#include "control/FreeCamera.h"
-#include "control/JointLimitAvoidance.h"
-#include "control/Pa10Robot.h"
-#include "control/RobotKind.h"
-#include "control/ServoController.h"
-#include "control/TargetPrediction.h"
-#include "robot/Pa10Kinematics.h"
+#include <vservo/control/BoundedLeastSquares.h>
+#include <vservo/control/FreeCamera.h>
+#include <vservo/control/JointLimitAvoidance.h>
+#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/RobotKind.h>
+#include <vservo/control/ServoController.h>
+#include <vservo/control/TargetPrediction.h>
+#include <vservo/robot/Pa10Kinematics.h>
 
 namespace vservo {
 namespace {

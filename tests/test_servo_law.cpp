@@ -10,14 +10,14 @@
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
 
-#include "control/FreeCamera.h"
-#include "control/Pa10Robot.h"
-#include "control/ServoController.h"
-#include "control/TargetPrediction.h"
-#include "robot/Pa10Kinematics.h"
-#include "sim/MarkerTextures.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
+#include <vservo/control/FreeCamera.h>
+#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/ServoController.h>
+#include <vservo/control/TargetPrediction.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

@@ -10,11 +10,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "control/Pa10Robot.h"
-#include "control/ServoController.h"
-#include "control/TargetPrediction.h"
-#include "robot/PoseConversion.h"
-#include "sim/Scene.h"
+#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/ServoController.h>
+#include <vservo/control/TargetPrediction.h>
+#include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

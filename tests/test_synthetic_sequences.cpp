@@ -15,16 +15,16 @@
 #include "CommandRunner.h"
 #include "ScratchDir.h"
 #include "SharedData.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/DetectionCsv.h"
-#include "sim/DetectionEvaluation.h"
-#include "sim/GroundTruth.h"
-#include "sim/PlateGeometry.h"
-#include "sim/Scene.h"
-#include "sim/SequencePlan.h"
-#include "sim/SequenceSpec.h"
-#include "sim/SyntheticDegradations.h"
-#include "sim/SyntheticScene.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/io/GroundTruth.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
+#include <vservo/synth/SequencePlan.h>
+#include <vservo/synth/SequenceSpec.h>
+#include <vservo/synth/SyntheticDegradations.h>
+#include <vservo/synth/SyntheticScene.h>
 
 namespace vservo {
 namespace {

@@ -16,12 +16,12 @@
 
 #include "RealSequence.h"
 #include "ShippedConfig.h"
-#include "features/DetectorFactory.h"
-#include "features/TextureMarkerDetector.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/ClutterBackground.h"
-#include "sim/GroundTruth.h"
-#include "sim/SyntheticScene.h"
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/features/TextureMarkerDetector.h>
+#include <vservo/io/GroundTruth.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/ClutterBackground.h>
+#include <vservo/synth/SyntheticScene.h>
 
 namespace vservo {
 namespace {

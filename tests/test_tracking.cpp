@@ -10,8 +10,8 @@
 #include "CommandRunner.h"
 #include "ScratchDir.h"
 #include "SharedData.h"
-#include "robot/Pa10Kinematics.h"
-#include "sim/TrackingExperiment.h"
+#include <vservo/loop/TrackingExperiment.h>
+#include <vservo/robot/Pa10Kinematics.h>
 
 namespace vservo {
 namespace {

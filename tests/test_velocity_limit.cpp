@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/VelocityLimit.h"
+#include <vservo/robot/VelocityLimit.h>
 
 namespace vservo {
 namespace {

@@ -23,7 +23,7 @@ def column(rows, name):
 def save_figure(fig, path, dpi):
     """Saves a figure as PNG under a temporary name, then renames it: an interrupted plot never
     leaves a truncated image. The PNG carries the tag "Software: vservo" that vservo's own
-    images carry, by which a later run recognises its previous output (src/sim/TaggedImage.h)."""
+    images carry, by which a later run recognises its previous output (src/io/TaggedImage.h)."""
     directory, name = os.path.split(path)
     stem, extension = os.path.splitext(name)
     temporary = os.path.join(directory, f".{stem}.partial-{os.getpid()}{extension}")

@@ -1,7 +1,8 @@
-add_library(vservo_cli STATIC CommandLine.cpp PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp InterruptRequest.cpp
+# The commands' shared parts (windows, plots, progress); not a module of the library.
+add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp InterruptRequest.cpp
                               DetectionWindow.cpp DisplayWindow.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vservo_cli PUBLIC vservo_sim)
+target_link_libraries(vservo_cli PUBLIC vservo_loop vservo_eval vservo_synth)
 target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}"
                                               VSERVO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 vservo_configure_target(vservo_cli)
@@ -9,7 +10,7 @@ vservo_configure_target(vservo_cli)
 # The subcommands live one per file: cmd_<name>.cpp.
 file(GLOB VSERVO_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(vservo vservo_main.cpp ${VSERVO_COMMAND_SOURCES})
-target_link_libraries(vservo PRIVATE vservo_cli vservo_sim vservo_features vservo_robot)
+target_link_libraries(vservo PRIVATE vservo_cli)
 vservo_configure_target(vservo)
 
 # Per-marker closed-loop demos vservo-demo-<marker> (`vservo servo` with the demo's choices).
@@ -19,6 +20,6 @@ foreach(marker IN LISTS VSERVO_DEMO_MARKERS)
   add_executable(vservo-demo-${marker} demo_servo.cpp cmd_servo.cpp)
   target_compile_definitions(vservo-demo-${marker} PRIVATE VSERVO_DEMO_MARKER="${marker}"
                                                            VSERVO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  target_link_libraries(vservo-demo-${marker} PRIVATE vservo_cli vservo_sim vservo_features vservo_robot)
+  target_link_libraries(vservo-demo-${marker} PRIVATE vservo_cli)
   vservo_configure_target(vservo-demo-${marker})
 endforeach()

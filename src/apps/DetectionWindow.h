@@ -15,7 +15,7 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpRGBa.h>
 
-#include "sim/DetectionRecord.h"
+#include <vservo/eval/DetectionRecord.h>
 
 namespace vservo::cli {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "apps/CommandLine.h"
-#include "features/ParameterFile.h"
+#include <vservo/features/ParameterFile.h>
+#include <vservo/io/CommandLine.h>
 
 namespace vservo::cli {
 

@@ -1,8 +1,8 @@
 #pragma once
 // The options `vservo track` and `vservo sweep` share.
 
-#include "apps/CommandLine.h"
-#include "sim/TrackingExperiment.h"
+#include <vservo/io/CommandLine.h>
+#include <vservo/loop/TrackingExperiment.h>
 
 namespace vservo::cli {
 

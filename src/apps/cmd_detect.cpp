@@ -13,22 +13,22 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/DetectionWindow.h"
 #include "apps/DetectorOptions.h"
 #include "apps/InterruptRequest.h"
-#include "features/DetectorFactory.h"
-#include "sim/CameraFrameSource.h"
-#include "sim/CameraParameterFile.h"
-#include "sim/DetectionCsv.h"
-#include "sim/DetectionEvaluation.h"
-#include "sim/FrameSource.h"
-#include "sim/MarkerPose.h"
-#include "sim/OutputFiles.h"
-#include "sim/Scene.h"
-#include "sim/UndistortedPoints.h"
-#include "sim/TaggedImage.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/eval/UndistortedPoints.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/io/CameraFrameSource.h>
+#include <vservo/io/CameraParameterFile.h>
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/FrameSource.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/io/TaggedImage.h>
+#include <vservo/loop/MarkerPose.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo::cli {
 namespace {

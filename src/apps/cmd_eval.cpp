@@ -7,13 +7,13 @@
 #include <sstream>
 #include <string>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
-#include "sim/DetectionCsv.h"
-#include "sim/DetectionEvaluation.h"
-#include "sim/GroundTruth.h"
-#include "sim/OutputFiles.h"
+#include <vservo/eval/DetectionCsv.h>
+#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/GroundTruth.h>
+#include <vservo/io/OutputFiles.h>
 
 namespace vservo::cli {
 namespace {

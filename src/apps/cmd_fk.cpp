@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
-#include "robot/Pa10Kinematics.h"
-#include "robot/PoseConversion.h"
+#include <vservo/io/CommandLine.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/PoseConversion.h>
 
 namespace vservo::cli {
 

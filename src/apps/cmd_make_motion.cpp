@@ -2,18 +2,35 @@
 
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
-#include "robot/PoseConversion.h"
-#include "sim/MotionFile.h"
-#include "sim/MotionGenerator.h"
-#include "sim/OutputFiles.h"
-#include "sim/Scene.h"
-#include "sim/ValidRange.h"
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/io/ValidRange.h>
+#include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/MotionFile.h>
+#include <vservo/sim/MotionGenerator.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo::cli {
+namespace {
+
+/// A file load_motion_file accepts: what make-motion may replace.
+FileTell motion_file()
+{
+  return [](const std::filesystem::path &path) {
+    try {
+      load_motion_file(path);
+      return true;
+    } catch (const std::runtime_error &) {
+      return false;
+    }
+  };
+}
+
+}  // namespace
 
 int run_make_motion(const Arguments &args)
 {

@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
-#include "features/DetectorFactory.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/MarkerTextures.h"
-#include "sim/OutputFiles.h"
-#include "sim/SensitivityReport.h"
-#include "sim/SensitivitySweep.h"
-#include "sim/SyntheticScene.h"
+#include <vservo/eval/SensitivityReport.h>
+#include <vservo/eval/SensitivitySweep.h>
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/synth/SyntheticScene.h>
 
 namespace vservo::cli {
 namespace {

@@ -7,20 +7,20 @@
 
 #include <visp3/core/vpImageConvert.h>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/DisplayWindow.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
-#include "features/DetectorFactory.h"
-#include "robot/Pa10Model.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/ClosedLoop.h"
-#include "sim/ClosedLoopLog.h"
-#include "sim/LoopVideo.h"
-#include "sim/MarkerTextures.h"
-#include "sim/OutputFiles.h"
-#include "sim/Scene.h"
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/loop/ClosedLoop.h>
+#include <vservo/loop/ClosedLoopLog.h>
+#include <vservo/loop/LoopVideo.h>
+#include <vservo/robot/Pa10Model.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/Scene.h>
 
 namespace vservo::cli {
 namespace {

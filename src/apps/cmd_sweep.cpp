@@ -6,12 +6,12 @@
 #include <iostream>
 #include <sstream>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
 #include "apps/TrackingArguments.h"
-#include "sim/OutputFiles.h"
-#include "sim/TrackingLog.h"
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/loop/TrackingLog.h>
 
 namespace vservo::cli {
 namespace {

@@ -8,17 +8,17 @@
 #include <string>
 #include <vector>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/GroundTruth.h"
-#include "sim/MarkerTextures.h"
-#include "sim/OutputFiles.h"
-#include "sim/SequenceLog.h"
-#include "sim/SequencePlan.h"
-#include "sim/SequenceSpec.h"
-#include "sim/SyntheticScene.h"
-#include "sim/TaggedImage.h"
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/GroundTruth.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/io/TaggedImage.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/synth/SequenceLog.h>
+#include <vservo/synth/SequencePlan.h>
+#include <vservo/synth/SequenceSpec.h>
+#include <vservo/synth/SyntheticScene.h>
 
 namespace vservo::cli {
 

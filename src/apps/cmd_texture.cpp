@@ -8,14 +8,14 @@
 
 #include <visp3/core/vpImageConvert.h>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
-#include "sim/BackgroundTexture.h"
-#include "sim/MarkerTextures.h"
-#include "sim/OutputFiles.h"
-#include "sim/PlateGeometry.h"
-#include "sim/PrintableMarker.h"
-#include "sim/TaggedImage.h"
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/io/TaggedImage.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/PrintableMarker.h>
 
 namespace vservo::cli {
 namespace {

@@ -3,13 +3,13 @@
 #include <filesystem>
 #include <iostream>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
 #include "apps/TrackingArguments.h"
-#include "sim/OutputFiles.h"
-#include "sim/TrackingLog.h"
+#include <vservo/io/CommandLine.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/loop/TrackingLog.h>
 
 namespace vservo::cli {
 

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
+#include <vservo/io/CommandLine.h>
 
 int main(int argc, char **argv)
 {

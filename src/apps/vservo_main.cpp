@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "apps/CommandLine.h"
 #include "apps/Commands.h"
+#include <vservo/io/CommandLine.h>
 
 namespace {
 

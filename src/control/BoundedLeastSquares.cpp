@@ -1,4 +1,4 @@
-#include "control/BoundedLeastSquares.h"
+#include <vservo/control/BoundedLeastSquares.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "control/FreeCamera.h"
+#include <vservo/control/FreeCamera.h>
 
 #include <limits>
 #include <stdexcept>

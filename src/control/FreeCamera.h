@@ -4,7 +4,7 @@
 
 #include <visp3/robot/vpSimulatorCamera.h>
 
-#include "control/ServoRobot.h"
+#include <vservo/control/ServoRobot.h>
 
 namespace vservo {
 

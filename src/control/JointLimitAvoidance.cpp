@@ -1,4 +1,4 @@
-#include "control/JointLimitAvoidance.h"
+#include <vservo/control/JointLimitAvoidance.h>
 
 #include <cmath>
 #include <stdexcept>

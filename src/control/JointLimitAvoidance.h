@@ -10,7 +10,7 @@
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpMatrix.h>
 
-#include "control/ServoRobot.h"
+#include <vservo/control/ServoRobot.h>
 
 namespace vservo {
 

@@ -1,9 +1,9 @@
-#include "control/Pa10Robot.h"
+#include <vservo/control/Pa10Robot.h>
 
 #include <stdexcept>
 #include <string>
 
-#include "robot/VelocityLimit.h"
+#include <vservo/robot/VelocityLimit.h>
 
 namespace vservo {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // The PA10 with its camera as a ServoRobot: joint-velocity control of the project's DH model.
 
-#include "control/ServoRobot.h"
-#include "robot/Pa10Kinematics.h"
-#include "robot/Pa10Model.h"
+#include <vservo/control/ServoRobot.h>
+#include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/Pa10Model.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "control/PointServoTask.h"
+#include <vservo/control/PointServoTask.h>
 
 #include <stdexcept>
 #include <string>

@@ -1,9 +1,9 @@
-#include "control/RobotKind.h"
+#include <vservo/control/RobotKind.h>
 
 #include <stdexcept>
 
-#include "control/FreeCamera.h"
-#include "control/Pa10Robot.h"
+#include <vservo/control/FreeCamera.h>
+#include <vservo/control/Pa10Robot.h>
 
 namespace vservo {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "control/ServoRobot.h"
-#include "robot/Pa10Model.h"
+#include <vservo/control/ServoRobot.h>
+#include <vservo/robot/Pa10Model.h>
 
 namespace vservo {
 

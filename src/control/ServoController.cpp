@@ -1,4 +1,4 @@
-#include "control/ServoController.h"
+#include <vservo/control/ServoController.h>
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <visp3/visual_features/vpFeatureBuilder.h>
 
-#include "control/BoundedLeastSquares.h"
+#include <vservo/control/BoundedLeastSquares.h>
 
 namespace vservo {
 namespace {

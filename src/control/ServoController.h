@@ -16,9 +16,9 @@
 #include <visp3/core/vpPoint.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
 
-#include "control/JointLimitAvoidance.h"
-#include "control/PointServoTask.h"
-#include "control/ServoRobot.h"
+#include <vservo/control/JointLimitAvoidance.h>
+#include <vservo/control/PointServoTask.h>
+#include <vservo/control/ServoRobot.h>
 
 namespace vservo {
 

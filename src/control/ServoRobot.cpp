@@ -1,4 +1,4 @@
-#include "control/ServoRobot.h"
+#include <vservo/control/ServoRobot.h>
 
 #include <algorithm>
 #include <cmath>

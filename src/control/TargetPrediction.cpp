@@ -1,4 +1,4 @@
-#include "control/TargetPrediction.h"
+#include <vservo/control/TargetPrediction.h>
 
 #include <stdexcept>
 

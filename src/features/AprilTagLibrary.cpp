@@ -1,4 +1,4 @@
-#include "features/AprilTagLibrary.h"
+#include <vservo/features/AprilTagLibrary.h>
 
 #include <stdexcept>
 

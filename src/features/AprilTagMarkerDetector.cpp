@@ -1,4 +1,4 @@
-#include "features/AprilTagMarkerDetector.h"
+#include <vservo/features/AprilTagMarkerDetector.h>
 
 #include <cmath>
 #include <map>

@@ -7,9 +7,9 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-#include "features/AprilTagLibrary.h"
-#include "features/AprilTagParams.h"
-#include "features/MarkerDetector.h"
+#include <vservo/features/AprilTagLibrary.h>
+#include <vservo/features/AprilTagParams.h>
+#include <vservo/features/MarkerDetector.h>
 
 class vpDetectorAprilTag;
 

@@ -1,4 +1,4 @@
-#include "features/AprilTagParams.h"
+#include <vservo/features/AprilTagParams.h>
 
 #include <set>
 #include <sstream>

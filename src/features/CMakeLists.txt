@@ -1,8 +1,4 @@
-# Sources are listed by glob so each new file of this module is one file, not two edits.
-file(GLOB VSERVO_features_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(vservo_features STATIC ${VSERVO_features_SOURCES})
-target_include_directories(vservo_features PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vservo_features PUBLIC vservo_thirdparty)
+# Marker detectors: an image in, the ordered reference points out (MarkerDetection,
+# vpFeaturePoint). Knows nothing of robots, scenes or files beyond its own parameter files.
 # The AprilTag families that Debian's ViSP build leaves out come from the apriltag library.
-target_link_libraries(vservo_features PRIVATE apriltag::apriltag)
-vservo_configure_target(vservo_features)
+vservo_add_module(features PRIVATE_LIBRARIES apriltag::apriltag)

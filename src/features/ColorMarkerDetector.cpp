@@ -1,4 +1,4 @@
-#include "features/ColorMarkerDetector.h"
+#include <vservo/features/ColorMarkerDetector.h>
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "features/ColorMarkerLayout.h"
-#include "features/ColorSegmentation.h"
-#include "features/DiscCentre.h"
+#include <vservo/features/ColorMarkerLayout.h>
+#include <vservo/features/ColorSegmentation.h>
+#include <vservo/features/DiscCentre.h>
 
 namespace vservo {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 // Marker 1: one red and three blue discs on a green plate.
 
-#include "features/ColorMarkerParams.h"
-#include "features/MarkerDetector.h"
+#include <vservo/features/ColorMarkerParams.h>
+#include <vservo/features/MarkerDetector.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "features/ColorMarkerLayout.h"
+#include <vservo/features/ColorMarkerLayout.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "features/ColorMarkerParams.h"
+#include <vservo/features/ColorMarkerParams.h>
 
 #include <stdexcept>
 #include <vector>
 
-#include "features/ParameterFile.h"
+#include <vservo/features/ParameterFile.h>
 
 namespace vservo {
 namespace {

@@ -1,4 +1,4 @@
-#include "features/ColorSegmentation.h"
+#include <vservo/features/ColorSegmentation.h>
 
 #include <cmath>
 

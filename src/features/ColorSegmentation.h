@@ -5,8 +5,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/ColorMarkerParams.h"
-#include "features/DiscBlob.h"
+#include <vservo/features/ColorMarkerParams.h>
+#include <vservo/features/DiscBlob.h>
 
 namespace vservo {
 

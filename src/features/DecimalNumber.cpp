@@ -1,4 +1,4 @@
-#include "features/DecimalNumber.h"
+#include <vservo/features/DecimalNumber.h>
 
 #include <cctype>
 #include <cfloat>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "features/TextInput.h"
+#include <vservo/features/TextInput.h>
 
 namespace vservo {
 namespace {

@@ -1,11 +1,11 @@
-#include "features/DetectorFactory.h"
+#include <vservo/features/DetectorFactory.h>
 
 #include <stdexcept>
 
-#include "features/AprilTagMarkerDetector.h"
-#include "features/ColorMarkerDetector.h"
-#include "features/LineGridDetector.h"
-#include "features/TextureMarkerDetector.h"
+#include <vservo/features/AprilTagMarkerDetector.h>
+#include <vservo/features/ColorMarkerDetector.h>
+#include <vservo/features/LineGridDetector.h>
+#include <vservo/features/TextureMarkerDetector.h>
 
 namespace vservo {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "features/MarkerDetector.h"
-#include "features/ParameterFile.h"
+#include <vservo/features/MarkerDetector.h>
+#include <vservo/features/ParameterFile.h>
 
 namespace vservo {
 

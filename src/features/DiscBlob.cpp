@@ -1,4 +1,4 @@
-#include "features/DiscBlob.h"
+#include <vservo/features/DiscBlob.h>
 
 #include <algorithm>
 #include <cmath>

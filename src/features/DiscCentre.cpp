@@ -1,4 +1,4 @@
-#include "features/DiscCentre.h"
+#include <vservo/features/DiscCentre.h>
 
 #include <algorithm>
 #include <cmath>

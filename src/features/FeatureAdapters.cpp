@@ -1,4 +1,4 @@
-#include "features/FeatureAdapters.h"
+#include <vservo/features/FeatureAdapters.h>
 
 #include <stdexcept>
 #include <string>

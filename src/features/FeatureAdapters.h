@@ -6,7 +6,7 @@
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
 
-#include "features/MarkerDetection.h"
+#include <vservo/features/MarkerDetection.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "features/Homography.h"
+#include <vservo/features/Homography.h>
 
 namespace vservo {
 

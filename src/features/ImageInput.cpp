@@ -1,4 +1,4 @@
-#include "features/ImageInput.h"
+#include <vservo/features/ImageInput.h>
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "features/SilencedStderr.h"
+#include <vservo/features/SilencedStderr.h>
 
 namespace vservo {
 namespace {

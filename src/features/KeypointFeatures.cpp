@@ -1,4 +1,4 @@
-#include "features/KeypointFeatures.h"
+#include <vservo/features/KeypointFeatures.h>
 
 #include <algorithm>
 #include <cstdint>

@@ -1,10 +1,10 @@
-#include "features/LineGridAppearance.h"
+#include <vservo/features/LineGridAppearance.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "features/LineGridGeometry.h"
+#include <vservo/features/LineGridGeometry.h>
 
 namespace vservo {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/GreySampler.h"
-#include "features/LineGridMarker.h"
-#include "features/LineGridParams.h"
+#include <vservo/features/GreySampler.h>
+#include <vservo/features/LineGridMarker.h>
+#include <vservo/features/LineGridParams.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "features/LineGridDetector.h"
+#include <vservo/features/LineGridDetector.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -7,12 +7,12 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "features/GreySampler.h"
-#include "features/LineGridAppearance.h"
-#include "features/LineGridGeometry.h"
-#include "features/StripeCandidates.h"
-#include "features/StripeQuads.h"
-#include "features/StripeRefinement.h"
+#include <vservo/features/GreySampler.h>
+#include <vservo/features/LineGridAppearance.h>
+#include <vservo/features/LineGridGeometry.h>
+#include <vservo/features/StripeCandidates.h>
+#include <vservo/features/StripeQuads.h>
+#include <vservo/features/StripeRefinement.h>
 
 namespace vservo {
 namespace {

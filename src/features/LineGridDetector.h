@@ -11,10 +11,10 @@
 #include <optional>
 #include <vector>
 
-#include "features/LineGridMarker.h"
-#include "features/LineGridParams.h"
-#include "features/MarkerDetector.h"
-#include "features/StripeCandidates.h"
+#include <vservo/features/LineGridMarker.h>
+#include <vservo/features/LineGridParams.h>
+#include <vservo/features/MarkerDetector.h>
+#include <vservo/features/StripeCandidates.h>
 
 namespace vservo {
 

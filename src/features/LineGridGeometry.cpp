@@ -1,4 +1,4 @@
-#include "features/LineGridGeometry.h"
+#include <vservo/features/LineGridGeometry.h>
 
 #include <cmath>
 #include <utility>

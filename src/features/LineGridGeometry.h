@@ -4,8 +4,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/Homography.h"
-#include "features/LineGridMarker.h"
+#include <vservo/features/Homography.h>
+#include <vservo/features/LineGridMarker.h>
 
 namespace vservo {
 

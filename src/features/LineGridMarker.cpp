@@ -1,4 +1,4 @@
-#include "features/LineGridMarker.h"
+#include <vservo/features/LineGridMarker.h>
 
 namespace vservo {
 

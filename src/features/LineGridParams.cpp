@@ -1,9 +1,9 @@
-#include "features/LineGridParams.h"
+#include <vservo/features/LineGridParams.h>
 
 #include <stdexcept>
 #include <vector>
 
-#include "features/ParameterFile.h"
+#include <vservo/features/ParameterFile.h>
 
 namespace vservo {
 namespace {

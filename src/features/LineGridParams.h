@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "features/ParameterFile.h"
+#include <vservo/features/ParameterFile.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "features/MarkerDetector.h"
+#include <vservo/features/MarkerDetector.h>
 
 #include <algorithm>
 #include <cmath>

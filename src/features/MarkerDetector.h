@@ -7,7 +7,7 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpRGBa.h>
 
-#include "features/MarkerDetection.h"
+#include <vservo/features/MarkerDetection.h>
 
 namespace vservo {
 

@@ -1,6 +1,6 @@
-#include "features/ParameterFile.h"
+#include <vservo/features/ParameterFile.h>
 
-#include "features/DecimalNumber.h"
+#include <vservo/features/DecimalNumber.h>
 
 namespace vservo::parameter_file {
 namespace {

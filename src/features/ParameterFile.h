@@ -15,8 +15,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/TextInput.h"
-#include "features/YamlFile.h"
+#include <vservo/features/TextInput.h>
+#include <vservo/features/YamlFile.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "features/PlateAlignment.h"
+#include <vservo/features/PlateAlignment.h>
 
 #include <algorithm>
 #include <cmath>

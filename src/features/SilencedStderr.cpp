@@ -1,4 +1,4 @@
-#include "features/SilencedStderr.h"
+#include <vservo/features/SilencedStderr.h>
 
 #include <iostream>
 

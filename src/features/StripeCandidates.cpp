@@ -1,4 +1,4 @@
-#include "features/StripeCandidates.h"
+#include <vservo/features/StripeCandidates.h>
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "features/WeightedScatter.h"
+#include <vservo/features/WeightedScatter.h>
 
 namespace vservo {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/LineGridParams.h"
+#include <vservo/features/LineGridParams.h>
 
 namespace vservo {
 

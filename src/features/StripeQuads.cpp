@@ -1,4 +1,4 @@
-#include "features/StripeQuads.h"
+#include <vservo/features/StripeQuads.h>
 
 #include <cmath>
 #include <optional>

@@ -7,8 +7,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "features/LineGridParams.h"
-#include "features/StripeCandidates.h"
+#include <vservo/features/LineGridParams.h>
+#include <vservo/features/StripeCandidates.h>
 
 namespace vservo {
 

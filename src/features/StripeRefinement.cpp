@@ -1,11 +1,11 @@
-#include "features/StripeRefinement.h"
+#include <vservo/features/StripeRefinement.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "features/LineGridGeometry.h"
-#include "features/WeightedScatter.h"
+#include <vservo/features/LineGridGeometry.h>
+#include <vservo/features/WeightedScatter.h>
 
 namespace vservo {
 namespace {

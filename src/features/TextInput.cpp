@@ -1,4 +1,4 @@
-#include "features/TextInput.h"
+#include <vservo/features/TextInput.h>
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "features/TextureMarkerDetector.h"
+#include <vservo/features/TextureMarkerDetector.h>
 
 #include <algorithm>
 #include <array>
@@ -10,8 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "features/ImageInput.h"
-#include "features/TiltedViews.h"
+#include <vservo/features/ImageInput.h>
+#include <vservo/features/TiltedViews.h>
 
 namespace vservo {
 namespace {

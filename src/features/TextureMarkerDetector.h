@@ -9,10 +9,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
-#include "features/KeypointFeatures.h"
-#include "features/MarkerDetector.h"
-#include "features/PlateAlignment.h"
-#include "features/TextureMarkerParams.h"
+#include <vservo/features/KeypointFeatures.h>
+#include <vservo/features/MarkerDetector.h>
+#include <vservo/features/PlateAlignment.h>
+#include <vservo/features/TextureMarkerParams.h>
 
 namespace vservo {
 

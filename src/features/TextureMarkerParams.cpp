@@ -1,4 +1,4 @@
-#include "features/TextureMarkerParams.h"
+#include <vservo/features/TextureMarkerParams.h>
 
 #include <sstream>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "features/TiltedViews.h"
+#include <vservo/features/TiltedViews.h>
 
 #include <cmath>
 

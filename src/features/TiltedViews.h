@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
-#include "features/KeypointFeatures.h"
+#include <vservo/features/KeypointFeatures.h>
 
 namespace vservo {
 

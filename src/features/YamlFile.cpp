@@ -1,11 +1,11 @@
-#include "features/YamlFile.h"
+#include <vservo/features/YamlFile.h>
 
 #include <cctype>
 #include <sstream>
 #include <vector>
 
-#include "features/DecimalNumber.h"
-#include "features/TextInput.h"
+#include <vservo/features/DecimalNumber.h>
+#include <vservo/features/TextInput.h>
 
 namespace vservo {
 namespace {

@@ -1,6 +1,6 @@
-#include "robot/DhTable.h"
+#include <vservo/robot/DhTable.h>
 
-#include "robot/PoseConversion.h"
+#include <vservo/robot/PoseConversion.h>
 
 namespace vservo {
 

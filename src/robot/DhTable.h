@@ -5,7 +5,7 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-#include "robot/Pa10Model.h"
+#include <vservo/robot/Pa10Model.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "robot/Pa10Kinematics.h"
+#include <vservo/robot/Pa10Kinematics.h>
 
 namespace vservo {
 

@@ -6,7 +6,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpMatrix.h>
 
-#include "robot/Pa10Model.h"
+#include <vservo/robot/Pa10Model.h>
 
 namespace vservo {
 

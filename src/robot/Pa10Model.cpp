@@ -1,6 +1,6 @@
-#include "robot/Pa10Model.h"
+#include <vservo/robot/Pa10Model.h>
 
-#include "robot/PoseConversion.h"
+#include <vservo/robot/PoseConversion.h>
 
 namespace vservo {
 namespace {

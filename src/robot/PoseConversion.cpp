@@ -1,4 +1,4 @@
-#include "robot/PoseConversion.h"
+#include <vservo/robot/PoseConversion.h>
 
 #include <cmath>
 

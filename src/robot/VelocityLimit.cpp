@@ -1,4 +1,4 @@
-#include "robot/VelocityLimit.h"
+#include <vservo/robot/VelocityLimit.h>
 
 #include <algorithm>
 #include <cmath>

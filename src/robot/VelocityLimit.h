@@ -1,7 +1,7 @@
 #pragma once
 // Keeping joint steps within the PA10's velocity and position limits.
 
-#include "robot/Pa10Model.h"
+#include <vservo/robot/Pa10Model.h>
 
 namespace vservo {
 

@@ -1,11 +1,11 @@
-#include "sim/BackgroundTexture.h"
+#include <vservo/sim/BackgroundTexture.h>
 
 #include <algorithm>
 
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 
-#include "sim/ImageFile.h"
+#include <vservo/io/ImageFile.h>
 
 namespace vservo {
 namespace {

@@ -1,9 +1,9 @@
-#include "sim/ClutterBackground.h"
+#include <vservo/sim/ClutterBackground.h>
 
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 
-#include "sim/BackgroundTexture.h"
+#include <vservo/sim/BackgroundTexture.h>
 
 namespace vservo {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/ImageDegradation.h"
+#include <vservo/sim/ImageDegradation.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "sim/MarkerTextures.h"
+#include <vservo/sim/MarkerTextures.h>
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 
-#include "sim/ImageFile.h"
+#include <vservo/io/ImageFile.h>
 
 namespace vservo {
 namespace {

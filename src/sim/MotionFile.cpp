@@ -1,13 +1,13 @@
-#include "sim/MotionFile.h"
+#include <vservo/sim/MotionFile.h>
 
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
-#include "features/DecimalNumber.h"
-#include "features/TextInput.h"
-#include "sim/ValidRange.h"
+#include <vservo/features/DecimalNumber.h>
+#include <vservo/features/TextInput.h>
+#include <vservo/io/ValidRange.h>
 
 namespace vservo {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-#include "robot/PoseConversion.h"
+#include <vservo/robot/PoseConversion.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "sim/MotionGenerator.h"
+#include <vservo/sim/MotionGenerator.h>
 
 #include <cmath>
 #include <random>

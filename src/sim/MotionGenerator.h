@@ -5,7 +5,7 @@
 #include <array>
 #include <vector>
 
-#include "robot/PoseConversion.h"
+#include <vservo/robot/PoseConversion.h>
 
 namespace vservo {
 

@@ -1,6 +1,6 @@
-#include "sim/PlateGeometry.h"
+#include <vservo/sim/PlateGeometry.h>
 
-#include "sim/Scene.h"
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 

@@ -1,4 +1,4 @@
-#include "sim/PrintableMarker.h"
+#include <vservo/sim/PrintableMarker.h>
 
 #include <cstdio>
 #include <stdexcept>

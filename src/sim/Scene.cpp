@@ -1,9 +1,9 @@
-#include "sim/Scene.h"
+#include <vservo/sim/Scene.h>
 
 #include <stdexcept>
 #include <string>
 
-#include "robot/PoseConversion.h"
+#include <vservo/robot/PoseConversion.h>
 
 namespace vservo {
 

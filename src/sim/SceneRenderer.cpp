@@ -1,4 +1,4 @@
-#include "sim/SceneRenderer.h"
+#include <vservo/sim/SceneRenderer.h>
 
 #include <algorithm>
 #include <vector>
@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 
-#include "sim/Scene.h"
+#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

@@ -19,8 +19,8 @@
 #include <visp3/core/vpRGBa.h>
 #include <visp3/robot/vpImageSimulator.h>
 
-#include "sim/ImageDegradation.h"
-#include "sim/PlateGeometry.h"
+#include <vservo/sim/ImageDegradation.h>
+#include <vservo/sim/PlateGeometry.h>
 
 namespace vservo {
 

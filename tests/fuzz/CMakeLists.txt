@@ -10,7 +10,7 @@ set(VSERVO_FUZZ_REPLAY_RUNS_detectors 3000)
 
 foreach(name IN LISTS VSERVO_FUZZ_TARGETS)
   add_executable(replay_${name} fuzz_${name}.cpp replay_main.cpp)
-  target_link_libraries(replay_${name} PRIVATE vservo_sim vservo_features)
+  target_link_libraries(replay_${name} PRIVATE vservo_synth)
   vservo_configure_target(replay_${name})
   add_test(NAME fuzz_replay_${name}
            COMMAND replay_${name} --runs ${VSERVO_FUZZ_REPLAY_RUNS_${name}}
@@ -22,7 +22,7 @@ foreach(name IN LISTS VSERVO_FUZZ_TARGETS)
       message(FATAL_ERROR "VSERVO_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
     endif()
     add_executable(fuzz_${name} fuzz_${name}.cpp)
-    target_link_libraries(fuzz_${name} PRIVATE vservo_sim vservo_features)
+    target_link_libraries(fuzz_${name} PRIVATE vservo_synth)
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     vservo_configure_target(fuzz_${name})

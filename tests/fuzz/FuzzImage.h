@@ -21,7 +21,7 @@
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 
-#include "sim/MarkerTextures.h"
+#include <vservo/sim/MarkerTextures.h>
 
 namespace vservo::fuzz {
 

@@ -10,7 +10,7 @@
 
 #include "FuzzImage.h"
 #include "FuzzTarget.h"
-#include "features/DetectorFactory.h"
+#include <vservo/features/DetectorFactory.h>
 
 namespace {
 

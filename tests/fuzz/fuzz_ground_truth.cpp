@@ -7,7 +7,7 @@
 #include <string>
 
 #include "FuzzTarget.h"
-#include "sim/GroundTruth.h"
+#include <vservo/io/GroundTruth.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {

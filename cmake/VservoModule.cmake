@@ -1,0 +1,51 @@
+# vservo_add_module(<name> [DEPENDS <module>...] [PRIVATE_LIBRARIES <target>...])
+#
+# One folder src/<name> is one library, vservo_<name> (alias vservo::<name>), made of every .cpp
+# in the folder. DEPENDS names the other vservo modules the folder may use: they are linked, and
+# the module_includes test fails when a file of the folder includes a header of any other module.
+# Headers are included as <vservo/<name>/X.h>: in the build tree through a link
+# include/vservo/<name> -> src/<name>, once installed from include/vservo/<name>/.
+function(vservo_add_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPENDS;PRIVATE_LIBRARIES")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  set(target vservo_${name})
+  add_library(${target} STATIC ${sources})
+  add_library(vservo::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include/vservo)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/vservo/${name} SYMBOLIC)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+
+  set(dependencies vservo_thirdparty)
+  foreach(module IN LISTS ARG_DEPENDS)
+    if(NOT TARGET vservo_${module})
+      message(FATAL_ERROR "vservo module '${name}' depends on '${module}', which is not defined (yet): "
+                          "add_subdirectory(src/${module}) must come first")
+    endif()
+    list(APPEND dependencies vservo_${module})
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${dependencies})
+  if(ARG_PRIVATE_LIBRARIES)
+    target_link_libraries(${target} PRIVATE ${ARG_PRIVATE_LIBRARIES})
+  endif()
+  vservo_configure_target(${target})
+
+  set_property(GLOBAL APPEND PROPERTY VSERVO_MODULES ${name})
+  set_property(GLOBAL PROPERTY VSERVO_MODULE_DEPENDS_${name} "${ARG_DEPENDS}")
+  set_property(GLOBAL PROPERTY VSERVO_MODULE_DIR_${name} "${CMAKE_CURRENT_SOURCE_DIR}")
+endfunction()
+
+# Writes the declared module graph (one line per module: "<name> <dir> <dependency>...") for
+# cmake/CheckModuleIncludes.cmake.
+function(vservo_write_module_rules file)
+  get_property(modules GLOBAL PROPERTY VSERVO_MODULES)
+  set(rules "")
+  foreach(name IN LISTS modules)
+    get_property(dependencies GLOBAL PROPERTY VSERVO_MODULE_DEPENDS_${name})
+    get_property(dir GLOBAL PROPERTY VSERVO_MODULE_DIR_${name})
+    list(JOIN dependencies " " dependencies)
+    string(APPEND rules "${name} ${dir} ${dependencies}\n")
+  endforeach()
+  file(WRITE ${file} "${rules}")
+endfunction()

@@ -1,0 +1,290 @@
+#include <vservo/io/CommandLine.h>
+
+#include <iostream>
+#include <sstream>
+
+#include <vservo/features/DecimalNumber.h>
+#include <vservo/features/TextInput.h>
+
+namespace vservo::cli {
+
+std::optional<double> parse_finite_double(const std::string &text) { return parse_decimal(text).value; }
+
+double checked_number(const std::string &text, const ValidRange &range, const std::string &what)
+{
+  const DecimalNumber number = parse_decimal(text);
+  if (!number.value)
+    throw UsageError(what + ": " + number.problem);
+  if (!range.contains(*number.value))
+    throw UsageError(what + " must be in " + range.text() + ", got " + quoted_excerpt(text));
+  return *number.value;
+}
+
+std::vector<std::string> split_list(const std::string &text, char separator)
+{
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, separator))
+    parts.push_back(part);
+  return parts;
+}
+
+std::string join_list(const std::vector<std::string> &items, const std::string &separator)
+{
+  std::string text;
+  for (const std::string &item : items)
+    text += (text.empty() ? "" : separator) + item;
+  return text;
+}
+
+CommandLine::CommandLine(std::string command, std::string summary, const std::string &program)
+    : command_(std::move(command)), invocation_(program.empty() ? command_ : program + " " + command_),
+      summary_(std::move(summary))
+{
+}
+
+// Two declarations of one name would silently keep the last one's help and default (the
+// illumination --gain and the servo gain once collided so): a programming error.
+void CommandLine::declare(const std::string &name)
+{
+  if (options_.count(name) != 0)
+    throw std::logic_error(command_ + ": option --" + name + " declared twice");
+  order_.push_back(name);
+}
+
+CommandLine &CommandLine::value(const std::string &name, const std::string &value_name, const std::string &help,
+                                std::optional<std::string> default_value, bool optional)
+{
+  declare(name);
+  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt};
+  return *this;
+}
+
+CommandLine &CommandLine::repeated(const std::string &name, const std::string &value_name, const std::string &help,
+                                   bool optional)
+{
+  declare(name);
+  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt};
+  return *this;
+}
+
+CommandLine &CommandLine::flag(const std::string &name, const std::string &help)
+{
+  declare(name);
+  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt};
+  return *this;
+}
+
+CommandLine &CommandLine::within(const ValidRange &range)
+{
+  if (order_.empty())
+    throw std::logic_error("within() before any option of " + command_);
+  options_.at(order_.back()).range = range;
+  return *this;
+}
+
+CommandLine &CommandLine::positionals(const std::string &value_name, const std::string &help, std::size_t min_count)
+{
+  takes_positionals_ = true;
+  positional_name_ = value_name;
+  positional_help_ = help;
+  positional_min_ = min_count;
+  return *this;
+}
+
+const CommandLine::Option &CommandLine::declared(const std::string &name) const
+{
+  const auto it = options_.find(name);
+  if (it == options_.end())
+    throw std::logic_error("option --" + name + " was not declared for " + command_);
+  return it->second;
+}
+
+bool CommandLine::parse(const std::vector<std::string> &args)
+{
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string &arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << help();
+      return false;
+    }
+    // A negative number is a value, not an option (vservo fk takes joint angles).
+    const bool looks_like_option = arg.size() > 2 && arg.compare(0, 2, "--") == 0;
+    if (!looks_like_option) {
+      if (!takes_positionals_)
+        throw UsageError(command_ + ": unexpected argument " + quoted_excerpt(arg) + " (see " + invocation_ + " --help)");
+      positional_values_.push_back(arg);
+      continue;
+    }
+    std::string name = arg.substr(2);
+    std::optional<std::string> inline_value;
+    if (const auto eq = name.find('='); eq != std::string::npos) {
+      inline_value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const auto it = options_.find(name);
+    if (it == options_.end())
+      throw UsageError(command_ + ": unknown option --" + name + " (see " + invocation_ + " --help)");
+    const Option &option = it->second;
+    if (option.kind == Kind::flag) {
+      if (inline_value)
+        throw UsageError(command_ + ": --" + name + " takes no value");
+      values_[name].push_back("1");
+      continue;
+    }
+    if (!inline_value) {
+      // "--dt --out X" means that --dt's value was forgotten, not that it is "--out".
+      const bool next_is_option = i + 1 < args.size() && args[i + 1].size() > 2 && args[i + 1].compare(0, 2, "--") == 0;
+      if (i + 1 >= args.size() || next_is_option)
+        throw UsageError(command_ + ": --" + name + " needs a value " + option.value_name + " (" + option.help + ")" +
+                         (next_is_option ? ", got the option " + args[i + 1] : std::string()));
+      inline_value = args[++i];
+    }
+    if (option.kind == Kind::value && !values_[name].empty())
+      throw UsageError(command_ + ": --" + name + " given twice");
+    values_[name].push_back(*inline_value);
+  }
+  for (const auto &[name, option] : options_) {
+    const bool given = values_.count(name) != 0;
+    if (option.kind == Kind::value && !given && !option.default_value && !option.optional)
+      throw UsageError(command_ + ": missing --" + name + " " + option.value_name + " (" + option.help + ")");
+    if (option.kind == Kind::repeated && !given && !option.optional)
+      throw UsageError(command_ + ": missing --" + name + " " + option.value_name + " (" + option.help + ")");
+  }
+  if (positional_values_.size() < positional_min_)
+    throw UsageError(command_ + ": expected at least " + std::to_string(positional_min_) + " " + positional_name_ +
+                     " argument(s), got " + std::to_string(positional_values_.size()));
+  return true;
+}
+
+std::string CommandLine::help() const
+{
+  std::ostringstream out;
+  out << "usage: " << invocation_;
+  for (const std::string &name : order_) {
+    const Option &option = options_.at(name);
+    const bool optional = option.kind == Kind::flag || option.default_value || option.optional;
+    out << ' ' << (optional ? "[" : "") << "--" << name;
+    if (option.kind != Kind::flag)
+      out << ' ' << option.value_name;
+    out << (optional ? "]" : "") << (option.kind == Kind::repeated ? "..." : "");
+  }
+  if (takes_positionals_)
+    out << ' ' << positional_name_ << "...";
+  out << "\n\n" << summary_ << "\n\noptions:\n";
+  for (const std::string &name : order_) {
+    const Option &option = options_.at(name);
+    std::string left = "  --" + name + (option.kind == Kind::flag ? "" : " " + option.value_name);
+    if (left.size() < 28)
+      left.resize(28, ' ');
+    else
+      left += "\n" + std::string(28, ' ');
+    out << left << option.help;
+    if (option.range && option.default_value)
+      out << " (" << option.range->text() << "; default: " << *option.default_value << ")";
+    else if (option.range)
+      out << " (" << option.range->text() << ")";
+    else if (option.default_value)
+      out << " (default: " << *option.default_value << ")";
+    out << '\n';
+  }
+  if (takes_positionals_)
+    out << "  " << positional_name_ << std::string(positional_name_.size() < 26 ? 26 - positional_name_.size() : 1, ' ')
+        << positional_help_ << '\n';
+  out << "  --help                    print this help and exit\n";
+  return out.str();
+}
+
+bool CommandLine::has(const std::string &name) const
+{
+  const Option &option = declared(name);
+  return values_.count(name) != 0 || option.default_value.has_value();
+}
+
+bool CommandLine::flag_set(const std::string &name) const
+{
+  declared(name);
+  return values_.count(name) != 0;
+}
+
+std::string CommandLine::text(const std::string &name) const
+{
+  const Option &option = declared(name);
+  const auto it = values_.find(name);
+  if (it != values_.end())
+    return it->second.front();
+  if (option.default_value)
+    return *option.default_value;
+  throw UsageError(command_ + ": missing --" + name + " " + option.value_name);
+}
+
+std::vector<std::string> CommandLine::all(const std::string &name) const
+{
+  declared(name);
+  const auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+void CommandLine::check_range(const std::string &name, double value) const
+{
+  const Option &option = declared(name);
+  if (option.range && !option.range->contains(value))
+    throw UsageError(command_ + ": --" + name + " must be in " + option.range->text() + " (" + option.help +
+                     "), got " + quoted_excerpt(text(name)));
+}
+
+double CommandLine::number(const std::string &name) const
+{
+  const DecimalNumber value = parse_decimal(text(name));
+  if (!value.value)
+    throw UsageError(command_ + ": --" + name + " " + declared(name).value_name + " (" + declared(name).help + "): " +
+                     value.problem);
+  check_range(name, *value.value);
+  return *value.value;
+}
+
+double CommandLine::positive_number(const std::string &name) const
+{
+  const double value = number(name);
+  if (!(value > 0))
+    throw UsageError(command_ + ": --" + name + " must be > 0 (" + declared(name).help + "), got " +
+                     quoted_excerpt(text(name)));
+  return value;
+}
+
+std::optional<double> CommandLine::number_unless(const std::string &name, const std::string &word) const
+{
+  if (text(name) == word)
+    return std::nullopt;
+  const DecimalNumber value = parse_decimal(text(name));
+  if (!value.value)
+    throw UsageError(command_ + ": --" + name + " " + declared(name).value_name + " (" + declared(name).help +
+                     "): expected '" + word + "' or a decimal number, got " + quoted_excerpt(text(name)));
+  check_range(name, *value.value);
+  return value.value;
+}
+
+long CommandLine::integer(const std::string &name) const
+{
+  const WholeNumber value = parse_whole_number(text(name));
+  if (!value.value)
+    throw UsageError(command_ + ": --" + name + " " + declared(name).value_name + " (" + declared(name).help + "): " +
+                     value.problem);
+  check_range(name, static_cast<double>(*value.value));
+  return *value.value;
+}
+
+std::string CommandLine::choice(const std::string &name, const std::vector<std::string> &choices) const
+{
+  const std::string raw = text(name);
+  std::string listed;
+  for (const std::string &c : choices) {
+    if (c == raw)
+      return raw;
+    listed += (listed.empty() ? "" : ", ") + c;
+  }
+  throw UsageError(command_ + ": --" + name + " must be one of " + listed + ", got " + quoted_excerpt(raw));
+}
+
+}  // namespace vservo::cli

@@ -1,0 +1,16 @@
+#include <vservo/io/ImageFile.h>
+
+#include <visp3/core/vpImageConvert.h>
+
+#include <vservo/features/ImageInput.h>
+
+namespace vservo {
+
+vpImage<vpRGBa> read_colour_image(const std::string &path, const std::string &what)
+{
+  vpImage<vpRGBa> image;
+  vpImageConvert::convert(read_image_file(path, what), image);
+  return image;
+}
+
+}  // namespace vservo

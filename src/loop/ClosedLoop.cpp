@@ -1,0 +1,405 @@
+#include <vservo/loop/ClosedLoop.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include <vservo/features/FeatureAdapters.h>
+#include <vservo/loop/MarkerPose.h>
+#include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/Scene.h>
+
+namespace vservo {
+namespace {
+
+constexpr int kCentreIndex = 4;
+
+void check_options(const ClosedLoopOptions &o)
+{
+  servo_point_indices(o.points);
+  if (!(o.dt > 0) || !std::isfinite(o.dt))
+    throw std::invalid_argument("closed loop: dt must be > 0 s, got " + std::to_string(o.dt));
+  if (!o.tau_per_frame && (!(o.tau >= 0) || !(o.tau < o.dt)))
+    throw std::invalid_argument("closed loop: tau must satisfy 0 <= tau < dt (the arm moves during dt - tau), got tau " +
+                                std::to_string(o.tau) + " s, dt " + std::to_string(o.dt) + " s");
+  if (!(o.lost_decay >= 0 && o.lost_decay < 1))
+    throw std::invalid_argument("closed loop: lost-marker decay must be in [0, 1), got " + std::to_string(o.lost_decay));
+  if (!(o.z > 0) || !std::isfinite(o.z) || !(o.lost_px > 0))
+    throw std::invalid_argument("closed loop: z and lost_px must be > 0");
+}
+
+// p1..p4 then c, in artwork pixels.
+std::vector<cv::Point2d> artwork_points(const MarkerArtwork &artwork)
+{
+  std::vector<cv::Point2d> points = artwork.reference_points;
+  points.push_back(artwork.center);
+  return points;
+}
+
+std::vector<vpImagePoint> used_detected(const MarkerDetection &d, const std::vector<int> &indices)
+{
+  std::vector<vpImagePoint> points;
+  for (const int i : indices)
+    points.push_back(i == kCentreIndex ? d.center : d.points.at(static_cast<std::size_t>(i)));
+  return points;
+}
+
+std::vector<cv::Point2d> pixels(const std::vector<vpImagePoint> &points)
+{
+  std::vector<cv::Point2d> out;
+  for (const vpImagePoint &p : points)
+    out.emplace_back(p.get_u(), p.get_v());
+  return out;
+}
+
+// Exact pixel positions of the used points; false when one is behind the camera.
+bool exact_projections(const vpHomogeneousMatrix &camera_T_marker, const std::vector<vpColVector> &plate_points,
+                       std::vector<cv::Point2d> &out)
+{
+  out.assign(plate_points.size(), {});
+  bool in_front = true;
+  for (std::size_t i = 0; i < plate_points.size(); ++i)
+    in_front = project_plate_point(scene_camera(), camera_T_marker, plate_points[i], out[i]) && in_front;
+  return in_front;
+}
+
+double max_distance(const std::vector<cv::Point2d> &a, const std::vector<cv::Point2d> &b)
+{
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, cv::norm(a[i] - b[i]));
+  return worst;
+}
+
+bool valid_detection(const MarkerDetection &d) { return d.found && d.points.size() == 4; }
+
+// Depths of the used points: one fixed value, or from a marker pose (estimated or true).
+std::vector<double> point_depths(const ClosedLoopOptions &options, const std::optional<vpHomogeneousMatrix> &camera_T_marker,
+                                 const std::vector<vpColVector> &plate_points)
+{
+  std::vector<double> depths(plate_points.size(), options.z);
+  if (options.depth == DepthSource::fixed || !camera_T_marker)
+    return depths;
+  for (std::size_t i = 0; i < plate_points.size(); ++i) {
+    vpPoint p(plate_points[i][0], plate_points[i][1], plate_points[i][2]);
+    p.track(*camera_T_marker);
+    if (p.get_Z() > 0)
+      depths[i] = p.get_Z();
+  }
+  return depths;
+}
+
+std::vector<vpPoint> points_in_world(const vpHomogeneousMatrix &world_T_marker, const std::vector<vpColVector> &plate_points)
+{
+  std::vector<vpPoint> out;
+  for (const vpColVector &p : plate_points) {
+    const vpColVector w = world_T_marker * vpColVector({p[0], p[1], p[2], 1.0});
+    out.emplace_back(w[0], w[1], w[2]);
+  }
+  return out;
+}
+
+std::vector<double> depths_of(const std::vector<vpFeaturePoint> &features)
+{
+  std::vector<double> depths;
+  for (const vpFeaturePoint &f : features)
+    depths.push_back(f.get_Z());
+  return depths;
+}
+
+std::vector<double> joint_weights(JointWeights weights, const RobotLimits &limits)
+{
+  switch (weights) {
+  case JointWeights::equal:
+    return {};
+  case JointWeights::sqrt_velocity:
+    return velocity_limit_weights(limits, 0.5).toStdVector();
+  case JointWeights::velocity:
+    return velocity_limit_weights(limits, 1.0).toStdVector();
+  }
+  throw std::logic_error("unhandled joint weights");
+}
+
+double joint_margin(const vpColVector &q, const RobotLimits &limits, int &joint)
+{
+  double smallest = 0.5;
+  joint = 0;
+  for (unsigned int i = 0; i < q.size(); ++i) {
+    const double range = limits.position_max[i] - limits.position_min[i];
+    const double margin = std::min(q[i] - limits.position_min[i], limits.position_max[i] - q[i]) / range;
+    if (margin < smallest) {
+      smallest = margin;
+      joint = static_cast<int>(i) + 1;
+    }
+  }
+  return smallest;
+}
+
+// Joint values for the log: the robot's, or not-a-number for a robot without joints.
+JointVector joint_cells(const vpColVector &values)
+{
+  JointVector cells;
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    cells[i] = values.size() == kPa10Joints ? values[i] : std::numeric_limits<double>::quiet_NaN();
+  return cells;
+}
+
+// The detector's answer for this frame: tracking from the last one when there is one.
+MarkerDetection detect(MarkerDetector &detector, const cv::Mat &image, const MarkerDetection &previous, double &ms)
+{
+  const auto start = std::chrono::steady_clock::now();
+  MarkerDetection d = valid_detection(previous) ? detector.track(image, previous) : detector.detect(image);
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return d;
+}
+
+}  // namespace
+
+std::vector<std::string> depth_source_names() { return {"z", "pose", "true"}; }
+
+DepthSource parse_depth_source(const std::string &name)
+{
+  if (name == "z")
+    return DepthSource::fixed;
+  if (name == "pose")
+    return DepthSource::pose;
+  if (name == "true")
+    return DepthSource::truth;
+  throw std::invalid_argument("unknown depth source '" + name + "'; valid: z, pose, true");
+}
+
+std::vector<std::string> point_model_names() { return {"pose", "features"}; }
+
+PointModel parse_point_model(const std::string &name)
+{
+  if (name == "pose")
+    return PointModel::pose;
+  if (name == "features")
+    return PointModel::features;
+  throw std::invalid_argument("unknown point model '" + name + "'; valid: pose, features");
+}
+
+std::vector<std::string> joint_weights_names() { return {"velocity", "sqrt-velocity", "equal"}; }
+
+JointWeights parse_joint_weights(const std::string &name)
+{
+  if (name == "sqrt-velocity")
+    return JointWeights::sqrt_velocity;
+  if (name == "velocity")
+    return JointWeights::velocity;
+  if (name == "equal")
+    return JointWeights::equal;
+  throw std::invalid_argument("unknown joint weights '" + name + "'; valid: velocity, sqrt-velocity, equal");
+}
+
+std::vector<int> servo_point_indices(int points)
+{
+  switch (points) {
+  case 1:
+    return {kCentreIndex};
+  case 2:
+    return {0, 2};
+  case 3:
+    return {0, 1, 3};
+  case 4:
+    return {0, 1, 2, 3};
+  default:
+    throw std::invalid_argument("number of servoed points must be 1, 2, 3 or 4, got " + std::to_string(points));
+  }
+}
+
+std::vector<vpColVector> servo_plate_points(const MarkerArtwork &artwork, const Plate &plate, int points)
+{
+  const std::vector<cv::Point2d> art = artwork_points(artwork);
+  std::vector<vpColVector> out;
+  for (const int i : servo_point_indices(points))
+    out.push_back(plate_point(plate, art[static_cast<std::size_t>(i)]));
+  return out;
+}
+
+std::vector<std::string> servo_point_names(int points)
+{
+  const char *names[] = {"p1", "p2", "p3", "p4", "c"};
+  std::vector<std::string> out;
+  for (const int i : servo_point_indices(points))
+    out.emplace_back(names[i]);
+  return out;
+}
+
+ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &artwork, SceneRenderer &renderer,
+                              MarkerDetector &detector, const ClosedLoopOptions &options,
+                              const LoopObserver &observer)
+{
+  check_options(options);
+  if (motion.world_T_marker.empty())
+    throw std::invalid_argument("motion '" + motion.name + "' has no poses");
+  const vpCameraParameters camera = scene_camera();
+  const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, options.start_q);
+  const std::vector<int> indices = servo_point_indices(options.points);
+  const Plate &plate = renderer.marker_plate();
+  const std::vector<vpColVector> plate_points = servo_plate_points(artwork, plate, options.points);
+  ServoStepOptions step_options = options.step;
+  step_options.weights = joint_weights(options.joint_weights, robot->limits());
+
+  ClosedLoopRun run;
+  ClosedLoopSummary &summary = run.summary;
+  summary.marker = detector.name();
+  summary.motion = motion.name;
+  summary.robot = robot_kind_name(options.robot);
+  summary.dt = options.dt;
+  summary.predict = prediction_name(options.predict);
+  summary.points = options.points;
+  summary.joint_limit_avoidance = step_options.joint_limit_avoidance;
+
+  std::vector<cv::Point2d> targets, exact_targets;
+  MarkerDetection previous;
+  std::optional<ServoController> controller;  // made once the first frame gives the desired features
+  TargetPredictor predictor(options.predict);
+  std::optional<vpHomogeneousMatrix> last_world_T_marker;  // the last frame's pose estimate
+  vpColVector last_velocity(robot->dof(), 0.0);
+  double sum_sq = 0, detect_ms_sum = 0, tau_sum = 0;
+
+  for (std::size_t k = 0; k < motion.world_T_marker.size(); ++k) {
+    const vpHomogeneousMatrix world_T_camera = robot->camera_pose();
+    const vpHomogeneousMatrix camera_T_marker = world_T_camera.inverse() * motion.world_T_marker[k];
+    const cv::Mat image = renderer.render_bgr(world_T_camera, motion.world_T_marker[k], k);
+
+    double detect_ms = 0;
+    const MarkerDetection detection = detect(detector, image, previous, detect_ms);
+    const bool found = valid_detection(detection);
+    previous = found ? detection : MarkerDetection::not_found();
+
+    std::vector<cv::Point2d> exact;
+    const bool in_front = exact_projections(camera_T_marker, plate_points, exact);
+    const std::vector<vpImagePoint> used = found ? used_detected(detection, indices) : std::vector<vpImagePoint>{};
+    std::vector<vpFeaturePoint> features;
+    std::vector<vpPoint> seen;  // the servoed points in the world frame, as this frame shows them
+    if (found) {
+      // Near where the last estimate puts the marker now: the pose does not flip between the
+      // two solutions of a plate seen nearly face-on.
+      const std::optional<vpHomogeneousMatrix> near =
+          last_world_T_marker ? std::optional<vpHomogeneousMatrix>(world_T_camera.inverse() * *last_world_T_marker)
+                              : std::nullopt;
+      const std::optional<vpHomogeneousMatrix> estimated =
+          options.depth == DepthSource::pose || options.model == PointModel::pose
+              ? marker_pose_from_detection(detection, artwork, plate, camera, near)
+              : std::nullopt;
+      last_world_T_marker = estimated ? std::optional<vpHomogeneousMatrix>(world_T_camera * *estimated) : std::nullopt;
+      const std::optional<vpHomogeneousMatrix> depth_pose =
+          options.depth == DepthSource::pose    ? estimated
+          : options.depth == DepthSource::truth ? std::optional<vpHomogeneousMatrix>(camera_T_marker)
+                                                : std::nullopt;
+      features = to_feature_points(used, camera, point_depths(options, depth_pose, plate_points));
+      // Without a pose estimate (the solver failed) the frame falls back to its features.
+      seen = options.model == PointModel::pose && estimated ? points_in_world(world_T_camera * *estimated, plate_points)
+                                                            : world_points(features, world_T_camera);
+    }
+    if (k == 0) {
+      if (!found)
+        throw std::runtime_error("the " + detector.name() + " marker is not found in the first frame (q0, first pose of " +
+                                 motion.name + "): no desired features");
+      targets = pixels(used);
+      exact_targets = exact;
+      controller.emplace(features, robot->servo_type(), step_options);
+    }
+
+    ClosedLoopStep step;
+    step.step = static_cast<int>(k);
+    step.t = static_cast<double>(k) * options.dt;
+    step.found = found;
+    step.detect_ms = detect_ms;
+    step.tau_ms = options.tau_per_frame ? detect_ms : options.tau * 1e3;
+    const vpColVector q = robot->positions();
+    step.q = joint_cells(q);
+    step.unpainted_px = renderer.unpainted_pixels();
+    step.err_max_px = in_front ? max_distance(exact, exact_targets) : std::numeric_limits<double>::infinity();
+    step.det_err_max_px = found ? max_distance(pixels(used), exact) : std::numeric_limits<double>::quiet_NaN();
+    step.in_view = in_front && std::all_of(exact.begin(), exact.end(),
+                                           [](const cv::Point2d &p) { return inside_image(p.x, p.y); });
+
+    // A frame whose detection outlasts the step leaves no time to move: the robot holds.
+    const double move_time = options.dt - step.tau_ms * 1e-3;
+    vpColVector velocity(robot->dof(), 0.0);
+    if (move_time > 0) {
+      if (found) {
+        const ServoStep servo = controller->step(*robot, predictor.predict(seen), move_time, depths_of(features));
+        velocity = servo.velocity;
+        step.saturated = servo.limited;
+      } else {
+        predictor.forget();
+        last_world_T_marker.reset();
+        velocity = options.lost_decay * last_velocity;
+      }
+      velocity = robot->set_velocity(velocity, move_time);
+    }
+    last_velocity = velocity;
+    summary.lost_frames += found ? 0 : 1;
+
+    step.qd = joint_cells(q.size() ? velocity : vpColVector());
+    step.velocity_ratio = velocity_limit_ratio(velocity, robot->limits());
+    int nearest_limit_joint = 0;
+    step.joint_margin = joint_margin(q, robot->limits(), nearest_limit_joint);
+    if (step.joint_margin < summary.min_joint_margin) {
+      summary.min_joint_margin = step.joint_margin;
+      summary.min_margin_joint = nearest_limit_joint;
+    }
+    run.steps.push_back(step);
+
+    if (observer)
+      observer(LoopFrame{step.step, image, detection, pixels(used), targets, exact});
+
+    summary.max_err_px = std::max(summary.max_err_px, step.err_max_px);
+    sum_sq += step.err_max_px * step.err_max_px;
+    detect_ms_sum += detect_ms;
+    tau_sum += step.tau_ms * 1e-3;
+    summary.max_velocity_ratio = std::max(summary.max_velocity_ratio, step.velocity_ratio);
+    if (!step.in_view || !found || step.err_max_px > options.lost_px)
+      summary.tracked = false;
+  }
+  const double n = static_cast<double>(run.steps.size());
+  summary.rms_err_px = std::sqrt(sum_sq / n);
+  summary.mean_detect_ms = detect_ms_sum / n;
+  summary.tau = tau_sum / n;
+  return run;
+}
+
+double dt_for_tau(double tau)
+{
+  if (!(tau >= 0) || !std::isfinite(tau))
+    throw std::invalid_argument("dt auto: tau must be a finite number of seconds >= 0, got " + std::to_string(tau));
+  constexpr double grid = 0.05, tau_multiple = 3.0;
+  // The 1e-9 keeps exact multiples (tau = 1/60 s gives 0.05 s, not 0.1 s).
+  return grid * std::max(1.0, std::ceil(tau_multiple * tau / grid - 1e-9));
+}
+
+double measure_detection_time(const MarkerMotion &motion, SceneRenderer &renderer, MarkerDetector &detector,
+                              int frames)
+{
+  const std::size_t poses = motion.world_T_marker.size();
+  if (poses < 2 || frames < 1)
+    throw std::invalid_argument("measuring the detection time needs a motion of at least two poses and one frame");
+  const vpHomogeneousMatrix start_camera = make_robot(RobotKind::pa10, pa10_start_configuration())->camera_pose();
+  const vpHomogeneousMatrix marker_T_camera = motion.world_T_marker.front().inverse() * start_camera;
+  // The camera that kept the first view of the marker one pose ago: the lag of a loop that
+  // follows perfectly, so consecutive views move by what the loop's views move by.
+  const auto view = [&](std::size_t k) {
+    const std::size_t held = k == 0 ? 0 : k - 1;
+    return renderer.render_bgr(motion.world_T_marker[held] * marker_T_camera, motion.world_T_marker[k], k);
+  };
+  const std::size_t pairs = std::min<std::size_t>(static_cast<std::size_t>(frames), poses - 1);
+  double total = 0;
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const std::size_t k = 1 + p * (poses - 1) / pairs;
+    const MarkerDetection first = detector.detect(view(k - 1));  // unmeasured: what the loop tracks from
+    const cv::Mat image = view(k);
+    double ms = 0;
+    detect(detector, image, valid_detection(first) ? first : MarkerDetection::not_found(), ms);
+    total += ms;
+  }
+  return total / static_cast<double>(pairs) * 1e-3;
+}
+
+}  // namespace vservo

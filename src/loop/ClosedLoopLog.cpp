@@ -1,0 +1,104 @@
+#include <vservo/loop/ClosedLoopLog.h>
+
+#include <cmath>
+#include <iomanip>
+
+#include <vservo/io/CsvCells.h>
+
+namespace vservo {
+namespace {
+
+// An undefined value is an empty cell, never "nan".
+void write_number(std::ostream &out, double value)
+{
+  if (std::isfinite(value))
+    out << value;
+}
+
+void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
+{
+  out << csv::cell(s.marker) << ',' << csv::cell(s.motion) << ',' << s.dt << ',' << s.tau << ',' << csv::cell(s.predict)
+      << ',' << s.points;
+}
+
+}  // namespace
+
+void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps)
+{
+  out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7,"
+         "tau_ms,unpainted_px\n";
+  out << std::setprecision(10);
+  for (const ClosedLoopStep &s : steps) {
+    out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
+    write_number(out, s.err_max_px);
+    out << ',';
+    write_number(out, s.det_err_max_px);
+    for (const double q : s.q) {
+      out << ',';
+      write_number(out, q);
+    }
+    for (const double qd : s.qd) {
+      out << ',';
+      write_number(out, qd);
+    }
+    out << ',' << s.tau_ms << ',' << s.unpainted_px << '\n';
+  }
+}
+
+void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
+{
+  out << "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot\n";
+  out << std::setprecision(10);
+  for (const ClosedLoopSummary &s : summaries) {
+    write_run_key(out, s);
+    out << ',';
+    write_number(out, s.max_err_px);
+    out << ',';
+    write_number(out, s.rms_err_px);
+    out << ',' << s.lost_frames << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
+  }
+}
+
+void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
+{
+  out << "marker,motion,dt,tau,predict,points,joint_limit_avoidance,min_joint_margin,min_margin_joint,"
+         "max_velocity_ratio,mean_detect_ms\n";
+  out << std::setprecision(10);
+  for (const ClosedLoopSummary &s : summaries) {
+    write_run_key(out, s);
+    out << ',' << (s.joint_limit_avoidance ? "on" : "off") << ',' << s.min_joint_margin << ',' << s.min_margin_joint
+        << ',' << s.max_velocity_ratio << ',' << s.mean_detect_ms << '\n';
+  }
+}
+
+void write_servo_points(std::ostream &out, const std::vector<std::string> &names, const std::vector<vpColVector> &points)
+{
+  out << "point,x_m,y_m,z_m\n";
+  out << std::setprecision(10);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out << names.at(i) << ',' << points[i][0] << ',' << points[i][1] << ',' << points[i][2] << '\n';
+}
+
+void write_joint_limits(std::ostream &out, const JointLimits &limits)
+{
+  out << "joint,q_min,q_max,qd_max\n";
+  out << std::setprecision(10);
+  for (int i = 0; i < kPa10Joints; ++i)
+    out << i + 1 << ',' << limits.position_min[i] << ',' << limits.position_max[i] << ',' << limits.velocity_max[i]
+        << '\n';
+}
+
+std::vector<OutputKind> servo_output_kinds()
+{
+  return {csv_kind("steps.csv", "step,t,found"),
+          csv_kind("summary.csv", "marker,motion,dt,tau,predict,points,max_err_px"),
+          csv_kind("limits.csv", "marker,motion,dt,tau,predict,points,joint_limit_avoidance"),
+          csv_kind("joint_limits.csv", "joint,q_min,q_max"),
+          csv_kind("servo_points.csv", "point,x_m,y_m,z_m"),
+          image_kind("error.png"),
+          image_kind("joints.png"),
+          image_kind("velocities.png"),
+          {"*.avi", avi_video(), "an AVI video"}};
+}
+
+}  // namespace vservo

@@ -1,0 +1,36 @@
+#pragma once
+// CSV logs of the closed loop (the column contracts of `vservo servo`).
+
+#include <ostream>
+#include <vector>
+
+#include <vservo/io/OutputFiles.h>
+#include <vservo/loop/ClosedLoop.h>
+#include <vservo/robot/Pa10Model.h>
+
+namespace vservo {
+
+/// steps.csv: step,t,found,detect_ms,err_max_px,det_err_max_px,q1..q7,qd1..qd7,tau_ms,unpainted_px (qd
+/// in rad/s; tau_ms the delay the step's move waited for; unpainted_px: pixels of the frame the
+/// renderer left black). det_err_max_px is empty when the marker was not found, err_max_px when a
+/// point is behind the camera, q and qd for the free camera.
+void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps);
+
+/// summary.csv: marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot
+void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries);
+
+/// limits.csv: marker,motion,dt,tau,predict,points,joint_limit_avoidance,min_joint_margin,
+/// min_margin_joint,max_velocity_ratio,mean_detect_ms — the redundancy and limit figures.
+void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries);
+
+/// servo_points.csv: point,x_m,y_m,z_m — the servoed points in the plate frame (tools/ff_bound.py).
+void write_servo_points(std::ostream &out, const std::vector<std::string> &names, const std::vector<vpColVector> &points);
+
+/// joint_limits.csv: joint,q_min,q_max,qd_max (rad, rad/s), for scaling the plots.
+void write_joint_limits(std::ostream &out, const JointLimits &limits);
+
+/// The files `vservo servo` writes into its output directory: the CSVs above, the plots of
+/// tools/plot_servo.py and the video (*.avi) when --video names a file inside it.
+std::vector<OutputKind> servo_output_kinds();
+
+}  // namespace vservo

@@ -1,0 +1,72 @@
+#include <vservo/loop/TrackingLog.h>
+
+#include <cmath>
+#include <iomanip>
+
+#include <vservo/io/CsvCells.h>
+
+namespace vservo {
+namespace {
+
+// An undefined error (a point out of view) is an empty cell, never "nan".
+void write_number(std::ostream &out, double value)
+{
+  if (std::isfinite(value))
+    out << value;
+}
+
+}  // namespace
+
+void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &steps)
+{
+  out << "step,t,q1,q2,q3,q4,q5,q6,q7,tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,"
+         "cam_x,cam_y,cam_z,cam_roll,cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated\n";
+  out << std::setprecision(10);
+  for (const TrackingStep &s : steps) {
+    out << s.step << ',' << s.t;
+    for (const double q : s.q) {
+      out << ',';
+      write_number(out, q);
+    }
+    for (const double value : s.tool)
+      out << ',' << value;
+    for (const double value : s.camera)
+      out << ',' << value;
+    out << ',';
+    write_number(out, s.in_front ? s.err_max_px : std::nan(""));
+    out << ',';
+    write_number(out, s.in_front ? s.err_after_max_px : std::nan(""));
+    out << ',' << s.vel_ratio_max << ',' << (s.saturated ? 1 : 0) << '\n';
+  }
+}
+
+void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary> &summaries)
+{
+  out << "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot\n";
+  out << std::setprecision(10);
+  for (const TrackingSummary &s : summaries)
+    out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
+        << s.max_err_after_px << ',' << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
+}
+
+void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summaries)
+{
+  out << "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot\n";
+  out << std::setprecision(10);
+  for (const TrackingSummary &s : summaries)
+    out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
+        << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
+}
+
+std::vector<OutputKind> track_output_kinds()
+{
+  return {csv_kind("steps.csv", "step,t,q1"), csv_kind("summary.csv", "motion,points,dt,max_err_px"),
+          image_kind("joints.png"), image_kind("tool_pose.png"), image_kind("error.png")};
+}
+
+std::vector<OutputKind> sweep_output_kinds()
+{
+  return {csv_kind("sweep.csv", "motion,points,dt,max_err_px"), image_kind("sweep.png")};
+}
+
+}  // namespace vservo

@@ -1,0 +1,22 @@
+#pragma once
+// DIR/conditions.csv of `vservo synth`: what each synthetic frame shows, beside its ground truth.
+// frame,visible,u_px,v_px,distance_m,roll_deg,tilt_x_deg,tilt_y_deg,gain,gradient,gamma,
+// blur_sigma_px,motion_blur_px,noise_sigma,jpeg_quality,occluded,out_of_view
+
+#include <ostream>
+
+#include <vservo/io/GroundTruth.h>
+#include <vservo/io/OutputFiles.h>
+#include <vservo/synth/SequencePlan.h>
+
+namespace vservo {
+
+extern const char *const kSequenceConditionsHeader;
+
+void write_conditions_row(std::ostream &out, const PlannedFrame &frame, const GroundTruthFrame &truth);
+
+/// The files `vservo synth` writes into its output directory: ground_truth.csv,
+/// conditions.csv and the frames (*.png).
+std::vector<OutputKind> synth_output_kinds();
+
+}  // namespace vservo
