@@ -1,4 +1,4 @@
-"""README.md stays short, and every relative link of README.md and docs/*.md resolves.
+"""README.md is short and links every docs page; every relative link of the docs resolves.
 
 A link is `[text](target)` or `![alt](target)` outside code; a target without a scheme must
 name an existing file or folder (relative to the page), and its `#anchor`, if any, a heading of
@@ -85,6 +85,13 @@ class DocsLinks(unittest.TestCase):
         self.assertGreater(len(pages()), 5)
         problems = [p for page in pages() for p in broken_links(page)]
         self.assertEqual(problems, [], "\n".join(problems))
+
+    def test_readme_links_every_docs_page(self):
+        readme = os.path.join(SOURCE, "README.md")
+        linked = {os.path.normpath(os.path.join(SOURCE, target.partition("#")[0]))
+                  for _, line in prose_lines(readme) for target in LINK.findall(line)}
+        unlinked = [os.path.relpath(page, SOURCE) for page in pages()[1:] if page not in linked]
+        self.assertEqual(unlinked, [], "README.md: link these docs pages")
 
     def test_the_checker_finds_a_broken_link_and_a_missing_anchor(self):
         import tempfile
