@@ -81,7 +81,7 @@ fuzz: deps
 	  echo "libFuzzer $$t: $$(grep -E '^Done' $(BUILD_DIR)-fuzz/fuzz_$$t.log), no crash" >> $(OUT_DIR)/fuzz.txt.partial; \
 	done; mv $(OUT_DIR)/fuzz.txt.partial $(OUT_DIR)/fuzz.txt
 
-# The figures of README's Reliability section: what the property tests and the reliability
+# The figures of docs/reliability.md: what the property tests and the reliability
 # tests (bad inputs per command and reader, foreign outputs, killed runs) checked, and a longer
 # replay of every fuzz target.
 RELIABILITY_RUNS ?= 20000
