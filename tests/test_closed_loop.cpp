@@ -392,7 +392,7 @@ private:
   MarkerDetection wait(MarkerDetection d)
   {
     if (frame_++ == 4)
-      std::this_thread::sleep_for(std::chrono::milliseconds(120));  // longer than the step
+      std::this_thread::sleep_for(std::chrono::milliseconds(600));  // longer than the step
     return d;
   }
   std::unique_ptr<MarkerDetector> inner_;
@@ -405,16 +405,23 @@ TEST(ClosedLoop, PerFrameDelayIsEachFramesDetectionTime)
   const MarkerMotion motion = straight_motion({0.004, 0.0, 0.0}, 8);
   SlowFramesDetector detector;
   ClosedLoopOptions options;
-  options.dt = 0.1;
+  // A step five times the usual detection time on a loaded machine, so that only the slow frame
+  // outlasts it; the property below holds whatever the load.
+  options.dt = 0.5;
   options.tau_per_frame = true;
   const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);
   for (const ClosedLoopStep &s : run.steps)
     EXPECT_EQ(s.tau_ms, s.detect_ms) << "step " << s.step;
-  // Frame 4's detection outlasted the step: no time was left to move, the arm held still.
-  EXPECT_GT(run.steps[4].tau_ms, 100.0);
-  for (int i = 0; i < kPa10Joints; ++i)
-    EXPECT_EQ(run.steps[4].qd[i], 0.0) << "joint " << i + 1;
-  EXPECT_NE(run.steps[3].qd[0], 0.0) << "the other frames move";
+  EXPECT_GT(run.steps[4].tau_ms, options.dt * 1e3);
+  // A detection that outlasted its step left no time to move: the arm held still.
+  for (const ClosedLoopStep &s : run.steps) {
+    if (s.tau_ms < options.dt * 1e3)
+      continue;
+    for (int i = 0; i < kPa10Joints; ++i)
+      EXPECT_EQ(s.qd[i], 0.0) << "step " << s.step << ", joint " << i + 1;
+  }
+  ASSERT_LT(run.steps[3].tau_ms, options.dt * 1e3);
+  EXPECT_NE(run.steps[3].qd[0], 0.0) << "a frame detected within its step moves";
   double mean = 0;
   for (const ClosedLoopStep &s : run.steps)
     mean += s.tau_ms / 1e3 / static_cast<double>(run.steps.size());
