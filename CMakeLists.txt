@@ -6,14 +6,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Added to another project (add_subdirectory, FetchContent), vservo leaves the build type, -Werror,
+# tests and benchmarks to that project.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(VSERVO_WERROR "Treat warnings in vservo's own code as errors" ON)
+option(VSERVO_WERROR "Treat warnings in vservo's own code as errors" ${PROJECT_IS_TOP_LEVEL})
 option(VSERVO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(VSERVO_BENCHMARKS "Build the benchmark binaries in bench/" ON)
-option(VSERVO_TESTS "Build the GoogleTest suite" ON)
+option(VSERVO_BENCHMARKS "Build the benchmark binaries in bench/" ${PROJECT_IS_TOP_LEVEL})
+option(VSERVO_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(VSERVO_FUZZ "Build libFuzzer targets (needs clang; see `make fuzz`)" OFF)
 
 include(cmake/Dependencies.cmake)
