@@ -21,6 +21,7 @@ option(VSERVO_FUZZ "Build libFuzzer targets (needs clang; see `make fuzz`)" OFF)
 include(cmake/Dependencies.cmake)
 include(cmake/CompilerOptions.cmake)
 include(cmake/VservoModule.cmake)
+include(cmake/VservoData.cmake)
 
 # One folder, one module; each names the modules it may use, and comes after them.
 add_subdirectory(src/features)
@@ -33,6 +34,7 @@ add_subdirectory(src/eval)
 add_subdirectory(src/loop)
 add_subdirectory(src/apps)
 vservo_write_module_rules(${PROJECT_BINARY_DIR}/module_rules.txt)
+include(cmake/VservoPackage.cmake)
 
 if(VSERVO_TESTS)
   enable_testing()

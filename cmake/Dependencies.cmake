@@ -1,8 +1,12 @@
 # Every dependency is a Debian 12 package (see the `deps` target of the top-level Makefile).
-find_package(VISP REQUIRED COMPONENTS visp_core visp_vision visp_vs visp_robot visp_detection visp_io visp_gui visp_imgproc)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio features2d calib3d flann video)
+# The same lists are looked up again by an installed vservo's vservoConfig.cmake (cmake/vservoConfig.cmake.in).
+set(VSERVO_VISP_COMPONENTS visp_core visp_vision visp_vs visp_robot visp_detection visp_io visp_gui visp_imgproc)
+set(VSERVO_OPENCV_COMPONENTS core imgproc imgcodecs videoio features2d calib3d flann video)
+set(VSERVO_APRILTAG_CONFIG_DIR /usr/share/apriltag/cmake)  # where Debian's libapriltag-dev puts its config
+find_package(VISP REQUIRED COMPONENTS ${VSERVO_VISP_COMPONENTS})
+find_package(OpenCV REQUIRED COMPONENTS ${VSERVO_OPENCV_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(apriltag REQUIRED CONFIG PATHS /usr/share/apriltag/cmake)
+find_package(apriltag REQUIRED CONFIG PATHS ${VSERVO_APRILTAG_CONFIG_DIR})
 find_package(ZLIB REQUIRED)  # the CRC of the PNG text chunk that tags vservo's images
 if(VSERVO_TESTS)
   find_package(GTest REQUIRED)
@@ -17,7 +21,10 @@ if(NOT VSERVO_PYTHON)
   message(FATAL_ERROR "/usr/bin/python3 not found: install python3-matplotlib (make deps)")
 endif()
 
-# ViSP's include directories are marked SYSTEM so its headers do not trip our -Werror.
+# ViSP's include directories are marked SYSTEM so its headers do not trip our -Werror. Installed,
+# vservo::thirdparty names only the imported targets (visp_*, opencv_*, Eigen3::Eigen), which
+# carry their own include directories: no path of this machine goes into the export.
 add_library(vservo_thirdparty INTERFACE)
-target_include_directories(vservo_thirdparty SYSTEM INTERFACE ${VISP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+set_target_properties(vservo_thirdparty PROPERTIES EXPORT_NAME thirdparty)
+target_include_directories(vservo_thirdparty SYSTEM INTERFACE "$<BUILD_INTERFACE:${VISP_INCLUDE_DIRS};${OpenCV_INCLUDE_DIRS}>")
 target_link_libraries(vservo_thirdparty INTERFACE ${VISP_LIBRARIES} ${OpenCV_LIBS} Eigen3::Eigen)

@@ -4,7 +4,10 @@
 # in the folder. DEPENDS names the other vservo modules the folder may use: they are linked, and
 # the module_includes test fails when a file of the folder includes a header of any other module.
 # Headers are included as <vservo/<name>/X.h>: in the build tree through a link
-# include/vservo/<name> -> src/<name>, once installed from include/vservo/<name>/.
+# include/vservo/<name> -> src/<name>, once installed from include/vservo/<name>/. The library
+# joins the export set vservoTargets (cmake/VservoPackage.cmake), as vservo::<name>.
+include(GNUInstallDirs)
+
 function(vservo_add_module name)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPENDS;PRIVATE_LIBRARIES")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -15,7 +18,11 @@ function(vservo_add_module name)
 
   file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include/vservo)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/vservo/${name} SYMBOLIC)
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vservo/${name})
+  install(TARGETS ${target} EXPORT vservoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
   set(dependencies vservo_thirdparty)
   foreach(module IN LISTS ARG_DEPENDS)

@@ -23,3 +23,7 @@ foreach(marker IN LISTS VSERVO_DEMO_MARKERS)
   target_link_libraries(vservo-demo-${marker} PRIVATE vservo_cli)
   vservo_configure_target(vservo-demo-${marker})
 endforeach()
+
+# Installed to <prefix>/bin.
+list(TRANSFORM VSERVO_DEMO_MARKERS PREPEND vservo-demo- OUTPUT_VARIABLE demo_targets)
+install(TARGETS vservo ${demo_targets} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
