@@ -1,10 +1,9 @@
 # The commands' shared parts (windows, plots, progress); not a module of the library.
 add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp InterruptRequest.cpp
-                              DetectionWindow.cpp DisplayWindow.cpp)
+                              DetectionWindow.cpp DisplayWindow.cpp ShareDirectory.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vservo_cli PUBLIC vservo_loop vservo_eval vservo_synth)
-target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}"
-                                              VSERVO_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}")
 vservo_configure_target(vservo_cli)
 
 # The subcommands live one per file: cmd_<name>.cpp.
@@ -18,12 +17,11 @@ vservo_configure_target(vservo)
 set(VSERVO_DEMO_MARKERS color thinline thickline texture apriltag)
 foreach(marker IN LISTS VSERVO_DEMO_MARKERS)
   add_executable(vservo-demo-${marker} demo_servo.cpp cmd_servo.cpp)
-  target_compile_definitions(vservo-demo-${marker} PRIVATE VSERVO_DEMO_MARKER="${marker}"
-                                                           VSERVO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_compile_definitions(vservo-demo-${marker} PRIVATE VSERVO_DEMO_MARKER="${marker}")
   target_link_libraries(vservo-demo-${marker} PRIVATE vservo_cli)
   vservo_configure_target(vservo-demo-${marker})
 endforeach()
 
-# Installed to <prefix>/bin.
+# Installed to <prefix>/bin; they find their data in <prefix>/share/vservo (ShareDirectory.h).
 list(TRANSFORM VSERVO_DEMO_MARKERS PREPEND vservo-demo- OUTPUT_VARIABLE demo_targets)
 install(TARGETS vservo ${demo_targets} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,11 @@
 #include "apps/PlotScripts.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <stdexcept>
+
+#include "apps/ShareDirectory.h"
 
 namespace vservo::cli {
 namespace {
@@ -18,7 +22,14 @@ std::string shell_quoted(const std::string &text)
 
 bool run_plot_script(const std::string &script, const std::vector<std::string> &args)
 {
-  std::string command = shell_quoted(VSERVO_PYTHON) + " " + shell_quoted(std::string(VSERVO_TOOLS_DIR) + "/" + script);
+  std::filesystem::path path;
+  try {
+    path = share_file("tools/" + script);
+  } catch (const std::runtime_error &e) {
+    std::cerr << "warning: plot script not run: " << e.what() << "; the CSV results are complete\n";
+    return false;
+  }
+  std::string command = shell_quoted(VSERVO_PYTHON) + " " + shell_quoted(path.string());
   for (const std::string &arg : args)
     command += " " + shell_quoted(arg);
   std::cout.flush();  // keep our lines before the script's in a shared terminal or log

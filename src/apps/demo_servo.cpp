@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "apps/Commands.h"
+#include "apps/ShareDirectory.h"
 #include <vservo/io/CommandLine.h>
 
 int main(int argc, char **argv)
@@ -21,16 +22,26 @@ int main(int argc, char **argv)
   const std::string marker = VSERVO_DEMO_MARKER;
   const std::string out = "out/demo-" + marker;
   const std::vector<std::string> extra(argv + 1, argv + argc);
+  // The project's fast motion, installed under share/vservo; not needed when --motion is given.
+  std::string motion = "motions/fast.txt";
+  if (std::find(extra.begin(), extra.end(), "--motion") == extra.end()) {
+    try {
+      motion = vservo::cli::share_file(motion).string();
+    } catch (const std::exception &e) {
+      std::cerr << "vservo-demo-" << marker << ": error: " << e.what() << '\n';
+      return 1;
+    }
+  }
   if (!extra.empty() && (extra.front() == "--help" || extra.front() == "-h")) {
     std::cout << "usage: vservo-demo-" << marker << " [vservo servo options]\n\n"
-              << "Runs `vservo servo --marker " << marker << " --motion " << VSERVO_DATA_DIR
-              << "/motions/fast.txt --dt auto --tau auto --predict ff --video " << out << "/loop.avi --display --out "
-              << out << "` (options given here override these).\n";
+              << "Runs `vservo servo --marker " << marker << " --motion " << motion
+              << " --dt auto --tau auto --predict ff --video " << out << "/loop.avi --display --out " << out
+              << "` (options given here override these).\n";
     return 0;
   }
   // The demo's choices as (option, value) pairs; an option given on the command line replaces its pair.
   const std::vector<std::pair<std::string, std::string>> defaults{
-      {"--marker", marker},  {"--motion", std::string(VSERVO_DATA_DIR) + "/motions/fast.txt"},
+      {"--marker", marker},  {"--motion", motion},
       {"--dt", "auto"},      {"--tau", "auto"},
       {"--predict", "ff"},   {"--video", out + "/loop.avi"},
       {"--display", ""},     {"--out", out}};
