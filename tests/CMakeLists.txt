@@ -62,3 +62,8 @@ add_test(NAME module_includes_finds_a_forbidden_include
           -DWORK_DIR=${VSERVO_TEST_TMPDIR}/module_includes -P ${CMAKE_CURRENT_SOURCE_DIR}/PlantedForbiddenInclude.cmake)
 
 add_subdirectory(fuzz)
+
+# `vservo --version` prints project(VERSION).
+add_test(NAME vservo_version COMMAND ${CMAKE_COMMAND} -DVSERVO=$<TARGET_FILE:vservo> -DEXPECTED=${PROJECT_VERSION}
+                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOutput.cmake)
+

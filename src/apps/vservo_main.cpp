@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apps/Commands.h"
+#include <vservo/Version.h>
 #include <vservo/io/CommandLine.h>
 
 namespace {
@@ -38,7 +39,8 @@ const std::vector<Command> &commands()
 
 void print_usage(std::ostream &out)
 {
-  out << "usage: vservo COMMAND [OPTIONS]   (vservo COMMAND --help for its options)\n\ncommands:\n";
+  out << "usage: vservo COMMAND [OPTIONS]   (vservo COMMAND --help for its options)\n"
+      << "       vservo --version   print vservo's version\n\ncommands:\n";
   for (const Command &command : commands()) {
     std::string name = command.name;
     name.resize(14, ' ');
@@ -57,6 +59,10 @@ int main(int argc, char **argv)
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
     print_usage(std::cout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::cout << "vservo " << VSERVO_VERSION_STRING << '\n';
     return 0;
   }
   const vservo::cli::Arguments args(argv + 2, argv + argc);
