@@ -52,13 +52,15 @@ MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/M
 # Two tests run in `make test` only, to keep CI under 30 minutes: the soak (10^5 closed-loop
 # steps; over 5 minutes under the sanitizers, and no code the other closed-loop tests do not
 # reach) and the table of bad values for every numeric option (some 250 runs of the commands,
-# 100 s; the parsers it reaches are run in-process by ReliabilityNumbers).
+# 100 s; the parsers it reaches are run in-process by ReliabilityNumbers). package_consumer is
+# left out too: a program linking the sanitized static libraries would need the sanitizer's
+# link flags, which the installed package does not carry.
 test-sanitize: deps
 	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF
 	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS)
 	cd $(BUILD_DIR)-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan_suppressions.txt:print_suppressions=0 \
-	  ctest --output-on-failure -j $(JOBS) -E '^(Soak\.|ReliabilityCli\.EveryNumericOption)'
+	  ctest --output-on-failure -j $(JOBS) -E '^(Soak\.|ReliabilityCli\.EveryNumericOption|package_consumer$$)'
 
 # libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
 # (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).

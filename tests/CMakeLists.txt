@@ -67,3 +67,12 @@ add_subdirectory(fuzz)
 add_test(NAME vservo_version COMMAND ${CMAKE_COMMAND} -DVSERVO=$<TARGET_FILE:vservo> -DEXPECTED=${PROJECT_VERSION}
                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOutput.cmake)
 
+# The installed package: `cmake --install` into a scratch prefix, then tests/consumer, a separate
+# project, finds it, builds against vservo::features and runs a detector.
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${VSERVO_TEST_TMPDIR}/package_consumer
+          -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
