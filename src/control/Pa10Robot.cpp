@@ -23,8 +23,16 @@ RobotLimits robot_limits(const JointLimits &joints)
 
 Pa10Robot::Pa10Robot(const JointVector &q)
     : model_(make_pa10_model()), limits_(robot_limits(model_.limits)),
-      cVe_(model_.tool_T_camera.inverse()), q_(q), frames_(forward_kinematics(model_, q))
+      cVe_(model_.tool_T_camera.inverse()), q_(q)
 {
+  compute_kinematics();
+}
+
+void Pa10Robot::compute_kinematics()
+{
+  frames_ = forward_kinematics(model_, q_);
+  eJe_ = tool_jacobian_tool(frames_);
+  ++kinematics_updates_;
 }
 
 std::unique_ptr<ServoRobot> Pa10Robot::clone() const { return std::make_unique<Pa10Robot>(*this); }
@@ -32,8 +40,6 @@ std::unique_ptr<ServoRobot> Pa10Robot::clone() const { return std::make_unique<P
 vpHomogeneousMatrix Pa10Robot::camera_pose() const { return model_.world_T_base * frames_.base_T_camera; }
 
 vpHomogeneousMatrix Pa10Robot::end_effector_pose() const { return model_.world_T_base * frames_.base_T_tool; }
-
-vpMatrix Pa10Robot::eJe() const { return tool_jacobian_tool(frames_); }
 
 vpColVector Pa10Robot::positions() const
 {
@@ -59,7 +65,7 @@ vpColVector Pa10Robot::set_velocity(const vpColVector &velocity, double duration
     q_[i] += step.dq[i];
     executed[i] = step.dq[i] / duration;
   }
-  frames_ = forward_kinematics(model_, q_);
+  compute_kinematics();
   return executed;
 }
 
