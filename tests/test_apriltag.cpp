@@ -78,14 +78,14 @@ AprilTagParams benchmark_params(const BenchmarkFamily &f, int id)
   AprilTagParams p;
   p.family = f.family;
   p.tag_id = id;
-  // Tags 0..2 are 0.25 m, tags 3 and 4 half that; camera of ViSP's test.
+  // Tags 0..2 are 0.25 m, tags 3 and 4 half that.
   p.tag_size = (id < 3 ? 0.25 : 0.125) * f.size_scale;
-  p.fx = p.fy = 700.0;
-  // ViSP's test gives the principal point in the library's convention (pixel centres at +0.5).
-  p.cx = 320.0 - 0.5;
-  p.cy = 240.0 - 0.5;
   return p;
 }
+
+// The camera of ViSP's test; it gives the principal point in the library's convention (pixel
+// centres at +0.5), the detections are in the project's.
+vpCameraParameters benchmark_camera() { return vpCameraParameters(700.0, 700.0, 320.0 - 0.5, 240.0 - 0.5); }
 
 TEST(AprilTag, BenchmarkCornersWithinHalfAPixelForEveryFamily)
 {
@@ -132,7 +132,7 @@ TEST(AprilTag, BenchmarkPoseOfTag0ForEveryFamily)
     const cv::Mat image = cv::imread((kBenchmark / "640x480" / (std::string(f.file) + "_640x480.png")).string(),
                                      cv::IMREAD_GRAYSCALE);
     AprilTagMarkerDetector detector(benchmark_params(f, 0));
-    const std::optional<vpHomogeneousMatrix> pose = detector.pose(detector.detect(image));
+    const std::optional<vpHomogeneousMatrix> pose = detector.pose(detector.detect(image), benchmark_camera());
     ASSERT_TRUE(pose);
     const vpHomogeneousMatrix truth = read_pose(kBenchmark / "640x480" / "cMo_0.txt");
     // ViSP's own test's bounds for tag 0: RMS over the three components of the translation

@@ -8,8 +8,3 @@ tag_id: 0
 tag_size: 0.0
 decimation: 1.0
 threads: 1
-# Camera intrinsics for the pose (the project's camera).
-fx: 823.0
-fy: 823.0
-cx: 512.0
-cy: 384.0

@@ -110,11 +110,11 @@ MarkerDetection AprilTagMarkerDetector::detect(const cv::Mat &image)
   return MarkerDetection::not_found();
 }
 
-std::optional<vpHomogeneousMatrix> AprilTagMarkerDetector::pose(const MarkerDetection &detection) const
+std::optional<vpHomogeneousMatrix> AprilTagMarkerDetector::pose(const MarkerDetection &detection,
+                                                                 const vpCameraParameters &camera) const
 {
   if (!detection.found || detection.points.size() != 4 || params_.tag_size <= 0.0)
     return std::nullopt;
-  const vpCameraParameters camera(params_.fx, params_.fy, params_.cx, params_.cy);
   // ViSP's tag frame (vpDetectorAprilTag::getPose without z alignment): p1..p4 at
   // (-s/2, -s/2), (s/2, -s/2), (s/2, s/2), (-s/2, s/2) on z = 0.
   const double h = params_.tag_size / 2.0;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include <vservo/features/AprilTagLibrary.h>
@@ -37,11 +38,12 @@ public:
   /// pixel convention (the top-left pixel spans 0..1; the benchmark files use it too).
   std::vector<DecodedTag> decode(const cv::Mat &image);
 
-  /// The tag's pose in the camera frame from a detection of this detector, with
-  /// params.tag_size and the camera intrinsics of the params (ViSP's tag frame: origin at
-  /// the centre, x towards p2 - p1, y towards p4 - p1... as vpDetectorAprilTag::getPose).
-  /// nullopt when tag_size is 0 or the detection was not found.
-  std::optional<vpHomogeneousMatrix> pose(const MarkerDetection &detection) const;
+  /// The tag's pose in the frame of `camera` (the intrinsics of the camera that took the
+  /// image, in the project's pixel convention) from a detection of this detector, with
+  /// params.tag_size (ViSP's tag frame: origin at the centre, x towards p2 - p1, y towards
+  /// p4 - p1... as vpDetectorAprilTag::getPose). nullopt when tag_size is 0 or the detection
+  /// was not found.
+  std::optional<vpHomogeneousMatrix> pose(const MarkerDetection &detection, const vpCameraParameters &camera) const;
 
   const AprilTagParams &params() const { return params_; }
 

@@ -15,10 +15,6 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("tag_size", p.tag_size);
   visit("decimation", p.decimation);
   visit("threads", p.threads);
-  visit("fx", p.fx);
-  visit("fy", p.fy);
-  visit("cx", p.cx);
-  visit("cy", p.cy);
 }
 
 const auto kVisitAll = [](auto &params, auto &&visit) { for_each_field(params, visit); };
@@ -46,7 +42,6 @@ void validate(const AprilTagParams &p)
   require(p.tag_size >= 0.0, "tag_size must be >= 0 (0: no pose)");
   require(p.decimation >= 1.0 && p.decimation <= 8.0, "decimation must lie in [1, 8]");
   require(p.threads >= 1 && p.threads <= 64, "threads must be 1..64");
-  require(p.fx > 0.0 && p.fy > 0.0, "fx and fy must be > 0");
 }
 
 AprilTagParams load_apriltag_params(const std::string &path, const ParameterOverrides &overrides)

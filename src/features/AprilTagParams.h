@@ -21,11 +21,6 @@ struct AprilTagParams {
   double decimation = 1.0;
   /// Detector threads (the benchmark figures use 1).
   int threads = 1;
-  /// Camera intrinsics for the pose (pixels); the defaults are the project's camera.
-  double fx = 823.0;
-  double fy = 823.0;
-  double cx = 512.0;
-  double cy = 384.0;
 };
 
 /// Reads a cv::FileStorage YAML file (empty path: defaults), then applies `overrides`.
