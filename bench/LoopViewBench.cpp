@@ -19,6 +19,7 @@
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 
@@ -62,7 +63,7 @@ double point_error(const MarkerDetection &d, const std::vector<cv::Point2d> &art
   double worst = 0;
   for (std::size_t i = 0; i < art.size(); ++i) {
     cv::Point2d exact;
-    if (!project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, art[i]), exact))
+    if (!project_plate_point(course_camera().parameters, camera_T_marker, plate_point(plate, art[i]), exact))
       return std::numeric_limits<double>::infinity();
     const vpImagePoint &p = i < 4 ? d.points[i] : d.center;
     worst = std::max(worst, std::hypot(p.get_u() - exact.x, p.get_v() - exact.y));
@@ -134,7 +135,7 @@ void print_row(const std::string &camera, const MotionRow &row)
 void print_loop_view_table(const std::vector<std::filesystem::path> &motions, int every, int repeats)
 {
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::texture);
-  SceneRenderer renderer(artwork.image, draw_default_background());
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
   const std::unique_ptr<MarkerDetector> detector = make_detector("texture");
   std::cout << "\n**Marker `texture` (Klimt), full-frame detect() on rendered views of each motion** (follower: "
                "poses 0, "

@@ -12,6 +12,7 @@
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 
@@ -28,10 +29,11 @@ vservo::MarkerMotion one_pose()
 void BM_ClosedLoopStepColor(benchmark::State &state)
 {
   const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::MarkerKind::color);
-  vservo::SceneRenderer renderer(artwork.image, vservo::draw_default_background());
+  vservo::SceneRenderer renderer(vservo::course_camera(), artwork.image, vservo::draw_default_background());
   const auto detector = vservo::make_detector("color");
   const vservo::MarkerMotion motion = one_pose();
   vservo::ClosedLoopOptions options;
+  options.camera = vservo::course_camera();
   options.dt = 0.05;
   options.tau = 0.01;
   for (auto _ : state) {
@@ -43,7 +45,7 @@ void BM_ClosedLoopStepColor(benchmark::State &state)
 void BM_SceneRender(benchmark::State &state)
 {
   const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::MarkerKind::color);
-  vservo::SceneRenderer renderer(artwork.image, vservo::draw_default_background());
+  vservo::SceneRenderer renderer(vservo::course_camera(), artwork.image, vservo::draw_default_background());
   const vpHomogeneousMatrix camera =
       vservo::world_T_camera(vservo::make_pa10_model(), vservo::pa10_start_configuration());
   for (auto _ : state) {

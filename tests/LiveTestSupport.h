@@ -45,7 +45,7 @@ inline std::string file_text(const std::filesystem::path &path)
 /// `count` renders of the colour marker (1024 x 768 BGR), moving across the image and turning.
 inline std::vector<cv::Mat> colour_marker_frames(int count)
 {
-  SyntheticScene scene(make_marker_artwork(MarkerKind::color), draw_default_background());
+  SyntheticScene scene(course_camera(), make_marker_artwork(MarkerKind::color), draw_default_background());
   std::vector<cv::Mat> frames;
   for (int k = 0; k < count; ++k) {
     const MarkerView view{{460.0 + 12.0 * k, 360.0 + 6.0 * k}, 0.55 + 0.01 * k, -20.0 + 5.0 * k, 5.0, -5.0};

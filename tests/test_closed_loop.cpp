@@ -22,6 +22,7 @@
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/MotionGenerator.h>
 #include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include "SharedData.h"
 
@@ -63,7 +64,7 @@ MarkerMotion straight_motion(const cv::Vec3d &per_step, int steps)
 
 struct Scene {
   MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
-  SceneRenderer renderer{artwork.image, draw_default_background()};
+  SceneRenderer renderer{course_camera(), artwork.image, draw_default_background()};
 };
 
 ClosedLoopRun run(Scene &scene, MarkerDetector &detector, const MarkerMotion &motion, const ClosedLoopOptions &options)
@@ -76,6 +77,7 @@ TEST(ClosedLoop, DeterministicForFixedTau)
   Scene scene;
   const MarkerMotion motion = straight_motion({0.01, 0.0, 0.005}, 12);
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.1;
   options.tau = 0.02;
   for (const Prediction prediction : {Prediction::feed_forward, Prediction::pose}) {
@@ -105,6 +107,7 @@ TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
   const MarkerMotion motion = straight_motion({0.01, 0.0, 0.0}, 20);
   BlindFramesDetector detector({6, 7, 8, 9});
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.1;
   options.tau = 0.01;
   const ClosedLoopRun result = run(scene, detector, motion, options);
@@ -139,6 +142,7 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
   // comes towards it 2.5 cm per step: backing off folds the elbow into its limit, and the
   // steps saturate the joint rates.
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.05;
   options.tau = 0.02;
   // Without the avoidance the least-norm step backs off with the elbow, into its limit.
@@ -173,6 +177,7 @@ TEST(ClosedLoop, RejectsTauNotBelowDt)
   Scene scene;
   const auto detector = make_detector("color");
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.05;
   options.tau = 0.05;
   EXPECT_THROW(run(scene, *detector, straight_motion({0, 0, 0}, 2), options), std::invalid_argument);
@@ -185,6 +190,7 @@ ClosedLoopRun constant_velocity_run(Prediction prediction)
   Scene scene;
   const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 25);
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.1;
   options.tau = 0.01;
   options.predict = prediction;
@@ -227,9 +233,10 @@ TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
   MarkerMotion motion = load_motion_file(test::source_dir() / "data" / "motions" / "medium.txt");
   motion.world_T_marker.resize(120);  // past step 101 and the pitch's end
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::apriltag);
-  SceneRenderer renderer(artwork.image, draw_default_background());
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
   const auto detector = make_detector("apriltag");
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.05;
   options.tau = 0.015;
   const ClosedLoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
@@ -263,9 +270,10 @@ TEST(ClosedLoop, TexturedMarkerTracksTheCourseFastMotionAtDtAuto)
   VSERVO_REQUIRE_SHARED("motions/MarkerMotionFast.txt");
   const MarkerMotion motion = load_motion_file(test::shared_data_dir() / "motions" / "MarkerMotionFast.txt");
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::texture);
-  SceneRenderer renderer(artwork.image, draw_default_background());
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
   const auto detector = make_detector("texture");
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.tau = 0.024;
   options.dt = dt_for_tau(options.tau);
   const ClosedLoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
@@ -284,7 +292,7 @@ std::pair<double, double> ideal_rms(const MarkerMotion &motion, const std::vecto
   const auto pixels = [&](const vpHomogeneousMatrix &camera, const vpHomogeneousMatrix &marker) {
     std::vector<cv::Point2d> out(plate_points.size());
     for (std::size_t i = 0; i < plate_points.size(); ++i)
-      project_plate_point(scene_camera(), camera.inverse() * marker, plate_points[i], out[i]);
+      project_plate_point(course_camera().parameters, camera.inverse() * marker, plate_points[i], out[i]);
     return out;
   };
   const std::vector<cv::Point2d> targets = pixels(camera0, motion.world_T_marker.front());
@@ -338,6 +346,7 @@ TEST(ClosedLoop, DefaultsTrackMotionsTheyWereNotTunedOn)
       for (const RobotKind robot : {RobotKind::pa10, RobotKind::camera}) {
         for (const Prediction prediction : {Prediction::feed_forward, Prediction::none}) {
           ClosedLoopOptions options;
+          options.camera = course_camera();
           options.tau = 0.003;
           options.robot = robot;
           options.predict = prediction;
@@ -363,6 +372,7 @@ TEST(ClosedLoop, FreeCameraFollowsWithoutJoints)
   const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 15);
   const auto detector = make_detector("color");
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.1;
   options.tau = 0.01;
   options.robot = RobotKind::camera;
@@ -405,6 +415,7 @@ TEST(ClosedLoop, PerFrameDelayIsEachFramesDetectionTime)
   const MarkerMotion motion = straight_motion({0.004, 0.0, 0.0}, 8);
   SlowFramesDetector detector;
   ClosedLoopOptions options;
+  options.camera = course_camera();
   options.dt = 0.1;
   options.tau_per_frame = true;
   const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);

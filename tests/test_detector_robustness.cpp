@@ -250,7 +250,7 @@ TEST(DetectorRobustness, MarkersUnderStressAreOftenFoundAndAlwaysInsideTheImage)
   int views = 0, found = 0;
   std::uint64_t frame_index = 0;
   for (const std::string &name : marker_kind_names()) {
-    SyntheticScene scene(make_marker_artwork(parse_marker_kind(name)), draw_default_background());
+    SyntheticScene scene(course_camera(), make_marker_artwork(parse_marker_kind(name)), draw_default_background());
     const std::unique_ptr<MarkerDetector> detector = make_detector(name);
     int found_here = 0;
     for (const StressedView &stressed : stressed_views(scene)) {

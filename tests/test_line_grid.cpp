@@ -233,7 +233,7 @@ TEST(LineGridSynthetic, NominalViewOfEachLineMarkerIsFoundAtItsExactPoints)
 {
   for (const MarkerKind kind : {MarkerKind::thinline, MarkerKind::thickline}) {
     const std::string name = marker_kind_name(kind);
-    SyntheticScene scene(make_marker_artwork(kind), draw_default_background());
+    SyntheticScene scene(course_camera(), make_marker_artwork(kind), draw_default_background());
     const std::unique_ptr<MarkerDetector> detector = make_detector(name);
     SyntheticConditions gamma, gain;
     gamma.gamma = 0.5;

@@ -20,6 +20,7 @@
 #include <vservo/loop/MarkerPose.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {
@@ -69,11 +70,11 @@ TEST(DetectionWindow, DrawsThePointsAndTheCentreOverTheFrame)
 
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
   const auto pose = marker_pose_from_detection(detection, artwork, Plate{cv::Size(kArtworkSizePx, kArtworkSizePx)},
-                                               scene_camera());
+                                               course_camera().parameters);
   ASSERT_TRUE(pose);
 
   cli::DetectionWindow window("vservo test");
-  EXPECT_TRUE(window.show(frame, record, pose, scene_camera()));
+  EXPECT_TRUE(window.show(frame, record, pose, course_camera().parameters));
   const vpImage<vpRGBa> shown = window.screenshot();
   ASSERT_EQ(shown.getWidth(), static_cast<unsigned>(frame.cols));
   ASSERT_EQ(shown.getHeight(), static_cast<unsigned>(frame.rows));

@@ -8,6 +8,7 @@
 #include <vservo/robot/DhTable.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {
@@ -41,7 +42,7 @@ TEST(Pa10Kinematics, MarkerStartsHalfAMetreAheadAndProjectsToItsCheckPixel)
   double u = 0, v = 0;
   vpColVector origin(4, 0.0);
   origin[3] = 1;
-  ASSERT_TRUE(project_to_pixel(scene_camera(), camera_T_marker * origin, u, v));
+  ASSERT_TRUE(project_to_pixel(course_camera().parameters, camera_T_marker * origin, u, v));
   EXPECT_NEAR(u, 563.86, 0.05);
   EXPECT_NEAR(v, 458.06, 0.05);
 }

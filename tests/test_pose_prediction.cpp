@@ -12,6 +12,7 @@
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {
@@ -35,7 +36,7 @@ void detect_exactly(const MarkerArtwork &artwork, const Plate &plate, const vpHo
   detection.found = true;
   for (const cv::Point2d &a : artwork.reference_points) {
     cv::Point2d pixel;
-    ASSERT_TRUE(project_plate_point(scene_camera(), camera_T_marker, plate_point(plate, a), pixel));
+    ASSERT_TRUE(project_plate_point(course_camera().parameters, camera_T_marker, plate_point(plate, a), pixel));
     detection.points.emplace_back(pixel.y, pixel.x);
   }
 }
@@ -49,12 +50,12 @@ TEST(MarkerPose, RecoversThePoseFromExactProjections)
        {vpHomogeneousMatrix(0, 0, 0.5, M_PI, 0, 0), vpHomogeneousMatrix(0.04, -0.03, 0.6, 0.61, 0.2, 0.9)}) {
     MarkerDetection detection;
     ASSERT_NO_FATAL_FAILURE(detect_exactly(artwork, plate, camera_T_marker, detection));
-    const auto estimate = marker_pose_from_detection(detection, artwork, plate, scene_camera());
+    const auto estimate = marker_pose_from_detection(detection, artwork, plate, course_camera().parameters);
     ASSERT_TRUE(estimate.has_value());
     EXPECT_LT(translation_distance(*estimate, camera_T_marker), 1e-6);
     EXPECT_LT(rotation_angle(*estimate, camera_T_marker), 1e-6);
   }
-  EXPECT_FALSE(marker_pose_from_detection(MarkerDetection::not_found(), artwork, plate, scene_camera()).has_value());
+  EXPECT_FALSE(marker_pose_from_detection(MarkerDetection::not_found(), artwork, plate, course_camera().parameters).has_value());
 }
 
 // The thin-line marker as the loop's first frame shows it: exactly face-on, its corners an
@@ -69,7 +70,7 @@ TEST(MarkerPose, RecoversAnExactlyFaceOnSquareView)
   for (const auto &[u, v] : {std::pair<double, double>{656.897824, 602.962400}, {367.102163, 602.962400},
                              {367.102163, 313.201406}, {656.897824, 313.201406}})
     detection.points.emplace_back(v, u);
-  const auto estimate = marker_pose_from_detection(detection, artwork, plate, scene_camera());
+  const auto estimate = marker_pose_from_detection(detection, artwork, plate, course_camera().parameters);
   ASSERT_TRUE(estimate.has_value());
   const vpHomogeneousMatrix face_on(0, 0, 0, 0, M_PI, 0);
   EXPECT_LT(rotation_angle(*estimate, vpHomogeneousMatrix(estimate->getTranslationVector(), face_on.getRotationMatrix())),
@@ -86,7 +87,7 @@ TEST(MarkerPose, StartsNearTheExpectedPoseButNeverEndsWorse)
   MarkerDetection detection;
   ASSERT_NO_FATAL_FAILURE(detect_exactly(artwork, plate, camera_T_marker, detection));
   for (const vpHomogeneousMatrix &guess : {camera_T_marker, camera_T_marker * vpHomogeneousMatrix(0.1, 0, 0.2, 1.2, -0.8, 2.0)}) {
-    const auto estimate = marker_pose_from_detection(detection, artwork, plate, scene_camera(), guess);
+    const auto estimate = marker_pose_from_detection(detection, artwork, plate, course_camera().parameters, guess);
     ASSERT_TRUE(estimate.has_value());
     EXPECT_LT(translation_distance(*estimate, camera_T_marker), 1e-6);
     EXPECT_LT(rotation_angle(*estimate, camera_T_marker), 1e-6);

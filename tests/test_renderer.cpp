@@ -19,6 +19,7 @@
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 
@@ -45,7 +46,7 @@ void expect_plate_in_view(const cv::Matx33d &H, const cv::Size &artwork)
                                    cv::Point2d(artwork.width - 0.5, artwork.height - 0.5),
                                    cv::Point2d(-0.5, artwork.height - 0.5)}) {
     const cv::Vec3d q = H * cv::Vec3d(corner.x, corner.y, 1.0);
-    ASSERT_TRUE(inside_image(q[0] / q[2], q[1] / q[2])) << "test pose leaves the view: plate corner at " << q[0] / q[2] << ", " << q[1] / q[2];
+    ASSERT_TRUE(inside_image(course_camera().image_size, q[0] / q[2], q[1] / q[2])) << "test pose leaves the view: plate corner at " << q[0] / q[2] << ", " << q[1] / q[2];
   }
 }
 
@@ -119,10 +120,10 @@ TEST(PlateGeometry, HomographyAgreesWithPointProjection)
   const Plate plate{cv::Size(250, 250), kMarkerPlateSizeM, kMarkerPlateSizeM};
   const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
   for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
-    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, plate);
+    const cv::Matx33d H = artwork_to_image(course_camera().parameters, camera_T_world * marker, plate);
     for (const cv::Point2d &a : artwork.reference_points) {
       cv::Point2d projected;
-      ASSERT_TRUE(project_plate_point(scene_camera(), camera_T_world * marker, plate_point(plate, a), projected));
+      ASSERT_TRUE(project_plate_point(course_camera().parameters, camera_T_world * marker, plate_point(plate, a), projected));
       const cv::Point2d through_h = apply(H, a);
       EXPECT_NEAR(projected.x, through_h.x, 1e-9);
       EXPECT_NEAR(projected.y, through_h.y, 1e-9);
@@ -143,7 +144,7 @@ TEST(PlateGeometry, ArtworkCentreIsMarkerOrigin)
   EXPECT_NEAR(corner[1], 0.125, 1e-15);
   // At q0 the marker origin projects to (563.86, 458.06) (issue 2 check value).
   cv::Point2d origin;
-  ASSERT_TRUE(project_plate_point(scene_camera(), start_camera().inverse() * marker_start_pose(), centre, origin));
+  ASSERT_TRUE(project_plate_point(course_camera().parameters, start_camera().inverse() * marker_start_pose(), centre, origin));
   EXPECT_NEAR(origin.x, 563.86, 0.01);
   EXPECT_NEAR(origin.y, 458.06, 0.01);
 }
@@ -195,10 +196,10 @@ TEST(MarkerTextures, LineMarkersHaveTheirLinesWhereTheGroundTruthSays)
 
 TEST(SceneRenderer, BackgroundFillsTheStartView)
 {
-  SceneRenderer renderer(draw_color_marker(), draw_default_background());
+  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
   const cv::Mat view = renderer.render_bgr(start_camera(), marker_start_pose());
-  ASSERT_EQ(view.cols, kImageWidth);
-  ASSERT_EQ(view.rows, kImageHeight);
+  ASSERT_EQ(view.cols, course_camera().image_size.width);
+  ASSERT_EQ(view.rows, course_camera().image_size.height);
   cv::Mat grey;
   cv::cvtColor(view, grey, cv::COLOR_BGR2GRAY);
   EXPECT_EQ(cv::countNonZero(grey == 0), 0) << "pixels not covered by the background plane";
@@ -214,10 +215,10 @@ cv::Mat bilinear_marker_rgba(const MarkerArtwork &artwork, const vpHomogeneousMa
   simulator.setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
   simulator.init(artwork.image, corners.data());
   simulator.setCameraPosition(camera_T_marker);
-  vpImage<vpRGBa> canvas(kImageHeight + 1, kImageWidth + 1, vpRGBa(0, 0, 0, 0));
-  simulator.getImage(canvas, scene_camera());
-  const cv::Mat rgba(kImageHeight + 1, kImageWidth + 1, CV_8UC4, canvas.bitmap);
-  return rgba(cv::Rect(0, 0, kImageWidth, kImageHeight)).clone();
+  vpImage<vpRGBa> canvas(course_camera().image_size.height + 1, course_camera().image_size.width + 1, vpRGBa(0, 0, 0, 0));
+  simulator.getImage(canvas, course_camera().parameters);
+  const cv::Mat rgba(course_camera().image_size.height + 1, course_camera().image_size.width + 1, CV_8UC4, canvas.bitmap);
+  return rgba(cv::Rect(0, 0, course_camera().image_size.width, course_camera().image_size.height)).clone();
 }
 
 // The renderer's shortcuts (background skipped under the marker, the marker's nearest-texel
@@ -229,7 +230,7 @@ TEST(SceneRenderer, ViewIsTheBackgroundWithTheBilinearMarkerOnIt)
   const vpHomogeneousMatrix out_of_sight = marker_start_pose() * pose_from_xyz_rpy({5.0, 0, 0, 0, 0, 0});
   for (const MarkerKind kind : {MarkerKind::color, MarkerKind::thinline}) {
     const MarkerArtwork artwork = make_marker_artwork(kind);
-    SceneRenderer renderer(artwork.image, draw_default_background());
+    SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
     const cv::Mat background = renderer.render_bgr(start_camera(), out_of_sight);
     for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
       const cv::Mat view = renderer.render_bgr(start_camera(), marker);
@@ -257,7 +258,7 @@ TEST(SceneRenderer, ViewIsTheBackgroundWithTheBilinearMarkerOnIt)
 TEST(SceneRenderer, MarkerTurnedAwayLeavesTheBackground)
 {
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
-  SceneRenderer renderer(artwork.image, draw_default_background());
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
   const cv::Mat background =
       renderer.render_bgr(start_camera(), marker_start_pose() * pose_from_xyz_rpy({5.0, 0, 0, 0, 0, 0}));
   const cv::Mat turned_away =
@@ -268,11 +269,11 @@ TEST(SceneRenderer, MarkerTurnedAwayLeavesTheBackground)
 TEST(SceneRenderer, DiscCentroidsMatchTheExactProjection)
 {
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
-  SceneRenderer renderer(artwork.image, draw_default_background());
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
   const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
   for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
     const cv::Mat view = renderer.render_bgr(start_camera(), marker);
-    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, renderer.marker_plate());
+    const cv::Matx33d H = artwork_to_image(course_camera().parameters, camera_T_world * marker, renderer.marker_plate());
     expect_plate_in_view(H, renderer.marker_plate().artwork_size);
     for (std::size_t k = 0; k < artwork.reference_points.size(); ++k) {
       const cv::Point2d &centre = artwork.reference_points[k];
@@ -288,7 +289,7 @@ TEST(SceneRenderer, DiscCentroidsMatchTheExactProjection)
 TEST(SceneRenderer, AprilTagCornersFoundWhereTheExactProjectionSays)
 {
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::apriltag);
-  SceneRenderer renderer(artwork.image, draw_default_background());
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
   const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
   vpDetectorAprilTag detector(vpDetectorAprilTag::TAG_36h11);
   detector.setAprilTagQuadDecimate(1);
@@ -300,7 +301,7 @@ TEST(SceneRenderer, AprilTagCornersFoundWhereTheExactProjectionSays)
     ASSERT_TRUE(detector.detect(grey));
     ASSERT_EQ(detector.getNbObjects(), 1u);
     const std::vector<vpImagePoint> corners = detector.getPolygon(0);
-    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, renderer.marker_plate());
+    const cv::Matx33d H = artwork_to_image(course_camera().parameters, camera_T_world * marker, renderer.marker_plate());
     expect_plate_in_view(H, renderer.marker_plate().artwork_size);
     for (const cv::Point2d &a : artwork.reference_points) {
       const cv::Point2d exact = apply(H, a);
@@ -320,14 +321,14 @@ TEST(SceneRenderer, AprilTagCornersFoundWhereTheExactProjectionSays)
 TEST(SceneRenderer, ColorDetectorFindsRenderedDiscsAtTheExactProjection)
 {
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
-  SceneRenderer renderer(artwork.image, draw_default_background());
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
   const auto detector = make_detector("color");
   const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
   for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
     const MarkerDetection found = detector->detect(renderer.render_bgr(start_camera(), marker));
     ASSERT_TRUE(found.found);
     ASSERT_EQ(found.points.size(), artwork.reference_points.size());
-    const cv::Matx33d H = artwork_to_image(scene_camera(), camera_T_world * marker, renderer.marker_plate());
+    const cv::Matx33d H = artwork_to_image(course_camera().parameters, camera_T_world * marker, renderer.marker_plate());
     for (std::size_t k = 0; k < artwork.reference_points.size(); ++k) {
       const cv::Point2d exact = apply(H, artwork.reference_points[k]);
       const cv::Point2d seen(found.points[k].get_u(), found.points[k].get_v());

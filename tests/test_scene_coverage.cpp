@@ -20,6 +20,7 @@
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 #include "SharedData.h"
@@ -52,10 +53,11 @@ void expect_every_frame_filled(const std::vector<std::filesystem::path> &files)
 {
   ASSERT_FALSE(files.empty());
   const Pa10Model model = make_pa10_model();
-  SceneRenderer renderer(draw_color_marker(), draw_default_background());
+  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
   for (const std::filesystem::path &file : files) {
     const MarkerMotion motion = load_motion_file(file);
     TrackingOptions options;
+    options.camera = course_camera();
     options.points = 3;
     options.dt = 0.1;
     const TrackingRun run = run_tracking(motion, options);
@@ -116,7 +118,7 @@ vpHomogeneousMatrix turned_away(const vpHomogeneousMatrix &world_T_camera)
 // the normal towards a corner still sees the plane there (at 89.9 degrees).
 TEST(SceneCoverage, ViewsWithin52DegreesOfTheNormalAreFilled)
 {
-  SceneRenderer renderer(draw_color_marker(), draw_default_background());
+  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
   const double corner_direction = std::atan2(384.0, 512.0);
   for (const double height : {0.5, 2.0, 20.0}) {
     for (const double tilt_deg : {0.0, 30.0, 52.0}) {
@@ -142,11 +144,11 @@ TEST(SceneCoverage, ViewsWithin52DegreesOfTheNormalAreFilled)
 // image of that of row v0 + k, so the two rows show the same texels.
 TEST(SceneCoverage, PastTheHorizonTheWallsMirrorImageFillsTheView)
 {
-  SceneRenderer renderer(draw_color_marker(), draw_default_background());
+  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
   // Axis along the plane, image rows (down) towards it.
   const vpHomogeneousMatrix along = pose_from_xyz_rpy({0, 0, 0, 0, 0, deg_to_rad(90)});
   for (const double horizon_row : {100.5, 384.0, 467.5, 700.5}) {
-    const double theta = std::atan((horizon_row - kImageHeight / 2.0) / kFocalLengthPx);
+    const double theta = std::atan((horizon_row - course_camera().image_size.height / 2.0) / course_camera().parameters.get_px());
     const vpHomogeneousMatrix camera =
         camera_over_background(1.5, along * pose_from_xyz_rpy({0, 0, 0, 0, 0, theta}));
     const cv::Mat view = renderer.render_bgr(camera, turned_away(camera));

@@ -86,7 +86,7 @@ TEST(SensitivitySamples, AreDeterministicJitteredAndSetTheFactorExactly)
   EXPECT_NE(a[0].view.tilt_y_deg, a[1].view.tilt_y_deg);
   EXPECT_NE(sensitivity_samples(tilt, 4, 5, 2)[0].view.tilt_y_deg, a[0].view.tilt_y_deg);
   // Position: one sample per grid point of the other coordinate, all of the plate in view.
-  SyntheticScene scene(make_marker_artwork(MarkerKind::texture), draw_default_background());
+  SyntheticScene scene(course_camera(), make_marker_artwork(MarkerKind::texture), draw_default_background());
   for (const std::string name : {"position_u", "position_v"}) {
     const SensitivityFactor f = sensitivity_factor(name);
     for (std::size_t v = 0; v < f.values.size(); ++v) {

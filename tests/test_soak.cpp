@@ -14,6 +14,7 @@
 #include <vservo/control/ServoController.h>
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {
@@ -70,7 +71,7 @@ std::vector<cv::Point2d> project(const std::vector<vpPoint> &points, const vpHom
     vpColVector X(4);
     X[0] = p.get_oX(); X[1] = p.get_oY(); X[2] = p.get_oZ(); X[3] = 1;
     double u = 0, v = 0;
-    in_image = project_to_pixel(scene_camera(), camera_T_marker * X, u, v) && inside_image(u, v) && in_image;
+    in_image = project_to_pixel(course_camera().parameters, camera_T_marker * X, u, v) && inside_image(course_camera().image_size, u, v) && in_image;
     pixels.emplace_back(u, v);
   }
   return pixels;
@@ -79,7 +80,7 @@ std::vector<cv::Point2d> project(const std::vector<vpPoint> &points, const vpHom
 // The features of the measured pixels, with the loop's default depth (0.5 m).
 std::vector<vpFeaturePoint> features_of(const std::vector<cv::Point2d> &pixels)
 {
-  const vpCameraParameters camera = scene_camera();
+  const vpCameraParameters camera = course_camera().parameters;
   std::vector<vpFeaturePoint> features(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i)
     features[i].buildFrom((pixels[i].x - camera.get_u0()) / camera.get_px(),

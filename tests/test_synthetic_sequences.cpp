@@ -20,6 +20,7 @@
 #include <vservo/io/GroundTruth.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/PlateGeometry.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/synth/SequencePlan.h>
 #include <vservo/synth/SequenceSpec.h>
@@ -73,20 +74,20 @@ TEST(SyntheticView, GroundTruthIsTheExactProjectionOfTheReferencePoints)
   view.roll_deg = 130;
   view.tilt_x_deg = 50;
   view.tilt_y_deg = -35;
-  const vpHomogeneousMatrix cMp = camera_T_marker(view, scene_camera());
-  const GroundTruthFrame truth = exact_ground_truth("f.png", artwork, scene_camera(), cMp);
+  const vpHomogeneousMatrix cMp = camera_T_marker(view, course_camera().parameters);
+  const GroundTruthFrame truth = exact_ground_truth("f.png", artwork, course_camera(), cMp);
   ASSERT_TRUE(truth.geometry);
   EXPECT_TRUE(truth.visible);
   EXPECT_TRUE(truth.trusted);
   for (int k = 0; k < 4; ++k) {
     // Independent of H: the 3-D point transformed and projected by the pinhole model.
     cv::Point2d projected;
-    ASSERT_TRUE(project_plate_point(scene_camera(), cMp, plate_point(plate, artwork.reference_points[k]), projected));
+    ASSERT_TRUE(project_plate_point(course_camera().parameters, cMp, plate_point(plate, artwork.reference_points[k]), projected));
     EXPECT_LT(cv::norm(projected - truth.geometry->points[k]), 1e-9) << "p" << k + 1;
   }
   // The view's centre is where the plate's centre projects.
   cv::Point2d centre;
-  ASSERT_TRUE(project_plate_point(scene_camera(), cMp, plate_point(plate, {124.5, 124.5}), centre));
+  ASSERT_TRUE(project_plate_point(course_camera().parameters, cMp, plate_point(plate, {124.5, 124.5}), centre));
   EXPECT_LT(cv::norm(centre - view.centre_px), 1e-9);
 }
 
@@ -94,20 +95,20 @@ TEST(SyntheticView, ClockwiseRollAndUprightNominalView)
 {
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
   MarkerView view;
-  GroundTruthFrame t = exact_ground_truth("f", artwork, scene_camera(), camera_T_marker(view, scene_camera()));
+  GroundTruthFrame t = exact_ground_truth("f", artwork, course_camera(), camera_T_marker(view, course_camera().parameters));
   // Upright: red (p1) top-left, p2 to its right, p4 below it; 0.25 m at 0.5 m = 411.5 px.
   EXPECT_LT(t.geometry->points[0].x, t.geometry->points[1].x);
   EXPECT_LT(t.geometry->points[0].y, t.geometry->points[3].y);
   EXPECT_NEAR(t.geometry->points[1].x - t.geometry->points[0].x, 105.5 * 0.001 * 823 / 0.5, 1e-6);
   view.roll_deg = 90;  // clockwise in the image: p1 goes to the top-right
-  t = exact_ground_truth("f", artwork, scene_camera(), camera_T_marker(view, scene_camera()));
+  t = exact_ground_truth("f", artwork, course_camera(), camera_T_marker(view, course_camera().parameters));
   EXPECT_GT(t.geometry->points[0].x, 512);
   EXPECT_LT(t.geometry->points[0].y, 384);
 }
 
 TEST(SyntheticScene, RenderedDiscsAreWhereTheGroundTruthSays)
 {
-  SyntheticScene scene(make_marker_artwork(MarkerKind::color), draw_default_background());
+  SyntheticScene scene(course_camera(), make_marker_artwork(MarkerKind::color), draw_default_background());
   // Fronto-parallel views (any roll, position, distance): the projection is affine, so each
   // disc's area centroid is exactly its projected centre.
   for (const MarkerView &view : {MarkerView{{512, 384}, 0.5, 0, 0, 0}, MarkerView{{380, 470}, 0.7, 37, 0, 0},
@@ -117,7 +118,7 @@ TEST(SyntheticScene, RenderedDiscsAreWhereTheGroundTruthSays)
     for (int k = 0; k < 4; ++k) {
       const cv::Point2d truth = frame.truth.geometry->points[k];
       // A window 1.4 disc radii wide: the whole disc, nothing of its neighbours.
-      const int window = static_cast<int>(1.4 * 0.035 * kFocalLengthPx / view.distance_m) + 3;
+      const int window = static_cast<int>(1.4 * 0.035 * course_camera().parameters.get_px() / view.distance_m) + 3;
       const cv::Point2d rendered = disc_centroid(frame.image, k == 0, truth, window);
       EXPECT_LT(cv::norm(rendered - truth), 0.1) << "p" << k + 1 << " at distance " << view.distance_m;
     }
@@ -126,7 +127,7 @@ TEST(SyntheticScene, RenderedDiscsAreWhereTheGroundTruthSays)
 
 TEST(SyntheticScene, PointOutsideTheImageMakesTheFrameInvisible)
 {
-  SyntheticScene scene(make_marker_artwork(MarkerKind::texture), draw_default_background());
+  SyntheticScene scene(course_camera(), make_marker_artwork(MarkerKind::texture), draw_default_background());
   MarkerView view;
   view.centre_px = {100, 384};  // the plate's left corners leave the image
   const GroundTruthFrame t = scene.ground_truth(view, "f");
@@ -238,7 +239,7 @@ TEST(SequenceSpec, ErrorsNameTheFileAndTheKey)
 TEST(SequencePlan, HardSpecHasOccludedAndOutOfViewFramesMarkedInvisible)
 {
   const SequenceSpec spec = load_sequence_spec(test::source_dir() / "data" / "sequences" / "color_hard.yml");
-  SyntheticScene scene(make_marker_artwork(MarkerKind::color), draw_default_background());
+  SyntheticScene scene(course_camera(), make_marker_artwork(MarkerKind::color), draw_default_background());
   const std::vector<PlannedFrame> plan = plan_sequence(spec, scene, "color_hard");
   ASSERT_EQ(plan.size(), static_cast<std::size_t>(spec.frames));
   int occluded = 0, pushed = 0, invisible = 0;

@@ -54,7 +54,7 @@ cv::Mat to_bgr(const vpImage<vpRGBa> &image)
   return bgr;
 }
 
-SyntheticScene klimt_scene() { return SyntheticScene(make_marker_artwork(MarkerKind::texture), draw_default_background()); }
+SyntheticScene klimt_scene() { return SyntheticScene(course_camera(), make_marker_artwork(MarkerKind::texture), draw_default_background()); }
 
 TextureMarkerDetector klimt_detector(const TextureMarkerParams &params = {})
 {
@@ -138,7 +138,7 @@ TEST(TextureMarker, FramesWithoutTheMarkerAreNotFound)
   // visp-images-data is a required dependency (make deps): its absence is a failure, not a skip.
   const std::string solvay = "/usr/share/visp-images-data/ViSP-images/Solvay/Solvay_conference_1927_Version2_640x440.png";
   ASSERT_TRUE(std::filesystem::is_regular_file(solvay)) << "visp-images-data not installed: " << solvay;
-  SyntheticScene other(make_marker_artwork(MarkerKind::texture, solvay), draw_cluttered_background(5));
+  SyntheticScene other(course_camera(), make_marker_artwork(MarkerKind::texture, solvay), draw_cluttered_background(5));
   EXPECT_FALSE(detector.detect(other.render(view(1.2, 20, false), {}, 7, "f.png").image).found);
   EXPECT_FALSE(detector.detect(cv::Mat(768, 1024, CV_8UC3, cv::Scalar(128, 128, 128))).found);
 }

@@ -46,6 +46,7 @@ TEST(TrackingExperiment, ReproducesTheCourseFiguresOnTheFastMotion)
   const MarkerMotion motion = load_motion_file(test::shared_data_dir() / "motions" / "MarkerMotionFast.txt");
   for (const auto &[points, figure] : {std::pair<int, double>{1, 60.1}, {3, 94.1}}) {
     TrackingOptions options;
+    options.camera = course_camera();
     options.points = points;
     options.dt = 1.0;
     const TrackingRun run = run_tracking(motion, options);
@@ -58,6 +59,7 @@ TEST(TrackingExperiment, ReproducesTheCourseFiguresOnTheFastMotion)
 TEST(TrackingExperiment, FreeCameraHasNoLimitsAndNoJoints)
 {
   TrackingOptions options;
+  options.camera = course_camera();
   options.points = 3;
   options.dt = 0.01;  // the arm saturates at this step (SmallTimeStepsSaturateAndGrowTheError)
   options.robot = RobotKind::camera;
@@ -80,6 +82,7 @@ TEST(TrackingExperiment, StopsWithTheTrueReasonAndPoseWhenAPointGoesBehindTheCam
   for (int k = 0; k < 6; ++k)  // from 0.5 m ahead to 0.5 m behind in one jump at pose 4
     motion.world_T_marker.push_back(camera * vpHomogeneousMatrix(0, 0, k < 4 ? 0.5 : -0.5, M_PI, 0, 0));
   TrackingOptions options;
+  options.camera = course_camera();
   options.dt = 1.0;
   const TrackingRun run = run_tracking(motion, options);
   EXPECT_FALSE(run.summary.tracked);
@@ -96,6 +99,7 @@ TEST(TrackingExperiment, StopsWithTheTrueReasonAndPoseWhenAPointGoesBehindTheCam
 TEST(TrackingExperiment, ErrorAfterEachMoveIsMuchSmallerThanBefore)
 {
   TrackingOptions options;
+  options.camera = course_camera();
   options.points = 3;
   options.dt = 1.0;
   const TrackingRun run = run_tracking(load_motion_file(kProjectFast), options);
@@ -108,6 +112,7 @@ TEST(TrackingExperiment, ErrorAfterEachMoveIsMuchSmallerThanBefore)
 TEST(TrackingExperiment, SmallTimeStepsSaturateAndGrowTheError)
 {
   TrackingOptions options;
+  options.camera = course_camera();
   options.points = 1;
   options.dt = 1.0;
   const MarkerMotion motion = load_motion_file(kProjectFast);

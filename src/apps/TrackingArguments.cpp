@@ -1,5 +1,7 @@
 #include "apps/TrackingArguments.h"
 
+#include "apps/CameraArguments.h"
+
 namespace vservo::cli {
 
 void declare_tracking_options(CommandLine &cl)
@@ -18,11 +20,13 @@ void declare_tracking_options(CommandLine &cl)
       .value("lost-px", "PX", "tracking counts as lost when a point's error exceeds this (or it leaves the image)",
              "200")
       .within(valid::lost_error_px);
+  declare_camera_options(cl, simulated_camera_help());
 }
 
 TrackingOptions tracking_options_from(const CommandLine &cl)
 {
   TrackingOptions options;
+  options.camera = simulated_camera_from(cl);
   options.z = cl.positive_number("z");
   options.true_depth = cl.flag_set("true-depth");
   options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));

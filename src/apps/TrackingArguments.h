@@ -6,7 +6,7 @@
 
 namespace vservo::cli {
 
-/// Declares --z, --true-depth, --limit and --damping.
+/// Declares --z, --true-depth, --robot, --limit, --damping, --lost-px, --camera-params and --camera-name.
 void declare_tracking_options(CommandLine &cl);
 
 /// Reads them back (dt and points are set by the caller).

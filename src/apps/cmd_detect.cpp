@@ -13,6 +13,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "apps/CameraArguments.h"
 #include "apps/Commands.h"
 #include "apps/DetectionWindow.h"
 #include "apps/DetectorOptions.h"
@@ -22,13 +23,11 @@
 #include <vservo/eval/UndistortedPoints.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CameraFrameSource.h>
-#include <vservo/io/CameraParameterFile.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/FrameSource.h>
 #include <vservo/io/OutputFiles.h>
 #include <vservo/io/TaggedImage.h>
 #include <vservo/loop/MarkerPose.h>
-#include <vservo/sim/Scene.h>
 
 namespace vservo::cli {
 namespace {
@@ -137,14 +136,11 @@ int run_detect(const Arguments &args)
              std::nullopt, true)
       .value("frames", "K", "stop after K frames", std::nullopt, true)
       .flag("display", "show each frame with the detected points, their order, the centre and the detection time "
-                       "in a ViSP window (vpDisplayX, else vpDisplayOpenCV); a click or q stops")
-      .value("camera-params", "FILE.xml",
-             "calibrated camera (ViSP's camera XML, its model with distortion when given): adds the undistorted "
-             "points ud_cx,ud_cy,ud_p1x..ud_p4y after p4y; default: the course camera (f = 823 px, principal point "
-             "(512, 384), no distortion), no extra columns",
-             std::nullopt, true)
-      .value("camera-name", "NAME", "the camera's <name> in --camera-params", kDefaultCameraName)
-      .value("annotate", "DIR", "also write each frame with the detected points drawn to DIR", std::nullopt, true)
+                       "in a ViSP window (vpDisplayX, else vpDisplayOpenCV); a click or q stops");
+  declare_camera_options(cl, "calibrated camera (ViSP's camera XML, its model with distortion when given): adds the "
+                             "undistorted points ud_cx,ud_cy,ud_p1x..ud_p4y after p4y; default: the course camera (f "
+                             "= 823 px, principal point (512, 384), no distortion), no extra columns");
+  cl.value("annotate", "DIR", "also write each frame with the detected points drawn to DIR", std::nullopt, true)
       .value("out", "FILE.csv", "the detections CSV")
       .positionals("INPUT", "image files, directories of images, video files (none with --camera)", 0);
   declare_detector_parameter_options(cl);
@@ -161,10 +157,8 @@ int run_detect(const Arguments &args)
   long frame_limit = -1;
   if (cl.has("frames") && (frame_limit = cl.integer("frames")) < 1)
     throw UsageError("detect: --frames must be a whole number >= 1, got '" + cl.text("frames") + "'");
-  std::optional<CameraCalibration> calibration;
-  if (cl.has("camera-params"))
-    calibration = load_camera_parameters(cl.text("camera-params"), cl.text("camera-name"));
-  const vpCameraParameters camera = calibration ? calibration->camera : scene_camera();
+  const std::optional<CameraCalibration> calibration = camera_calibration_from(cl);
+  const vpCameraParameters camera = calibration ? calibration->camera : course_camera().parameters;
   std::optional<FrameSource> files;
   std::optional<CameraFrameSource> camera_frames;
   if (live)

@@ -159,7 +159,7 @@ int run_sensitivity(const Arguments &args)
   for (const std::string &marker : markers) {
     const bool own_texture = choice != "all" || marker == "texture";
     const std::string texture = own_texture ? cl.text("texture") : "";
-    SyntheticScene scene(make_marker_artwork(parse_marker_kind(marker), texture), background);
+    SyntheticScene scene(course_camera(), make_marker_artwork(parse_marker_kind(marker), texture), background);
     const std::unique_ptr<MarkerDetector> detector = detector_for(marker, texture);
     const auto start = std::chrono::steady_clock::now();
     std::size_t done = 0;

@@ -7,6 +7,7 @@
 
 #include <visp3/core/vpImageConvert.h>
 
+#include "apps/CameraArguments.h"
 #include "apps/Commands.h"
 #include "apps/DisplayWindow.h"
 #include "apps/PlotScripts.h"
@@ -17,10 +18,10 @@
 #include <vservo/loop/ClosedLoop.h>
 #include <vservo/loop/ClosedLoopLog.h>
 #include <vservo/loop/LoopVideo.h>
+#include <vservo/loop/TargetLog.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
-#include <vservo/sim/Scene.h>
 
 namespace vservo::cli {
 namespace {
@@ -69,8 +70,8 @@ int run_servo(const Arguments &args)
   CommandLine cl("servo", "Closed-loop visual servoing in simulation: the marker follows the motion file, the\n"
                           "robot's camera view is rendered, the detector finds the marker's points, they become\n"
                           "vpFeaturePoints and a vpServo task moves the robot to keep them at their first-frame\n"
-                          "positions. Writes DIR/steps.csv, DIR/summary.csv, DIR/limits.csv, DIR/joint_limits.csv\n"
-                          "and the plots error.png, joints.png, velocities.png (joints only for the PA10).");
+                          "positions. Writes DIR/steps.csv, DIR/summary.csv, DIR/limits.csv, DIR/joint_limits.csv,\n"
+                          "DIR/targets.csv and the plots error.png, joints.png, velocities.png (joints only for the PA10).");
   cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
@@ -133,11 +134,13 @@ int run_servo(const Arguments &args)
       .value("video", "FILE.avi", "write the camera view with detected points and targets drawn", std::nullopt, true)
       .flag("display", "show the camera view in a ViSP window (vpDisplayX, else vpDisplayOpenCV)")
       .value("out", "DIR", "output directory (created when missing)");
+  declare_camera_options(cl, simulated_camera_help());
   if (!cl.parse(args))
     return 0;
 
   const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
   ClosedLoopOptions options;
+  options.camera = simulated_camera_from(cl);
   const std::string points = cl.choice("points", {"1", "2", "3", "4"});
   options.points = std::stoi(points);
   options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));
@@ -153,7 +156,7 @@ int run_servo(const Arguments &args)
   step.joint_limit_avoidance = cl.choice("joint-limit-avoidance", {"on", "off"}) == "on";
   step.avoidance.zone = cl.number("joint-limit-zone");
   step.avoidance.gain = cl.number("joint-limit-gain");
-  step.damping = cl.number("damping") / scene_camera().get_px();
+  step.damping = cl.number("damping") / options.camera.parameters.get_px();
   const std::string dt_text = cl.text("dt");
   const std::string tau_text = cl.text("tau");
   const std::optional<double> dt = cl.number_unless("dt", "auto");
@@ -176,7 +179,7 @@ int run_servo(const Arguments &args)
   const MarkerMotion motion = load_motion_file(cl.text("motion"));
 
   const MarkerArtwork artwork = make_marker_artwork(kind, optional_text(cl, "texture"));
-  SceneRenderer renderer(artwork.image, load_background(optional_text(cl, "background")), degradation);
+  SceneRenderer renderer(options.camera, artwork.image, load_background(optional_text(cl, "background")), degradation);
   const std::unique_ptr<MarkerDetector> detector = make_detector(marker_kind_name(kind), optional_text(cl, "config"));
 
   if (tau_given) {
@@ -194,7 +197,7 @@ int run_servo(const Arguments &args)
   if (!dt)
     std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
   if (!video_path.empty())
-    video.emplace(video_file, std::max(1.0, 1.0 / options.dt));
+    video.emplace(video_file, std::max(1.0, 1.0 / options.dt), options.camera.image_size);
 
   const bool show = cl.flag_set("display");
   LoopDisplay display;
@@ -222,6 +225,9 @@ int run_servo(const Arguments &args)
   write_servo_points(servo_points.stream(), servo_point_names(options.points),
                      servo_plate_points(artwork, renderer.marker_plate(), options.points));
   servo_points.commit();
+  AtomicTextFile targets(out.file("targets.csv"));
+  write_targets(targets.stream(), servo_point_names(options.points), run.targets, run.exact_targets);
+  targets.commit();
   AtomicTextFile joint_limits(out.file("joint_limits.csv"));
   write_joint_limits(joint_limits.stream(), make_pa10_model().limits);
   joint_limits.commit();
@@ -240,7 +246,7 @@ int run_servo(const Arguments &args)
   if (video)
     video->finish();
   out.commit();
-  std::cout << "wrote " << (out_dir / "steps.csv").string() << ", summary.csv, limits.csv, servo_points.csv and plots in "
+  std::cout << "wrote " << (out_dir / "steps.csv").string() << ", summary.csv, limits.csv, servo_points.csv, targets.csv and plots in "
             << out_dir.string() << (video ? " and the video " + optional_text(cl, "video") : std::string()) << '\n';
   return 0;
 }

@@ -49,7 +49,7 @@ int run_synth(const Arguments &args)
   const std::filesystem::path dir = cl.text("out");
   OutputDirectory out(dir, "vservo synth", synth_output_kinds());
 
-  SyntheticScene scene(make_marker_artwork(kind, cl.text("texture")),
+  SyntheticScene scene(course_camera(), make_marker_artwork(kind, cl.text("texture")),
                        cl.text("background").empty() ? sequence_background(spec, spec_path.parent_path())
                                                       : load_background(cl.text("background")));
   std::vector<PlannedFrame> plan = plan_sequence(spec, scene, spec_path.stem().string());

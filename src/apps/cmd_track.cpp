@@ -9,6 +9,7 @@
 #include "apps/TrackingArguments.h"
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
+#include <vservo/loop/TargetLog.h>
 #include <vservo/loop/TrackingLog.h>
 
 namespace vservo::cli {
@@ -16,8 +17,8 @@ namespace vservo::cli {
 int run_track(const Arguments &args)
 {
   CommandLine cl("track", "Moves the marker along the motion file and lets the PA10 follow it with one\n"
-                          "image-Jacobian step per pose. Writes DIR/steps.csv, DIR/summary.csv and plots of the\n"
-                          "joints, the tool pose and the tracking error against time.");
+                          "image-Jacobian step per pose. Writes DIR/steps.csv, DIR/summary.csv, DIR/targets.csv and\n"
+                          "plots of the joints, the tool pose and the tracking error against time.");
   cl.value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("points", "1|3", "tracked points: 1 = marker origin, 3 = three plate corners (2 = two of them)")
       .value("dt", "S", "time step per pose, seconds").within(valid::time_step_s)
@@ -40,6 +41,9 @@ int run_track(const Arguments &args)
   AtomicTextFile summary(out.file("summary.csv"));
   write_tracking_summary(summary.stream(), {run.summary});
   summary.commit();
+  AtomicTextFile targets(out.file("targets.csv"));
+  write_targets(targets.stream(), tracked_point_names(options.points), run.targets, run.targets);
+  targets.commit();
 
   const TrackingSummary &s = run.summary;
   std::cout << "motion " << s.motion << ", " << s.points << " point(s), dt " << s.dt << " s: max error "
@@ -49,7 +53,7 @@ int run_track(const Arguments &args)
   run_plot_script("plot_tracking.py", {out.file("steps.csv").string(), out.staging().string()});
   out.commit();
   std::cout << "wrote " << (out_dir / "steps.csv").string() << ", " << (out_dir / "summary.csv").string()
-            << " and plots in " << out_dir.string() << '\n';
+            << ", targets.csv and plots in " << out_dir.string() << '\n';
   return 0;
 }
 

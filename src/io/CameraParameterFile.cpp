@@ -35,27 +35,45 @@ bool parse_model(vpXmlParserCamera &parser, vpCameraParameters &camera, const st
   return parser.parse(camera, path.string(), camera_name, model) == vpXmlParserCamera::SEQUENCE_OK;
 }
 
-}  // namespace
-
-CameraCalibration load_camera_parameters(const std::filesystem::path &path, const std::string &camera_name)
+void require_file(const std::filesystem::path &path)
 {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     throw std::runtime_error("camera parameters " + path.string() + ": no such file");
-  CameraCalibration calibration;
+}
+
+CameraCalibration calibration_of(const vpXmlParserCamera &parser, const vpCameraParameters &camera)
+{
+  return {camera, parser.getCameraName(), parser.getWidth(), parser.getHeight()};
+}
+
+}  // namespace
+
+CameraCalibration load_camera_parameters(const std::filesystem::path &path, const std::string &camera_name)
+{
+  require_file(path);
+  vpCameraParameters camera;
   vpXmlParserCamera parser;
   // Width and height 0: any image size; check_calibrated_size compares it with the frames.
-  if (!parse_model(parser, calibration.camera, path, camera_name, vpCameraParameters::perspectiveProjWithDistortion) &&
-      !parse_model(parser, calibration.camera, path, camera_name,
-                   vpCameraParameters::perspectiveProjWithoutDistortion))
+  if (!parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithDistortion) &&
+      !parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithoutDistortion))
     throw std::runtime_error("camera parameters " + path.string() + ": no camera named '" + camera_name +
                              "' with a perspectiveProjWithDistortion or perspectiveProjWithoutDistortion model "
                              "(ViSP's camera XML: <root><camera><name>...</name><model>...); give its <name> with "
                              "--camera-name");
-  calibration.name = parser.getCameraName();
-  calibration.width = parser.getWidth();
-  calibration.height = parser.getHeight();
-  return calibration;
+  return calibration_of(parser, camera);
+}
+
+CameraCalibration load_pinhole_camera_parameters(const std::filesystem::path &path, const std::string &camera_name)
+{
+  require_file(path);
+  vpCameraParameters camera;
+  vpXmlParserCamera parser;
+  if (!parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithoutDistortion))
+    throw std::runtime_error("camera parameters " + path.string() + ": no camera named '" + camera_name +
+                             "' with a perspectiveProjWithoutDistortion model (the simulation renders a "
+                             "distortion-free camera); give its <name> with --camera-name");
+  return calibration_of(parser, camera);
 }
 
 void check_calibrated_size(const CameraCalibration &calibration, const cv::Size &frame_size, const std::string &frame)

@@ -30,6 +30,12 @@ inline const char *const kDefaultCameraName = "Camera";
 CameraCalibration load_camera_parameters(const std::filesystem::path &path,
                                          const std::string &camera_name = kDefaultCameraName);
 
+/// The same for a distortion-free camera: the perspectiveProjWithoutDistortion model of
+/// `camera_name` (a ViSP calibration file holds it beside the model with distortion). Throws
+/// std::runtime_error naming the file and the camera when there is none.
+CameraCalibration load_pinhole_camera_parameters(const std::filesystem::path &path,
+                                                 const std::string &camera_name = kDefaultCameraName);
+
 /// Throws std::runtime_error when `frame_size` is not the calibration's image size (a
 /// calibration without a size fits every frame); `frame` names the frame in the message.
 void check_calibrated_size(const CameraCalibration &calibration, const cv::Size &frame_size,

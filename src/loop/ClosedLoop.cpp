@@ -10,16 +10,21 @@
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/loop/MarkerPose.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {
 
 constexpr int kCentreIndex = 4;
 
-void check_options(const ClosedLoopOptions &o)
+void check_options(const ClosedLoopOptions &o, const SceneRenderer &renderer)
 {
   servo_point_indices(o.points);
+  if (o.camera.image_size != renderer.image_size())
+    throw std::invalid_argument("closed loop: the loop's camera takes " + std::to_string(o.camera.image_size.width) +
+                                " x " + std::to_string(o.camera.image_size.height) + " px images, the renderer's " +
+                                std::to_string(renderer.image_size().width) + " x " +
+                                std::to_string(renderer.image_size().height) +
+                                " px (ClosedLoopOptions::camera unset? course_camera() is the course's)");
   if (!(o.dt > 0) || !std::isfinite(o.dt))
     throw std::invalid_argument("closed loop: dt must be > 0 s, got " + std::to_string(o.dt));
   if (!o.tau_per_frame && (!(o.tau >= 0) || !(o.tau < o.dt)))
@@ -56,13 +61,13 @@ std::vector<cv::Point2d> pixels(const std::vector<vpImagePoint> &points)
 }
 
 // Exact pixel positions of the used points; false when one is behind the camera.
-bool exact_projections(const vpHomogeneousMatrix &camera_T_marker, const std::vector<vpColVector> &plate_points,
-                       std::vector<cv::Point2d> &out)
+bool exact_projections(const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_marker,
+                       const std::vector<vpColVector> &plate_points, std::vector<cv::Point2d> &out)
 {
   out.assign(plate_points.size(), {});
   bool in_front = true;
   for (std::size_t i = 0; i < plate_points.size(); ++i)
-    in_front = project_plate_point(scene_camera(), camera_T_marker, plate_points[i], out[i]) && in_front;
+    in_front = project_plate_point(camera, camera_T_marker, plate_points[i], out[i]) && in_front;
   return in_front;
 }
 
@@ -233,10 +238,10 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                               MarkerDetector &detector, const ClosedLoopOptions &options,
                               const LoopObserver &observer)
 {
-  check_options(options);
+  check_options(options, renderer);
   if (motion.world_T_marker.empty())
     throw std::invalid_argument("motion '" + motion.name + "' has no poses");
-  const vpCameraParameters camera = scene_camera();
+  const vpCameraParameters &camera = options.camera.parameters;
   const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, options.start_q);
   const std::vector<int> indices = servo_point_indices(options.points);
   const Plate &plate = renderer.marker_plate();
@@ -254,7 +259,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   summary.points = options.points;
   summary.joint_limit_avoidance = step_options.joint_limit_avoidance;
 
-  std::vector<cv::Point2d> targets, exact_targets;
+  std::vector<cv::Point2d> &targets = run.targets, &exact_targets = run.exact_targets;
   MarkerDetection previous;
   std::optional<ServoController> controller;  // made once the first frame gives the desired features
   TargetPredictor predictor(options.predict);
@@ -273,7 +278,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     previous = found ? detection : MarkerDetection::not_found();
 
     std::vector<cv::Point2d> exact;
-    const bool in_front = exact_projections(camera_T_marker, plate_points, exact);
+    const bool in_front = exact_projections(renderer.camera(), camera_T_marker, plate_points, exact);
     const std::vector<vpImagePoint> used = found ? used_detected(detection, indices) : std::vector<vpImagePoint>{};
     std::vector<vpFeaturePoint> features;
     std::vector<vpPoint> seen;  // the servoed points in the world frame, as this frame shows them
@@ -318,7 +323,9 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     step.err_max_px = in_front ? max_distance(exact, exact_targets) : std::numeric_limits<double>::infinity();
     step.det_err_max_px = found ? max_distance(pixels(used), exact) : std::numeric_limits<double>::quiet_NaN();
     step.in_view = in_front && std::all_of(exact.begin(), exact.end(),
-                                           [](const cv::Point2d &p) { return inside_image(p.x, p.y); });
+                                           [&](const cv::Point2d &p) {
+                                             return inside_image(renderer.image_size(), p.x, p.y);
+                                           });
 
     // A frame whose detection outlasts the step leaves no time to move: the robot holds.
     const double move_time = options.dt - step.tau_ms * 1e-3;

@@ -19,6 +19,7 @@
 #include <vservo/features/MarkerDetection.h>
 #include <vservo/features/MarkerDetector.h>
 #include <vservo/robot/Pa10Model.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/PlateGeometry.h>
@@ -55,6 +56,11 @@ std::vector<std::string> joint_weights_names();  ///< "velocity", "sqrt-velocity
 JointWeights parse_joint_weights(const std::string &name);
 
 struct ClosedLoopOptions {
+  /// The camera the loop believes it has (its calibration): the detected points become
+  /// features and marker poses through these intrinsics. Its image size must be the
+  /// renderer's; the renderer's camera, the true one, gives the exact projections and errors.
+  /// Not set (0 x 0) is refused: course_camera() is the course's.
+  CameraModel camera;
   /// 1 = the marker centre c; 2 = p1 and p3 (the diagonal); 3 = p1, p2, p4 (an L spanning
   /// both plate axes); 4 = p1..p4. Three corners of the square plate lie on the circle through
   /// all four, and the camera's optical centre is close to the cylinder standing on that circle,
@@ -126,6 +132,10 @@ struct ClosedLoopSummary {
 struct ClosedLoopRun {
   std::vector<ClosedLoopStep> steps;
   ClosedLoopSummary summary;
+  /// The desired features in pixels, the used points as detected in the first frame, and the
+  /// exact projections of the same points there (the renderer's camera), in servo_point_names order.
+  std::vector<cv::Point2d> targets;
+  std::vector<cv::Point2d> exact_targets;
 };
 
 /// What the loop saw at one step, for videos and displays (all pixel positions).

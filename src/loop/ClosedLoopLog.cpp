@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include <vservo/io/CsvCells.h>
+#include <vservo/loop/TargetLog.h>
 
 namespace vservo {
 namespace {
@@ -95,6 +96,7 @@ std::vector<OutputKind> servo_output_kinds()
           csv_kind("limits.csv", "marker,motion,dt,tau,predict,points,joint_limit_avoidance"),
           csv_kind("joint_limits.csv", "joint,q_min,q_max"),
           csv_kind("servo_points.csv", "point,x_m,y_m,z_m"),
+          targets_output_kind(),
           image_kind("error.png"),
           image_kind("joints.png"),
           image_kind("velocities.png"),

@@ -7,7 +7,6 @@
 
 #include <vservo/features/SilencedStderr.h>
 #include <vservo/io/OutputFiles.h>
-#include <vservo/sim/Scene.h>
 
 namespace vservo {
 
@@ -28,14 +27,15 @@ cv::Mat annotate_loop_frame(const LoopFrame &frame)
   return out;
 }
 
-LoopVideoWriter::LoopVideoWriter(const std::filesystem::path &path, double frames_per_second)
+LoopVideoWriter::LoopVideoWriter(const std::filesystem::path &path, double frames_per_second,
+                                 const cv::Size &frame_size)
     : path_(path), temporary_(temporary_path(path))
 {
   if (path.extension() != ".avi")
     throw std::runtime_error("video " + path.string() + ": the name must end in .avi (a Motion-JPEG AVI)");
   const SilencedStderr quiet;
   writer_.open(temporary_.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), frames_per_second,
-               cv::Size(kImageWidth, kImageHeight));
+               frame_size);
   if (!writer_.isOpened())
     throw std::runtime_error("cannot open video '" + path.string() + "' for writing (Motion-JPEG .avi)");
 }

@@ -20,8 +20,9 @@ cv::Mat annotate_loop_frame(const LoopFrame &frame);
 /// good one was. Destroyed without finish(), it removes the temporary.
 class LoopVideoWriter {
 public:
-  /// Throws naming the file when its name does not end in .avi or OpenCV cannot open it.
-  LoopVideoWriter(const std::filesystem::path &path, double frames_per_second);
+  /// Frames of `frame_size` (the renderer's image size). Throws naming the file when its name
+  /// does not end in .avi or OpenCV cannot open it.
+  LoopVideoWriter(const std::filesystem::path &path, double frames_per_second, const cv::Size &frame_size);
   ~LoopVideoWriter();
   LoopVideoWriter(const LoopVideoWriter &) = delete;
   LoopVideoWriter &operator=(const LoopVideoWriter &) = delete;

@@ -18,7 +18,7 @@ struct ProjectedPoint {
   bool in_image = false;
 };
 
-std::vector<ProjectedPoint> project(const vpCameraParameters &camera, std::vector<vpPoint> marker_points,
+std::vector<ProjectedPoint> project(const CameraModel &camera, std::vector<vpPoint> marker_points,
                                     const vpHomogeneousMatrix &camera_T_marker)
 {
   std::vector<ProjectedPoint> projected;
@@ -29,9 +29,9 @@ std::vector<ProjectedPoint> project(const vpCameraParameters &camera, std::vecto
     out.y = p.get_y();
     out.Z = p.get_Z();
     out.in_front = out.Z > 1e-9;
-    out.u = camera.get_u0() + camera.get_px() * p.get_x();
-    out.v = camera.get_v0() + camera.get_py() * p.get_y();
-    out.in_image = out.in_front && inside_image(out.u, out.v);
+    out.u = camera.parameters.get_u0() + camera.parameters.get_px() * p.get_x();
+    out.v = camera.parameters.get_v0() + camera.parameters.get_py() * p.get_y();
+    out.in_image = out.in_front && inside_image(camera.image_size, out.u, out.v);
     projected.push_back(out);
   }
   return projected;
@@ -84,6 +84,14 @@ ServoStepOptions course_step(const TrackingOptions &options, const vpCameraParam
 
 }  // namespace
 
+std::vector<std::string> tracked_point_names(int count)
+{
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < tracked_marker_points(count).size(); ++i)
+    names.push_back("t" + std::to_string(i + 1));
+  return names;
+}
+
 TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options,
                          const std::function<void(std::size_t)> &progress)
 {
@@ -95,7 +103,8 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
     throw std::invalid_argument("the lost-tracking bound must be > 0 px");
   if (motion.world_T_marker.empty())
     throw std::invalid_argument("motion " + motion.name + " has no poses");
-  const vpCameraParameters camera = scene_camera();
+  check_pinhole_camera(options.camera, "tracking experiment");
+  const CameraModel &camera = options.camera;
   const std::vector<vpPoint> marker_points = tracked_marker_points(options.points);
   const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, pa10_start_configuration());
 
@@ -105,9 +114,11 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
   const std::vector<ProjectedPoint> targets = seen(motion.world_T_marker.front());
   if (!all_of(targets, &ProjectedPoint::in_image))
     throw std::runtime_error("motion " + motion.name + ": the tracked points are not all in view at the first pose");
-  ServoController controller(task_features(targets, options), robot->servo_type(), course_step(options, camera));
+  ServoController controller(task_features(targets, options), robot->servo_type(), course_step(options, camera.parameters));
 
   TrackingRun run;
+  for (const ProjectedPoint &t : targets)
+    run.targets.emplace_back(t.u, t.v);
   run.summary.motion = motion.name;
   run.summary.robot = robot_kind_name(options.robot);
   run.summary.points = options.points;

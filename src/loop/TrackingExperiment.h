@@ -11,11 +11,15 @@
 #include <vservo/control/ServoController.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/robot/PoseConversion.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/MotionFile.h>
 
 namespace vservo {
 
 struct TrackingOptions {
+  /// The camera on the robot (check_pinhole_camera: not set, 0 x 0, is refused; course_camera()
+  /// is the course's): the points' pixels and the image they must stay in.
+  CameraModel camera;
   int points = 1;          ///< 1, 2 or 3 tracked points (tracked_marker_points)
   double dt = 1.0;         ///< seconds per pose
   double z = 0.5;          ///< depth used by the image Jacobian (metres)
@@ -54,7 +58,7 @@ struct TrackingSummary {
   int saturated_steps = 0;
   /// False when tracking was lost at some step: a point was behind the camera, a tracked
   /// point's error before the move exceeded TrackingOptions::lost_px, or after the move a point
-  /// was still outside the 1024x768 image. A point that leaves the image only until the robot's
+  /// was still outside the camera's image. A point that leaves the image only until the robot's
   /// next move does not count: the marker moves first and the robot answers in the same step.
   bool tracked = true;
   std::string lost_reason;  ///< why and at which pose, when not tracked
@@ -63,7 +67,13 @@ struct TrackingSummary {
 struct TrackingRun {
   std::vector<TrackingStep> steps;
   TrackingSummary summary;
+  /// The targets in pixels: the tracked points' exact projections at the first pose, in the
+  /// order of tracked_marker_points.
+  std::vector<cv::Point2d> targets;
 };
+
+/// The names of the tracked points in targets.csv: t1..t<count>.
+std::vector<std::string> tracked_point_names(int count);
 
 /// Runs the experiment: the robot at q0, marker at the first pose, targets = the points'
 /// pixels there; then for every pose: move the marker, measure, one servo step (vpServo task,

@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include <vservo/io/CsvCells.h>
+#include <vservo/loop/TargetLog.h>
 
 namespace vservo {
 namespace {
@@ -61,7 +62,7 @@ void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summarie
 std::vector<OutputKind> track_output_kinds()
 {
   return {csv_kind("steps.csv", "step,t,q1"), csv_kind("summary.csv", "motion,points,dt,max_err_px"),
-          image_kind("joints.png"), image_kind("tool_pose.png"), image_kind("error.png")};
+          targets_output_kind(), image_kind("joints.png"), image_kind("tool_pose.png"), image_kind("error.png")};
 }
 
 std::vector<OutputKind> sweep_output_kinds()

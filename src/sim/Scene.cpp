@@ -7,11 +7,6 @@
 
 namespace vservo {
 
-vpCameraParameters scene_camera()
-{
-  return vpCameraParameters(kFocalLengthPx, kFocalLengthPx, kImageWidth / 2.0, kImageHeight / 2.0);
-}
-
 vpHomogeneousMatrix marker_start_pose() { return pose_from_xyz_rpy({-0.0315, -0.819, 1.649, 0, 0, deg_to_rad(-90)}); }
 
 vpHomogeneousMatrix background_pose()
@@ -41,11 +36,6 @@ bool project_to_pixel(const vpCameraParameters &camera, const vpColVector &point
   u = camera.get_u0() + camera.get_px() * point_in_camera[0] / z;
   v = camera.get_v0() + camera.get_py() * point_in_camera[1] / z;
   return true;
-}
-
-bool inside_image(double u, double v)
-{
-  return u >= -0.5 && u <= kImageWidth - 0.5 && v >= -0.5 && v <= kImageHeight - 0.5;
 }
 
 }  // namespace vservo

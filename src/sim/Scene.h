@@ -1,5 +1,6 @@
 #pragma once
-// The fixed facts of the simulated scene: camera, marker start pose, tracked points.
+// The fixed facts of the simulated scene: marker start pose, background pose, tracked points
+// (the camera is handed in: CameraModel.h).
 
 #include <vector>
 
@@ -8,13 +9,6 @@
 #include <visp3/core/vpPoint.h>
 
 namespace vservo {
-
-constexpr int kImageWidth = 1024;
-constexpr int kImageHeight = 768;
-constexpr double kFocalLengthPx = 823.0;
-
-/// Pinhole camera without distortion: f = 823 px, principal point (512, 384).
-vpCameraParameters scene_camera();
 
 /// The marker frame's start pose in world: (-0.0315, -0.819, 1.649), RPY(0, 0, -90 deg).
 vpHomogeneousMatrix marker_start_pose();
@@ -28,7 +22,5 @@ std::vector<vpPoint> tracked_marker_points(int count);
 
 /// Projects a point given in the camera frame to pixels; false when it lies behind the camera.
 bool project_to_pixel(const vpCameraParameters &camera, const vpColVector &point_in_camera, double &u, double &v);
-
-bool inside_image(double u, double v);
 
 }  // namespace vservo

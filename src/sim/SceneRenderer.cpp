@@ -64,13 +64,13 @@ constexpr double kCoverMarginPx = 2.0;
 // An axis-aligned rectangle of the view the marker is expected to cover, where the background
 // need not be drawn (empty when the marker is not wholly in front of the camera). Only a
 // guess, from the outline: fill_undrawn() completes what the marker did not draw.
-cv::Rect expected_marker_cover(const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_marker,
+cv::Rect expected_marker_cover(const CameraModel &camera, const vpHomogeneousMatrix &camera_T_marker,
                                const Plate &plate)
 {
   std::vector<cv::Point2f> outline;
   for (const vpColVector &corner : simulator_corners(plate)) {
     cv::Point2d pixel;
-    if (!project_plate_point(camera, camera_T_marker, corner, pixel))
+    if (!project_plate_point(camera.parameters, camera_T_marker, corner, pixel))
       return {};
     outline.emplace_back(static_cast<float>(pixel.x), static_cast<float>(pixel.y));
   }
@@ -87,7 +87,7 @@ cv::Rect expected_marker_cover(const vpCameraParameters &camera, const vpHomogen
         })) {
       const cv::Rect inner(cv::Point(cvCeil(centre.x - half.x), cvCeil(centre.y - half.y)),
                            cv::Point(cvFloor(centre.x + half.x) + 1, cvFloor(centre.y + half.y) + 1));
-      return inner & cv::Rect(0, 0, kImageWidth, kImageHeight);
+      return inner & cv::Rect(cv::Point(0, 0), camera.image_size);
     }
   }
   return {};
@@ -199,15 +199,16 @@ int count_transparent(const cv::Mat &rgba)
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const vpImage<vpRGBa> &marker_artwork, const vpImage<vpRGBa> &background,
-                             const ImageDegradation &degradation)
-    : camera_(scene_camera()),
+SceneRenderer::SceneRenderer(const CameraModel &camera, const vpImage<vpRGBa> &marker_artwork,
+                             const vpImage<vpRGBa> &background, const ImageDegradation &degradation)
+    : camera_(camera),
       marker_plate_{cv::Size(static_cast<int>(marker_artwork.getWidth()), static_cast<int>(marker_artwork.getHeight())),
                     kMarkerPlateSizeM, kMarkerPlateSizeM},
       degradation_(degradation), marker_(vpImageSimulator::COLORED),
       background_plate_{cv::Size(static_cast<int>(background.getWidth()), static_cast<int>(background.getHeight())),
                         kBackgroundTileWidthM, kBackgroundTileHeightM}
 {
+  check_pinhole_camera(camera_, "scene renderer");
   init_simulator(marker_, marker_artwork, marker_plate_);
   background_rgba_ = cv::Mat(static_cast<int>(background.getHeight()), static_cast<int>(background.getWidth()), CV_8UC4,
                              const_cast<vpRGBa *>(background.bitmap))
@@ -219,7 +220,8 @@ void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, con
 {
   // vpImageSimulator never fills the last row and column of its target (its region of
   // interest stops one short): render one larger and crop.
-  canvas_.resize(kImageHeight + 1, kImageWidth + 1);
+  canvas_.resize(static_cast<unsigned>(camera_.image_size.height) + 1,
+                 static_cast<unsigned>(camera_.image_size.width) + 1);
   // The background is warped straight into the simulator's RGBA canvas (vpRGBa is 4 bytes,
   // R G B A): no conversion between the two passes.
   cv::Mat canvas_rgba(static_cast<int>(canvas_.getHeight()), static_cast<int>(canvas_.getWidth()), CV_8UC4,
@@ -227,8 +229,8 @@ void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, con
   const vpHomogeneousMatrix camera_T_world = world_T_camera.inverse();
   const vpHomogeneousMatrix camera_T_marker = camera_T_world * world_T_marker;
   const vpHomogeneousMatrix camera_T_background = camera_T_world * background_pose();
-  const cv::Matx33d background_to_canvas = artwork_to_image(camera_, camera_T_background, background_plate_);
-  const cv::Vec3d side = background_side(camera_, camera_T_background);
+  const cv::Matx33d background_to_canvas = artwork_to_image(camera_.parameters, camera_T_background, background_plate_);
+  const cv::Vec3d side = background_side(camera_.parameters, camera_T_background);
   const cv::Rect whole(0, 0, canvas_rgba.cols, canvas_rgba.rows);
   const bool background_everywhere = background_fills(side, whole);
   // The marker is always in front of the background: drawn last, it needs no z-buffer, and
@@ -242,13 +244,13 @@ void SceneRenderer::render_canvas(const vpHomogeneousMatrix &world_T_camera, con
   if (!background_everywhere) {
     past_horizon = beyond_horizon(side, whole);
     mirror_view.create(canvas_rgba.size(), CV_8UC4);
-    warp_background(background_rgba_, mirrored_past_horizon(camera_, camera_T_background, background_to_canvas),
+    warp_background(background_rgba_, mirrored_past_horizon(camera_.parameters, camera_T_background, background_to_canvas),
                     cv::Point(0, 0), mirror_view);
     mirror_view.copyTo(canvas_rgba, past_horizon);
   }
   canvas_rgba(cover).setTo(cv::Scalar::all(0));
   marker_.setCameraPosition(camera_T_marker);
-  marker_.getImage(canvas_, camera_);
+  marker_.getImage(canvas_, camera_.parameters);
   fill_undrawn(background_rgba_, background_to_canvas, cover, past_horizon.empty() ? cv::Mat() : past_horizon(cover),
                mirror_view.empty() ? cv::Mat() : mirror_view(cover), canvas_rgba);
   // The warps write every pixel around `cover` (the plane or its mirror image past the
@@ -260,7 +262,7 @@ cv::Mat SceneRenderer::view_rgba() const
 {
   const cv::Mat canvas_rgba(static_cast<int>(canvas_.getHeight()), static_cast<int>(canvas_.getWidth()), CV_8UC4,
                             const_cast<unsigned char *>(reinterpret_cast<const unsigned char *>(canvas_.bitmap)));
-  return canvas_rgba(cv::Rect(0, 0, kImageWidth, kImageHeight));
+  return canvas_rgba(cv::Rect(cv::Point(0, 0), camera_.image_size));
 }
 
 void SceneRenderer::render(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker,

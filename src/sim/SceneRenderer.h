@@ -1,14 +1,15 @@
 #pragma once
 // The simulated camera's view: the marker plate, rendered with ViSP's vpImageSimulator, in
-// front of an unbounded background plane, into 1024 x 768 at f = 823 px. The background is
-// one plane, so it is drawn through its exact homography with cv::warpPerspective (the same
-// perspective-correct bilinear mapping, 4x faster than vpImageSimulator's per-pixel ray
-// casting over the full frame), except under the marker. Its texture repeats, mirrored, over
-// the whole plane: the plane fills every view whose rays all meet it, i.e. every view with
-// the camera's axis within 52 degrees of the plane's normal (the image diagonal's half-angle
-// is 37.9 degrees). vpImageSimulator reads artworks of up to 256 px a side from a copy
-// pre-sampled 8x finer with its nearest-texel lookup: its bilinear image to within 1/16
-// artwork pixel in sampling position, at half the cost.
+// front of an unbounded background plane, by the camera handed in (a distortion-free pinhole,
+// at its image size). The background is one plane, so it is drawn through its exact
+// homography with cv::warpPerspective (the same perspective-correct bilinear mapping as
+// vpImageSimulator's, without casting a ray per pixel; BM_SceneRender of `make bench` times
+// the render), except under the marker. Its texture repeats, mirrored, over the whole plane:
+// the plane fills every view whose rays all meet it, i.e. every view with the camera's axis
+// within 90 degrees minus the image diagonal's half-angle of the plane's normal (52 degrees
+// for the course camera, whose half-angle is 37.9 degrees). vpImageSimulator reads artworks
+// of up to 256 px a side from a copy pre-sampled 8x finer with its nearest-texel lookup: its
+// bilinear image to within 1/16 artwork pixel in sampling position, at less cost.
 
 #include <cstdint>
 
@@ -19,6 +20,7 @@
 #include <visp3/core/vpRGBa.h>
 #include <visp3/robot/vpImageSimulator.h>
 
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/ImageDegradation.h>
 #include <vservo/sim/PlateGeometry.h>
 
@@ -31,10 +33,11 @@ constexpr double kBackgroundTileHeightM = 4.8;
 
 class SceneRenderer {
 public:
-  /// `marker_artwork` is stretched over the 0.25 m marker plate, `background` over a
-  /// kBackgroundTileWidthM x kBackgroundTileHeightM tile of the background plane at
-  /// background_pose().
-  SceneRenderer(const vpImage<vpRGBa> &marker_artwork, const vpImage<vpRGBa> &background,
+  /// Views of `camera` (check_pinhole_camera: throws std::invalid_argument for a distortion
+  /// or no image size). `marker_artwork` is stretched over the 0.25 m marker plate,
+  /// `background` over a kBackgroundTileWidthM x kBackgroundTileHeightM tile of the
+  /// background plane at background_pose().
+  SceneRenderer(const CameraModel &camera, const vpImage<vpRGBa> &marker_artwork, const vpImage<vpRGBa> &background,
                 const ImageDegradation &degradation = {});
 
   /// The view of a camera at `world_T_camera` with the marker frame at `world_T_marker`.
@@ -51,15 +54,16 @@ public:
   int unpainted_pixels() const { return unpainted_pixels_; }
 
   const Plate &marker_plate() const { return marker_plate_; }
-  const vpCameraParameters &camera() const { return camera_; }
+  const vpCameraParameters &camera() const { return camera_.parameters; }
+  const cv::Size &image_size() const { return camera_.image_size; }
 
 private:
   /// Draws background and marker into canvas_.
   void render_canvas(const vpHomogeneousMatrix &world_T_camera, const vpHomogeneousMatrix &world_T_marker);
-  /// The view's 1024 x 768 part of canvas_, as an RGBA header on its pixels.
+  /// The view's part of canvas_ (the camera's image size), as an RGBA header on its pixels.
   cv::Mat view_rgba() const;
 
-  vpCameraParameters camera_;
+  CameraModel camera_;
   Plate marker_plate_;
   ImageDegradation degradation_;
   vpImageSimulator marker_;

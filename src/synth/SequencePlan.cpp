@@ -7,7 +7,6 @@
 
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/ClutterBackground.h>
-#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {
@@ -35,7 +34,7 @@ std::string frame_name(const std::string &prefix, int index)
 }
 
 // Moves the view's centre onto a random image border, a little either side of it.
-void push_out_of_view(MarkerView &view, double half_size, cv::RNG &rng)
+void push_out_of_view(MarkerView &view, double half_size, const cv::Size &image, cv::RNG &rng)
 {
   const double offset = rng.uniform(-0.2, 0.25) * half_size;
   switch (rng.uniform(0, 4)) {
@@ -43,13 +42,13 @@ void push_out_of_view(MarkerView &view, double half_size, cv::RNG &rng)
     view.centre_px.x = -0.5 + offset;
     break;
   case 1:
-    view.centre_px.x = kImageWidth - 0.5 - offset;
+    view.centre_px.x = image.width - 0.5 - offset;
     break;
   case 2:
     view.centre_px.y = -0.5 + offset;
     break;
   default:
-    view.centre_px.y = kImageHeight - 0.5 - offset;
+    view.centre_px.y = image.height - 0.5 - offset;
     break;
   }
 }
@@ -114,7 +113,8 @@ std::vector<PlannedFrame> plan_sequence(const SequenceSpec &spec, const Syntheti
     const bool occlude = frame_rng.uniform(0.0, 1.0) < spec.occlusion_probability;
     const double occluder_size = frame_rng.uniform(spec.occlusion_size.min, spec.occlusion_size.max + 1e-12);
     if (push) {
-      push_out_of_view(f.view, scene.projected_half_size(scene.ground_truth(f.view, f.name)), frame_rng);
+      push_out_of_view(f.view, scene.projected_half_size(scene.ground_truth(f.view, f.name)),
+                       scene.camera().image_size, frame_rng);
       f.out_of_view = true;
     }
     if (occlude) {

@@ -4,14 +4,15 @@
 
 namespace vservo {
 
-SyntheticScene::SyntheticScene(MarkerArtwork artwork, const vpImage<vpRGBa> &background)
-    : artwork_(std::move(artwork)), renderer_(artwork_.image, background), world_T_camera_(synthetic_world_T_camera())
+SyntheticScene::SyntheticScene(const CameraModel &camera, MarkerArtwork artwork, const vpImage<vpRGBa> &background)
+    : camera_(camera), artwork_(std::move(artwork)), renderer_(camera_, artwork_.image, background),
+      world_T_camera_(synthetic_world_T_camera())
 {
 }
 
 GroundTruthFrame SyntheticScene::ground_truth(const MarkerView &view, const std::string &frame) const
 {
-  return exact_ground_truth(frame, artwork_, renderer_.camera(), camera_T_marker(view, renderer_.camera()));
+  return exact_ground_truth(frame, artwork_, camera_, camera_T_marker(view, camera_.parameters));
 }
 
 double SyntheticScene::projected_half_size(const GroundTruthFrame &truth) const
@@ -33,7 +34,7 @@ SyntheticFrame SyntheticScene::render(const MarkerView &view, const SyntheticCon
 {
   SyntheticFrame result;
   result.truth = ground_truth(view, frame);
-  const vpHomogeneousMatrix world_T_marker = world_T_camera_ * camera_T_marker(view, renderer_.camera());
+  const vpHomogeneousMatrix world_T_marker = world_T_camera_ * camera_T_marker(view, camera_.parameters);
   result.image = renderer_.render_bgr(world_T_camera_, world_T_marker, frame_index);
   SyntheticConditions applied = conditions;
   applied.gradient_origin = apply_homography(result.truth.geometry->artwork_to_image,

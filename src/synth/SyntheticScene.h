@@ -17,13 +17,14 @@
 namespace vservo {
 
 struct SyntheticFrame {
-  cv::Mat image;  ///< 1024 x 768, 8-bit BGR
+  cv::Mat image;  ///< 8-bit BGR, the camera's image size
   GroundTruthFrame truth;
 };
 
 class SyntheticScene {
 public:
-  SyntheticScene(MarkerArtwork artwork, const vpImage<vpRGBa> &background);
+  /// Frames of `camera` (a distortion-free pinhole, see SceneRenderer).
+  SyntheticScene(const CameraModel &camera, MarkerArtwork artwork, const vpImage<vpRGBa> &background);
 
   /// The exact ground truth of `view` (nothing is rendered).
   GroundTruthFrame ground_truth(const MarkerView &view, const std::string &frame) const;
@@ -35,12 +36,13 @@ public:
                         const std::string &frame);
 
   const MarkerArtwork &artwork() const { return artwork_; }
-  const vpCameraParameters &camera() const { return renderer_.camera(); }
+  const CameraModel &camera() const { return camera_; }
 
   /// Half the largest distance between the projected plate's corners (px): the marker's size in the image.
   double projected_half_size(const GroundTruthFrame &truth) const;
 
 private:
+  CameraModel camera_;
   MarkerArtwork artwork_;
   SceneRenderer renderer_;
   vpHomogeneousMatrix world_T_camera_;

@@ -6,7 +6,6 @@
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {
@@ -15,10 +14,10 @@ vpRotationMatrix about_x(double rad) { return vpRotationMatrix(vpRxyzVector(rad,
 vpRotationMatrix about_y(double rad) { return vpRotationMatrix(vpRxyzVector(0, rad, 0)); }
 vpRotationMatrix about_z(double rad) { return vpRotationMatrix(vpRxyzVector(0, 0, rad)); }
 
-bool inside_with_margin(const cv::Point2d &p)
+bool inside_with_margin(const cv::Size &image, const cv::Point2d &p)
 {
-  return p.x >= -0.5 + kVisibleMarginPx && p.x <= kImageWidth - 0.5 - kVisibleMarginPx &&
-         p.y >= -0.5 + kVisibleMarginPx && p.y <= kImageHeight - 0.5 - kVisibleMarginPx;
+  return p.x >= -0.5 + kVisibleMarginPx && p.x <= image.width - 0.5 - kVisibleMarginPx &&
+         p.y >= -0.5 + kVisibleMarginPx && p.y <= image.height - 0.5 - kVisibleMarginPx;
 }
 
 }  // namespace
@@ -42,22 +41,22 @@ vpHomogeneousMatrix synthetic_world_T_camera()
          vpHomogeneousMatrix(0.0, 0.0, -1.0, 0.0, 0.0, 0.0);
 }
 
-GroundTruthFrame exact_ground_truth(const std::string &frame, const MarkerArtwork &artwork,
-                                    const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_plate)
+GroundTruthFrame exact_ground_truth(const std::string &frame, const MarkerArtwork &artwork, const CameraModel &camera,
+                                    const vpHomogeneousMatrix &camera_T_plate)
 {
   const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight())),
                     kMarkerPlateSizeM, kMarkerPlateSizeM};
   GroundTruthGeometry g;
-  g.artwork_to_image = artwork_to_image(camera, camera_T_plate, plate);
+  g.artwork_to_image = artwork_to_image(camera.parameters, camera_T_plate, plate);
   g.center = apply_homography(g.artwork_to_image, artwork.center);
   bool visible = true;
   for (std::size_t k = 0; k < 4; ++k) {
     const cv::Point2d &a = artwork.reference_points.at(k);
     cv::Point2d projected;
     // In front of the camera (where H alone would also map points behind it) and in view.
-    visible = project_plate_point(camera, camera_T_plate, plate_point(plate, a), projected) && visible;
+    visible = project_plate_point(camera.parameters, camera_T_plate, plate_point(plate, a), projected) && visible;
     g.points[k] = apply_homography(g.artwork_to_image, a);
-    visible = visible && inside_with_margin(g.points[k]);
+    visible = visible && inside_with_margin(camera.image_size, g.points[k]);
   }
   GroundTruthFrame truth;
   truth.frame = frame;

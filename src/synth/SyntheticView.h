@@ -11,6 +11,7 @@
 
 #include <vservo/features/Homography.h>
 #include <vservo/io/GroundTruth.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 
 namespace vservo {
@@ -42,7 +43,7 @@ constexpr double kVisibleMarginPx = 2.0;
 /// H applied to the artwork's reference points, visible = every point in the image by
 /// kVisibleMarginPx and in front of the camera, trusted = visible (the geometry is exact),
 /// ecc empty (no alignment was made).
-GroundTruthFrame exact_ground_truth(const std::string &frame, const MarkerArtwork &artwork,
-                                    const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_plate);
+GroundTruthFrame exact_ground_truth(const std::string &frame, const MarkerArtwork &artwork, const CameraModel &camera,
+                                    const vpHomogeneousMatrix &camera_T_plate);
 
 }  // namespace vservo
