@@ -1,6 +1,7 @@
 // vservo servo: closed-loop visual servoing in simulation — render, detect, servo, repeat.
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -63,15 +64,8 @@ private:
   std::unique_ptr<vpDisplay> display_;
 };
 
-}  // namespace
-
-int run_servo(const Arguments &args)
+void declare_servo_options(CommandLine &cl)
 {
-  CommandLine cl("servo", "Closed-loop visual servoing in simulation: the marker follows the motion file, the\n"
-                          "robot's camera view is rendered, the detector finds the marker's points, they become\n"
-                          "vpFeaturePoints and a vpServo task moves the robot to keep them at their first-frame\n"
-                          "positions. Writes DIR/steps.csv, DIR/summary.csv, DIR/limits.csv, DIR/joint_limits.csv,\n"
-                          "DIR/targets.csv and the plots error.png, joints.png, velocities.png (joints only for the PA10).");
   cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
@@ -135,14 +129,14 @@ int run_servo(const Arguments &args)
       .flag("display", "show the camera view in a ViSP window (vpDisplayX, else vpDisplayOpenCV)")
       .value("out", "DIR", "output directory (created when missing)");
   declare_camera_options(cl, simulated_camera_help());
-  if (!cl.parse(args))
-    return 0;
+}
 
-  const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
+// The loop's options but for the timing (dt, tau: choose_timing).
+ClosedLoopOptions loop_options_from(const CommandLine &cl)
+{
   ClosedLoopOptions options;
   options.camera = simulated_camera_from(cl);
-  const std::string points = cl.choice("points", {"1", "2", "3", "4"});
-  options.points = std::stoi(points);
+  options.points = std::stoi(cl.choice("points", {"1", "2", "3", "4"}));
   options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));
   options.predict = parse_prediction(cl.choice("predict", prediction_names()));
   options.depth = parse_depth_source(cl.choice("depth", depth_source_names()));
@@ -156,53 +150,120 @@ int run_servo(const Arguments &args)
   step.joint_limit_avoidance = cl.choice("joint-limit-avoidance", {"on", "off"}) == "on";
   step.avoidance.zone = cl.number("joint-limit-zone");
   step.avoidance.gain = cl.number("joint-limit-gain");
-  step.damping = cl.number("damping") / options.camera.parameters.get_px();
-  const std::string dt_text = cl.text("dt");
-  const std::string tau_text = cl.text("tau");
-  const std::optional<double> dt = cl.number_unless("dt", "auto");
-  options.tau_per_frame = tau_text == "frame";
-  // A delay given in seconds; else measured below ("auto", "frame").
-  const bool tau_given = tau_text != "auto" && !options.tau_per_frame;
-  const double tau_s = tau_given ? cl.number("tau") : 0.0;
-  if (tau_given) {
-    if (dt && tau_s >= *dt)
-      throw UsageError("servo: --tau " + tau_text + " must be smaller than --dt " + dt_text +
-                       " (the arm moves during dt - tau)");
+  step.damping = cl.number("damping") / options.camera.parameters.get_px();  // px/rad -> normalised units
+  options.tau_per_frame = cl.text("tau") == "frame";
+  return options;
+}
+
+// --dt and --tau as given: a number, or measured ("auto"; tau also "frame").
+struct TimingArguments {
+  std::string dt_text, tau_text;
+  std::optional<double> dt;
+  std::optional<double> tau;
+};
+
+TimingArguments timing_arguments_from(const CommandLine &cl)
+{
+  TimingArguments t{cl.text("dt"), cl.text("tau"), cl.number_unless("dt", "auto"), std::nullopt};
+  if (t.tau_text != "auto" && t.tau_text != "frame")
+    t.tau = cl.number("tau");
+  if (t.tau && t.dt && *t.tau >= *t.dt)
+    throw UsageError("servo: --tau " + t.tau_text + " must be smaller than --dt " + t.dt_text +
+                     " (the arm moves during dt - tau)");
+  return t;
+}
+
+// Sets options.tau (given, or the detector's time measured on the motion) and options.dt
+// (given, or dt_for_tau), saying what was measured and chosen.
+void choose_timing(const TimingArguments &t, const MarkerMotion &motion, SceneRenderer &renderer,
+                   MarkerDetector &detector, ClosedLoopOptions &options)
+{
+  if (t.tau) {
+    options.tau = *t.tau;
+  } else {
+    options.tau = measure_detection_time(motion, renderer, detector);
+    std::cout << "tau " << t.tau_text << ": the " << detector.name() << " detector takes " << options.tau * 1e3
+              << " ms on average on this motion in tracking mode (20 views)"
+              << (options.tau_per_frame ? "; each frame's own time is its delay" : "") << "\n";
+    if (t.dt && options.tau >= *t.dt)
+      throw std::runtime_error("measured detection time tau = " + std::to_string(options.tau) + " s is not below --dt " +
+                               t.dt_text + ": choose a larger dt or --dt auto");
   }
+  options.dt = t.dt ? *t.dt : dt_for_tau(options.tau);
+  if (!t.dt)
+    std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
+}
+
+void write_csv(const std::filesystem::path &path, const std::function<void(std::ostream &)> &write)
+{
+  AtomicTextFile file(path);
+  write(file.stream());
+  file.commit();
+}
+
+void write_run(const OutputDirectory &out, const ClosedLoopRun &run, const ClosedLoopOptions &options,
+               const MarkerArtwork &artwork, const Plate &plate)
+{
+  write_csv(out.file("steps.csv"), [&](std::ostream &o) { write_servo_steps(o, run.steps); });
+  write_csv(out.file("summary.csv"), [&](std::ostream &o) { write_servo_summary(o, {run.summary}); });
+  write_csv(out.file("limits.csv"), [&](std::ostream &o) { write_servo_limits(o, {run.summary}); });
+  write_csv(out.file("servo_points.csv"), [&](std::ostream &o) {
+    write_servo_points(o, servo_point_names(options.points), servo_plate_points(artwork, plate, options.points));
+  });
+  write_csv(out.file("targets.csv"), [&](std::ostream &o) {
+    write_targets(o, servo_point_names(options.points), run.targets, run.exact_targets);
+  });
+  write_csv(out.file("joint_limits.csv"), [&](std::ostream &o) { write_joint_limits(o, make_pa10_model().limits); });
+}
+
+void print_summary(const ClosedLoopRun &run, bool tau_per_frame)
+{
+  const ClosedLoopSummary &s = run.summary;
+  std::cout << s.marker << " marker, " << s.robot << ", motion " << s.motion << ", dt " << s.dt << " s, tau "
+            << s.tau * 1e3 << " ms" << (tau_per_frame ? " (mean of the frames')" : "") << ", predict "
+            << s.predict << ", " << s.points << " point(s): max error " << s.max_err_px
+            << " px, rms " << s.rms_err_px << " px, lost frames " << s.lost_frames << "/" << run.steps.size() << ", "
+            << (s.tracked ? "tracked" : "NOT TRACKED") << "\n  max |qd|/limit " << s.max_velocity_ratio
+            << ", smallest joint-limit margin " << s.min_joint_margin * 100 << " % of the range (joint "
+            << s.min_margin_joint << "), joint-limit avoidance " << (s.joint_limit_avoidance ? "on" : "off")
+            << ", detector " << s.mean_detect_ms << " ms/frame\n";
+}
+
+}  // namespace
+
+int run_servo(const Arguments &args)
+{
+  CommandLine cl("servo", "Closed-loop visual servoing in simulation: the marker follows the motion file, the\n"
+                          "robot's camera view is rendered, the detector finds the marker's points, they become\n"
+                          "vpFeaturePoints and a vpServo task moves the robot to keep them at their first-frame\n"
+                          "positions. Writes DIR/steps.csv, DIR/summary.csv, DIR/limits.csv, DIR/joint_limits.csv,\n"
+                          "DIR/targets.csv and the plots error.png, joints.png, velocities.png (joints only for the PA10).");
+  declare_servo_options(cl);
+  if (!cl.parse(args))
+    return 0;
+
+  const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
+  ClosedLoopOptions options = loop_options_from(cl);
+  const TimingArguments timing = timing_arguments_from(cl);
   const ImageDegradation degradation = degradation_from(cl);
   const std::filesystem::path out_dir = cl.text("out");
   OutputDirectory out(out_dir, "vservo servo", servo_output_kinds());
   const std::filesystem::path video_path = optional_text(cl, "video");
   const std::filesystem::path video_file =
       video_path.empty() ? video_path : out.place(video_path, {"*.avi", avi_video(), "an AVI video"}, "--video");
-  std::optional<LoopVideoWriter> video;
   const MarkerMotion motion = load_motion_file(cl.text("motion"));
 
   const MarkerArtwork artwork = make_marker_artwork(kind, optional_text(cl, "texture"));
   SceneRenderer renderer(options.camera, artwork.image, load_background(optional_text(cl, "background")), degradation);
   const std::unique_ptr<MarkerDetector> detector = make_detector(marker_kind_name(kind), optional_text(cl, "config"));
+  choose_timing(timing, motion, renderer, *detector, options);
 
-  if (tau_given) {
-    options.tau = tau_s;
-  } else {
-    options.tau = measure_detection_time(motion, renderer, *detector);
-    std::cout << "tau " << tau_text << ": the " << detector->name() << " detector takes " << options.tau * 1e3
-              << " ms on average on this motion in tracking mode (20 views)"
-              << (options.tau_per_frame ? "; each frame's own time is its delay" : "") << "\n";
-    if (dt && options.tau >= *dt)
-      throw std::runtime_error("measured detection time tau = " + std::to_string(options.tau) + " s is not below --dt " +
-                               dt_text + ": choose a larger dt or --dt auto");
-  }
-  options.dt = dt ? *dt : dt_for_tau(options.tau);
-  if (!dt)
-    std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
+  std::optional<LoopVideoWriter> video;
   if (!video_path.empty())
     video.emplace(video_file, std::max(1.0, 1.0 / options.dt), options.camera.image_size);
-
   const bool show = cl.flag_set("display");
   LoopDisplay display;
-  const std::size_t total = motion.world_T_marker.size();
-  ProgressLine progress("servo", total, "steps");
+  ProgressLine progress("servo", motion.world_T_marker.size(), "steps");
   const LoopObserver observer = [&](const LoopFrame &frame) {
     if (video)
       video->write(frame);
@@ -212,42 +273,16 @@ int run_servo(const Arguments &args)
   };
   const ClosedLoopRun run = run_closed_loop(motion, artwork, renderer, *detector, options, observer);
 
-  AtomicTextFile steps(out.file("steps.csv"));
-  write_servo_steps(steps.stream(), run.steps);
-  steps.commit();
-  AtomicTextFile summary(out.file("summary.csv"));
-  write_servo_summary(summary.stream(), {run.summary});
-  summary.commit();
-  AtomicTextFile limits(out.file("limits.csv"));
-  write_servo_limits(limits.stream(), {run.summary});
-  limits.commit();
-  AtomicTextFile servo_points(out.file("servo_points.csv"));
-  write_servo_points(servo_points.stream(), servo_point_names(options.points),
-                     servo_plate_points(artwork, renderer.marker_plate(), options.points));
-  servo_points.commit();
-  AtomicTextFile targets(out.file("targets.csv"));
-  write_targets(targets.stream(), servo_point_names(options.points), run.targets, run.exact_targets);
-  targets.commit();
-  AtomicTextFile joint_limits(out.file("joint_limits.csv"));
-  write_joint_limits(joint_limits.stream(), make_pa10_model().limits);
-  joint_limits.commit();
-
-  const ClosedLoopSummary &s = run.summary;
-  std::cout << s.marker << " marker, " << s.robot << ", motion " << s.motion << ", dt " << s.dt << " s, tau "
-            << s.tau * 1e3 << " ms" << (options.tau_per_frame ? " (mean of the frames')" : "") << ", predict "
-            << s.predict << ", " << s.points << " point(s): max error " << s.max_err_px
-            << " px, rms " << s.rms_err_px << " px, lost frames " << s.lost_frames << "/" << run.steps.size() << ", "
-            << (s.tracked ? "tracked" : "NOT TRACKED") << "\n  max |qd|/limit " << s.max_velocity_ratio
-            << ", smallest joint-limit margin " << s.min_joint_margin * 100 << " % of the range (joint "
-            << s.min_margin_joint << "), joint-limit avoidance " << (s.joint_limit_avoidance ? "on" : "off")
-            << ", detector " << s.mean_detect_ms << " ms/frame\n";
+  write_run(out, run, options, artwork, renderer.marker_plate());
+  print_summary(run, options.tau_per_frame);
   run_plot_script("plot_servo.py", {out.file("steps.csv").string(), out.file("joint_limits.csv").string(),
                                     out.staging().string()});
   if (video)
     video->finish();
   out.commit();
-  std::cout << "wrote " << (out_dir / "steps.csv").string() << ", summary.csv, limits.csv, servo_points.csv, targets.csv and plots in "
-            << out_dir.string() << (video ? " and the video " + optional_text(cl, "video") : std::string()) << '\n';
+  std::cout << "wrote " << (out_dir / "steps.csv").string()
+            << ", summary.csv, limits.csv, servo_points.csv, targets.csv and plots in " << out_dir.string()
+            << (video ? " and the video " + optional_text(cl, "video") : std::string()) << '\n';
   return 0;
 }
 

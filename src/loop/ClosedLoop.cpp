@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <vservo/features/FeatureAdapters.h>
+#include <vservo/loop/ClosedLoopMetrics.h>
 #include <vservo/loop/MarkerPose.h>
 #include <vservo/sim/PlateGeometry.h>
 
@@ -161,6 +162,66 @@ MarkerDetection detect(MarkerDetector &detector, const cv::Mat &image, const Mar
   return d;
 }
 
+// Which points the loop servoes and where they are on the plate.
+struct LoopGeometry {
+  std::vector<int> indices;  ///< into p1..p4, c
+  const Plate &plate;
+  std::vector<vpColVector> plate_points;  ///< metres, plate frame
+};
+
+// What one detection gives the loop.
+struct Perception {
+  std::vector<vpImagePoint> used;      ///< the used points as detected
+  std::vector<vpFeaturePoint> features;
+  std::vector<vpPoint> points;         ///< the servoed points in the world frame, as this frame shows them
+};
+
+// The features and servoed points of a found detection. `last_world_T_marker` (the previous
+// frame's pose estimate) is read and replaced by this frame's.
+Perception perceive(const MarkerDetection &detection, const MarkerArtwork &artwork, const LoopGeometry &geometry,
+                    const ClosedLoopOptions &options, const vpHomogeneousMatrix &world_T_camera,
+                    const vpHomogeneousMatrix &camera_T_marker, std::optional<vpHomogeneousMatrix> &last_world_T_marker)
+{
+  const vpCameraParameters &camera = options.camera.parameters;
+  Perception out;
+  out.used = used_detected(detection, geometry.indices);
+  // Near where the last estimate puts the marker now: the pose does not flip between the
+  // two solutions of a plate seen nearly face-on.
+  const std::optional<vpHomogeneousMatrix> near =
+      last_world_T_marker ? std::optional<vpHomogeneousMatrix>(world_T_camera.inverse() * *last_world_T_marker)
+                          : std::nullopt;
+  const std::optional<vpHomogeneousMatrix> estimated =
+      options.depth == DepthSource::pose || options.model == PointModel::pose
+          ? marker_pose_from_detection(detection, artwork, geometry.plate, camera, near)
+          : std::nullopt;
+  last_world_T_marker = estimated ? std::optional<vpHomogeneousMatrix>(world_T_camera * *estimated) : std::nullopt;
+  const std::optional<vpHomogeneousMatrix> depth_pose =
+      options.depth == DepthSource::pose    ? estimated
+      : options.depth == DepthSource::truth ? std::optional<vpHomogeneousMatrix>(camera_T_marker)
+                                            : std::nullopt;
+  out.features = to_feature_points(out.used, camera, point_depths(options, depth_pose, geometry.plate_points));
+  // Without a pose estimate (the solver failed) the frame falls back to its features.
+  out.points = options.model == PointModel::pose && estimated
+                   ? points_in_world(world_T_camera * *estimated, geometry.plate_points)
+                   : world_points(out.features, world_T_camera);
+  return out;
+}
+
+// The run's description in its summary; the figures are left to ClosedLoopMetrics.
+ClosedLoopSummary run_description(const MarkerDetector &detector, const MarkerMotion &motion,
+                                  const ClosedLoopOptions &options, const ServoStepOptions &step_options)
+{
+  ClosedLoopSummary summary;
+  summary.marker = detector.name();
+  summary.motion = motion.name;
+  summary.robot = robot_kind_name(options.robot);
+  summary.dt = options.dt;
+  summary.predict = prediction_name(options.predict);
+  summary.points = options.points;
+  summary.joint_limit_avoidance = step_options.joint_limit_avoidance;
+  return summary;
+}
+
 }  // namespace
 
 std::vector<std::string> depth_source_names() { return {"z", "pose", "true"}; }
@@ -241,76 +302,46 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   check_options(options, renderer);
   if (motion.world_T_marker.empty())
     throw std::invalid_argument("motion '" + motion.name + "' has no poses");
-  const vpCameraParameters &camera = options.camera.parameters;
   const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, options.start_q);
-  const std::vector<int> indices = servo_point_indices(options.points);
-  const Plate &plate = renderer.marker_plate();
-  const std::vector<vpColVector> plate_points = servo_plate_points(artwork, plate, options.points);
+  const LoopGeometry geometry{servo_point_indices(options.points), renderer.marker_plate(),
+                              servo_plate_points(artwork, renderer.marker_plate(), options.points)};
   ServoStepOptions step_options = options.step;
   step_options.weights = joint_weights(options.joint_weights, robot->limits());
 
   ClosedLoopRun run;
-  ClosedLoopSummary &summary = run.summary;
-  summary.marker = detector.name();
-  summary.motion = motion.name;
-  summary.robot = robot_kind_name(options.robot);
-  summary.dt = options.dt;
-  summary.predict = prediction_name(options.predict);
-  summary.points = options.points;
-  summary.joint_limit_avoidance = step_options.joint_limit_avoidance;
-
-  std::vector<cv::Point2d> &targets = run.targets, &exact_targets = run.exact_targets;
+  ClosedLoopMetrics metrics(run_description(detector, motion, options, step_options), options.lost_px);
   MarkerDetection previous;
   std::optional<ServoController> controller;  // made once the first frame gives the desired features
   TargetPredictor predictor(options.predict);
   std::optional<vpHomogeneousMatrix> last_world_T_marker;  // the last frame's pose estimate
   vpColVector last_velocity(robot->dof(), 0.0);
-  double sum_sq = 0, detect_ms_sum = 0, tau_sum = 0;
 
   for (std::size_t k = 0; k < motion.world_T_marker.size(); ++k) {
+    // 1. The image from the robot's current pose, and the detector's answer on it.
     const vpHomogeneousMatrix world_T_camera = robot->camera_pose();
     const vpHomogeneousMatrix camera_T_marker = world_T_camera.inverse() * motion.world_T_marker[k];
     const cv::Mat image = renderer.render_bgr(world_T_camera, motion.world_T_marker[k], k);
-
     double detect_ms = 0;
     const MarkerDetection detection = detect(detector, image, previous, detect_ms);
     const bool found = valid_detection(detection);
     previous = found ? detection : MarkerDetection::not_found();
 
+    // 2. Features and servoed points from the detection; the truth beside them.
     std::vector<cv::Point2d> exact;
-    const bool in_front = exact_projections(renderer.camera(), camera_T_marker, plate_points, exact);
-    const std::vector<vpImagePoint> used = found ? used_detected(detection, indices) : std::vector<vpImagePoint>{};
-    std::vector<vpFeaturePoint> features;
-    std::vector<vpPoint> seen;  // the servoed points in the world frame, as this frame shows them
-    if (found) {
-      // Near where the last estimate puts the marker now: the pose does not flip between the
-      // two solutions of a plate seen nearly face-on.
-      const std::optional<vpHomogeneousMatrix> near =
-          last_world_T_marker ? std::optional<vpHomogeneousMatrix>(world_T_camera.inverse() * *last_world_T_marker)
-                              : std::nullopt;
-      const std::optional<vpHomogeneousMatrix> estimated =
-          options.depth == DepthSource::pose || options.model == PointModel::pose
-              ? marker_pose_from_detection(detection, artwork, plate, camera, near)
-              : std::nullopt;
-      last_world_T_marker = estimated ? std::optional<vpHomogeneousMatrix>(world_T_camera * *estimated) : std::nullopt;
-      const std::optional<vpHomogeneousMatrix> depth_pose =
-          options.depth == DepthSource::pose    ? estimated
-          : options.depth == DepthSource::truth ? std::optional<vpHomogeneousMatrix>(camera_T_marker)
-                                                : std::nullopt;
-      features = to_feature_points(used, camera, point_depths(options, depth_pose, plate_points));
-      // Without a pose estimate (the solver failed) the frame falls back to its features.
-      seen = options.model == PointModel::pose && estimated ? points_in_world(world_T_camera * *estimated, plate_points)
-                                                            : world_points(features, world_T_camera);
-    }
+    const bool in_front = exact_projections(renderer.camera(), camera_T_marker, geometry.plate_points, exact);
+    const Perception seen = found ? perceive(detection, artwork, geometry, options, world_T_camera, camera_T_marker,
+                                             last_world_T_marker)
+                                  : Perception{};
     if (k == 0) {
       if (!found)
         throw std::runtime_error("the " + detector.name() + " marker is not found in the first frame (q0, first pose of " +
                                  motion.name + "): no desired features");
-      targets = pixels(used);
-      exact_targets = exact;
-      controller.emplace(features, robot->servo_type(), step_options);
+      run.targets = pixels(seen.used);
+      run.exact_targets = exact;
+      controller.emplace(seen.features, robot->servo_type(), step_options);
     }
 
+    // 3. What the step starts from.
     ClosedLoopStep step;
     step.step = static_cast<int>(k);
     step.t = static_cast<double>(k) * options.dt;
@@ -320,19 +351,20 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     const vpColVector q = robot->positions();
     step.q = joint_cells(q);
     step.unpainted_px = renderer.unpainted_pixels();
-    step.err_max_px = in_front ? max_distance(exact, exact_targets) : std::numeric_limits<double>::infinity();
-    step.det_err_max_px = found ? max_distance(pixels(used), exact) : std::numeric_limits<double>::quiet_NaN();
-    step.in_view = in_front && std::all_of(exact.begin(), exact.end(),
-                                           [&](const cv::Point2d &p) {
-                                             return inside_image(renderer.image_size(), p.x, p.y);
-                                           });
+    step.err_max_px = in_front ? max_distance(exact, run.exact_targets) : std::numeric_limits<double>::infinity();
+    step.det_err_max_px = found ? max_distance(pixels(seen.used), exact) : std::numeric_limits<double>::quiet_NaN();
+    step.in_view = in_front && std::all_of(exact.begin(), exact.end(), [&](const cv::Point2d &p) {
+                     return inside_image(renderer.image_size(), p.x, p.y);
+                   });
 
-    // A frame whose detection outlasts the step leaves no time to move: the robot holds.
+    // 4. The move: a servo step on the predicted points, the decayed last velocity while the
+    // marker is lost; a frame whose detection outlasts the step leaves no time to move.
     const double move_time = options.dt - step.tau_ms * 1e-3;
     vpColVector velocity(robot->dof(), 0.0);
     if (move_time > 0) {
       if (found) {
-        const ServoStep servo = controller->step(*robot, predictor.predict(seen), move_time, depths_of(features));
+        const ServoStep servo = controller->step(*robot, predictor.predict(seen.points), move_time,
+                                                 depths_of(seen.features));
         velocity = servo.velocity;
         step.saturated = servo.limited;
       } else {
@@ -343,33 +375,17 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
       velocity = robot->set_velocity(velocity, move_time);
     }
     last_velocity = velocity;
-    summary.lost_frames += found ? 0 : 1;
 
+    // 5. The record.
     step.qd = joint_cells(q.size() ? velocity : vpColVector());
     step.velocity_ratio = velocity_limit_ratio(velocity, robot->limits());
-    int nearest_limit_joint = 0;
-    step.joint_margin = joint_margin(q, robot->limits(), nearest_limit_joint);
-    if (step.joint_margin < summary.min_joint_margin) {
-      summary.min_joint_margin = step.joint_margin;
-      summary.min_margin_joint = nearest_limit_joint;
-    }
+    step.joint_margin = joint_margin(q, robot->limits(), step.margin_joint);
     run.steps.push_back(step);
-
+    metrics.add(step);
     if (observer)
-      observer(LoopFrame{step.step, image, detection, pixels(used), targets, exact});
-
-    summary.max_err_px = std::max(summary.max_err_px, step.err_max_px);
-    sum_sq += step.err_max_px * step.err_max_px;
-    detect_ms_sum += detect_ms;
-    tau_sum += step.tau_ms * 1e-3;
-    summary.max_velocity_ratio = std::max(summary.max_velocity_ratio, step.velocity_ratio);
-    if (!step.in_view || !found || step.err_max_px > options.lost_px)
-      summary.tracked = false;
+      observer(LoopFrame{step.step, image, detection, pixels(seen.used), run.targets, exact});
   }
-  const double n = static_cast<double>(run.steps.size());
-  summary.rms_err_px = std::sqrt(sum_sq / n);
-  summary.mean_detect_ms = detect_ms_sum / n;
-  summary.tau = tau_sum / n;
+  run.summary = metrics.summary();
   return run;
 }
 

@@ -64,8 +64,9 @@ struct ClosedLoopOptions {
   /// 1 = the marker centre c; 2 = p1 and p3 (the diagonal); 3 = p1, p2, p4 (an L spanning
   /// both plate axes); 4 = p1..p4. Three corners of the square plate lie on the circle through
   /// all four, and the camera's optical centre is close to the cylinder standing on that circle,
-  /// where the 3-point task is singular: its weakest direction moves the image by ~1 px per
-  /// radian. The fourth point removes that singularity (~6 px/rad), so it is the default.
+  /// where the 3-point task is singular: its weakest direction barely moves the image
+  /// (docs/closed_loop.md gives the singular values and the command that prints them). The
+  /// fourth point removes that singularity, so it is the default.
   int points = 4;
   double dt = 0.05;             ///< seconds per step (= per motion pose)
   double tau = 0.0;             ///< detection delay, 0 <= tau < dt
@@ -104,6 +105,7 @@ struct ClosedLoopStep {
   double velocity_ratio = 0;    ///< max_i |qd_i| / limit_i of the executed step (<= 1)
   bool saturated = false;       ///< a velocity or position limit shaped the step
   double joint_margin = 0.5;    ///< min_i distance of q_i to its nearer limit / range_i (0..0.5)
+  int margin_joint = 0;         ///< the joint i of joint_margin, 1..7 (0 for the free camera)
   bool in_view = true;          ///< every used point's exact projection inside the image
   double tau_ms = 0;            ///< the delay this step's move waited for
   int unpainted_px = 0;         ///< view pixels the renderer left unpainted (SceneRenderer::unpainted_pixels)
