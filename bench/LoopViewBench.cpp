@@ -20,7 +20,6 @@
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/PlateGeometry.h>
 #include <vservo/sim/CameraModel.h>
-#include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 
 namespace vservo::bench {

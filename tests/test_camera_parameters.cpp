@@ -25,7 +25,6 @@
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
 #include <vservo/sim/CameraModel.h>
-#include <vservo/sim/Scene.h>
 #include <vservo/synth/SyntheticView.h>
 
 namespace vservo {

@@ -13,7 +13,6 @@
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
 #include <vservo/sim/CameraModel.h>
-#include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {

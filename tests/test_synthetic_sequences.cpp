@@ -21,7 +21,6 @@
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/PlateGeometry.h>
 #include <vservo/sim/CameraModel.h>
-#include <vservo/sim/Scene.h>
 #include <vservo/synth/SequencePlan.h>
 #include <vservo/synth/SequenceSpec.h>
 #include <vservo/synth/SyntheticDegradations.h>
