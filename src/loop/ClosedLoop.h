@@ -19,6 +19,7 @@
 #include <vservo/features/MarkerDetection.h>
 #include <vservo/features/MarkerDetector.h>
 #include <vservo/robot/Pa10Model.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/PlateGeometry.h>
@@ -55,11 +56,17 @@ std::vector<std::string> joint_weights_names();  ///< "velocity", "sqrt-velocity
 JointWeights parse_joint_weights(const std::string &name);
 
 struct ClosedLoopOptions {
+  /// The camera the loop believes it has (its calibration): the detected points become
+  /// features and marker poses through these intrinsics. Its image size must be the
+  /// renderer's; the renderer's camera, the true one, gives the exact projections and errors.
+  /// Not set (0 x 0) is refused: course_camera() is the course's.
+  CameraModel camera;
   /// 1 = the marker centre c; 2 = p1 and p3 (the diagonal); 3 = p1, p2, p4 (an L spanning
   /// both plate axes); 4 = p1..p4. Three corners of the square plate lie on the circle through
   /// all four, and the camera's optical centre is close to the cylinder standing on that circle,
-  /// where the 3-point task is singular: its weakest direction moves the image by ~1 px per
-  /// radian. The fourth point removes that singularity (~6 px/rad), so it is the default.
+  /// where the 3-point task is singular: its weakest direction barely moves the image
+  /// (docs/closed_loop.md gives the singular values and the command that prints them). The
+  /// fourth point removes that singularity, so it is the default.
   int points = 4;
   double dt = 0.05;             ///< seconds per step (= per motion pose)
   double tau = 0.0;             ///< detection delay, 0 <= tau < dt
@@ -98,6 +105,7 @@ struct ClosedLoopStep {
   double velocity_ratio = 0;    ///< max_i |qd_i| / limit_i of the executed step (<= 1)
   bool saturated = false;       ///< a velocity or position limit shaped the step
   double joint_margin = 0.5;    ///< min_i distance of q_i to its nearer limit / range_i (0..0.5)
+  int margin_joint = 0;         ///< the joint i of joint_margin, 1..7 (0 for the free camera)
   bool in_view = true;          ///< every used point's exact projection inside the image
   double tau_ms = 0;            ///< the delay this step's move waited for
   int unpainted_px = 0;         ///< view pixels the renderer left unpainted (SceneRenderer::unpainted_pixels)
@@ -126,6 +134,10 @@ struct ClosedLoopSummary {
 struct ClosedLoopRun {
   std::vector<ClosedLoopStep> steps;
   ClosedLoopSummary summary;
+  /// The desired features in pixels, the used points as detected in the first frame, and the
+  /// exact projections of the same points there (the renderer's camera), in servo_point_names order.
+  std::vector<cv::Point2d> targets;
+  std::vector<cv::Point2d> exact_targets;
 };
 
 /// What the loop saw at one step, for videos and displays (all pixel positions).
