@@ -1,0 +1,19 @@
+# The example programs: short, read top to bottom, each linking only the vservo modules whose
+# headers it includes (ViSP and OpenCV come with them). ctest runs each on a short case.
+function(vservo_add_example name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "MODULES")
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_MODULES})
+  vservo_configure_target(${name})
+endfunction()
+
+vservo_add_example(detect_marker MODULES vservo::features vservo::sim)
+
+if(VSERVO_TESTS)
+  set(apriltag_benchmark /usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480)
+  # A view the program renders; a real image (ViSP's tag 36h11 id 0); a real image without the marker.
+  add_test(NAME example_detect_marker COMMAND detect_marker)
+  add_test(NAME example_detect_marker_image COMMAND detect_marker apriltag ${apriltag_benchmark}/tag36_11_640x480.png)
+  add_test(NAME example_detect_marker_not_found COMMAND detect_marker color ${apriltag_benchmark}/tag16_05_640x480.png)
+  set_tests_properties(example_detect_marker_not_found PROPERTIES WILL_FAIL TRUE)
+endif()
