@@ -8,6 +8,7 @@ function(vservo_add_example name)
 endfunction()
 
 vservo_add_example(detect_marker MODULES vservo::features vservo::sim)
+vservo_add_example(ibvs_free_camera MODULES vservo::features vservo::sim)
 
 if(VSERVO_TESTS)
   set(apriltag_benchmark /usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480)
@@ -16,4 +17,5 @@ if(VSERVO_TESTS)
   add_test(NAME example_detect_marker_image COMMAND detect_marker apriltag ${apriltag_benchmark}/tag36_11_640x480.png)
   add_test(NAME example_detect_marker_not_found COMMAND detect_marker color ${apriltag_benchmark}/tag16_05_640x480.png)
   set_tests_properties(example_detect_marker_not_found PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME example_ibvs_free_camera COMMAND ibvs_free_camera)
 endif()

@@ -1,0 +1,63 @@
+// The PA10 closed loop: the arm's camera sees the rendered marker move along a motion file, the
+// marker's detector finds its points, and a vpServo task moves the seven joints to keep them
+// where the first frame saw them. Prints the true tracking error (exact projections against
+// their targets) every 10 steps and in summary; exits with 1 when the marker was lost.
+//
+//   pa10_closed_loop [MARKER [MOTION_FILE [STEPS]]]
+//
+// MARKER: color (default), thinline, thickline, texture, apriltag. MOTION_FILE: one pose
+// "X Y Z Roll Pitch Yaw" of the marker per line (default: the project's data/motions/fast.txt).
+// STEPS: run the first STEPS poses only (default: all).
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <vservo/features/DetectorFactory.h>
+#include <vservo/loop/ClosedLoop.h>
+#include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/MotionFile.h>
+#include <vservo/sim/SceneRenderer.h>
+
+int main(int argc, char **argv)
+{
+  try {
+    const std::string marker = argc > 1 ? argv[1] : "color";
+    const std::string motion_file = argc > 2 ? argv[2] : VSERVO_EXAMPLE_DATA_DIR "/motions/fast.txt";
+    vservo::MarkerMotion motion = vservo::load_motion_file(motion_file);
+    if (argc > 3 && std::stoul(argv[3]) < motion.world_T_marker.size()) {
+      motion.poses.resize(std::stoul(argv[3]));
+      motion.world_T_marker.resize(std::stoul(argv[3]));
+    }
+
+    // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
+    const vpCameraParameters cam(823, 823, 512, 384);
+    const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::parse_marker_kind(marker));
+    vservo::SceneRenderer renderer(artwork.image, vservo::draw_default_background());
+    const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(marker);
+
+    // The library's defaults: the PA10 from its start configuration, 4 points, dt = 0.05 s per
+    // pose, no detection delay, the features' depth 0.5 m.
+    vservo::ClosedLoopOptions options;
+    options.robot = vservo::RobotKind::pa10;
+    const vservo::ClosedLoopRun run = vservo::run_closed_loop(motion, artwork, renderer, *detector, options);
+
+    for (const vservo::ClosedLoopStep &step : run.steps) {
+      if (step.step % 10 == 0)
+        std::cout << "t = " << step.t << " s: " << (step.found ? "found" : "NOT FOUND") << ", error "
+                  << step.err_max_px << " px, max |qd|/limit " << step.velocity_ratio << std::endl;
+    }
+    const vservo::ClosedLoopSummary &s = run.summary;
+    std::cout << s.marker << " marker on " << s.motion << " (" << run.steps.size() << " steps): max error "
+              << s.max_err_px << " px, rms " << s.rms_err_px << " px, lost frames " << s.lost_frames << ", "
+              << (s.tracked ? "tracked" : "LOST") << std::endl;
+    return s.tracked ? EXIT_SUCCESS : EXIT_FAILURE;
+  } catch (const vpException &e) {
+    std::cerr << "ViSP error: " << e.getMessage() << std::endl;
+  } catch (const std::exception &e) {
+    std::cerr << "Error: " << e.what() << std::endl;
+  }
+  return EXIT_FAILURE;
+}
