@@ -9,6 +9,9 @@ endfunction()
 
 vservo_add_example(detect_marker MODULES vservo::features vservo::sim)
 vservo_add_example(ibvs_free_camera MODULES vservo::features vservo::sim)
+vservo_add_example(pa10_closed_loop MODULES vservo::features vservo::sim vservo::loop)
+# The default motion is the source tree's: the examples run in the build tree and are not installed.
+target_compile_definitions(pa10_closed_loop PRIVATE VSERVO_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 if(VSERVO_TESTS)
   set(apriltag_benchmark /usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480)
@@ -18,4 +21,7 @@ if(VSERVO_TESTS)
   add_test(NAME example_detect_marker_not_found COMMAND detect_marker color ${apriltag_benchmark}/tag16_05_640x480.png)
   set_tests_properties(example_detect_marker_not_found PROPERTIES WILL_FAIL TRUE)
   add_test(NAME example_ibvs_free_camera COMMAND ibvs_free_camera)
+  # The fast motion's first second: the marker's jump and the arm catching up.
+  add_test(NAME example_pa10_closed_loop
+           COMMAND pa10_closed_loop color ${PROJECT_SOURCE_DIR}/data/motions/fast.txt 20)
 endif()

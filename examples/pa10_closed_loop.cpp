@@ -5,10 +5,10 @@
 //
 //   pa10_closed_loop [MARKER [MOTION_FILE [STEPS]]]
 //
-// MARKER: color (default), thinline, thickline, texture, apriltag. MOTION_FILE: one pose
-// "X Y Z Roll Pitch Yaw" of the marker per line (default: the project's data/motions/fast.txt).
-// STEPS: run the first STEPS poses only (default: all).
+// MARKER: color (default), thinline, thickline, texture, apriltag. MOTION_FILE: the marker's
+// poses (default: the source tree's data/motions/fast.txt). STEPS: the first STEPS poses only.
 
+#include <cstddef>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -27,13 +27,12 @@ int main(int argc, char **argv)
     const std::string marker = argc > 1 ? argv[1] : "color";
     const std::string motion_file = argc > 2 ? argv[2] : VSERVO_EXAMPLE_DATA_DIR "/motions/fast.txt";
     vservo::MarkerMotion motion = vservo::load_motion_file(motion_file);
-    if (argc > 3 && std::stoul(argv[3]) < motion.world_T_marker.size()) {
-      motion.poses.resize(std::stoul(argv[3]));
-      motion.world_T_marker.resize(std::stoul(argv[3]));
+    const std::size_t steps = argc > 3 ? std::stoul(argv[3]) : motion.world_T_marker.size();
+    if (steps < motion.world_T_marker.size()) {
+      motion.poses.resize(steps);
+      motion.world_T_marker.resize(steps);
     }
 
-    // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
-    const vpCameraParameters cam(823, 823, 512, 384);
     const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::parse_marker_kind(marker));
     vservo::SceneRenderer renderer(artwork.image, vservo::draw_default_background());
     const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(marker);
