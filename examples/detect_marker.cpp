@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/io/vpImageIo.h>
 

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <vector>
 
+#include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/vs/vpServo.h>

@@ -1,7 +1,8 @@
 // The PA10 closed loop: the arm's camera sees the rendered marker move along a motion file, the
 // marker's detector finds its points, and a vpServo task moves the seven joints to keep them
 // where the first frame saw them. Prints the true tracking error (exact projections against
-// their targets) every 10 steps and in summary; exits with 1 when the marker was lost.
+// their targets) every 10 steps and in summary; exits with 1 when tracking was lost (a frame
+// without the marker, a point out of view, or one further than options.lost_px off target).
 //
 //   pa10_closed_loop [MARKER [MOTION_FILE [STEPS]]]
 //
@@ -13,6 +14,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+
+#include <visp3/core/vpException.h>
 
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/loop/ClosedLoop.h>
