@@ -5,7 +5,7 @@
 //
 // Without IMAGE the program renders its own view with the project's renderer: the marker's
 // plate 0.5 m in front of the camera, slightly turned, on the project's background. (x, y) are
-// normalised with the project's camera; for another camera's images, set `cam` to its own.
+// normalised with the project's camera; for another camera's images, set `camera` to its own.
 
 #include <cstdlib>
 #include <iostream>
@@ -20,6 +20,7 @@
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
@@ -31,14 +32,14 @@ int main(int argc, char **argv)
     std::string image_name = argc > 2 ? argv[2] : "";
 
     // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
-    const vpCameraParameters cam(823, 823, 512, 384);
+    const vservo::CameraModel camera{vpCameraParameters(823, 823, 512, 384), cv::Size(1024, 768)};
 
     vpImage<vpRGBa> I;
     if (!image_name.empty()) {
       vpImageIo::read(I, image_name);
     } else {
       const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::parse_marker_kind(marker));
-      vservo::SceneRenderer renderer(artwork.image, vservo::draw_default_background());
+      vservo::SceneRenderer renderer(camera, artwork.image, vservo::draw_default_background());
       // The plate faces the camera (turned by pi about x: its normal against the optical axis),
       // then turns about its own centre.
       const vpHomogeneousMatrix cMo = vpHomogeneousMatrix(0.02, -0.01, 0.5, M_PI, 0, 0) *
@@ -57,7 +58,7 @@ int main(int argc, char **argv)
 
     // An image holds no depth: every feature carries the distance the marker is assumed at.
     const double Z = 0.5;
-    const std::vector<vpFeaturePoint> features = vservo::to_feature_points(detection, cam, Z);
+    const std::vector<vpFeaturePoint> features = vservo::to_feature_points(detection, camera.parameters, Z);
     std::cout << "The " << marker << " marker in " << image_name << ":" << std::endl;
     for (size_t i = 0; i < features.size(); i++) {
       std::cout << "  p" << i + 1 << "  (u, v) = (" << detection.points[i].get_u() << ", "

@@ -17,6 +17,7 @@
 #include <vservo/features/ColorMarkerDetector.h>
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
@@ -25,14 +26,13 @@ int main()
 {
   try {
     // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
-    const vpCameraParameters cam(823, 823, 512, 384);
+    const vservo::CameraModel camera{vpCameraParameters(823, 823, 512, 384), cv::Size(1024, 768)};
     const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::MarkerKind::color);
-    vservo::SceneRenderer renderer(artwork.image, vservo::draw_default_background());
+    vservo::SceneRenderer renderer(camera, artwork.image, vservo::draw_default_background());
     vservo::ColorMarkerDetector detector;
     const vpHomogeneousMatrix wMo = vservo::marker_start_pose();  // the marker stays there
 
-    // Desired pose: the plate 0.5 m ahead, facing the camera (turned by pi about x).
-    // Start pose: further away, off to the side, the plate turned about its centre.
+    // Desired pose: the plate 0.5 m ahead, facing the camera; start: further, aside, turned.
     const vpHomogeneousMatrix cdMo(0, 0, 0.5, M_PI, 0, 0);
     const vpHomogeneousMatrix cMo = vpHomogeneousMatrix(0.08, -0.05, 0.7, M_PI, 0, 0) *
                                     vpHomogeneousMatrix(0, 0, 0, vpMath::rad(10), vpMath::rad(-15), vpMath::rad(30));
@@ -44,9 +44,8 @@ int main()
     if (!desired.found)
       throw vpException(vpException::fatalError, "no marker seen from the desired pose");
     const double Z = 0.5;  // every point's depth, taken as the desired one: the task needs it only roughly
-    std::vector<vpFeaturePoint> pd = vservo::to_feature_points(desired, cam, Z);
+    std::vector<vpFeaturePoint> pd = vservo::to_feature_points(desired, camera.parameters, Z);
     std::vector<vpFeaturePoint> p = pd;  // the current features; vpServo keeps references to both
-
     vpServo task;
     task.setServo(vpServo::EYEINHAND_CAMERA);
     task.setInteractionMatrixType(vpServo::CURRENT);
@@ -57,13 +56,12 @@ int main()
     vpSimulatorCamera robot;
     robot.setSamplingTime(0.1);
     robot.setPosition(wMo * cMo.inverse());
-
     for (int iter = 0; iter < 100; iter++) {
       renderer.render(robot.getPosition(), wMo, I);
       const vservo::MarkerDetection detection = detector.detect(I);
       if (!detection.found)
         throw vpException(vpException::fatalError, "marker lost at iteration %d", iter);
-      const std::vector<vpFeaturePoint> s = vservo::to_feature_points(detection, cam, Z);
+      const std::vector<vpFeaturePoint> s = vservo::to_feature_points(detection, camera.parameters, Z);
       double error_px = 0;
       for (size_t i = 0; i < p.size(); i++) {
         p[i].buildFrom(s[i].get_x(), s[i].get_y(), s[i].get_Z());
@@ -80,9 +78,7 @@ int main()
       robot.setVelocity(vpRobot::CAMERA_FRAME, task.computeControlLaw());
     }
     std::cout << "not converged in 100 iterations" << std::endl;
-  } catch (const vpException &e) {
-    std::cerr << "ViSP error: " << e.getMessage() << std::endl;
-  } catch (const std::exception &e) {
+  } catch (const std::exception &e) {  // vpException is a std::exception
     std::cerr << "Error: " << e.what() << std::endl;
   }
   return EXIT_FAILURE;

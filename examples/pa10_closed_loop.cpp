@@ -20,6 +20,7 @@
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/loop/ClosedLoop.h>
 #include <vservo/sim/BackgroundTexture.h>
+#include <vservo/sim/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/SceneRenderer.h>
@@ -36,13 +37,16 @@ int main(int argc, char **argv)
       motion.world_T_marker.resize(steps);
     }
 
+    // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
+    const vservo::CameraModel camera{vpCameraParameters(823, 823, 512, 384), cv::Size(1024, 768)};
     const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::parse_marker_kind(marker));
-    vservo::SceneRenderer renderer(artwork.image, vservo::draw_default_background());
+    vservo::SceneRenderer renderer(camera, artwork.image, vservo::draw_default_background());
     const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(marker);
 
     // The library's defaults: the PA10 from its start configuration, 4 points, dt = 0.05 s per
     // pose, no detection delay, the features' depth 0.5 m.
     vservo::ClosedLoopOptions options;
+    options.camera = camera;
     options.robot = vservo::RobotKind::pa10;
     const vservo::ClosedLoopRun run = vservo::run_closed_loop(motion, artwork, renderer, *detector, options);
 
