@@ -62,7 +62,7 @@ TextureMarkerDetector klimt_detector(const TextureMarkerParams &params = {})
 }
 
 /// Where the default settings must find the plate (the envelope measured on these views, see
-/// the README): tilts to 30 degrees from scale 0.5 up, to 50 from 0.75, to 60 from 0.75 to
+/// docs/texture_marker.md): tilts to 30 degrees from scale 0.5 up, to 50 from 0.75, to 60 from 0.75 to
 /// 1.5 (the retry's tilted views of the artwork).
 bool inside_envelope(double scale, double tilt_deg)
 {

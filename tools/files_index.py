@@ -23,8 +23,10 @@ FOLDERS = [
     ("tests", "GoogleTest suite"),
     ("tests/fuzz", "fuzz targets and their replay driver"),
     ("tests/report", "tests of the report generator (Python unittest, run by ctest)"),
+    ("tests/consumer", "a separate project using the installed package (ctest package_consumer)"),
+    ("examples", "short programs in the style of ViSP's tutorials, run by ctest"),
     ("tools", "plotting and report scripts (run with /usr/bin/python3)"),
-    ("cmake", "build options and dependency lookup"),
+    ("cmake", "the module function, package and data installation, options, dependency lookup"),
 ]
 
 def description(path):

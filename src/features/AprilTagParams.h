@@ -16,8 +16,8 @@ struct AprilTagParams {
   int tag_id = 0;
   /// Side of the tag's black square in metres (ViSP's convention). 0: no pose.
   double tag_size = 0.0;
-  /// Quad detection on an image decimated by this factor (1: full resolution; 2 is about
-  /// 3x faster, the corners are still refined at full resolution).
+  /// Quad detection on an image decimated by this factor (1: full resolution; 2 searches a
+  /// quarter of the pixels, the corners are still refined at full resolution).
   double decimation = 1.0;
   /// Detector threads (the benchmark figures use 1).
   int threads = 1;

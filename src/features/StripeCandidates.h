@@ -24,9 +24,9 @@ struct StripeCandidate {
   double length() const { return end - begin; }
 };
 
-/// The coarse search's images, kept from frame to frame. Allocated anew for every frame they
-/// cost page faults, as much as 10 ms per frame instead of 2 depending on the state of the
-/// process's heap. One set per detector (not shared across threads).
+/// The coarse search's images, kept from frame to frame so that a frame allocates nothing (fresh
+/// buffers of this size cost page faults on every frame). One set per detector (not shared
+/// across threads).
 struct StripeSearchBuffers {
   struct Level {
     cv::Mat blackhat;  ///< CV_8U, closing minus image: how much darker than its surroundings

@@ -14,7 +14,7 @@ struct TextureMarkerParams {
   /// Klimt from visp-images-data.
   std::string reference;
 
-  /// Keypoints and descriptors: "orb" (default, fastest; see the README's comparison),
+  /// Keypoints and descriptors: "orb" (default, fastest; docs/texture_marker.md compares them),
   /// "akaze" or "sift".
   std::string features = "orb";
   /// The frame is searched for keypoints at this scale (0.5: 512 x 384 for a 1024 x 768
@@ -38,7 +38,7 @@ struct TextureMarkerParams {
   /// The artwork is resampled to this many pixels along its longer side before its keypoints
   /// are extracted (its own resolution still serves the sub-pixel alignment). With the other
   /// defaults, plates from 0.5x to 3x this size (frame pixels) are found, from 0.35x with
-  /// retry_scale 1; the README has the measured envelope of scale and tilt.
+  /// retry_scale 1; docs/texture_marker.md has the measured envelope of scale and tilt.
   double reference_side_px = 250.0;
   /// Lowe's ratio test: best / second-best descriptor distance must be below this.
   double ratio = 0.8;

@@ -30,7 +30,7 @@ vpMatrix camera_jacobian_base(const Pa10Model &model, const JointVector &q);
 vpMatrix camera_jacobian_camera(const Pa10Model &model, const JointVector &q);
 
 /// blockdiag(R^T, R^T) for a frame's orientation R in the base frame: turns a base-frame
-/// Jacobian into that frame's (the S(q) of the README for the camera).
+/// Jacobian into that frame's (the S(q) of docs/closed_loop.md for the camera).
 vpMatrix base_to_frame_twist_rotation(const vpHomogeneousMatrix &base_T_frame);
 
 /// The same camera-frame Jacobian from frames already computed (forward kinematics once per step).

@@ -29,7 +29,7 @@ struct Pa10Model {
   JointLimits limits;
 };
 
-/// The PA10 as simulated by the course (see README "Robot model").
+/// The PA10 as simulated by the course (docs/closed_loop.md, "Robot, camera and scene").
 Pa10Model make_pa10_model();
 
 /// The start configuration q0 = {0, -0.65, 0, 1.80, 0, 0.42, 0} rad.
