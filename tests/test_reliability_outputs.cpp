@@ -202,9 +202,11 @@ TEST(ReliabilityOutputs, RerunReplacesItsOwnOutputAndLeavesNoStaleFile)
 }
 
 /// Runs vservo with `args` in a child process and kills it with SIGKILL once `ready` holds
-/// (polled every 5 ms) or after `timeout`; true when it was killed before it ended.
+/// (polled every 5 ms) or after `timeout`; true when it was killed before it ended. The timeout
+/// only keeps a hung child from outliving the test (ctest's TIMEOUT bounds the test): it is not
+/// a speed limit, a servo run with its plots took over 120 s on a starved machine.
 bool run_and_kill(const std::vector<std::string> &args, const std::function<bool()> &ready,
-                  std::chrono::seconds timeout = std::chrono::seconds(120))
+                  std::chrono::seconds timeout = std::chrono::seconds(540))
 {
   std::vector<std::string> argv_text{VSERVO_VSERVO_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
