@@ -6,6 +6,12 @@ function(vservo_configure_target target)
   endif()
 endfunction()
 
+# __FILE__ (in asserts such as CV_Assert) relative to the tree, so that the installed
+# binaries name no path of this machine. The build tree's include links come last: the
+# last matching map wins, and they lie inside the source tree.
+add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=
+                    -fmacro-prefix-map=${PROJECT_BINARY_DIR}/include/=)
+
 # libFuzzer needs coverage instrumentation in every library the targets call.
 if(VSERVO_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
