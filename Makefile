@@ -100,7 +100,7 @@ demo: build
 	$(VSERVO) sweep --motion data/motions/fast.txt --points 1,3 --out $(OUT_DIR)/sweep-fast
 	$(VSERVO) track --motion data/motions/fast.txt --points 1 --dt 1 --out $(OUT_DIR)/track-fast-1pt
 	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
-	$(BUILD_DIR)/src/apps/vservo-demo-color --out $(OUT_DIR)/demo-color --video $(OUT_DIR)/demo-color/loop.avi
+	$(BUILD_DIR)/src/apps/vservo-demo-color --out $(OUT_DIR)/demo-color
 
 sweep: build
 	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep-all

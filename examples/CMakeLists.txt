@@ -24,4 +24,12 @@ if(VSERVO_TESTS)
   # The fast motion's first second: the marker's jump and the arm catching up.
   add_test(NAME example_pa10_closed_loop
            COMMAND pa10_closed_loop color ${PROJECT_SOURCE_DIR}/data/motions/fast.txt 20)
+  # --help prints the usage; a bad STEPS is refused by name.
+  add_test(NAME example_pa10_closed_loop_help COMMAND pa10_closed_loop --help)
+  set_tests_properties(example_pa10_closed_loop_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: pa10_closed_loop .*STEPS")
+  add_test(NAME example_pa10_closed_loop_bad_steps COMMAND pa10_closed_loop color ${PROJECT_SOURCE_DIR}/data/motions/fast.txt 2x)
+  set_tests_properties(example_pa10_closed_loop_bad_steps PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME example_pa10_closed_loop_bad_steps_message COMMAND pa10_closed_loop color ${PROJECT_SOURCE_DIR}/data/motions/fast.txt 0)
+  set_tests_properties(example_pa10_closed_loop_bad_steps_message PROPERTIES
+                       PASS_REGULAR_EXPRESSION "STEPS must be a whole number >= 1, got '0'")
 endif()

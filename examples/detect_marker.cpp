@@ -27,6 +27,17 @@
 
 int main(int argc, char **argv)
 {
+  const char *const usage = "usage: detect_marker [MARKER [IMAGE]]\n"
+                            "  MARKER: color (default), thinline, thickline, texture, apriltag\n"
+                            "  IMAGE: an image file (default: a view the program renders)\n";
+  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+    std::cout << usage;
+    return EXIT_SUCCESS;
+  }
+  if (argc > 3) {
+    std::cerr << usage;
+    return EXIT_FAILURE;
+  }
   try {
     const std::string marker = argc > 1 ? argv[1] : "color";
     std::string image_name = argc > 2 ? argv[2] : "";

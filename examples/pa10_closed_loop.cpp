@@ -9,10 +9,12 @@
 // MARKER: color (default), thinline, thickline, texture, apriltag. MOTION_FILE: the marker's
 // poses (default: the source tree's data/motions/fast.txt). STEPS: the first STEPS poses only.
 
+#include <charconv>
 #include <cstddef>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <visp3/core/vpException.h>
@@ -25,13 +27,40 @@
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/SceneRenderer.h>
 
+namespace {
+
+const char *const usage = "usage: pa10_closed_loop [MARKER [MOTION_FILE [STEPS]]]\n"
+                          "  MARKER: color (default), thinline, thickline, texture, apriltag\n"
+                          "  MOTION_FILE: the marker's poses (default: data/motions/fast.txt)\n"
+                          "  STEPS: run the first STEPS poses only (a whole number >= 1)\n";
+
+std::size_t parse_steps(const std::string &text)
+{
+  std::size_t steps = 0;
+  const char *const end = text.data() + text.size();
+  const std::from_chars_result parsed = std::from_chars(text.data(), end, steps);
+  if (parsed.ec != std::errc() || parsed.ptr != end || steps == 0)
+    throw std::invalid_argument("STEPS must be a whole number >= 1, got '" + text + "'");
+  return steps;
+}
+
+}  // namespace
+
 int main(int argc, char **argv)
 {
+  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+    std::cout << usage;
+    return EXIT_SUCCESS;
+  }
+  if (argc > 4) {
+    std::cerr << usage;
+    return EXIT_FAILURE;
+  }
   try {
     const std::string marker = argc > 1 ? argv[1] : "color";
     const std::string motion_file = argc > 2 ? argv[2] : VSERVO_EXAMPLE_DATA_DIR "/motions/fast.txt";
     vservo::MarkerMotion motion = vservo::load_motion_file(motion_file);
-    const std::size_t steps = argc > 3 ? std::stoul(argv[3]) : motion.world_T_marker.size();
+    const std::size_t steps = argc > 3 ? parse_steps(argv[3]) : motion.world_T_marker.size();
     if (steps < motion.world_T_marker.size()) {
       motion.poses.resize(steps);
       motion.world_T_marker.resize(steps);

@@ -67,6 +67,16 @@ add_subdirectory(fuzz)
 add_test(NAME vservo_version COMMAND ${CMAKE_COMMAND} -DVSERVO=$<TARGET_FILE:vservo> -DEXPECTED=${PROJECT_VERSION}
                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOutput.cmake)
 
+# CI's entry point refuses to run without the course data (a stand-in make: nothing is built).
+add_test(NAME ci_entry_point
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${VSERVO_TEST_TMPDIR}/ci_entry_point
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CiEntryPoint.cmake)
+
+# vservo-demo-color --out DIR puts the video into DIR too.
+add_test(NAME demo_out_folder
+  COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:vservo-demo-color> -DMOTION=${PROJECT_SOURCE_DIR}/data/motions/fast.txt
+          -DWORK_DIR=${VSERVO_TEST_TMPDIR}/demo_out_folder -P ${CMAKE_CURRENT_SOURCE_DIR}/DemoOutFolder.cmake)
+
 # The installed package: `cmake --install` into a scratch prefix, then tests/consumer, a separate
 # project, finds it, builds against vservo::features and runs a detector.
 add_test(NAME package_consumer

@@ -2,13 +2,16 @@
 // tau measured on this machine and dt chosen from it (`vservo servo --dt auto --tau auto`),
 // the feed-forward delay compensation, a video, and a ViSP window when there is a display
 // (DISPLAY or WAYLAND_DISPLAY set).
-// Writes out/demo-<marker>/ under the current directory. Extra arguments are passed on to
-// `vservo servo` (e.g. --predict none, --points 2).
+// Writes out/demo-<marker>/ under the current directory, or the --out folder given; the video
+// goes there too unless --video is given. Extra arguments are passed on to `vservo servo`
+// (e.g. --predict none, --points 2).
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,14 +20,37 @@
 #include "apps/ShareDirectory.h"
 #include <vservo/io/CommandLine.h>
 
+namespace {
+
+/// True when `option` is among `args`, as `--option`, `--option VALUE` or `--option=VALUE`.
+bool is_given(const std::vector<std::string> &args, const std::string &option)
+{
+  return std::any_of(args.begin(), args.end(),
+                     [&](const std::string &arg) { return arg == option || arg.rfind(option + "=", 0) == 0; });
+}
+
+/// The value given to `option` in `args`, if any (the servo parser refuses it given twice).
+std::optional<std::string> given_value(const std::vector<std::string> &args, const std::string &option)
+{
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == option && i + 1 < args.size())
+      return args[i + 1];
+    if (args[i].rfind(option + "=", 0) == 0)
+      return args[i].substr(option.size() + 1);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 int main(int argc, char **argv)
 {
   const std::string marker = VSERVO_DEMO_MARKER;
-  const std::string out = "out/demo-" + marker;
   const std::vector<std::string> extra(argv + 1, argv + argc);
+  const std::string out = given_value(extra, "--out").value_or("out/demo-" + marker);
   // The project's fast motion, installed under share/vservo; not needed when --motion is given.
   std::string motion = "motions/fast.txt";
-  if (std::find(extra.begin(), extra.end(), "--motion") == extra.end()) {
+  if (!is_given(extra, "--motion")) {
     try {
       motion = vservo::cli::share_file(motion).string();
     } catch (const std::exception &e) {
@@ -48,7 +74,7 @@ int main(int argc, char **argv)
   const bool has_display = std::getenv("DISPLAY") != nullptr || std::getenv("WAYLAND_DISPLAY") != nullptr;
   std::vector<std::string> args;
   for (const auto &[option, value] : defaults) {
-    if (std::find(extra.begin(), extra.end(), option) != extra.end() || (option == "--display" && !has_display))
+    if (is_given(extra, option) || (option == "--display" && !has_display))
       continue;
     args.push_back(option);
     if (!value.empty())
