@@ -1,5 +1,5 @@
 # vservo-demo-color --out DIR writes its results and its video into DIR, and nothing into the
-# working directory's out/ (before, the video went to out/demo-color/ whatever --out said).
+# working directory's out/.
 # Run by ctest demo_out_folder: -DDEMO=<vservo-demo-color> -DMOTION=<a motion file> -DWORK_DIR=<scratch>.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
