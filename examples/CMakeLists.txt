@@ -15,6 +15,7 @@ target_compile_definitions(pa10_closed_loop PRIVATE VSERVO_EXAMPLE_DATA_DIR="${P
 
 if(VSERVO_TESTS)
   set(apriltag_benchmark /usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480)
+  set(fast_motion ${PROJECT_SOURCE_DIR}/data/motions/fast.txt)
   # A view the program renders; a real image (ViSP's tag 36h11 id 0); a real image without the marker.
   add_test(NAME example_detect_marker COMMAND detect_marker)
   add_test(NAME example_detect_marker_image COMMAND detect_marker apriltag ${apriltag_benchmark}/tag36_11_640x480.png)
@@ -23,13 +24,13 @@ if(VSERVO_TESTS)
   add_test(NAME example_ibvs_free_camera COMMAND ibvs_free_camera)
   # The fast motion's first second: the marker's jump and the arm catching up.
   add_test(NAME example_pa10_closed_loop
-           COMMAND pa10_closed_loop color ${PROJECT_SOURCE_DIR}/data/motions/fast.txt 20)
+           COMMAND pa10_closed_loop color ${fast_motion} 20)
   # --help prints the usage; a bad STEPS is refused by name.
   add_test(NAME example_pa10_closed_loop_help COMMAND pa10_closed_loop --help)
   set_tests_properties(example_pa10_closed_loop_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: pa10_closed_loop .*STEPS")
-  add_test(NAME example_pa10_closed_loop_bad_steps COMMAND pa10_closed_loop color ${PROJECT_SOURCE_DIR}/data/motions/fast.txt 2x)
+  add_test(NAME example_pa10_closed_loop_bad_steps COMMAND pa10_closed_loop color ${fast_motion} 2x)
   set_tests_properties(example_pa10_closed_loop_bad_steps PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME example_pa10_closed_loop_bad_steps_message COMMAND pa10_closed_loop color ${PROJECT_SOURCE_DIR}/data/motions/fast.txt 0)
+  add_test(NAME example_pa10_closed_loop_bad_steps_message COMMAND pa10_closed_loop color ${fast_motion} 0)
   set_tests_properties(example_pa10_closed_loop_bad_steps_message PROPERTIES
                        PASS_REGULAR_EXPRESSION "STEPS must be a whole number >= 1, got '0'")
 endif()

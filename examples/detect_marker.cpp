@@ -43,7 +43,7 @@ int main(int argc, char **argv)
     std::string image_name = argc > 2 ? argv[2] : "";
 
     // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
-    const vservo::CameraModel camera{vpCameraParameters(823, 823, 512, 384), cv::Size(1024, 768)};
+    const vservo::CameraModel camera = vservo::course_camera();
 
     vpImage<vpRGBa> I;
     if (!image_name.empty()) {

@@ -26,7 +26,7 @@ int main()
 {
   try {
     // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
-    const vservo::CameraModel camera{vpCameraParameters(823, 823, 512, 384), cv::Size(1024, 768)};
+    const vservo::CameraModel camera = vservo::course_camera();
     const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::MarkerKind::color);
     vservo::SceneRenderer renderer(camera, artwork.image, vservo::draw_default_background());
     vservo::ColorMarkerDetector detector;

@@ -67,7 +67,7 @@ int main(int argc, char **argv)
     }
 
     // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
-    const vservo::CameraModel camera{vpCameraParameters(823, 823, 512, 384), cv::Size(1024, 768)};
+    const vservo::CameraModel camera = vservo::course_camera();
     const vservo::MarkerArtwork artwork = vservo::make_marker_artwork(vservo::parse_marker_kind(marker));
     vservo::SceneRenderer renderer(camera, artwork.image, vservo::draw_default_background());
     const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(marker);

@@ -7,10 +7,10 @@
 // (e.g. --predict none, --points 2).
 
 #include <algorithm>
-#include <cstddef>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,23 +22,29 @@
 
 namespace {
 
+/// True when `arg` is `option` itself or `option=VALUE`.
+bool names_option(const std::string &arg, const std::string &option)
+{
+  return arg == option || arg.rfind(option + "=", 0) == 0;
+}
+
 /// True when `option` is among `args`, as `--option`, `--option VALUE` or `--option=VALUE`.
 bool is_given(const std::vector<std::string> &args, const std::string &option)
 {
-  return std::any_of(args.begin(), args.end(),
-                     [&](const std::string &arg) { return arg == option || arg.rfind(option + "=", 0) == 0; });
+  return std::any_of(args.begin(), args.end(), [&](const std::string &arg) { return names_option(arg, option); });
 }
 
 /// The value given to `option` in `args`, if any (the servo parser refuses it given twice).
 std::optional<std::string> given_value(const std::vector<std::string> &args, const std::string &option)
 {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == option && i + 1 < args.size())
-      return args[i + 1];
-    if (args[i].rfind(option + "=", 0) == 0)
-      return args[i].substr(option.size() + 1);
-  }
-  return std::nullopt;
+  const auto it = std::find_if(args.begin(), args.end(), [&](const std::string &arg) { return names_option(arg, option); });
+  if (it == args.end())
+    return std::nullopt;
+  if (*it != option)
+    return it->substr(option.size() + 1);
+  if (std::next(it) == args.end())
+    return std::nullopt;
+  return *std::next(it);
 }
 
 }  // namespace
