@@ -29,8 +29,10 @@ foreach(name IN LISTS modules)
         set(used "${CMAKE_MATCH_2}")
         if(used IN_LIST modules AND NOT used IN_LIST allowed_${name})
           list(JOIN allowed_${name} ", " allowed)
-          message(SEND_ERROR "${file}: '${include}' uses module '${used}'; module '${name}' may use only: ${allowed}"
-                             " (its DEPENDS in ${dir_${name}}/CMakeLists.txt)")
+          # NOTICE, not SEND_ERROR: CMake wraps error text at 80 columns, and one line per
+          # finding is what a reader (or grep) wants.
+          message(NOTICE "${file}: '${include}' uses module '${used}'; module '${name}' may use only: ${allowed}"
+                         " (its DEPENDS in ${dir_${name}}/CMakeLists.txt)")
           math(EXPR violations "${violations} + 1")
         endif()
       endif()
