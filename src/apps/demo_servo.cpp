@@ -22,22 +22,24 @@
 
 namespace {
 
-/// True when `arg` is `option` itself or `option=VALUE`.
-bool names_option(const std::string &arg, const std::string &option)
+/// The first of `args` that names `option` (as `--option` or `--option=VALUE`), or args.end().
+std::vector<std::string>::const_iterator find_option(const std::vector<std::string> &args, const std::string &option)
 {
-  return arg == option || arg.rfind(option + "=", 0) == 0;
+  const std::string with_value = option + "=";
+  return std::find_if(args.begin(), args.end(),
+                      [&](const std::string &arg) { return arg == option || arg.rfind(with_value, 0) == 0; });
 }
 
 /// True when `option` is among `args`, as `--option`, `--option VALUE` or `--option=VALUE`.
 bool is_given(const std::vector<std::string> &args, const std::string &option)
 {
-  return std::any_of(args.begin(), args.end(), [&](const std::string &arg) { return names_option(arg, option); });
+  return find_option(args, option) != args.end();
 }
 
 /// The value given to `option` in `args`, if any (the servo parser refuses it given twice).
 std::optional<std::string> given_value(const std::vector<std::string> &args, const std::string &option)
 {
-  const auto it = std::find_if(args.begin(), args.end(), [&](const std::string &arg) { return names_option(arg, option); });
+  const auto it = find_option(args, option);
   if (it == args.end())
     return std::nullopt;
   if (*it != option)
