@@ -13,7 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <vservo/eval/DetectionEvaluation.h>
-#include <vservo/features/AprilTagMarkerDetector.h>
+#include <vservo/features/apriltag/AprilTagMarkerDetector.h>
 
 namespace vservo::bench {
 namespace {

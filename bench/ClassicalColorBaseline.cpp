@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <vservo/features/ColorMarkerLayout.h>
+#include <vservo/features/color/ColorMarkerLayout.h>
 
 namespace vservo::bench {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <vservo/features/ColorMarkerLayout.h>
+#include <vservo/features/color/ColorMarkerLayout.h>
 
 namespace {
 

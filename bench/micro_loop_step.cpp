@@ -12,7 +12,7 @@
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 

@@ -24,9 +24,9 @@
 #include "TextureBench.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/eval/DetectionEvaluation.h>
-#include <vservo/features/ColorMarkerDetector.h>
+#include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/DetectorFactory.h>
-#include <vservo/features/TextureMarkerDetector.h>
+#include <vservo/features/texture/TextureMarkerDetector.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/CsvCells.h>
 #include <vservo/io/FrameSource.h>

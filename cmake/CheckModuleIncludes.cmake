@@ -20,7 +20,7 @@ endforeach()
 
 set(violations 0)
 foreach(name IN LISTS modules)
-  file(GLOB files "${dir_${name}}/*.h" "${dir_${name}}/*.cpp")
+  file(GLOB_RECURSE files "${dir_${name}}/*.h" "${dir_${name}}/*.cpp")
   foreach(file IN LISTS files)
     file(STRINGS "${file}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
     set(number 0)

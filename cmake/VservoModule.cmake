@@ -1,16 +1,21 @@
-# vservo_add_module(<name> [DEPENDS <module>...] [PRIVATE_LIBRARIES <target>...])
+# vservo_add_module(<name> LAYER <n> [DEPENDS <module>...] [PRIVATE_LIBRARIES <target>...])
 #
 # One folder src/<name> is one library, vservo_<name> (alias vservo::<name>), made of every .cpp
-# in the folder. DEPENDS names the other vservo modules the folder may use: they are linked, and
-# the module_includes test fails when a file of the folder includes a header of any other module.
-# Headers are included as <vservo/<name>/X.h>: in the build tree through a link
-# include/vservo/<name> -> src/<name>, once installed from include/vservo/<name>/. The library
-# joins the export set vservoTargets (cmake/VservoPackage.cmake), as vservo::<name>.
+# in the folder and its subfolders (one per detector in features). DEPENDS names the other vservo
+# modules the folder may use: they are linked, and the module_includes test fails when a file of
+# the folder includes a header of any other module. LAYER keeps the graph one way: a module may
+# depend only on modules of a lower layer, so two modules of one layer never know each other.
+# Headers are included as <vservo/<name>/X.h> (<vservo/<name>/<sub>/X.h>): in the build tree
+# through a link include/vservo/<name> -> src/<name>, once installed from include/vservo/<name>/.
+# The library joins the export set vservoTargets (cmake/VservoPackage.cmake), as vservo::<name>.
 include(GNUInstallDirs)
 
 function(vservo_add_module name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPENDS;PRIVATE_LIBRARIES")
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "LAYER" "DEPENDS;PRIVATE_LIBRARIES")
+  if(NOT ARG_LAYER MATCHES "^[0-9]+$")
+    message(FATAL_ERROR "vservo module '${name}': give LAYER <n> (0 = depends on no other module)")
+  endif()
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   set(target vservo_${name})
   add_library(${target} STATIC ${sources})
   add_library(vservo::${name} ALIAS ${target})
@@ -20,8 +25,8 @@ function(vservo_add_module name)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/vservo/${name} SYMBOLIC)
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vservo/${name})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vservo/${name}
+          FILES_MATCHING PATTERN "*.h")
   install(TARGETS ${target} EXPORT vservoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
   set(dependencies vservo_thirdparty)
@@ -29,6 +34,11 @@ function(vservo_add_module name)
     if(NOT TARGET vservo_${module})
       message(FATAL_ERROR "vservo module '${name}' depends on '${module}', which is not defined (yet): "
                           "add_subdirectory(src/${module}) must come first")
+    endif()
+    get_property(layer GLOBAL PROPERTY VSERVO_MODULE_LAYER_${module})
+    if(NOT layer LESS ARG_LAYER)
+      message(FATAL_ERROR "vservo module '${name}' (layer ${ARG_LAYER}) depends on '${module}' (layer ${layer}): "
+                          "a module may use only modules of a lower layer")
     endif()
     list(APPEND dependencies vservo_${module})
   endforeach()
@@ -41,6 +51,7 @@ function(vservo_add_module name)
   set_property(GLOBAL APPEND PROPERTY VSERVO_MODULES ${name})
   set_property(GLOBAL PROPERTY VSERVO_MODULE_DEPENDS_${name} "${ARG_DEPENDS}")
   set_property(GLOBAL PROPERTY VSERVO_MODULE_DIR_${name} "${CMAKE_CURRENT_SOURCE_DIR}")
+  set_property(GLOBAL PROPERTY VSERVO_MODULE_LAYER_${name} "${ARG_LAYER}")
 endfunction()
 
 # Writes the declared module graph (one line per module: "<name> <dir> <dependency>...") for

@@ -20,7 +20,7 @@
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/sim/BackgroundTexture.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>

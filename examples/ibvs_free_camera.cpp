@@ -14,10 +14,10 @@
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/vs/vpServo.h>
 
-#include <vservo/features/ColorMarkerDetector.h>
+#include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/sim/BackgroundTexture.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>

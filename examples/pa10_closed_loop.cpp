@@ -22,7 +22,7 @@
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/loop/ClosedLoop.h>
 #include <vservo/sim/BackgroundTexture.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/SceneRenderer.h>

@@ -16,7 +16,7 @@
 namespace vservo::test {
 
 /// The parameter names of a detector's parameter struct, read from the `visit("name", ...)`
-/// lines of src/features/<params_module>.cpp: the one list the loader itself uses.
+/// lines of src/features/<params_module>.cpp (a detector folder and file, such as color/ColorMarkerParams): the one list the loader itself uses.
 inline std::set<std::string> parameter_names(const std::string &params_module)
 {
   const std::filesystem::path path = source_dir() / "src" / "features" / (params_module + ".cpp");

@@ -17,7 +17,7 @@
 #include <visp3/core/vpPoseVector.h>
 
 #include "ShippedConfig.h"
-#include <vservo/features/AprilTagMarkerDetector.h>
+#include <vservo/features/apriltag/AprilTagMarkerDetector.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/sim/MarkerTextures.h>
 
@@ -214,7 +214,7 @@ TEST(AprilTag, FactoryAppliesCommandLineOverrides)
 
 TEST(AprilTag, ShippedConfigHoldsEveryParameterAtItsDefault)
 {
-  test::expect_every_parameter_in_shipped_config("apriltag", "AprilTagParams");
+  test::expect_every_parameter_in_shipped_config("apriltag", "apriltag/AprilTagParams");
   EXPECT_TRUE(load_apriltag_params(std::string(VSERVO_SOURCE_DIR) + "/data/config/apriltag.yml") == AprilTagParams{});
 }
 

@@ -16,15 +16,16 @@
 
 #include "LiveTestSupport.h"
 #include <vservo/eval/DetectionCsv.h>
+#include <vservo/camera/Undistortion.h>
 #include <vservo/eval/UndistortedPoints.h>
-#include <vservo/io/CameraParameterFile.h>
+#include <vservo/camera/CameraParameterFile.h>
 #include <vservo/io/CsvCells.h>
 #include <vservo/loop/MarkerPose.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/synth/SyntheticView.h>
 
 namespace vservo {

@@ -22,7 +22,7 @@
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/MotionGenerator.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include "SharedData.h"
 

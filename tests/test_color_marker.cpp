@@ -14,9 +14,9 @@
 #include "RealSequence.h"
 #include "ScratchDir.h"
 #include "ShippedConfig.h"
-#include <vservo/features/ColorMarkerDetector.h>
-#include <vservo/features/ColorMarkerLayout.h>
-#include <vservo/features/ColorSegmentation.h>
+#include <vservo/features/color/ColorMarkerDetector.h>
+#include <vservo/features/color/ColorMarkerLayout.h>
+#include <vservo/features/color/ColorSegmentation.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/GroundTruth.h>
 
@@ -258,7 +258,7 @@ TEST(ColorMarkerDetector, ADiscPartlyHiddenGivesNotFoundRatherThanAPointOff)
 
 TEST(ColorMarkerParams, ShippedYamlHoldsEveryParameterAtItsDefault)
 {
-  test::expect_every_parameter_in_shipped_config("color", "ColorMarkerParams");
+  test::expect_every_parameter_in_shipped_config("color", "color/ColorMarkerParams");
   EXPECT_TRUE(load_color_marker_params((test::source_dir() / "data/config/color.yml").string()) == ColorMarkerParams{});
 }
 

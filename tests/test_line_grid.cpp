@@ -21,10 +21,10 @@
 #include "ScratchDir.h"
 #include "ShippedConfig.h"
 #include <vservo/features/DetectorFactory.h>
-#include <vservo/features/GreySampler.h>
-#include <vservo/features/LineGridDetector.h>
-#include <vservo/features/LineGridGeometry.h>
-#include <vservo/features/StripeRefinement.h>
+#include <vservo/features/linegrid/GreySampler.h>
+#include <vservo/features/linegrid/LineGridDetector.h>
+#include <vservo/features/linegrid/LineGridGeometry.h>
+#include <vservo/features/linegrid/StripeRefinement.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/synth/SyntheticScene.h>
@@ -354,7 +354,7 @@ TEST(StripeRefinement, IntersectionOfTwoLines)
 TEST(LineGridParams, ShippedConfigsHoldEveryParameterAtItsDefault)
 {
   for (const std::string name : {"thinline", "thickline"}) {
-    test::expect_every_parameter_in_shipped_config(name, "LineGridParams");
+    test::expect_every_parameter_in_shipped_config(name, "linegrid/LineGridParams");
     const auto path = test::source_dir() / "data" / "config" / (name + ".yml");
     EXPECT_TRUE(load_line_grid_params(path.string(), default_line_grid_params("thinline")) ==
                 default_line_grid_params(name))

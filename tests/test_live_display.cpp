@@ -20,7 +20,7 @@
 #include <vservo/loop/MarkerPose.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 
 namespace vservo {
 namespace {

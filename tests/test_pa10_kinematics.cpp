@@ -8,7 +8,7 @@
 #include <vservo/robot/DhTable.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/PoseConversion.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {

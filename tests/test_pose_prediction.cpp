@@ -12,7 +12,7 @@
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 
 namespace vservo {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "CommandRunner.h"
 #include "ScratchDirectory.h"
-#include <vservo/io/ValidRange.h>
+#include <vservo/core/ValidRange.h>
 #include <vservo/sim/MotionFile.h>
 
 namespace vservo {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <vservo/features/DecimalNumber.h>
+#include <vservo/core/DecimalNumber.h>
 #include <vservo/io/CommandLine.h>
 
 namespace vservo {

@@ -18,7 +18,7 @@
 #include "ScratchDirectory.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/features/DetectorFactory.h>
-#include <vservo/features/TextureMarkerDetector.h>
+#include <vservo/features/texture/TextureMarkerDetector.h>
 #include <vservo/io/FrameSource.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/io/ImageFile.h>

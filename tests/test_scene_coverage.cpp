@@ -20,7 +20,7 @@
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 #include "SharedData.h"

@@ -11,8 +11,8 @@
 
 #include "CommandRunner.h"
 #include "ScratchDir.h"
-#include <vservo/eval/SensitivityReport.h>
-#include <vservo/eval/SensitivitySweep.h>
+#include <vservo/synth/SensitivityReport.h>
+#include <vservo/synth/SensitivitySweep.h>
 #include <vservo/io/CsvCells.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/synth/SyntheticScene.h>

@@ -14,7 +14,7 @@
 #include <vservo/control/ServoController.h>
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/robot/PoseConversion.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {

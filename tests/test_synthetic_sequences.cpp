@@ -20,7 +20,7 @@
 #include <vservo/io/GroundTruth.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/synth/SequencePlan.h>
 #include <vservo/synth/SequenceSpec.h>
 #include <vservo/synth/SyntheticDegradations.h>

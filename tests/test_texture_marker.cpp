@@ -17,7 +17,7 @@
 #include "RealSequence.h"
 #include "ShippedConfig.h"
 #include <vservo/features/DetectorFactory.h>
-#include <vservo/features/TextureMarkerDetector.h>
+#include <vservo/features/texture/TextureMarkerDetector.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/ClutterBackground.h>
@@ -201,7 +201,7 @@ TEST(TextureMarker, TrackingFollowsAMoveAndAgreesWithFullDetection)
 
 TEST(TextureMarker, ParametersFromYamlAndOverrides)
 {
-  test::expect_every_parameter_in_shipped_config("texture", "TextureMarkerParams");
+  test::expect_every_parameter_in_shipped_config("texture", "texture/TextureMarkerParams");
   EXPECT_TRUE(load_texture_marker_params(std::string(VSERVO_SOURCE_DIR) + "/data/config/texture.yml") ==
               TextureMarkerParams{});
   const TextureMarkerParams p = load_texture_marker_params("", {{"features", "akaze"}, {"min_inliers", "20"}});

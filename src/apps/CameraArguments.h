@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include <vservo/io/CameraParameterFile.h>
+#include <vservo/camera/CameraParameterFile.h>
 #include <vservo/io/CommandLine.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 
 namespace vservo::cli {
 

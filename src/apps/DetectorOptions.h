@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <vservo/features/ParameterFile.h>
+#include <vservo/core/ParameterFile.h>
 #include <vservo/io/CommandLine.h>
 
 namespace vservo::cli {

@@ -8,7 +8,7 @@
 #include "apps/Commands.h"
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
-#include <vservo/io/ValidRange.h>
+#include <vservo/core/ValidRange.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/MotionGenerator.h>

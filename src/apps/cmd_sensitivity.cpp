@@ -13,8 +13,8 @@
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
-#include <vservo/eval/SensitivityReport.h>
-#include <vservo/eval/SensitivitySweep.h>
+#include <vservo/synth/SensitivityReport.h>
+#include <vservo/synth/SensitivitySweep.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>

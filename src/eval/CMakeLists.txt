@@ -1,3 +1,3 @@
-# Detection evaluation: detection records, per-frame errors against ground truth, summaries,
-# the undistorted points, and the sensitivity sweeps over rendered views.
-vservo_add_module(eval DEPENDS features io synth)
+# Detection evaluation: detection records, per-frame errors against ground truth, summaries and
+# the undistorted records.
+vservo_add_module(eval LAYER 4 DEPENDS core camera features io)

@@ -1,19 +1,12 @@
 #pragma once
-// Detected points with the lens distortion removed: where the distortion-free camera with the
-// same px, py, u0, v0 would see them. The pose code and the undistorted columns of
-// `vservo detect --camera-params` work on these.
+// A detection record with the lens distortion removed from its points (camera/Undistortion.h),
+// for the undistorted columns of `vservo detect --camera-params`.
 
-#include <opencv2/core.hpp>
 #include <visp3/core/vpCameraParameters.h>
 
 #include <vservo/eval/DetectionRecord.h>
 
 namespace vservo {
-
-/// u' = u0 + px x, v' = v0 + py y with (x, y) = vpPixelMeterConversion::convertPoint(camera,
-/// u, v): for perspectiveProjWithDistortion x = (u - u0)(1 + kdu r^2) / px with
-/// r^2 = ((u - u0)/px)^2 + ((v - v0)/py)^2. A camera without distortion returns `pixel` as it is.
-cv::Point2d undistorted_pixel(const vpCameraParameters &camera, const cv::Point2d &pixel);
 
 /// The record with its centre and points undistorted (unchanged when nothing was found).
 DetectionRecord undistorted_record(const DetectionRecord &record, const vpCameraParameters &camera);

@@ -2,10 +2,10 @@
 
 #include <stdexcept>
 
-#include <vservo/features/AprilTagMarkerDetector.h>
-#include <vservo/features/ColorMarkerDetector.h>
-#include <vservo/features/LineGridDetector.h>
-#include <vservo/features/TextureMarkerDetector.h>
+#include <vservo/features/apriltag/AprilTagMarkerDetector.h>
+#include <vservo/features/color/ColorMarkerDetector.h>
+#include <vservo/features/linegrid/LineGridDetector.h>
+#include <vservo/features/texture/TextureMarkerDetector.h>
 
 namespace vservo {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <vservo/features/MarkerDetector.h>
-#include <vservo/features/ParameterFile.h>
+#include <vservo/core/ParameterFile.h>
 
 namespace vservo {
 

@@ -3,8 +3,8 @@
 #include <iostream>
 #include <sstream>
 
-#include <vservo/features/DecimalNumber.h>
-#include <vservo/features/TextInput.h>
+#include <vservo/core/DecimalNumber.h>
+#include <vservo/core/TextInput.h>
 
 namespace vservo::cli {
 

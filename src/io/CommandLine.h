@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <vservo/io/ValidRange.h>
+#include <vservo/core/ValidRange.h>
 
 namespace vservo::cli {
 

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <vservo/features/DecimalNumber.h>
-#include <vservo/features/TextInput.h>
+#include <vservo/core/DecimalNumber.h>
+#include <vservo/core/TextInput.h>
 
 namespace vservo::csv {
 namespace {

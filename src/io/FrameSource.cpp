@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <vservo/features/SilencedStderr.h>
+#include <vservo/core/SilencedStderr.h>
 
 namespace vservo {
 

@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include <vservo/features/ImageInput.h>
+#include <vservo/core/ImageInput.h>
 
 namespace vservo {
 

@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <stdexcept>
 
-#include <vservo/features/TextInput.h>
+#include <vservo/core/TextInput.h>
 #include <vservo/io/CsvCells.h>
 
 namespace vservo {

@@ -2,7 +2,7 @@
 
 #include <visp3/core/vpImageConvert.h>
 
-#include <vservo/features/ImageInput.h>
+#include <vservo/core/ImageInput.h>
 
 namespace vservo {
 

@@ -15,7 +15,7 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <vservo/features/TextInput.h>
+#include <vservo/core/TextInput.h>
 #include <vservo/io/TaggedImage.h>
 
 namespace vservo {

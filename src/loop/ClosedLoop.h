@@ -19,7 +19,7 @@
 #include <vservo/features/MarkerDetection.h>
 #include <vservo/features/MarkerDetector.h>
 #include <vservo/robot/Pa10Model.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/PlateGeometry.h>

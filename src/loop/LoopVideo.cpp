@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <vservo/features/SilencedStderr.h>
+#include <vservo/core/SilencedStderr.h>
 #include <vservo/io/OutputFiles.h>
 
 namespace vservo {

@@ -5,7 +5,7 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include <vservo/eval/UndistortedPoints.h>
+#include <vservo/camera/Undistortion.h>
 
 namespace vservo {
 

@@ -11,7 +11,7 @@
 #include <vservo/control/ServoController.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/robot/PoseConversion.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/MotionFile.h>
 
 namespace vservo {

@@ -1,2 +1,2 @@
 # The PA10: DH model, forward kinematics, Jacobians, joint limits. Knows nothing of images.
-vservo_add_module(robot)
+vservo_add_module(robot LAYER 1 DEPENDS core)

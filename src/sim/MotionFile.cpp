@@ -5,9 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <vservo/features/DecimalNumber.h>
-#include <vservo/features/TextInput.h>
-#include <vservo/io/ValidRange.h>
+#include <vservo/core/DecimalNumber.h>
+#include <vservo/core/TextInput.h>
+#include <vservo/core/ValidRange.h>
 
 namespace vservo {
 namespace {

@@ -20,7 +20,7 @@
 #include <visp3/core/vpRGBa.h>
 #include <visp3/robot/vpImageSimulator.h>
 
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/ImageDegradation.h>
 #include <vservo/sim/PlateGeometry.h>
 

@@ -8,9 +8,9 @@
 
 #include <opencv2/core.hpp>
 
-#include <vservo/features/TextInput.h>
-#include <vservo/features/YamlFile.h>
-#include <vservo/io/ValidRange.h>
+#include <vservo/core/TextInput.h>
+#include <vservo/core/YamlFile.h>
+#include <vservo/core/ValidRange.h>
 
 namespace vservo {
 namespace {

@@ -9,9 +9,9 @@
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-#include <vservo/features/Homography.h>
+#include <vservo/core/Homography.h>
 #include <vservo/io/GroundTruth.h>
-#include <vservo/sim/CameraModel.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/MarkerTextures.h>
 
 namespace vservo {

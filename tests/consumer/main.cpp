@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <vservo/Version.h>
-#include <vservo/features/ColorMarkerLayout.h>
+#include <vservo/features/color/ColorMarkerLayout.h>
 #include <vservo/features/DetectorFactory.h>
 
 namespace {

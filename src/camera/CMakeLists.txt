@@ -1,0 +1,2 @@
+# The camera: its intrinsics and image size (CameraModel), ViSP camera files, undistortion.
+vservo_add_module(camera LAYER 1 DEPENDS core)

@@ -1,0 +1,90 @@
+#include <vservo/camera/CameraParameterFile.h>
+
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include <visp3/core/vpXmlParserCamera.h>
+
+namespace vservo {
+namespace {
+
+/// Redirects std::cout and std::cerr into one buffer while it lives: ViSP's parser prints
+/// "Found camera with name" and its errors there, several lines each.
+class CapturedOutput {
+public:
+  CapturedOutput() : out_(std::cout.rdbuf(captured_.rdbuf())), err_(std::cerr.rdbuf(captured_.rdbuf())) {}
+  ~CapturedOutput()
+  {
+    std::cout.rdbuf(out_);
+    std::cerr.rdbuf(err_);
+  }
+  CapturedOutput(const CapturedOutput &) = delete;
+  CapturedOutput &operator=(const CapturedOutput &) = delete;
+
+private:
+  std::ostringstream captured_;
+  std::streambuf *out_;
+  std::streambuf *err_;
+};
+
+bool parse_model(vpXmlParserCamera &parser, vpCameraParameters &camera, const std::filesystem::path &path,
+                 const std::string &camera_name, vpCameraParameters::vpCameraParametersProjType model)
+{
+  const CapturedOutput quiet;
+  return parser.parse(camera, path.string(), camera_name, model) == vpXmlParserCamera::SEQUENCE_OK;
+}
+
+void require_file(const std::filesystem::path &path)
+{
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw std::runtime_error("camera parameters " + path.string() + ": no such file");
+}
+
+CameraCalibration calibration_of(const vpXmlParserCamera &parser, const vpCameraParameters &camera)
+{
+  return {camera, parser.getCameraName(), parser.getWidth(), parser.getHeight()};
+}
+
+}  // namespace
+
+CameraCalibration load_camera_parameters(const std::filesystem::path &path, const std::string &camera_name)
+{
+  require_file(path);
+  vpCameraParameters camera;
+  vpXmlParserCamera parser;
+  // Width and height 0: any image size; check_calibrated_size compares it with the frames.
+  if (!parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithDistortion) &&
+      !parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithoutDistortion))
+    throw std::runtime_error("camera parameters " + path.string() + ": no camera named '" + camera_name +
+                             "' with a perspectiveProjWithDistortion or perspectiveProjWithoutDistortion model "
+                             "(ViSP's camera XML: <root><camera><name>...</name><model>...); give its <name> with "
+                             "--camera-name");
+  return calibration_of(parser, camera);
+}
+
+CameraCalibration load_pinhole_camera_parameters(const std::filesystem::path &path, const std::string &camera_name)
+{
+  require_file(path);
+  vpCameraParameters camera;
+  vpXmlParserCamera parser;
+  if (!parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithoutDistortion))
+    throw std::runtime_error("camera parameters " + path.string() + ": no camera named '" + camera_name +
+                             "' with a perspectiveProjWithoutDistortion model (the simulation renders a "
+                             "distortion-free camera); give its <name> with --camera-name");
+  return calibration_of(parser, camera);
+}
+
+void check_calibrated_size(const CameraCalibration &calibration, const cv::Size &frame_size, const std::string &frame)
+{
+  const bool width_fits = calibration.width == 0 || static_cast<int>(calibration.width) == frame_size.width;
+  const bool height_fits = calibration.height == 0 || static_cast<int>(calibration.height) == frame_size.height;
+  if (!width_fits || !height_fits)
+    throw std::runtime_error("frame " + frame + " is " + std::to_string(frame_size.width) + " x " +
+                             std::to_string(frame_size.height) + " px but camera '" + calibration.name +
+                             "' was calibrated for " + std::to_string(calibration.width) + " x " +
+                             std::to_string(calibration.height) + " px");
+}
+
+}  // namespace vservo

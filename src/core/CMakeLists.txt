@@ -1,0 +1,3 @@
+# What every other module builds on, and nothing of visual servoing: plain decimal numbers, text
+# and YAML input, parameter files, image input, statistics, enum names, valid ranges.
+vservo_add_module(core LAYER 0)

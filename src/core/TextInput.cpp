@@ -1,0 +1,66 @@
+#include <vservo/core/TextInput.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <system_error>
+
+namespace vservo {
+
+std::string read_text_input(const std::filesystem::path &path, const std::string &what)
+{
+  const std::string name = what + " " + path.string();
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status))
+    throw std::runtime_error(name + ": no such file");
+  if (std::filesystem::is_directory(status))
+    throw std::runtime_error(name + ": is a directory, expected a file");
+  if (!std::filesystem::is_regular_file(status))
+    throw std::runtime_error(name + ": not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxTextInputBytes)
+    throw std::runtime_error(name + ": " + std::to_string(size) + " bytes, more than the " +
+                             std::to_string(kMaxTextInputBytes >> 20) + " MiB a text input may have");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error(name + ": cannot open: " + std::strerror(errno));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad())
+    throw std::runtime_error(name + ": read error: " + std::strerror(errno));
+  strip_utf8_bom(text);
+  return text;
+}
+
+void strip_utf8_bom(std::string &text)
+{
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    text.erase(0, 3);
+}
+
+std::string quoted_excerpt(const std::string &text, std::size_t max_chars)
+{
+  std::string out = "'";
+  std::size_t shown = 0;
+  for (const char c : text) {
+    if (shown == max_chars) {
+      out += "...";
+      break;
+    }
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", byte);
+      out += escaped;
+    }
+    ++shown;
+  }
+  return out + "'";
+}
+
+}  // namespace vservo

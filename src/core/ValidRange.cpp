@@ -1,0 +1,14 @@
+#include <vservo/core/ValidRange.h>
+
+#include <cstdio>
+
+namespace vservo {
+
+std::string ValidRange::text() const
+{
+  char range[96];
+  std::snprintf(range, sizeof range, "%.10g..%.10g%s%s", min, max, *unit ? " " : "", unit);
+  return range;
+}
+
+}  // namespace vservo

@@ -1,0 +1,21 @@
+#pragma once
+// The appearance test of a line-grid hypothesis: does the image, seen through the homography,
+// look like the marker's artwork? Every stripe must be dark with white plate on both sides, and
+// the plate inside the reference rectangle must be free of other dark lines. The extra line
+// (2a) or the bar (2b) makes the pattern asymmetric, so the test also picks the orientation.
+
+#include <opencv2/core.hpp>
+
+#include <vservo/features/linegrid/GreySampler.h>
+#include <vservo/features/linegrid/LineGridMarker.h>
+#include <vservo/features/linegrid/LineGridParams.h>
+
+namespace vservo {
+
+/// The smallest stripe contrast (plate - stripe) / plate over the marker's stripes when every
+/// check passes, otherwise a negative number. `window` (image px) is how far a stripe may lie
+/// from where H puts it.
+double appearance_score(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &artwork_to_image,
+                        const LineGridParams &params, double window);
+
+}  // namespace vservo

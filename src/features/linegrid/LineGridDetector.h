@@ -1,0 +1,55 @@
+#pragma once
+// Detector of the line-grid markers (2a "thinline", 2b "thickline"): dark stripes on a white
+// plate whose reference points are crossings of stripe centrelines.
+//
+// Pipeline: coarse stripes in a downsampled frame (StripeCandidates) -> quadrilaterals of two
+// stripe pairs (StripeQuads) -> for each, the four rotations' homographies scored by the
+// artwork's appearance (LineGridAppearance), best kept -> each reference stripe refined to
+// sub-pixel at full resolution (StripeRefinement), twice, the second time from the first
+// pass's homography -> reference points = crossings of the refined centrelines.
+
+#include <optional>
+#include <vector>
+
+#include <vservo/features/linegrid/LineGridMarker.h>
+#include <vservo/features/linegrid/LineGridParams.h>
+#include <vservo/features/MarkerDetector.h>
+#include <vservo/features/linegrid/StripeCandidates.h>
+
+namespace vservo {
+
+class GreySampler;
+
+class LineGridDetector : public MarkerDetector {
+public:
+  LineGridDetector(LineGridMarker marker, LineGridParams params);
+
+  std::string name() const override { return marker_.name; }
+  MarkerDetection detect(const cv::Mat &image) override;
+  using MarkerDetector::detect;
+
+  const LineGridMarker &marker() const { return marker_; }
+  const LineGridParams &params() const { return params_; }
+
+private:
+  /// The coarse hypotheses that pass the appearance test, best first (at most a few).
+  std::vector<cv::Matx33d> coarse_homographies(const cv::Mat &grey, const GreySampler &sampler);
+  /// The refined homography when refinement succeeds and the result passes the appearance test.
+  std::optional<cv::Matx33d> verified_refinement(const GreySampler &sampler, const cv::Matx33d &coarse) const;
+  MarkerDetection detection_from(const cv::Matx33d &H) const;
+  /// Sub-pixel reference points from a homography good to about params_.edge_search px.
+  std::optional<std::array<cv::Point2d, 4>> refined_points(const GreySampler &sampler, const cv::Matx33d &H) const;
+  /// One refinement pass: the four reference stripes refined, intersected. Each edge is
+  /// searched within `search` + `width_share` times the stripe's predicted width, on cuts
+  /// `spacing` px apart.
+  std::optional<std::array<cv::Point2d, 4>> refinement_pass(const GreySampler &sampler, const cv::Matx33d &H,
+                                                           double search, double width_share, double spacing) const;
+
+  LineGridMarker marker_;
+  LineGridParams params_;
+  // Per-frame images kept for the next frame (their allocation is not free).
+  cv::Mat grey_;
+  StripeSearchBuffers search_buffers_;
+};
+
+}  // namespace vservo
