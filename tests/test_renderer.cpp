@@ -142,7 +142,7 @@ TEST(PlateGeometry, ArtworkCentreIsMarkerOrigin)
   // The picture's top-left corner is at (-x, +y): see Plate.
   EXPECT_NEAR(corner[0], -0.125, 1e-15);
   EXPECT_NEAR(corner[1], 0.125, 1e-15);
-  // At q0 the marker origin projects to (563.86, 458.06) (issue 2 check value).
+  // At q0 the marker origin projects to (563.86, 458.06), the check value of the RoVi1 course's brief.
   cv::Point2d origin;
   ASSERT_TRUE(project_plate_point(course_camera().parameters, start_camera().inverse() * marker_start_pose(), centre, origin));
   EXPECT_NEAR(origin.x, 563.86, 0.01);

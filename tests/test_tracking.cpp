@@ -38,8 +38,8 @@ std::filesystem::path fresh_dir(const std::string &name)
 const std::filesystem::path kProjectFast = test::source_dir() / "data" / "motions" / "fast.txt";
 
 // The course's figures on its fast motion at dt 1 s (one step per pose, pixel error, z = 0.5 m,
-// pseudo-inverse): about 60 px with 1 point; 60.1 and 94.1 px as this project has always
-// measured them with the hand-written law, now on the vpServo task.
+// pseudo-inverse): about 60 px with 1 point; this project's law gives 60.1 px with 1 point and
+// 94.1 px with 3.
 TEST(TrackingExperiment, ReproducesTheCourseFiguresOnTheFastMotion)
 {
   VSERVO_REQUIRE_SHARED("motions/MarkerMotionFast.txt");

@@ -58,8 +58,8 @@ AprilTagLibraryDetector::AprilTagLibraryDetector(const std::string &family, doub
   handles_->family = handles_->functions->create();
   handles_->detector = apriltag_detector_create();
   // Corrected bits: 2 (the library's default, which ViSP uses) for the small families; 1
-  // for the big ones, whose decoding table for 2 bits takes tens of seconds and gigabytes
-  // to build (1 bit: 0.3-0.5 s, measured).
+  // for the big ones (41 bits and more), whose decoding table holds every code with every
+  // combination of up to that many flipped bits: for 2 bits, too large to build at start-up.
   apriltag_detector_add_family_bits(handles_->detector, handles_->family, handles_->family->nbits >= 41 ? 1 : 2);
   handles_->detector->quad_decimate = static_cast<float>(decimation);
   handles_->detector->nthreads = threads;

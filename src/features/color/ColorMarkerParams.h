@@ -53,9 +53,8 @@ struct ColorMarkerParams {
   /// Measured disc area / the area the fitted homography predicts must lie within 1 +- this.
   double area_tolerance = 0.35;
   /// ... and the four discs' ratios within this factor of each other. Blur and thresholds change
-  /// every disc's area alike (1.05 at most on the real and synthetic frames); a disc partly
-  /// hidden loses area alone, and its centroid, off its centre, would bend the fit (1.26-1.83
-  /// on the synthetic frames with an occluder over a disc, points 2.5-25 px off).
+  /// every disc's area alike; a disc partly hidden loses area alone, and its centroid, off its
+  /// centre, would bend the fit.
   double max_area_spread = 1.2;
   /// Correct the ellipse-centroid bias of perspective (projected circle centre, as the ground truth).
   bool perspective_correction = true;

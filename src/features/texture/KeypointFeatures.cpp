@@ -52,9 +52,8 @@ inline std::vector<cv::DMatch> hamming_search(const cv::Mat &query, const cv::Ma
 
 /// Hamming ratio-test matching, all pairs. Written out instead of cv::BFMatcher because
 /// Debian's OpenCV is built for the SSE2 baseline, where its Hamming distance counts bits
-/// without the popcount instruction: 1000 x 1000 ORB descriptors take about 10 ms with
-/// cv::BFMatcher::knnMatch and about 1.5 ms here. target_clones builds a popcount variant
-/// and a portable one and picks one at load time by the CPU.
+/// without the popcount instruction, several times slower. target_clones builds a popcount
+/// variant and a portable one and picks one at load time by the CPU.
 __attribute__((target_clones("popcnt", "default"))) std::vector<cv::DMatch>
 hamming_ratio_matches(const cv::Mat &query, const cv::Mat &reference, double ratio)
 {

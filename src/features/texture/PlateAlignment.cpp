@@ -16,8 +16,8 @@ const cv::Size kWindow(21, 21);
 /// Reference points keep this distance from the artwork's edge (half a window and more),
 /// so that their windows never leave the picture.
 constexpr int kEdgeMargin = 12;
-/// 150 points: the median point error on the real frames stays at 0.13-0.16 px as with 300,
-/// at half the KLT time.
+/// 150 points: as precise on the real frames as twice as many (`vservo_bench --real`, the
+/// texture table of docs/texture_marker.md), at half the KLT work.
 constexpr int kMaxPoints = 150;
 /// The warped frame extends this fraction of the artwork beyond each edge, so that points
 /// can be followed when the estimate is off by a lot (tracking after a fast move).
@@ -73,7 +73,7 @@ void warp_frame(const cv::Mat &frame_grey, const cv::Matx33d &grid_to_frame, con
 }
 
 /// Normalised cross-correlation of two images of one size. Written out: cv::matchTemplate
-/// computes it through a DFT, 1 ms for a 250 x 250 grid instead of 0.05 ms.
+/// computes it through a DFT, made for sliding a template, far slower for one aligned pair.
 double correlation(const cv::Mat &a, const cv::Mat &b)
 {
   cv::Scalar mean_a, deviation_a, mean_b, deviation_b;

@@ -36,9 +36,9 @@ struct TextureMarkerParams {
   /// on frames where the retry fails, one matching per view.
   int retry_tilt_directions = 4;
   /// The artwork is resampled to this many pixels along its longer side before its keypoints
-  /// are extracted (its own resolution still serves the sub-pixel alignment). With the other
-  /// defaults, plates from 0.5x to 3x this size (frame pixels) are found, from 0.35x with
-  /// retry_scale 1; docs/texture_marker.md has the measured envelope of scale and tilt.
+  /// are extracted (its own resolution still serves the sub-pixel alignment). The plate sizes
+  /// in frame pixels that are found with it: docs/texture_marker.md (`vservo sensitivity
+  /// --marker texture`).
   double reference_side_px = 250.0;
   /// Lowe's ratio test: best / second-best descriptor distance must be below this.
   double ratio = 0.8;
@@ -60,9 +60,9 @@ struct TextureMarkerParams {
   /// re-fitted homography.
   double min_tracked_fraction = 0.5;
   /// Photometric check: normalised cross-correlation of the locally contrast-normalised
-  /// reference and frame under the final homography (1 = identical). Real frames give
-  /// about 0.9-0.95, noisy and unevenly lit synthetic views (texture_hard) down to 0.41; a wrong
-  /// homography gives about 0.
+  /// reference and frame under the final homography (1 = identical, a wrong homography about
+  /// 0). Noise and uneven light lower it on a right one: the threshold sits below what the
+  /// hard synthetic sequence (data/sequences/texture_hard.yml) needs.
   double min_correlation = 0.4;
   /// The refined corners may move at most this far from the keypoint estimate (pixels).
   double max_refinement_shift_px = 30.0;
