@@ -2,6 +2,8 @@
 // options with one line and a non-zero exit.
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -9,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "CommandRunner.h"
+#include "ScratchDir.h"
+#include "SharedData.h"
 
 namespace vservo {
 namespace {
@@ -24,7 +28,8 @@ std::vector<std::string> listed_commands()
       in_list = true;
       continue;
     }
-    if (in_list && line.size() > 2 && line.compare(0, 2, "  ") == 0) {
+    // A command's line starts with two spaces; its wrapped summary continues further in.
+    if (in_list && line.size() > 2 && line.compare(0, 2, "  ") == 0 && line[2] != ' ') {
       std::istringstream words(line);
       std::string name;
       words >> name;
@@ -58,6 +63,84 @@ TEST(CliContract, EveryCommandHasHelpAndRejectsUnknownOptions)
     EXPECT_NE(bad.output.find("unknown option --no-such-option"), std::string::npos) << command << ": " << bad.output;
     EXPECT_EQ(std::count(bad.output.begin(), bad.output.end(), '\n'), 1) << command << ": " << bad.output;
   }
+}
+
+// Help is for an 80-column terminal when it is not a terminal at all (a pipe, as here): every
+// line of every command's help, the top-level help's and the demos' fits, and the options a
+// command cannot run without say so.
+TEST(CliContract, EveryHelpFitsEightyColumnsAndNamesTheRequiredOptions)
+{
+  const std::vector<std::string> commands = listed_commands();
+  ASSERT_GE(commands.size(), 4u);
+  std::vector<std::pair<std::string, std::string>> helps{{"vservo --help", test::run_vservo("--help").output},
+                                                         {"vservo-demo-color --help",
+                                                          test::run_command(std::string(VSERVO_DEMO_BINARY) + " --help").output}};
+  for (const std::string &command : commands)
+    helps.emplace_back("vservo " + command + " --help", test::run_vservo(command + " --help").output);
+  for (const auto &[what, text] : helps) {
+    std::istringstream lines(text);
+    int number = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++number;
+      EXPECT_LE(line.size(), 80u) << what << " line " << number << ": " << line;
+    }
+    EXPECT_GT(number, 3) << what << ": " << text;
+    EXPECT_EQ(text.find("(default: )"), std::string::npos) << what;
+  }
+  const std::string servo = test::run_vservo("servo --help").output;
+  EXPECT_NE(servo.find("marker to servo on (its detector and its artwork)\n                            (required)"),
+            std::string::npos)
+      << servo;
+  EXPECT_NE(servo.find("--out DIR"), std::string::npos);
+  EXPECT_EQ(servo.find("[--out DIR]"), std::string::npos) << "a required option shown as optional";
+}
+
+// `--` ends the options: a file whose name starts with '-' is read as an input.
+TEST(CliContract, DoubleDashEndsTheOptions)
+{
+  const std::filesystem::path dir = test::scratch_dir();
+  const test::CommandResult synth = test::run_vservo("synth --marker color --spec " +
+                                                     (test::source_dir() / "data/sequences/color_easy.yml").string() +
+                                                     " --frames 1 --out " + (dir / "frames").string());
+  ASSERT_EQ(synth.exit_code, 0) << synth.output;
+  std::filesystem::path frame;
+  for (const auto &entry : std::filesystem::directory_iterator(dir / "frames"))
+    if (entry.path().extension() == ".png")
+      frame = entry.path();
+  ASSERT_FALSE(frame.empty()) << "synth wrote no frame";
+  std::filesystem::rename(frame, dir / "-odd-name.png");
+
+  const std::string csv = (dir / "detections.csv").string();
+  const test::CommandResult detect =
+      test::run_command("cd " + dir.string() + " && " + VSERVO_VSERVO_BINARY + " detect --marker color --out " + csv +
+                        " -- -odd-name.png");
+  ASSERT_EQ(detect.exit_code, 0) << detect.output;
+  std::ifstream in(csv);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(row.rfind("-odd-name.png,1,", 0), 0u) << row;
+
+  // A name that looks like an option needs the --.
+  std::filesystem::copy_file(dir / "-odd-name.png", dir / "--odd-name.png");
+  const std::string run = "cd " + dir.string() + " && " + VSERVO_VSERVO_BINARY + " detect --marker color --out " + csv;
+  const test::CommandResult without = test::run_command(run + " --odd-name.png");
+  EXPECT_NE(without.output.find("unknown option --odd-name.png"), std::string::npos) << without.output;
+  const test::CommandResult with = test::run_command(run + " -- --odd-name.png");
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  std::ifstream again(csv);
+  std::getline(again, header);
+  std::getline(again, row);
+  EXPECT_EQ(row.rfind("--odd-name.png,1,", 0), 0u) << row;
+}
+
+// A value outside the listed choices is refused when the command line is read, naming them.
+TEST(CliContract, ChoicesAreCheckedAsTheyAreWritten)
+{
+  const test::CommandResult four = test::run_vservo("track --motion x --points 4 --dt 1 --out " +
+                                                    test::scratch_dir().string());
+  EXPECT_EQ(four.exit_code, 2) << four.output;
+  EXPECT_NE(four.output.find("track: --points must be one of 1, 2, 3, got '4'"), std::string::npos) << four.output;
 }
 
 }  // namespace

@@ -71,4 +71,41 @@ TEST(CommandLine, UsageAndErrorsNameTheCommandAsItIsRun)
   }
 }
 
+TEST(CommandLine, DoubleDashEndsTheOptions)
+{
+  CommandLine cl("detect", "positionals after --");
+  cl.value("out", "FILE", "output").positionals("INPUT", "inputs", 1);
+  ASSERT_TRUE(cl.parse({"--out", "x.csv", "--", "--out", "-odd.png", "--help", "--"}));
+  EXPECT_EQ(cl.text("out"), "x.csv");
+  EXPECT_EQ(cl.positional_values(), (std::vector<std::string>{"--out", "-odd.png", "--help", "--"}));
+}
+
+TEST(CommandLine, OneOfRefusesOtherValuesAndListsTheChoicesInTheHelp)
+{
+  CommandLine cl("track", "choices");
+  cl.value("points", "1|2|3", "tracked points").one_of({"1", "2", "3"});
+  try {
+    cl.parse({"--points", "4"});
+    FAIL() << "4 is not a choice";
+  } catch (const UsageError &e) {
+    EXPECT_STREQ(e.what(), "track: --points must be one of 1, 2, 3, got '4'");
+  }
+  CommandLine ok("track", "choices");
+  ok.value("points", "1|2|3", "tracked points").one_of({"1", "2", "3"});
+  ASSERT_TRUE(ok.parse({"--points=2"}));
+  EXPECT_EQ(ok.text("points"), "2");
+  EXPECT_NE(ok.help().find("tracked points (required; one of 1, 2, 3)"), std::string::npos) << ok.help();
+}
+
+TEST(CommandLine, AnEmptyDefaultIsNotPrintedAndRequiredOptionsAreNotBracketed)
+{
+  CommandLine cl("servo", "defaults");
+  cl.value("video", "FILE", "video file", "").value("out", "DIR", "output directory");
+  const std::string help = cl.help();
+  EXPECT_EQ(help.find("(default: )"), std::string::npos) << help;
+  EXPECT_NE(help.find("usage: vservo servo [--video FILE] --out DIR"), std::string::npos) << help;
+  EXPECT_NE(help.find("output directory (required)"), std::string::npos) << help;
+}
+
 }  // namespace
+

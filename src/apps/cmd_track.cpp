@@ -20,7 +20,8 @@ int run_track(const Arguments &args)
                           "image-Jacobian step per pose. Writes DIR/steps.csv, DIR/summary.csv, DIR/targets.csv and\n"
                           "plots of the joints, the tool pose and the tracking error against time.");
   cl.value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
-      .value("points", "1|3", "tracked points: 1 = marker origin, 3 = three plate corners (2 = two of them)")
+      .value("points", "1|2|3", "tracked points: 1 = marker origin, 3 = three plate corners, 2 = two of them")
+      .one_of({"1", "2", "3"})
       .value("dt", "S", "time step per pose, seconds").within(valid::time_step_s)
       .value("out", "DIR", "output directory (created when missing)");
   declare_tracking_options(cl);

@@ -18,6 +18,7 @@
 
 #include "apps/Commands.h"
 #include "apps/ShareDirectory.h"
+#include <vservo/core/TextWrap.h>
 #include <vservo/io/CommandLine.h>
 
 namespace {
@@ -68,9 +69,11 @@ int main(int argc, char **argv)
   }
   if (!extra.empty() && (extra.front() == "--help" || extra.front() == "-h")) {
     std::cout << "usage: vservo-demo-" << marker << " [vservo servo options]\n\n"
-              << "Runs `vservo servo --marker " << marker << " --motion " << motion
-              << " --dt auto --tau auto --predict ff --video " << out << "/loop.avi --display --out " << out
-              << "` (options given here override these).\n";
+              << vservo::wrap_text("Runs `vservo servo --marker " + marker + " --motion " + motion +
+                                       " --dt auto --tau auto --predict ff --video " + out +
+                                       "/loop.avi --display --out " + out + "` (options given here override these).",
+                                   vservo::help_width())
+              << '\n';
     return 0;
   }
   // The demo's choices as (option, value) pairs; an option given on the command line replaces its pair.

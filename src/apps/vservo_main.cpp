@@ -2,11 +2,13 @@
 
 #include <exception>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "apps/Commands.h"
 #include <vservo/Version.h>
+#include <vservo/core/TextWrap.h>
 #include <vservo/io/CommandLine.h>
 
 namespace {
@@ -41,10 +43,16 @@ void print_usage(std::ostream &out)
 {
   out << "usage: vservo COMMAND [OPTIONS]   (vservo COMMAND --help for its options)\n"
       << "       vservo --version   print vservo's version\n\ncommands:\n";
+  constexpr std::size_t kSummaryColumn = 16;
+  const std::size_t width = vservo::help_width();
   for (const Command &command : commands()) {
-    std::string name = command.name;
-    name.resize(14, ' ');
-    out << "  " << name << command.summary << '\n';
+    std::string name = std::string("  ") + command.name;
+    name.resize(kSummaryColumn, ' ');
+    std::istringstream summary(command.summary);
+    std::vector<std::string> words;
+    for (std::string word; summary >> word;)
+      words.push_back(word);
+    out << name << vservo::wrap_words(words, width, kSummaryColumn, kSummaryColumn) << '\n';
   }
 }
 

@@ -1,10 +1,12 @@
 #include <vservo/io/CommandLine.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
 #include <vservo/core/DecimalNumber.h>
 #include <vservo/core/TextInput.h>
+#include <vservo/core/TextWrap.h>
 
 namespace vservo::cli {
 
@@ -57,7 +59,7 @@ CommandLine &CommandLine::value(const std::string &name, const std::string &valu
                                 std::optional<std::string> default_value, bool optional)
 {
   declare(name);
-  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt};
+  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt, {}};
   return *this;
 }
 
@@ -65,14 +67,14 @@ CommandLine &CommandLine::repeated(const std::string &name, const std::string &v
                                    bool optional)
 {
   declare(name);
-  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt};
+  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt, {}};
   return *this;
 }
 
 CommandLine &CommandLine::flag(const std::string &name, const std::string &help)
 {
   declare(name);
-  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt};
+  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt, {}};
   return *this;
 }
 
@@ -81,6 +83,14 @@ CommandLine &CommandLine::within(const ValidRange &range)
   if (order_.empty())
     throw std::logic_error("within() before any option of " + command_);
   options_.at(order_.back()).range = range;
+  return *this;
+}
+
+CommandLine &CommandLine::one_of(const std::vector<std::string> &choices)
+{
+  if (order_.empty())
+    throw std::logic_error("one_of() before any option of " + command_);
+  options_.at(order_.back()).choices = choices;
   return *this;
 }
 
@@ -103,14 +113,19 @@ const CommandLine::Option &CommandLine::declared(const std::string &name) const
 
 bool CommandLine::parse(const std::vector<std::string> &args)
 {
+  bool options_ended = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string &arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << help();
+    if (!options_ended && arg == "--") {
+      options_ended = true;
+      continue;
+    }
+    if (!options_ended && (arg == "--help" || arg == "-h")) {
+      std::cout << help(help_width());
       return false;
     }
     // A negative number is a value, not an option (vservo fk takes joint angles).
-    const bool looks_like_option = arg.size() > 2 && arg.compare(0, 2, "--") == 0;
+    const bool looks_like_option = !options_ended && arg.size() > 2 && arg.compare(0, 2, "--") == 0;
     if (!looks_like_option) {
       if (!takes_positionals_)
         throw UsageError(command_ + ": unexpected argument " + quoted_excerpt(arg) + " (see " + invocation_ + " --help)");
@@ -143,6 +158,7 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     }
     if (option.kind == Kind::value && !values_[name].empty())
       throw UsageError(command_ + ": --" + name + " given twice");
+    check_choice(name, option, *inline_value);
     values_[name].push_back(*inline_value);
   }
   for (const auto &[name, option] : options_) {
@@ -158,41 +174,66 @@ bool CommandLine::parse(const std::vector<std::string> &args)
   return true;
 }
 
-std::string CommandLine::help() const
+bool CommandLine::is_required(const Option &option) const
 {
+  return option.kind != Kind::flag && !option.default_value && !option.optional;
+}
+
+std::string CommandLine::help(std::size_t width) const
+{
+  // The usage line lists every option as one unbreakable unit, optional ones in brackets.
+  const std::string usage = "usage: " + invocation_;
+  std::vector<std::string> units;
+  for (const std::string &name : order_) {
+    const Option &option = options_.at(name);
+    std::string unit = "--" + name + (option.kind == Kind::flag ? "" : " " + option.value_name);
+    if (!is_required(option))
+      unit = "[" + unit + "]";
+    units.push_back(unit + (option.kind == Kind::repeated ? "..." : ""));
+  }
+  if (takes_positionals_)
+    units.push_back(positional_min_ > 0 ? positional_name_ + "..." : "[" + positional_name_ + "...]");
+  std::size_t longest = 0;
+  for (const std::string &unit : units)
+    longest = std::max(longest, unit.size());
+  const std::size_t indent = usage.size() + 1 + longest <= width ? usage.size() + 1 : 4;
   std::ostringstream out;
-  out << "usage: " << invocation_;
-  for (const std::string &name : order_) {
-    const Option &option = options_.at(name);
-    const bool optional = option.kind == Kind::flag || option.default_value || option.optional;
-    out << ' ' << (optional ? "[" : "") << "--" << name;
-    if (option.kind != Kind::flag)
-      out << ' ' << option.value_name;
-    out << (optional ? "]" : "") << (option.kind == Kind::repeated ? "..." : "");
-  }
-  if (takes_positionals_)
-    out << ' ' << positional_name_ << "...";
-  out << "\n\n" << summary_ << "\n\noptions:\n";
-  for (const std::string &name : order_) {
-    const Option &option = options_.at(name);
-    std::string left = "  --" + name + (option.kind == Kind::flag ? "" : " " + option.value_name);
-    if (left.size() < 28)
-      left.resize(28, ' ');
+  const std::string listed = wrap_words(units, width, usage.size() + 1, indent);
+  out << usage << (listed.rfind('\n', 0) == 0 ? "" : " ") << listed << "\n\n"
+      << wrap_text(summary_, width) << "\n\noptions:\n";
+
+  constexpr std::size_t kHelpColumn = 28;
+  const auto entry = [&](std::string left, const std::string &text) {
+    if (left.size() + 1 < kHelpColumn)
+      left.resize(kHelpColumn, ' ');
     else
-      left += "\n" + std::string(28, ' ');
-    out << left << option.help;
-    if (option.range && option.default_value)
-      out << " (" << option.range->text() << "; default: " << *option.default_value << ")";
-    else if (option.range)
-      out << " (" << option.range->text() << ")";
-    else if (option.default_value)
-      out << " (default: " << *option.default_value << ")";
-    out << '\n';
+      left += "\n" + std::string(kHelpColumn, ' ');
+    std::istringstream stream(text);
+    std::vector<std::string> words;
+    for (std::string word; stream >> word;)
+      words.push_back(word);
+    out << left << wrap_words(words, width, kHelpColumn, kHelpColumn) << '\n';
+  };
+  for (const std::string &name : order_) {
+    const Option &option = options_.at(name);
+    std::vector<std::string> notes;
+    if (is_required(option) || (option.kind == Kind::repeated && !option.optional))
+      notes.push_back("required");
+    if (!option.choices.empty())
+      notes.push_back("one of " + join_list(option.choices));
+    if (option.range)
+      notes.push_back(option.range->text());
+    if (option.default_value && !option.default_value->empty())
+      notes.push_back("default: " + *option.default_value);
+    const std::string text = option.help + (notes.empty() ? "" : " (" + join_list(notes, "; ") + ")");
+    entry("  --" + name + (option.kind == Kind::flag ? "" : " " + option.value_name), text);
   }
   if (takes_positionals_)
-    out << "  " << positional_name_ << std::string(positional_name_.size() < 26 ? 26 - positional_name_.size() : 1, ' ')
-        << positional_help_ << '\n';
-  out << "  --help                    print this help and exit\n";
+    entry("  " + positional_name_, positional_help_);
+  entry("  --help", "print this help and exit");
+  entry("  --", "end of the options: every later argument is a " +
+                    (takes_positionals_ ? positional_name_ : std::string("positional argument")) +
+                    ", even one that starts with -");
   return out.str();
 }
 
@@ -224,6 +265,17 @@ std::vector<std::string> CommandLine::all(const std::string &name) const
   declared(name);
   const auto it = values_.find(name);
   return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+void CommandLine::check_choice(const std::string &name, const Option &option, const std::string &value) const
+{
+  if (option.choices.empty())
+    return;
+  for (const std::string &c : option.choices)
+    if (c == value)
+      return;
+  throw UsageError(command_ + ": --" + name + " must be one of " + join_list(option.choices) + ", got " +
+                   quoted_excerpt(value));
 }
 
 void CommandLine::check_range(const std::string &name, double value) const

@@ -39,12 +39,17 @@ public:
   /// The valid range of the option declared last: number() and integer() refuse values
   /// outside it, and the help text states it.
   CommandLine &within(const ValidRange &range);
+  /// The words the option declared last accepts: parse() refuses any other value, naming the
+  /// option and listing them, and the help text lists them.
+  CommandLine &one_of(const std::vector<std::string> &choices);
 
   /// Parses argv (without the program and command names). Returns false when --help was
-  /// given (the help text has been printed); throws UsageError on a bad command line.
+  /// given (the help text has been printed); throws UsageError on a bad command line. After
+  /// `--`, every argument is positional, even one that starts with `--` or `-`.
   bool parse(const std::vector<std::string> &args);
 
-  std::string help() const;
+  /// The help text, wrapped to `width` columns (help_width(): the terminal's, else 80).
+  std::string help(std::size_t width = 80) const;
 
   bool has(const std::string &name) const;
   bool flag_set(const std::string &name) const;
@@ -72,11 +77,14 @@ private:
     std::optional<std::string> default_value;
     bool optional;
     std::optional<ValidRange> range;
+    std::vector<std::string> choices;
   };
 
   void declare(const std::string &name);
   const Option &declared(const std::string &name) const;
   void check_range(const std::string &name, double value) const;
+  void check_choice(const std::string &name, const Option &option, const std::string &value) const;
+  bool is_required(const Option &option) const;
 
   std::string command_;
   std::string invocation_;  ///< how a user runs it: "vservo detect", "vservo_bench"
