@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -143,5 +144,50 @@ TEST(CliContract, ChoicesAreCheckedAsTheyAreWritten)
   EXPECT_NE(four.output.find("track: --points must be one of 1, 2, 3, got '4'"), std::string::npos) << four.output;
 }
 
+std::string file_text(const std::filesystem::path &path)
+{
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Shipped data by name: `--motion fast` is <data dir>/motions/fast.txt, `--config color`
+// <data dir>/config/color.yml, whichever folder the command runs in; an unknown name lists the
+// shipped ones.
+TEST(CliContract, ShippedDataIsNamedAndTheDataDirIsPrinted)
+{
+  const std::filesystem::path dir = test::scratch_dir();
+  const test::CommandResult where = test::run_vservo("--data-dir");
+  ASSERT_EQ(where.exit_code, 0) << where.output;
+  const std::filesystem::path data_dir = where.output.substr(0, where.output.find('\n'));
+  EXPECT_TRUE(std::filesystem::is_regular_file(data_dir / "motions" / "fast.txt")) << data_dir;
+  EXPECT_TRUE(std::filesystem::is_regular_file(data_dir / "config" / "color.yml")) << data_dir;
+
+  const std::string in_scratch = "cd " + dir.string() + " && " + VSERVO_VSERVO_BINARY + " ";
+  const test::CommandResult by_name =
+      test::run_command(in_scratch + "track --motion fast --points 1 --dt 1 --out " + (dir / "name").string());
+  ASSERT_EQ(by_name.exit_code, 0) << by_name.output;
+  const test::CommandResult by_path = test::run_vservo("track --motion " +
+                                                       (test::source_dir() / "data/motions/fast.txt").string() +
+                                                       " --points 1 --dt 1 --out " + (dir / "path").string());
+  ASSERT_EQ(by_path.exit_code, 0) << by_path.output;
+  EXPECT_EQ(file_text(dir / "name" / "steps.csv"), file_text(dir / "path" / "steps.csv"));
+
+  const test::CommandResult unknown = test::run_command(in_scratch + "track --motion fastt --points 1 --dt 1 --out " +
+                                                        (dir / "unknown").string());
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.output.find("--motion fastt: no such file, and not a name of vservo's shipped motions (fast, "),
+            std::string::npos)
+      << unknown.output;
+
+  const std::string frames = (test::source_dir() / "data" / "config").string();  // any folder: no image is needed
+  const test::CommandResult config = test::run_command(in_scratch + "detect --marker color --config colour --out " +
+                                                       (dir / "d.csv").string() + " " + frames);
+  EXPECT_NE(config.output.find("--config colour: no such file, and not a name of vservo's shipped config (apriltag, "
+                               "color, "),
+            std::string::npos)
+      << config.output;
+}
+
 }  // namespace
 }  // namespace vservo
+

@@ -1,5 +1,6 @@
 #include "apps/ShareDirectory.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
@@ -41,4 +42,29 @@ std::filesystem::path share_file(const std::string &relative)
                            "VSERVO_SHARE_DIR to a share/vservo folder)");
 }
 
+std::filesystem::path share_directory() { return share_file("config").parent_path(); }
+
+std::filesystem::path data_file_argument(const std::string &value, const std::string &folder,
+                                         const std::string &extension, const std::string &option)
+{
+  const bool bare_name = !value.empty() && value.find_first_of("/.") == std::string::npos;
+  if (!bare_name || std::filesystem::exists(value))
+    return value;
+  const std::filesystem::path directory = share_file(folder);
+  const std::filesystem::path file = directory / (value + extension);
+  if (std::filesystem::is_regular_file(file))
+    return file;
+  std::vector<std::string> names;
+  for (const std::filesystem::directory_entry &entry : std::filesystem::directory_iterator(directory))
+    if (entry.path().extension() == extension)
+      names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  std::string listed;
+  for (const std::string &name : names)
+    listed += (listed.empty() ? "" : ", ") + name;
+  throw std::invalid_argument(option + " " + value + ": no such file, and not a name of vservo's shipped " + folder +
+                              " (" + listed + ", in " + directory.string() + ")");
+}
+
 }  // namespace vservo::cli
+

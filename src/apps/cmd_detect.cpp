@@ -15,6 +15,7 @@
 
 #include "apps/CameraArguments.h"
 #include "apps/Commands.h"
+#include "apps/ShareDirectory.h"
 #include "apps/DetectionWindow.h"
 #include "apps/DetectorOptions.h"
 #include "apps/InterruptRequest.h"
@@ -127,7 +128,7 @@ int run_detect(const Arguments &args)
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
                  "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
   cl.value("marker", "NAME", "marker detector: " + joined(detector_names()))
-      .value("config", "FILE", "detector parameters (YAML, see data/config/<marker>.yml); default: built-in", std::nullopt,
+      .value("config", "FILE", "detector parameters: a YAML file, or a shipped config's name (color, texture, ...: the config/ folder of vservo --data-dir); default: built-in", std::nullopt,
              true)
       .flag("track", "tracking mode: search around the previous frame's result first")
       .value("camera", "N|/dev/videoN",
@@ -149,7 +150,8 @@ int run_detect(const Arguments &args)
 
   const std::string marker = cl.choice("marker", detector_names());
   std::unique_ptr<MarkerDetector> detector =
-      make_detector(marker, cl.has("config") ? cl.text("config") : "", detector_parameter_overrides(cl));
+      make_detector(marker, cl.has("config") ? data_file_argument(cl.text("config"), "config", ".yml", "--config").string() : "",
+                    detector_parameter_overrides(cl));
   const bool live = cl.has("camera");
   if (live == !cl.positional_values().empty())
     throw UsageError(live ? "detect: give --camera or INPUT files, not both"

@@ -13,6 +13,7 @@
 #include "apps/DisplayWindow.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
+#include "apps/ShareDirectory.h"
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
@@ -29,6 +30,12 @@ namespace {
 
 // An optional value without default: empty when not given.
 std::string optional_text(const CommandLine &cl, const std::string &name) { return cl.has(name) ? cl.text(name) : ""; }
+
+/// --config: empty (the compiled-in defaults), a file, or a shipped config's name.
+std::string config_argument(const std::string &given)
+{
+  return given.empty() ? given : data_file_argument(given, "config", ".yml", "--config").string();
+}
 
 std::string joined(const std::vector<std::string> &names)
 {
@@ -67,8 +74,9 @@ private:
 void declare_servo_options(CommandLine &cl)
 {
   cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
-      .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
-      .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
+      .value("motion", "FILE", "marker motion file, one 'X Y Z Roll Pitch Yaw' per line, or a shipped motion's name "
+                       "(fast, slow, ...: the motions/ folder of vservo --data-dir)")
+      .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau", "auto")
       .within(valid::time_step_s)
       .value("points", "1|2|3|4",
              "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4, 4 = p1..p4 (3 corners of the "
@@ -118,7 +126,7 @@ void declare_servo_options(CommandLine &cl)
       .within(valid::damping_px_per_rad)
       .value("texture", "IMG", "marker artwork instead of the project's own (e.g. ../shared/data/markers/Marker1.ppm)", std::nullopt, true)
       .value("background", "IMG", "background texture (default: the project's own)", std::nullopt, true)
-      .value("config", "YAML", "detector parameter file (default: compiled-in defaults)", std::nullopt, true)
+      .value("config", "YAML", "detector parameters: a YAML file, or a shipped config's name (color, texture, ...: the config/ folder of vservo --data-dir); default: compiled-in defaults", std::nullopt, true)
       .value("gain", "G", "illumination gain applied to every frame", "1")
       .within(valid::illumination_gain)
       .value("blur", "SIGMA_PX", "Gaussian blur of every frame", "0")
@@ -251,11 +259,11 @@ int run_servo(const Arguments &args)
   const std::filesystem::path video_path = optional_text(cl, "video");
   const std::filesystem::path video_file =
       video_path.empty() ? video_path : out.place(video_path, {"*.avi", avi_video(), "an AVI video"}, "--video");
-  const MarkerMotion motion = load_motion_file(cl.text("motion"));
+  const MarkerMotion motion = load_motion_file(data_file_argument(cl.text("motion"), "motions", ".txt", "--motion").string());
 
   const MarkerArtwork artwork = make_marker_artwork(kind, optional_text(cl, "texture"));
   SceneRenderer renderer(options.camera, artwork.image, load_background(optional_text(cl, "background")), degradation);
-  const std::unique_ptr<MarkerDetector> detector = make_detector(marker_kind_name(kind), optional_text(cl, "config"));
+  const std::unique_ptr<MarkerDetector> detector = make_detector(marker_kind_name(kind), config_argument(optional_text(cl, "config")));
   choose_timing(timing, motion, renderer, *detector, options);
 
   std::optional<LoopVideoWriter> video;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "apps/Commands.h"
+#include "apps/ShareDirectory.h"
 #include "apps/PlotScripts.h"
 #include "apps/TrackingArguments.h"
 #include <vservo/io/CommandLine.h>
@@ -65,7 +66,7 @@ int run_sweep(const Arguments &args)
                  "steps of dt-step/10 until tracking is lost (a tracked point leaves the image) or dt-min\n"
                  "is reached, for every motion and point count. Writes DIR/sweep.csv and DIR/sweep.png\n"
                  "(maximum tracking error against dt per motion and point count).");
-  cl.repeated("motion", "FILE", "marker motion file (repeat for several)")
+  cl.repeated("motion", "FILE", "marker motion file, or a shipped motion's name (fast, slow, ...: the motions/ folder of vservo --data-dir); repeat for several")
       .value("points", "LIST", "point counts to run, comma-separated", "1,3")
       .value("dt-from", "S", "largest time step", "1.0").within(valid::time_step_s)
       .value("dt-step", "S", "decrement of the time step", "0.05").within(valid::time_step_s)
@@ -84,8 +85,8 @@ int run_sweep(const Arguments &args)
   const std::filesystem::path out_dir = cl.text("out");
   OutputDirectory out(out_dir, "vservo sweep", sweep_output_kinds());
   std::vector<MarkerMotion> motions;
-  for (const std::string &path : cl.all("motion"))
-    motions.push_back(load_motion_file(path));
+  for (const std::string &given : cl.all("motion"))
+    motions.push_back(load_motion_file(data_file_argument(given, "motions", ".txt", "--motion").string()));
 
   std::vector<TrackingSummary> rows;
   const std::vector<double> dts = coarse_dts(schedule, motions.size() * point_counts.size());

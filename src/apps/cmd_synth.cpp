@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "apps/Commands.h"
+#include "apps/ShareDirectory.h"
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/io/OutputFiles.h>
@@ -32,7 +33,7 @@ int run_synth(const Arguments &args)
                  "H exact, ecc empty) and DIR/conditions.csv (each frame's view and imaging conditions).\n"
                  "The same spec always gives the same frames, byte for byte.");
   cl.value("marker", markers, "marker artwork (the project's own; its reference points define the ground truth)")
-      .value("spec", "FILE.yml", "sequence spec")
+      .value("spec", "FILE.yml", "sequence spec: a YAML file, or a shipped spec's name (color_easy, texture_hard, ...: the sequences/ folder of vservo --data-dir)")
       .value("texture", "IMG", "marker artwork instead of the project's own (reference points scaled to its size)", "",
              true)
       .value("background", "IMG", "background texture instead of the spec's", "", true)
@@ -43,7 +44,7 @@ int run_synth(const Arguments &args)
   if (!cl.parse(args))
     return 0;
   const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
-  const std::filesystem::path spec_path = cl.text("spec");
+  const std::filesystem::path spec_path = data_file_argument(cl.text("spec"), "sequences", ".yml", "--spec");
   const SequenceSpec spec = load_sequence_spec(spec_path);
   const long first_frames = cl.has("frames") ? cl.integer("frames") : 0;  // 0: all
   const std::filesystem::path dir = cl.text("out");

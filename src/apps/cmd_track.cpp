@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "apps/Commands.h"
+#include "apps/ShareDirectory.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
 #include "apps/TrackingArguments.h"
@@ -19,7 +20,8 @@ int run_track(const Arguments &args)
   CommandLine cl("track", "Moves the marker along the motion file and lets the PA10 follow it with one\n"
                           "image-Jacobian step per pose. Writes DIR/steps.csv, DIR/summary.csv, DIR/targets.csv and\n"
                           "plots of the joints, the tool pose and the tracking error against time.");
-  cl.value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
+  cl.value("motion", "FILE", "marker motion file, one 'X Y Z Roll Pitch Yaw' per line, or a shipped motion's name "
+                       "(fast, slow, ...: the motions/ folder of vservo --data-dir)")
       .value("points", "1|2|3", "tracked points: 1 = marker origin, 3 = three plate corners, 2 = two of them")
       .one_of({"1", "2", "3"})
       .value("dt", "S", "time step per pose, seconds").within(valid::time_step_s)
@@ -32,7 +34,7 @@ int run_track(const Arguments &args)
   options.dt = cl.positive_number("dt");
   const std::filesystem::path out_dir = cl.text("out");
   OutputDirectory out(out_dir, "vservo track", track_output_kinds());
-  const MarkerMotion motion = load_motion_file(cl.text("motion"));
+  const MarkerMotion motion = load_motion_file(data_file_argument(cl.text("motion"), "motions", ".txt", "--motion").string());
 
   ProgressLine progress("track", motion.world_T_marker.size(), "steps");
   const TrackingRun run = run_tracking(motion, options, [&](std::size_t done) { progress.update(done); });

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/Commands.h"
+#include "apps/ShareDirectory.h"
 #include <vservo/Version.h>
 #include <vservo/core/TextWrap.h>
 #include <vservo/io/CommandLine.h>
@@ -42,7 +43,8 @@ const std::vector<Command> &commands()
 void print_usage(std::ostream &out)
 {
   out << "usage: vservo COMMAND [OPTIONS]   (vservo COMMAND --help for its options)\n"
-      << "       vservo --version   print vservo's version\n\ncommands:\n";
+      << "       vservo --version   print vservo's version\n"
+      << "       vservo --data-dir  print where vservo's shipped data is (configs, motions, sequences)\n\ncommands:\n";
   constexpr std::size_t kSummaryColumn = 16;
   const std::size_t width = vservo::help_width();
   for (const Command &command : commands()) {
@@ -68,6 +70,15 @@ int main(int argc, char **argv)
   if (name == "--help" || name == "-h" || name == "help") {
     print_usage(std::cout);
     return 0;
+  }
+  if (name == "--data-dir") {
+    try {
+      std::cout << vservo::cli::share_directory().string() << '\n';
+      return 0;
+    } catch (const std::exception &e) {
+      std::cerr << "vservo: error: " << e.what() << '\n';
+      return 1;
+    }
   }
   if (name == "--version") {
     std::cout << "vservo " << VSERVO_VERSION_STRING << '\n';
