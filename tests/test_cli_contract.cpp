@@ -188,6 +188,31 @@ TEST(CliContract, ShippedDataIsNamedAndTheDataDirIsPrinted)
       << config.output;
 }
 
+// A run that finds nothing says which default may be the reason: the texture detector's
+// reference picture, when none was given.
+TEST(CliContract, DetectWithoutAnyFoundFrameSaysWhy)
+{
+  const std::filesystem::path dir = test::scratch_dir();
+  const test::CommandResult synth = test::run_vservo("synth --marker color --spec color_easy --frames 1 --out " +
+                                                     (dir / "frames").string());
+  ASSERT_EQ(synth.exit_code, 0) << synth.output;
+  const std::string detect = "detect --marker texture --out " + (dir / "d.csv").string() + " " + (dir / "frames").string();
+  const test::CommandResult plain = test::run_vservo(detect);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_NE(plain.output.find("detect: no frame showed the marker: the texture reference is the default picture"),
+            std::string::npos)
+      << plain.output;
+  std::filesystem::path frame;
+  for (const auto &entry : std::filesystem::directory_iterator(dir / "frames"))
+    if (entry.path().extension() == ".png")
+      frame = entry.path();
+  ASSERT_FALSE(frame.empty());
+  const test::CommandResult with_reference = test::run_vservo(detect + " --reference " + frame.string());
+  EXPECT_EQ(with_reference.exit_code, 0) << with_reference.output;
+  EXPECT_EQ(with_reference.output.find("the texture reference is the default picture"), std::string::npos)
+      << with_reference.output;
+}
+
 }  // namespace
 }  // namespace vservo
 

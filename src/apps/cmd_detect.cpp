@@ -115,6 +115,20 @@ PrintedMarker printed_marker(const std::string &marker, const std::string &textu
   return printed;
 }
 
+/// What may explain a run in which no readable frame showed the marker: the options whose
+/// defaults fit another marker than the one the frames show.
+std::string not_found_hint(const std::string &marker, const CommandLine &cl)
+{
+  if (marker == "texture" && !cl.has("reference"))
+    return "the texture reference is the default picture (ViSP's Klimt image from visp-images-data); pass "
+           "--reference IMG for another printed picture (the RoVi1 course's texture marker: Marker3.ppm)";
+  if (marker == "apriltag")
+    return "the detector looks for tag id " + (cl.has("tag-id") ? cl.text("tag-id") : std::string("0")) +
+           " of the family " + (cl.has("family") ? cl.text("family") : std::string("36h11")) +
+           "; --tag-id and --family choose others";
+  return "check that the frames show the " + marker + " marker (--marker chooses the detector)";
+}
+
 }  // namespace
 
 int run_detect(const Arguments &args)
@@ -253,6 +267,8 @@ int run_detect(const Arguments &args)
   std::cerr << "detect: " << count << " frames, " << found << " found, " << (count - found - unreadable)
             << " not found, " << unreadable << " unreadable; median " << runtime.median << " ms per frame; wrote "
             << out_path.string() << '\n';
+  if (found == 0 && count > unreadable)
+    std::cerr << "detect: no frame showed the marker: " << not_found_hint(marker, cl) << '\n';
   return 0;
 }
 
