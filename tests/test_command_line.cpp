@@ -107,5 +107,18 @@ TEST(CommandLine, AnEmptyDefaultIsNotPrintedAndRequiredOptionsAreNotBracketed)
   EXPECT_NE(help.find("output directory (required)"), std::string::npos) << help;
 }
 
+TEST(CommandLine, AnAliasIsTheOptionUnderItsOlderName)
+{
+  CommandLine cl("servo", "aliases");
+  cl.value("light-gain", "G", "illumination gain", "1").alias("gain");
+  ASSERT_TRUE(cl.parse({"--gain", "0.5"}));
+  EXPECT_EQ(cl.text("light-gain"), "0.5");
+  EXPECT_NE(cl.help(200).find("--gain: its older name, still accepted"), std::string::npos) << cl.help(200);
+  CommandLine both("servo", "aliases");
+  both.value("light-gain", "G", "illumination gain", "1").alias("gain");
+  EXPECT_THROW(both.parse({"--gain", "0.5", "--light-gain", "0.7"}), UsageError);
+  EXPECT_THROW(both.value("gain", "G", "a second gain"), std::logic_error);
+}
+
 }  // namespace
 

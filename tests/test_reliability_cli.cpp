@@ -57,7 +57,7 @@ std::vector<CommandCase> command_cases(const fs::path &tmp)
       {"dt", "0.0001", "11"},     {"tau", "-0.001", "11"},  {"points", "0", "5"},
       {"servo-gain", "0", "1.5"}, {"iterations", "0", "21"}, {"joint-limit-zone", "-0.1", "0.5"},
       {"joint-limit-gain", "-1", "101"}, {"z", "0.001", "101"}, {"damping", "-1", "2e6"},
-      {"gain", "-1", "101"},      {"blur", "-1", "101"},    {"noise", "-1", "256"}};
+      {"light-gain", "-1", "101"}, {"blur", "-1", "101"},   {"noise", "-1", "256"}};
   std::vector<NumericOption> fk;
   for (int q = 1; q <= 7; ++q)
     fk.push_back({"Q" + std::to_string(q), "-6.3", "6.3"});
@@ -86,7 +86,7 @@ std::vector<CommandCase> command_cases(const fs::path &tmp)
        {},
        {{"samples", "0", "1001"}, {"seed", "-1", "3e9"}, {"tolerance", "0", "1001"}, {"values", "-1", "101"}}},
       {"vservo servo", servo_required, {}, servo},
-      {"vservo-demo-color", {{"out", (tmp / "demo").string()}}, {}, {{"dt", "0.0001", "11"}, {"gain", "-1", "101"}}},
+      {"vservo-demo-color", {{"out", (tmp / "demo").string()}}, {}, {{"dt", "0.0001", "11"}, {"light-gain", "-1", "101"}}},
       {"vservo_bench", {{"real", tmp.string()}}, {}, {{"repeats", "0", "1001"}, {"loop-every", "0", "100001"}}},
   };
 }

@@ -12,7 +12,8 @@ void declare_tracking_options(CommandLine &cl)
       .value("robot", "pa10|camera", "the PA10 carrying the camera, or a free-flying camera without limits", "pa10")
       .value("limit", "scale|clamp|bounded",
              "velocity limiting: scale the whole step (direction kept), clamp joints one by one, or the "
-             "least-squares step within the limits",
+             "least-squares step within the limits; the course's one-step law scales, so this default differs "
+             "from servo's (bounded)",
              "scale")
       .value("damping", "PX_PER_RAD",
              "singular values of the image-to-joint Jacobian below this are damped (0 = pure pseudo-inverse)", "1")

@@ -42,7 +42,7 @@ int run_make_motion(const Arguments &args)
                  "frequency, depth and rotations included) in 240 and 80 poses. With --seed N it writes\n"
                  "instead DIR/random_piecewise_N.txt and DIR/random_smooth_N.txt: random paths of the same\n"
                  "kinds and extent, in --poses poses.");
-  cl.value("out", "DIR", "output directory", "data/motions")
+  cl.value("out", "DIR", "output directory (the project's own motions are in data/motions)", "motions")
       .value("seed", "N", "write two random motions from this seed instead of the project's", std::nullopt, true)
       .within(valid::seed)
       .value("poses", "N", "poses of each of the two random motions", "120")
@@ -50,6 +50,9 @@ int run_make_motion(const Arguments &args)
   if (!cl.parse(args))
     return 0;
   const std::filesystem::path out_dir = cl.text("out");
+  if (!cl.given("out"))
+    std::cerr << "make-motion: no --out given: writing to " << (std::filesystem::current_path() / out_dir).string()
+              << '\n';
   const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
   std::vector<std::pair<std::string, std::vector<XyzRpy>>> motions;
   const long poses = cl.integer("poses");

@@ -48,7 +48,7 @@ std::string joined(const std::vector<std::string> &names)
 ImageDegradation degradation_from(const CommandLine &cl)
 {
   ImageDegradation d;
-  d.illumination_gain = cl.number("gain");
+  d.illumination_gain = cl.number("light-gain");
   d.blur_sigma_px = cl.number("blur");
   d.noise_sigma = cl.number("noise");
   return d;
@@ -119,7 +119,7 @@ void declare_servo_options(CommandLine &cl)
              "equal")
       .value("limit", "bounded|scale|clamp",
              "velocity limits: the least-squares step within them, the whole step scaled down, or each joint "
-             "clamped",
+             "clamped; the default differs from track's (scale, the course's one-step law)",
              "bounded")
       .value("damping", "PX_PER_RAD",
              "damp singular values of the image-to-robot Jacobian below this (0 = pure pseudo-inverse)", "1")
@@ -127,7 +127,8 @@ void declare_servo_options(CommandLine &cl)
       .value("texture", "IMG", "marker artwork instead of the project's own (e.g. ../shared/data/markers/Marker1.ppm)", std::nullopt, true)
       .value("background", "IMG", "background texture (default: the project's own)", std::nullopt, true)
       .value("config", "YAML", "detector parameters: a YAML file, or a shipped config's name (color, texture, ...: the config/ folder of vservo --data-dir); default: compiled-in defaults", std::nullopt, true)
-      .value("gain", "G", "illumination gain applied to every frame", "1")
+      .value("light-gain", "G", "illumination gain applied to every frame", "1")
+      .alias("gain")
       .within(valid::illumination_gain)
       .value("blur", "SIGMA_PX", "Gaussian blur of every frame", "0")
       .within(valid::blur_sigma_px)

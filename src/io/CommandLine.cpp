@@ -50,7 +50,7 @@ CommandLine::CommandLine(std::string command, std::string summary, const std::st
 // illumination --gain and the servo gain once collided so): a programming error.
 void CommandLine::declare(const std::string &name)
 {
-  if (options_.count(name) != 0)
+  if (options_.count(name) != 0 || aliases_.count(name) != 0)
     throw std::logic_error(command_ + ": option --" + name + " declared twice");
   order_.push_back(name);
 }
@@ -59,7 +59,7 @@ CommandLine &CommandLine::value(const std::string &name, const std::string &valu
                                 std::optional<std::string> default_value, bool optional)
 {
   declare(name);
-  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt, {}};
+  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt, {}, {}};
   return *this;
 }
 
@@ -67,14 +67,14 @@ CommandLine &CommandLine::repeated(const std::string &name, const std::string &v
                                    bool optional)
 {
   declare(name);
-  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt, {}};
+  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt, {}, {}};
   return *this;
 }
 
 CommandLine &CommandLine::flag(const std::string &name, const std::string &help)
 {
   declare(name);
-  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt, {}};
+  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt, {}, {}};
   return *this;
 }
 
@@ -91,6 +91,17 @@ CommandLine &CommandLine::one_of(const std::vector<std::string> &choices)
   if (order_.empty())
     throw std::logic_error("one_of() before any option of " + command_);
   options_.at(order_.back()).choices = choices;
+  return *this;
+}
+
+CommandLine &CommandLine::alias(const std::string &old_name)
+{
+  if (order_.empty())
+    throw std::logic_error("alias() before any option of " + command_);
+  if (options_.count(old_name) != 0 || aliases_.count(old_name) != 0)
+    throw std::logic_error(command_ + ": alias --" + old_name + " is already a name");
+  aliases_[old_name] = order_.back();
+  options_.at(order_.back()).aliases.push_back(old_name);
   return *this;
 }
 
@@ -138,6 +149,8 @@ bool CommandLine::parse(const std::vector<std::string> &args)
       inline_value = name.substr(eq + 1);
       name = name.substr(0, eq);
     }
+    if (const auto alias = aliases_.find(name); alias != aliases_.end())
+      name = alias->second;
     const auto it = options_.find(name);
     if (it == options_.end())
       throw UsageError(command_ + ": unknown option --" + name + " (see " + invocation_ + " --help)");
@@ -221,6 +234,8 @@ std::string CommandLine::help(std::size_t width) const
       notes.push_back("required");
     if (!option.choices.empty())
       notes.push_back("one of " + join_list(option.choices));
+    for (const std::string &old_name : option.aliases)
+      notes.push_back("--" + old_name + ": its older name, still accepted");
     if (option.range)
       notes.push_back(option.range->text());
     if (option.default_value && !option.default_value->empty())

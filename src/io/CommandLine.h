@@ -42,6 +42,9 @@ public:
   /// The words the option declared last accepts: parse() refuses any other value, naming the
   /// option and listing them, and the help text lists them.
   CommandLine &one_of(const std::vector<std::string> &choices);
+  /// An older name of the option declared last, still accepted (`--old VALUE` is `--name
+  /// VALUE`) and listed in its help as an alias.
+  CommandLine &alias(const std::string &old_name);
 
   /// Parses argv (without the program and command names). Returns false when --help was
   /// given (the help text has been printed); throws UsageError on a bad command line. After
@@ -53,6 +56,8 @@ public:
 
   bool has(const std::string &name) const;
   bool flag_set(const std::string &name) const;
+  /// Whether the option was on the command line (its default does not count).
+  bool given(const std::string &name) const { return flag_set(name); }
   std::string text(const std::string &name) const;
   std::vector<std::string> all(const std::string &name) const;
   const std::vector<std::string> &positional_values() const { return positional_values_; }
@@ -78,6 +83,7 @@ private:
     bool optional;
     std::optional<ValidRange> range;
     std::vector<std::string> choices;
+    std::vector<std::string> aliases;
   };
 
   void declare(const std::string &name);
@@ -91,6 +97,7 @@ private:
   std::string summary_;
   std::vector<std::string> order_;
   std::map<std::string, Option> options_;
+  std::map<std::string, std::string> aliases_;  ///< old name -> the option's name
   std::map<std::string, std::vector<std::string>> values_;
   std::string positional_name_;
   std::string positional_help_;
