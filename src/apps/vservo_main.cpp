@@ -44,7 +44,7 @@ void print_usage(std::ostream &out)
 {
   out << "usage: vservo COMMAND [OPTIONS]   (vservo COMMAND --help for its options)\n"
       << "       vservo --version   print vservo's version\n"
-      << "       vservo --data-dir  print the folder of the shipped configs, motions, specs\n\ncommands:\n";
+      << "       vservo --data-dir  print where the shipped configs, motions and specs are\n\ncommands:\n";
   constexpr std::size_t kSummaryColumn = 16;
   const std::size_t width = vservo::help_width();
   for (const Command &command : commands()) {
