@@ -1,5 +1,5 @@
 #pragma once
-// Ground-truth CSV files of marker sequences (format: ../shared/data/real/ground_truth/README.md).
+// Ground-truth CSV files of marker sequences (format: docs/ground_truth.md).
 // The real sequences' files and the synthetic generator's are read and written by these
 // functions only, so both follow one format.
 
