@@ -2,8 +2,6 @@
 # run. Installed under <prefix>/share/vservo; in the build tree, build/share/vservo links to the
 # source tree. The binaries find either one beside themselves (src/apps/ShareDirectory.h).
 set(VSERVO_DATA_FOLDERS config motions sequences)
-# The scripts `run_plot_script` calls (src/apps/cmd_*.cpp) and the module they import.
-set(VSERVO_PLOT_SCRIPTS plot_eval.py plot_sensitivity.py plot_servo.py plot_sweep.py plot_tracking.py vservo_csv.py)
 
 set(VSERVO_BUILD_SHARE_DIR ${PROJECT_BINARY_DIR}/share/vservo)
 file(MAKE_DIRECTORY ${VSERVO_BUILD_SHARE_DIR})
@@ -11,6 +9,8 @@ foreach(folder IN LISTS VSERVO_DATA_FOLDERS)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data/${folder} ${VSERVO_BUILD_SHARE_DIR}/${folder} SYMBOLIC)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/${folder} DESTINATION ${CMAKE_INSTALL_DATADIR}/vservo)
 endforeach()
-file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tools ${VSERVO_BUILD_SHARE_DIR}/tools SYMBOLIC)
-list(TRANSFORM VSERVO_PLOT_SCRIPTS PREPEND ${PROJECT_SOURCE_DIR}/tools/ OUTPUT_VARIABLE plot_script_files)
-install(FILES ${plot_script_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/vservo/tools)
+# tools/plot holds what the commands run (src/apps/PlotScripts.cpp) and nothing else: the plot
+# scripts and the module they import. The developer tools of tools/report stay in the source tree.
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tools/plot ${VSERVO_BUILD_SHARE_DIR}/plot SYMBOLIC)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot DESTINATION ${CMAKE_INSTALL_DATADIR}/vservo
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

@@ -4,7 +4,8 @@
 #
 # Installs the built vservo into WORK_DIR/prefix (nothing is rebuilt), checks that no installed
 # CMake file (and, without debug information, no installed binary) names the source or build
-# tree or the prefix, then configures, builds and runs tests/consumer against that prefix.
+# tree or the prefix, checks that the installed vservo runs its installed plot scripts, then
+# configures, builds and runs tests/consumer against that prefix.
 cmake_minimum_required(VERSION 3.25)
 foreach(variable BUILD_DIR SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER)
   if(NOT ${variable})
@@ -45,6 +46,20 @@ foreach(path IN ITEMS ${SOURCE_DIR} ${BUILD_DIR} ${prefix})
 endforeach()
 list(LENGTH checked_files count)
 message(STATUS "no source, build or prefix path in ${count} installed files")
+
+# The installed command finds its plot scripts in <prefix>/share/vservo/plot (not in a source or
+# build tree: VSERVO_SHARE_DIR unset) and they draw: a missing or failing script is only a warning.
+run("the installed vservo track" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR ${prefix}/bin/vservo track
+    --motion ${prefix}/share/vservo/motions/fast.txt --points 1 --dt 1 --out ${WORK_DIR}/track)
+if(output MATCHES "warning: plot script")
+  message(FATAL_ERROR "PackageConsumer: the installed vservo track did not plot:\n${output}")
+endif()
+foreach(plot IN ITEMS joints.png tool_pose.png error.png)
+  if(NOT EXISTS ${WORK_DIR}/track/${plot})
+    message(FATAL_ERROR "PackageConsumer: the installed vservo track wrote no ${plot}:\n${output}")
+  endif()
+endforeach()
+message(STATUS "the installed vservo track drew joints.png, tool_pose.png and error.png")
 
 set(launcher "")
 if(COMPILER_LAUNCHER)

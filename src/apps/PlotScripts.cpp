@@ -24,7 +24,7 @@ bool run_plot_script(const std::string &script, const std::vector<std::string> &
 {
   std::filesystem::path path;
   try {
-    path = share_file("tools/" + script);
+    path = share_file("plot/" + script);
   } catch (const std::runtime_error &e) {
     std::cerr << "warning: plot script not run: " << e.what() << "; the CSV results are complete\n";
     return false;

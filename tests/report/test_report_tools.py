@@ -1,4 +1,4 @@
-"""Tests of the report generator (tools/make_report.py) and checker (tools/check_report.py).
+"""Tests of the report generator (tools/report/make_report.py) and checker (tools/report/check_report.py).
 
 Run by ctest (`report_tools`) with Debian's /usr/bin/python3. The generator is checked on a
 small hand-made run directory whose values are known, then the project's own templates are
@@ -14,7 +14,7 @@ import tempfile
 import unittest
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-TOOLS = os.path.join(SOURCE, "tools")
+TOOLS = os.path.join(SOURCE, "tools", "report")
 sys.path.insert(0, TOOLS)
 
 import check_report  # noqa: E402

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Markdown table comparing the delay compensations of `vservo servo` at the same dt and tau,
-per motion, with the ideal loops of tools/ff_bound.py (its CSV, for the same servoed points).
+per motion, with the ideal loops of tools/report/ff_bound.py (its CSV, for the same servoed points).
 
 COMPARE_DIR holds one run directory per motion and prediction, named MOTION-PREDICTION
 (e.g. fast-none, fast-ff, fast-pose), each with its summary.csv and limits.csv. "ff / ideal
@@ -12,7 +12,7 @@ import argparse
 import os
 import sys
 
-from vservo_csv import number, read_rows, servo_run  # noqa: E402
+from vservo_runs import number, read_rows, servo_run  # noqa: E402
 
 PREDICTIONS = ("none", "ff", "pose")
 
@@ -28,7 +28,7 @@ def run_summary(compare_dir, motion, predict):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("compare_dir", metavar="COMPARE_DIR", help="folder of `vservo servo` runs, one per compensation")
-    parser.add_argument("bound", metavar="BOUND.csv", help="what tools/ff_bound.py wrote")
+    parser.add_argument("bound", metavar="BOUND.csv", help="what tools/report/ff_bound.py wrote")
     args = parser.parse_args()
     compare_dir, bound_path = args.compare_dir, args.bound
     print("| motion | dt [s] | tau [ms] | rms none [px] | rms ff [px] | rms pose [px] | ideal simple [px] "

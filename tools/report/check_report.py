@@ -2,7 +2,7 @@
 """Checks a generated report: no placeholder left unfilled, every referenced figure present,
 no "nan", "inf" or empty table cell, and every number either filled from the run or typed in
 the template line the report's line came from (REPORT.sources.json, written by
-tools/make_report.py beside the report, says which spans were filled and from which line).
+tools/report/make_report.py beside the report, says which spans were filled and from which line).
 
 Exit status 0 when the report is complete; otherwise one line per problem (line number and
 what is wrong) and exit status 1.

@@ -8,7 +8,7 @@ tracked, and where tracking was first lost.
 import argparse
 from collections import defaultdict
 
-from vservo_csv import number, read_rows
+from vservo_runs import number, read_rows
 
 SHOWN_DT = ["1", "0.5", "0.2", "0.1", "0.05"]
 

@@ -25,7 +25,7 @@ table and figure comes from the files the run wrote under DATA:
 Anything wrong (a missing file, a selection of no row, a non-finite number, an empty cell,
 an unknown placeholder) stops the generator with TEMPLATE:LINE and the reason. Beside the
 report it writes REPORT.sources.json: for each line of the report, the template line it came
-from and the spans filled from the run, which tools/check_report.py reads. It prints the prose
+from and the spans filled from the run, which tools/report/check_report.py reads. It prints the prose
 word count (text of the templates outside placeholders, tables, code blocks and headings) and,
 with --words, fails when it is outside the range.
 """

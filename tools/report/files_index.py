@@ -25,7 +25,8 @@ FOLDERS = [
     ("tests/report", "tests of the report generator (Python unittest, run by ctest)"),
     ("tests/consumer", "a separate project using the installed package (ctest package_consumer)"),
     ("examples", "short programs in the style of ViSP's tutorials, run by ctest"),
-    ("tools", "plotting and report scripts (run with /usr/bin/python3)"),
+    ("tools/plot", "the plot scripts the commands run, installed with them (run with /usr/bin/python3)"),
+    ("tools/report", "the developer tools: table, doc and report generators (run with /usr/bin/python3)"),
     ("cmake", "the module function, package and data installation, options, dependency lookup"),
 ]
 

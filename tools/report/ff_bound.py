@@ -138,7 +138,7 @@ def main():
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("motions", nargs="+", metavar="MOTION", help="motion files, one 'X Y Z Roll Pitch Yaw' per line")
     parser.add_argument("--out", required=True, metavar="FILE.csv", help="CSV to write")
-    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "build", "src", "apps",
+    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "..", "build", "src", "apps",
                                                          "vservo"),
                         metavar="EXE", help="vservo executable for the camera's start pose (default: build/)")
     parser.add_argument("--point", nargs=2, type=float, action="append", metavar=("X", "Y"),

@@ -15,7 +15,7 @@ import argparse
 import os
 import sys
 
-from vservo_csv import number, read_rows
+from vservo_runs import number, read_rows
 
 # The marker's name on the command line, what it is, and its page (relative to README.md).
 MARKERS = [

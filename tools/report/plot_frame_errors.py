@@ -17,7 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from vservo_csv import number, read_rows, save_figure  # noqa: E402
+from vservo_runs import number, read_rows, save_figure  # noqa: E402
 
 
 def main():

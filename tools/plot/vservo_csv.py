@@ -34,8 +34,3 @@ def save_figure(fig, path, dpi):
         if os.path.exists(temporary):
             os.remove(temporary)
 
-
-def servo_run(run_dir):
-    """The one-row summary.csv and limits.csv of a `vservo servo` run directory, as dicts."""
-    return (read_rows(os.path.join(run_dir, "summary.csv"))[0],
-            read_rows(os.path.join(run_dir, "limits.csv"))[0])

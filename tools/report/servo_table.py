@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Markdown table of `vservo servo` runs against the ideal loops of tools/ff_bound.py: one row per
+"""Markdown table of `vservo servo` runs against the ideal loops of tools/report/ff_bound.py: one row per
 marker, motion and robot, from that combination's run with the default delay compensation and
 its run with --predict none (RUN_DIR/summary.csv, limits.csv, servo_points.csv).
 
@@ -16,7 +16,7 @@ import sys
 from collections import OrderedDict
 
 import ff_bound
-from vservo_csv import number, servo_run  # noqa: E402
+from vservo_runs import number, servo_run  # noqa: E402
 
 HEADER = ("| marker | motion | robot | dt [s] | tau [ms] | rms [px] | ideal predictor [px] | rms / bound "
           "| rms none [px] | ideal simple [px] | none / bound | lost frames | max qd/limit |")
@@ -58,7 +58,7 @@ def main():
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="output directories of `vservo servo`")
     parser.add_argument("--motions", nargs="+", default=["../shared/data/motions", "data/motions"], metavar="DIR",
                         help="where the runs' motion files are, by name (default: ../shared/data/motions data/motions)")
-    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "build", "src", "apps",
+    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "..", "build", "src", "apps",
                                                          "vservo"),
                         metavar="EXE", help="vservo executable for the camera's start pose (default: build/)")
     parser.add_argument("--check", action="store_true", help="exit 1 unless every run meets its bound")

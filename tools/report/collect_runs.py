@@ -15,7 +15,7 @@ import csv
 import os
 import sys
 
-from vservo_csv import number, read_rows, servo_run
+from vservo_runs import number, read_rows, servo_run
 
 SUMMARY = ["marker", "motion", "dt", "tau", "predict", "points", "max_err_px", "rms_err_px", "lost_frames", "tracked"]
 LIMITS = ["joint_limit_avoidance", "min_joint_margin", "min_margin_joint", "max_velocity_ratio", "mean_detect_ms"]

@@ -12,7 +12,7 @@ import argparse
 import os
 import sys
 
-from vservo_csv import number, read_rows
+from vservo_runs import number, read_rows
 
 
 def cell(row, name, digits):
