@@ -62,6 +62,11 @@ add_test(NAME module_includes_finds_a_forbidden_include
           -DWORK_DIR=${VSERVO_TEST_TMPDIR}/module_includes -P ${CMAKE_CURRENT_SOURCE_DIR}/PlantedForbiddenInclude.cmake)
 
 add_subdirectory(fuzz)
+# The marker inputs of the detectors' fuzz corpus are what tests/fuzz/make_marker_corpus.py writes.
+add_test(NAME fuzz_marker_corpus
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${VSERVO_PYTHON} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_marker_corpus.py
+          -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/detectors -DWORK_DIR=${VSERVO_TEST_TMPDIR}/fuzz_marker_corpus
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/FuzzMarkerCorpus.cmake)
 
 # `vservo --version` prints project(VERSION).
 add_test(NAME vservo_version COMMAND ${CMAKE_COMMAND} -DVSERVO=$<TARGET_FILE:vservo> -DEXPECTED=${PROJECT_VERSION}
