@@ -48,19 +48,14 @@ test: build
 MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/MarkerMotionMedium.txt \
              $(SHARED)/motions/MarkerMotionFast.txt) data/motions/slow.txt data/motions/medium.txt data/motions/fast.txt
 
-# The whole suite built with -fsanitize=address,undefined (its own build directory).
-# Two tests run in `make test` only, to keep CI under 30 minutes: the soak (10^5 closed-loop
-# steps; over 5 minutes under the sanitizers, and no code the other closed-loop tests do not
-# reach) and the table of bad values for every numeric option (some 250 runs of the commands,
-# 100 s; the parsers it reaches are run in-process by ReliabilityNumbers). package_consumer is
-# left out too: a program linking the sanitized static libraries would need the sanitizer's
-# link flags, which the installed package does not carry.
+# The whole suite built with -fsanitize=address,undefined (its own build directory), except the
+# tests labelled sanitize-skip (tests/CMakeLists.txt says which and why).
 test-sanitize: deps
 	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF
 	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS)
 	cd $(BUILD_DIR)-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan_suppressions.txt:print_suppressions=0 \
-	  ctest --output-on-failure -j $(JOBS) -E '^(Soak\.|ReliabilityCli\.EveryNumericOption|package_consumer$$)'
+	  ctest --output-on-failure -j $(JOBS) -LE sanitize-skip
 
 # libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
 # (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
@@ -85,13 +80,12 @@ fuzz: deps
 
 # The figures of docs/reliability.md: what the property tests and the reliability
 # tests (bad inputs per command and reader, foreign outputs, killed runs) checked, and a longer
-# replay of every fuzz target.
+# replay of every fuzz target. The tests are those labelled reliability (tests/CMakeLists.txt),
+# run one at a time so that their "checked" lines come in the suite's order.
 RELIABILITY_RUNS ?= 20000
 reliability: build
 	mkdir -p $(OUT_DIR)
-	{ $(BUILD_DIR)/tests/vservo_tests \
-	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:JointLimitAvoidance.AJointInItsZone*:Soak.*:Reliability*' \
-	    | grep '^checked'; \
+	{ ctest --test-dir $(BUILD_DIR) -L reliability --parallel 1 --verbose | sed -n 's/^[0-9]*: \(checked \)/\1/p'; \
 	  for t in $(FUZZ_TARGETS); do \
 	    $(BUILD_DIR)/tests/fuzz/replay_$$t --runs $(RELIABILITY_RUNS) --max-len 8192 tests/fuzz/corpus/$$t; \
 	  done; } | tee $(OUT_DIR)/reliability.txt

@@ -39,7 +39,45 @@ target_link_libraries(vservo_tests PRIVATE GTest::gtest_main)
 # never share a file.
 set(VSERVO_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${VSERVO_TEST_TMPDIR})
-gtest_discover_tests(vservo_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
+gtest_discover_tests(vservo_tests TEST_LIST vservo_tests_cases DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
+
+# Labels, by which the Makefile selects tests (ctest -L / -LE, never by name):
+#   slow           a minute or more on one core (Release)
+#   sanitize-skip  left out of `make test-sanitize`, to keep CI under 30 minutes: the soak (10^5
+#                  closed-loop steps; over 5 minutes under the sanitizers, and no code the other
+#                  closed-loop tests do not reach) and the table of bad values for every numeric
+#                  option (some 250 runs of the commands; the parsers it reaches are run in-process
+#                  by ReliabilityNumbers); package_consumer, because a program linking the
+#                  sanitized static libraries would need the sanitizer's link flags, which the
+#                  installed package does not carry
+#   gui            draws in a window: needs an X display (it starts an Xvfb server of its own)
+#   reliability    prints what it checked ("checked ..."), which `make reliability` collects
+#                  for docs/reliability.md
+# The GoogleTest cases are known only once the binary is built, so they are labelled by rules
+# "LABEL,LABEL... REGEX" on their names SUITE.NAME, applied when ctest reads the discovered cases
+# (LabelDiscoveredTests.cmake); ctest test_labels fails when a rule matches no case.
+set(VSERVO_TEST_LABEL_RULES
+  [[slow,sanitize-skip,reliability ^Soak\.]]
+  [[slow,sanitize-skip,reliability ^ReliabilityCli\.EveryNumericOption]]
+  [[reliability ^Reliability]]
+  [[reliability ^DetectorRobustness\.]]
+  [[reliability VelocityLimitProperty\.]]
+  [[reliability ^ServoLaw\.FiniteAndBounded]]
+  [[reliability ^JointLimitAvoidance\.AJointInItsZone]]
+  [[gui ^DetectionWindow\.(DrawsThePointsAndTheCentreOverTheFrame|DetectCommandOpensItOnEveryFrame)$]])
+set(VSERVO_TEST_LABEL_RULES_FILE ${CMAKE_CURRENT_BINARY_DIR}/test_label_rules.txt)
+list(JOIN VSERVO_TEST_LABEL_RULES "\n" rules)
+file(CONFIGURE OUTPUT ${VSERVO_TEST_LABEL_RULES_FILE} CONTENT "${rules}\n" @ONLY)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/vservo_tests_labels.cmake @ONLY CONTENT [[
+set(label_cases "${vservo_tests_cases}")
+set(label_rules_file [==[@VSERVO_TEST_LABEL_RULES_FILE@]==])
+include([==[@CMAKE_CURRENT_SOURCE_DIR@/LabelDiscoveredTests.cmake]==])
+]])
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/vservo_tests_labels.cmake)
+add_test(NAME test_labels
+  COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DRULES_FILE=${VSERVO_TEST_LABEL_RULES_FILE} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTestLabels.cmake)
 
 # Every real-data test against fake copies of ../shared/data (no data, an empty folder, ground
 # truth with headers only, empty frame folders): each must skip or fail naming what is missing.
@@ -90,4 +128,4 @@ add_test(NAME package_consumer
           -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
           -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
-set_tests_properties(package_consumer PROPERTIES TIMEOUT 300)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 300 LABELS sanitize-skip)
