@@ -131,7 +131,7 @@ servo-matrix: build
 	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d \
 	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
 	done; done; done
-	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/servo-compare/fast-ff/servo_points.csv \
+	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --run $(OUT_DIR)/servo-compare/fast-ff \
 	  --out $(OUT_DIR)/servo-bound.csv $(SERVO_MOTIONS)
 	$(PYTHON) tools/report/servo_table.py --vservo $(VSERVO) $(OUT_DIR)/servo/* | tail -1
 	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-pa10-default/error.png docs/figures/closed_loop_$${m}_fast_error.png; done
@@ -243,7 +243,7 @@ report-loop:
 	done; done
 	$(PYTHON) tools/report/collect_runs.py $(OUT_DIR)/loop/runs.csv $(OUT_DIR)/loop/*/
 	$(PYTHON) tools/report/collect_runs.py --compare $(OUT_DIR)/compare/runs.csv $(OUT_DIR)/compare/*/
-	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/loop/color-fast/servo_points.csv \
+	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --run $(OUT_DIR)/loop/color-fast \
 	  --out $(OUT_DIR)/compare/bound.csv $(SERVO_MOTIONS) > /dev/null
 
 clean:

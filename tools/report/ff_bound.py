@@ -13,17 +13,21 @@ ideal_cv: the camera sits where the constant-velocity extrapolation of poses k-2
 "Where pose M needs the camera" keeps the first frame's camera-to-marker pose. The error of
 a step is the worst of the tracked points' distances to their first-frame pixels, as in
 `vservo servo`'s err_max_px; the RMS runs over every pose (step 0 has no error), as
-rms_err_px does. The camera's start pose is the arm's forward kinematics at q0 (`vservo fk`).
+rms_err_px does.
 
-The tracked points are --point X Y (repeated), or the servo_points.csv that `vservo servo`
-writes into its output directory (--points-csv), so the bound is computed for the points that
-run servoed; the default is the colour marker's p1..p4 (`vservo servo`'s default --points 4).
+The points, the camera and its start pose are those of a `vservo servo --robot pa10` run
+(--run DIR), read from what it wrote: the servoed points from servo_points.csv; the start
+configuration from the first row of steps.csv, whose camera pose `vservo fk` gives; the
+camera's pinhole intrinsics from targets.csv, whose exact first-frame projections of those
+points (with the marker at the first pose of the run's motion, which must be one of the
+MOTIONs) fix the focal lengths and the principal point.
 
-usage: ff_bound.py [--vservo EXE] [--point X Y]... [--points-csv FILE] --out FILE.csv MOTION [MOTION ...]
+usage: ff_bound.py --run DIR [--vservo EXE] --out FILE.csv MOTION [MOTION ...]
 writes FILE.csv (motion,simple_rms_px,ideal_cv_rms_px,ratio) and prints it as a Markdown table
 """
 
 import argparse
+import collections
 import csv
 import math
 import os
@@ -32,13 +36,12 @@ import sys
 
 import numpy as np
 
-FOCAL_PX = 823.0
-PRINCIPAL_PX = (512.0, 384.0)
-START_Q = ["0", "-0.65", "0", "1.80", "0", "0.42", "0"]
-# The colour marker's p1..p4 (the points `vservo servo` servoes by default) in the plate frame,
-# metres: artwork pixel (x, y) of the 250 px artwork at 1 mm per pixel maps to
-# ((x + 0.5 - 125) mm, -(y + 0.5 - 125) mm) (src/sim/PlateGeometry.cpp).
-COLOR_POINTS = [(-0.0545, 0.053), (0.051, 0.053), (0.051, -0.0525), (-0.0545, -0.0525)]
+# The largest distance [px] between targets.csv's exact projections and the fitted pinhole
+# camera's: the file holds ten significant digits, so a pinhole camera fits to far better.
+FIT_TOLERANCE_PX = 1e-4
+
+# A run's start camera pose (4x4, in world), pinhole (fu, fv, cu, cv) and servoed points (4 x n, plate frame).
+Geometry = collections.namedtuple("Geometry", "camera0 intrinsics points")
 
 
 def pose(x, y, z, roll, pitch, yaw):
@@ -74,33 +77,106 @@ def read_motion(path):
     return poses
 
 
-def read_points_csv(path):
-    """The (x, y) plate-frame points of a servo_points.csv (point,x_m,y_m,z_m)."""
+def motion_name(path):
+    """The name `vservo servo` gives a motion file in summary.csv: its file name without .txt."""
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def read_table(path, columns):
+    """The cells of `columns` in each row of a CSV file the run wrote, as floats; exits naming file:line."""
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError as error:
-        sys.exit(f"{path}: cannot read the servoed points: {error.strerror}")
-    points = []
+        sys.exit(f"{path}: cannot read it: {error.strerror}")
+    if not rows:
+        sys.exit(f"{path}: no rows (a header only)")
+    values = []
     for number, row in enumerate(rows, 2):
         try:
-            x, y = float(row["x_m"]), float(row["y_m"])
+            cells = [float(row[c]) for c in columns]
         except (KeyError, TypeError, ValueError):
-            sys.exit(f"{path}:{number}: expected numbers in columns x_m and y_m, got {row}")
-        if not (math.isfinite(x) and math.isfinite(y)):
-            sys.exit(f"{path}:{number}: x_m and y_m must be finite, got {x}, {y}")
-        points.append((x, y))
-    if not points:
-        sys.exit(f"{path}: no servoed points (a header only)")
-    return points
+            sys.exit(f"{path}:{number}: expected numbers in columns {', '.join(columns)}, got {row}")
+        if not all(math.isfinite(v) for v in cells):
+            sys.exit(f"{path}:{number}: {', '.join(columns)} must be finite, got {cells}")
+        values.append(cells)
+    return values
 
 
-def start_camera_pose(vservo):
+def read_summary(run_dir):
+    """The run's one-row summary.csv, as a dict."""
+    path = os.path.join(run_dir, "summary.csv")
     try:
-        text = subprocess.run([vservo, "fk", *START_Q], check=True, capture_output=True, text=True).stdout
+        with open(path, newline="") as f:
+            return next(csv.DictReader(f))
+    except OSError as error:
+        sys.exit(f"{path}: cannot read it: {error.strerror}")
+    except StopIteration:
+        sys.exit(f"{path}: no rows (a header only)")
+
+
+def camera_pose(vservo, q):
+    """The camera's pose in world at the joint angles q, from `vservo fk` (which reads plain decimals only)."""
+    arguments = [np.format_float_positional(v, trim="-") for v in q]
+    try:
+        text = subprocess.run([vservo, "fk", *arguments], check=True, capture_output=True, text=True).stdout
     except (OSError, subprocess.CalledProcessError) as error:
-        sys.exit(f"cannot get the camera's start pose from '{vservo} fk': {error}; pass --vservo EXE")
+        sys.exit(f"cannot get the camera's pose from '{vservo} fk': {error}; pass --vservo EXE")
     return pose(*[float(v) for v in text.split()])
+
+
+def start_configuration(run_dir):
+    """q1..q7 of the first row of the run's steps.csv (empty for a --robot camera run)."""
+    path = os.path.join(run_dir, "steps.csv")
+    try:
+        with open(path, newline="") as f:
+            first = next(csv.DictReader(f))
+    except OSError as error:
+        sys.exit(f"{path}: cannot read it: {error.strerror}")
+    except StopIteration:
+        sys.exit(f"{path}: no rows (a header only)")
+    cells = [first.get(f"q{j}") for j in range(1, 8)]
+    if any(c in (None, "") for c in cells):
+        sys.exit(f"{path}:2: no joint angles q1..q7 (a --robot camera run?): give a --robot pa10 run, "
+                 f"whose start configuration fixes the camera's start pose")
+    try:
+        return [float(c) for c in cells]
+    except ValueError:
+        sys.exit(f"{path}:2: q1..q7 are not numbers: {cells}")
+
+
+def fit_pinhole(run_dir, camera0, marker0, points):
+    """(fu, fv, cu, cv) that project `points` from camera0, the marker at marker0, to the exact
+    first-frame pixels of the run's targets.csv; exits when no pinhole camera does."""
+    path = os.path.join(run_dir, "targets.csv")
+    exact = read_table(path, ["exact_u_px", "exact_v_px"])
+    exact = np.array(exact).T
+    if exact.shape[1] != points.shape[1]:
+        sys.exit(f"{path}: {exact.shape[1]} targets for {points.shape[1]} servoed points in servo_points.csv")
+    if exact.shape[1] < 3:
+        sys.exit(f"{path}: {exact.shape[1]} point(s) cannot fix the camera's four intrinsics with a check; "
+                 f"give a run with --points 3 or 4")
+    p = np.linalg.inv(camera0) @ marker0 @ points
+    intrinsics = []
+    for axis in (0, 1):
+        design = np.stack([p[axis] / p[2], np.ones(p.shape[1])], axis=1)
+        (focal, principal), *_ = np.linalg.lstsq(design, exact[axis], rcond=None)
+        intrinsics.append((focal, principal))
+    (fu, cu), (fv, cv) = intrinsics
+    worst = np.max(np.abs(project_with((fu, fv, cu, cv), camera0, marker0, points) - exact))
+    if worst > FIT_TOLERANCE_PX:
+        sys.exit(f"{path}: no pinhole camera without distortion projects the servoed points to these targets "
+                 f"(off by {worst:.3g} px)")
+    return fu, fv, cu, cv
+
+
+def run_geometry(run_dir, motion_path, vservo):
+    """The Geometry of a `vservo servo --robot pa10` run whose motion file is motion_path."""
+    plate = read_table(os.path.join(run_dir, "servo_points.csv"), ["x_m", "y_m"])
+    points = np.array([[x, y, 0.0, 1.0] for x, y in plate]).T
+    camera0 = camera_pose(vservo, start_configuration(run_dir))
+    intrinsics = fit_pinhole(run_dir, camera0, read_motion(motion_path)[0], points)
+    return Geometry(camera0, intrinsics, points)
 
 
 def extrapolate(previous, current):
@@ -111,18 +187,21 @@ def extrapolate(previous, current):
     return m
 
 
-def project(world_T_camera, world_T_marker, points):
+def project_with(intrinsics, world_T_camera, world_T_marker, points):
     """Pixels of the plate points (rows of a 4 x n homogeneous array) seen from the camera."""
+    fu, fv, cu, cv = intrinsics
     p = np.linalg.inv(world_T_camera) @ world_T_marker @ points
-    return np.stack([FOCAL_PX * p[0] / p[2] + PRINCIPAL_PX[0], FOCAL_PX * p[1] / p[2] + PRINCIPAL_PX[1]])
+    return np.stack([fu * p[0] / p[2] + cu, fv * p[1] / p[2] + cv])
 
 
-def rms_errors(markers, camera0, points):
+def rms_errors(markers, geometry):
+    camera0, intrinsics, points = geometry
     marker_T_camera = np.linalg.inv(np.linalg.inv(camera0) @ markers[0])
-    targets = project(camera0, markers[0], points)
+    targets = project_with(intrinsics, camera0, markers[0], points)
 
     def error(camera_for, k):
-        return np.max(np.linalg.norm(project(camera_for @ marker_T_camera, markers[k], points) - targets, axis=0))
+        seen = project_with(intrinsics, camera_for @ marker_T_camera, markers[k], points)
+        return np.max(np.linalg.norm(seen - targets, axis=0))
 
     simple, ideal = [0.0], [0.0]
     for k in range(1, len(markers)):
@@ -137,25 +216,24 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("motions", nargs="+", metavar="MOTION", help="motion files, one 'X Y Z Roll Pitch Yaw' per line")
+    parser.add_argument("--run", required=True, metavar="DIR",
+                        help="a `vservo servo --robot pa10` output directory: its points, camera and start pose")
     parser.add_argument("--out", required=True, metavar="FILE.csv", help="CSV to write")
-    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "..", "build", "src", "apps",
-                                                         "vservo"),
+    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "..", "build", "src",
+                                                         "apps", "vservo"),
                         metavar="EXE", help="vservo executable for the camera's start pose (default: build/)")
-    parser.add_argument("--point", nargs=2, type=float, action="append", metavar=("X", "Y"),
-                        help="tracked point in the plate frame, metres (repeat; default: the colour marker's "
-                             "p1..p4)")
-    parser.add_argument("--points-csv", metavar="FILE", help="the servo_points.csv of a `vservo servo` run")
     args = parser.parse_args()
-    if args.point and args.points_csv:
-        parser.error("give the tracked points by --point or by --points-csv, not both")
-    plate_points = read_points_csv(args.points_csv) if args.points_csv else (args.point or COLOR_POINTS)
-    points = np.array([[x, y, 0.0, 1.0] for x, y in plate_points]).T
-    camera0 = start_camera_pose(args.vservo)
+    run_motion = read_summary(args.run).get("motion")
+    by_name = {motion_name(path): path for path in args.motions}
+    if run_motion not in by_name:
+        sys.exit(f"{os.path.join(args.run, 'summary.csv')}: the run's motion '{run_motion}' is not among the "
+                 f"MOTIONs ({', '.join(by_name)}): give its motion file too")
+    geometry = run_geometry(args.run, by_name[run_motion], args.vservo)
 
     rows = []
     for path in args.motions:
-        simple, ideal = rms_errors(read_motion(path), camera0, points)
-        rows.append((os.path.splitext(os.path.basename(path))[0], simple, ideal, simple / ideal))
+        simple, ideal = rms_errors(read_motion(path), geometry)
+        rows.append((motion_name(path), simple, ideal, simple / ideal))
     with open(args.out, "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["motion", "simple_rms_px", "ideal_cv_rms_px", "ratio"])

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Markdown table of `vservo servo` runs against the ideal loops of tools/report/ff_bound.py: one row per
 marker, motion and robot, from that combination's run with the default delay compensation and
-its run with --predict none (RUN_DIR/summary.csv, limits.csv, servo_points.csv).
+its run with --predict none (RUN_DIR/summary.csv, limits.csv; the ideal loops read servo_points.csv,
+steps.csv and targets.csv).
 
 The bound of a run is 1.25 x the ideal RMS + 0.5 px, with the marker's own servoed points:
 the ideal constant-velocity predictor for a predicting run, the ideal simple loop (the camera
@@ -35,22 +36,38 @@ def bound(rms_ideal):
 
 
 class Ideals:
-    """The ideal RMS errors per (motion, servoed points), computed once each."""
+    """The ideal RMS errors of each run, from the geometry (servoed points, camera, start pose) of
+    that run if it is the PA10's, else of its PA10 twin: the same marker, motion and prediction
+    kind. A free-camera run has no joint angles to read its start from; it starts where the PA10's
+    camera does at q0, which the twin's equal first-frame exact projections (targets.csv) confirm."""
 
-    def __init__(self, vservo, motion_dirs):
-        self.camera0 = ff_bound.start_camera_pose(vservo)
+    def __init__(self, vservo, motion_dirs, groups):
+        self.vservo = vservo
         self.motion_dirs = motion_dirs
+        self.groups = groups
         self.cache = {}
 
-    def of(self, run_dir, motion):
-        points_csv = os.path.join(run_dir, "servo_points.csv")
-        points = tuple(ff_bound.read_points_csv(points_csv))
-        key = (motion, points)
-        if key not in self.cache:
-            markers = ff_bound.read_motion(find_motion(motion, self.motion_dirs))
-            plate = ff_bound.np.array([[x, y, 0.0, 1.0] for x, y in points]).T
-            self.cache[key] = ff_bound.rms_errors(markers, self.camera0, plate)
-        return self.cache[key]
+    def source(self, run_dir, summary, kind):
+        if summary["robot"] == "pa10":
+            return run_dir
+        twin = self.groups.get((summary["marker"], summary["motion"], "pa10"), {}).get(kind)
+        if twin is None:
+            sys.exit(f"{run_dir}: a --robot {summary['robot']} run needs its --robot pa10 twin (same marker, motion "
+                     f"and prediction kind) for the camera's start pose")
+        exact = [ff_bound.read_table(os.path.join(d, "targets.csv"), ["exact_u_px", "exact_v_px"])
+                 for d in (run_dir, twin[0])]
+        if len(exact[0]) != len(exact[1]) or any(abs(a - b) > 1e-6 for ra, rb in zip(*exact) for a, b in zip(ra, rb)):
+            sys.exit(f"{run_dir}/targets.csv: the first frame's exact projections differ from {twin[0]}'s: "
+                     f"the two runs do not start from the same camera")
+        return twin[0]
+
+    def of(self, run_dir, summary, kind):
+        source = self.source(run_dir, summary, kind)
+        if source not in self.cache:
+            motion = find_motion(summary["motion"], self.motion_dirs)
+            geometry = ff_bound.run_geometry(source, motion, self.vservo)
+            self.cache[source] = ff_bound.rms_errors(ff_bound.read_motion(motion), geometry)
+        return self.cache[source]
 
 
 def main():
@@ -58,13 +75,11 @@ def main():
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR", help="output directories of `vservo servo`")
     parser.add_argument("--motions", nargs="+", default=["../shared/data/motions", "data/motions"], metavar="DIR",
                         help="where the runs' motion files are, by name (default: ../shared/data/motions data/motions)")
-    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "..", "build", "src", "apps",
-                                                         "vservo"),
+    parser.add_argument("--vservo", default=os.path.join(os.path.dirname(__file__), "..", "..", "build", "src",
+                                                         "apps", "vservo"),
                         metavar="EXE", help="vservo executable for the camera's start pose (default: build/)")
     parser.add_argument("--check", action="store_true", help="exit 1 unless every run meets its bound")
     args = parser.parse_args()
-    ideals = Ideals(args.vservo, args.motions)
-
     groups = OrderedDict()
     for run_dir in sorted(args.runs):
         summary, limits = servo_run(run_dir)
@@ -73,6 +88,7 @@ def main():
         if kind in groups.setdefault(key, {}):
             sys.exit(f"{run_dir}: a second {kind} run of {key} (also {groups[key][kind][0]})")
         groups[key][kind] = (run_dir, summary, limits)
+    ideals = Ideals(args.vservo, args.motions, groups)
 
     print(HEADER)
     print("|" + "---|" * (HEADER.count("|") - 1))
@@ -83,7 +99,7 @@ def main():
                      f"has {sorted(pair)}")
         cells, lost, worst_qd = {}, 0, 0.0
         for kind, (run_dir, summary, limits) in pair.items():
-            simple, ideal_cv = ideals.of(run_dir, motion)
+            simple, ideal_cv = ideals.of(run_dir, summary, kind)
             ideal = simple if kind == "none" else ideal_cv
             rms = number(summary["rms_err_px"])
             ratio = rms / bound(ideal)
