@@ -57,10 +57,10 @@ test-sanitize: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan_suppressions.txt:print_suppressions=0 \
 	  ctest --output-on-failure -j $(JOBS) -LE sanitize-skip
 
-# libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
-# (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
+# libFuzzer with clang: each target of tests/fuzz/targets.txt for FUZZ_SECONDS, starting from the
+# committed corpus (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := motion_file ground_truth sequence_spec detectors
+FUZZ_TARGETS := $(shell awk '!/^#/ && NF { print $$1 }' tests/fuzz/targets.txt)
 fuzz: deps
 	@command -v clang++ >/dev/null || { $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev; }
@@ -99,42 +99,49 @@ demo: build
 sweep: build
 	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep-all
 
+# How a servo run is invoked and named, for servo-matrix and report-loop alike: a recipe line that
+# starts with $(SERVO_RUN); can call the shell functions
+#   servo_run DIR OPTION...     `vservo servo OPTION... --out DIR`, announced as "servo: DIR" (with the
+#                               shell variable progress set: "servo [PROGRESS]: DIR"), its output in
+#                               $(OUT_DIR)/logs/<DIR below $(OUT_DIR)>.log, shown when it fails;
+#   compare_runs DIR MOTION     the delay compensations compared: the colour marker at dt 0.05 s and
+#                               tau 3 ms without prediction and with each one (pose with the pose's
+#                               depth), into DIR/<motion>-none, -ff, -pose (tools/report/servo_compare.py).
+SERVO_RUN = servo_run() { dir=$$1; shift; log=$(OUT_DIR)/logs/$${dir\#$(OUT_DIR)/}.log; \
+    echo "servo$${progress:+ [$$progress]}: $$dir"; mkdir -p $$(dirname $$log); \
+    $(VSERVO) servo "$$@" --out $$dir > $$log 2>&1 || { cat $$log; return 1; }; }; \
+  compare_runs() { for p in none ff pose; do depth=; [ $$p = pose ] && depth="--depth pose"; \
+    servo_run $$1/$$(basename $$2 .txt)-$$p --marker color --motion $$2 --dt 0.05 --tau 0.003 --predict $$p $$depth; \
+  done; }
+# The markers: the binary's own list (every registered detector), never one of ours. In a recipe
+# line under set -e, `markers=$$($(LIST_MARKERS))` stops the recipe when the binary fails.
+LIST_MARKERS = $(VSERVO) sensitivity --list-markers
+
 # Closed loop (docs/closed_loop.md): every marker on every motion with both robots, with the
 # defaults (`vservo servo --marker M --motion F --dt auto --robot R`) and with --predict none
 # (out/servo, tabled against the ideal loops by tools/report/servo_table.py); the colour marker with
-# each compensation at the same dt and tau (out/servo-compare) and the ideal loops for its
-# points (out/servo-bound.csv).
-SERVO_MARKERS := color thinline thickline texture apriltag
+# each compensation at the same dt and tau, and with 3 and 4 points at several dampings
+# (out/servo-compare); the ideal loops for its points (out/servo-bound.csv).
 SERVO_MOTIONS := $(MOTIONS) data/motions/smooth.txt data/motions/smooth_fast.txt
 SERVO_ROBOTS  := pa10 camera
 servo-matrix: build
 	rm -rf $(OUT_DIR)/servo $(OUT_DIR)/servo-compare $(OUT_DIR)/logs/servo $(OUT_DIR)/logs/servo-compare
 	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
-	@set -e; total=$$(( $(words $(SERVO_MARKERS)) * $(words $(SERVO_MOTIONS)) * $(words $(SERVO_ROBOTS)) * 2 )); n=0; \
-	for m in $(SERVO_MARKERS); do for f in $(SERVO_MOTIONS); do for r in $(SERVO_ROBOTS); do for p in default none; do \
-	  n=$$((n + 1)); dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$r-$$p; echo "servo [$$n/$$total]: $$dir"; \
-	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
-	  predict=; [ $$p = none ] && predict="--predict none"; \
-	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --robot $$r $$predict --out $$dir \
-	    > $$log 2>&1 || { cat $$log; exit 1; }; \
+	@set -e; $(SERVO_RUN); markers=$$($(LIST_MARKERS)); \
+	total=$$(( $$(echo $$markers | wc -w) * $(words $(SERVO_MOTIONS)) * $(words $(SERVO_ROBOTS)) * 2 )); n=0; \
+	for m in $$markers; do for f in $(SERVO_MOTIONS); do for r in $(SERVO_ROBOTS); do for p in default none; do \
+	  n=$$((n + 1)); progress=$$n/$$total; predict=; [ $$p = none ] && predict="--predict none"; \
+	  servo_run $(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$r-$$p --marker $$m --motion $$f --dt auto --robot $$r $$predict; \
 	done; done; done; done
-	@set -e; for f in $(SERVO_MOTIONS); do for p in none ff pose; do \
-	  dir=$(OUT_DIR)/servo-compare/$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
-	  depth=; [ $$p = pose ] && depth="--depth pose"; \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
-	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
-	done; done
-	@set -e; for n in 3 4; do for d in 0.5 1 3 10; do for f in data/motions/slow.txt data/motions/fast.txt; do \
-	  dir=$(OUT_DIR)/servo-compare/points$$n-damping$$d-$$(basename $$f .txt); echo "servo: $$dir"; \
-	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d \
-	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
+	@set -e; $(SERVO_RUN); for f in $(SERVO_MOTIONS); do compare_runs $(OUT_DIR)/servo-compare $$f; done
+	@set -e; $(SERVO_RUN); for n in 3 4; do for d in 0.5 1 3 10; do for f in data/motions/slow.txt data/motions/fast.txt; do \
+	  servo_run $(OUT_DIR)/servo-compare/points$$n-damping$$d-$$(basename $$f .txt) \
+	    --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d; \
 	done; done; done
 	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --run $(OUT_DIR)/servo-compare/fast-ff \
 	  --out $(OUT_DIR)/servo-bound.csv $(SERVO_MOTIONS)
 	$(PYTHON) tools/report/servo_table.py --vservo $(VSERVO) $(OUT_DIR)/servo/* | tail -1
-	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-pa10-default/error.png docs/figures/closed_loop_$${m}_fast_error.png; done
+	set -e; markers=$$($(LIST_MARKERS)); for m in $$markers; do cp $(OUT_DIR)/servo/$$m-fast-pa10-default/error.png docs/figures/closed_loop_$${m}_fast_error.png; done
 	for p in none ff pose; do cp $(OUT_DIR)/servo-compare/fast-$$p/error.png docs/figures/closed_loop_color_fast_$${p}_error.png; done
 	cp $(OUT_DIR)/servo-compare/fast-ff/joints.png docs/figures/closed_loop_color_fast_ff_joints.png
 	cp $(OUT_DIR)/servo-compare/fast-ff/velocities.png docs/figures/closed_loop_color_fast_ff_velocities.png
@@ -147,7 +154,7 @@ sensitivity: build
 
 # The two halves without the build step (make report runs them beside other experiments).
 run-synth:
-	@set -e; detectors=" $$($(VSERVO) sensitivity --list-markers | tr '\n' ' ')"; \
+	@set -e; detectors=" $$($(LIST_MARKERS) | tr '\n' ' ')"; \
 	for spec in $(SEQUENCE_SPECS); do \
 	  name=$$(basename $$spec .yml); marker=$${name%_*}; dir=$(OUT_DIR)/synth/$$name; \
 	  echo "== $$name"; \
@@ -193,7 +200,6 @@ readme: sweep bench servo-matrix reliability
 REPORT_DIR  ?= $(OUT_DIR)/report
 REPORT_DATA := $(REPORT_DIR)/data
 REPORT_MAKE := $(MAKE) --no-print-directory OUT_DIR=$(REPORT_DATA)
-LOOP_MARKERS := color thinline thickline texture apriltag
 report: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_verification
 	rm -rf $(REPORT_DIR) && mkdir -p $(REPORT_DATA)
@@ -230,17 +236,13 @@ report-tracking:
 # and tau on the fast motions; the ideal loops for the colour marker's servoed points.
 FAST_MOTIONS := $(filter %Fast.txt %fast.txt,$(MOTIONS))
 report-loop:
-	@set -e; for run in $(foreach m,$(LOOP_MARKERS),$(addprefix $(m):,$(FAST_MOTIONS))) \
-	    $(addprefix color:,$(filter-out $(FAST_MOTIONS),$(SERVO_MOTIONS))); do \
-	  m=$${run%%:*}; f=$${run#*:}; dir=$(OUT_DIR)/loop/$$m-$$(basename $$f .txt); \
-	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --out $$dir > /dev/null; \
-	  echo "loop: $$dir"; \
+	@set -e; $(SERVO_RUN); markers=$$($(LIST_MARKERS)); for m in $$markers; do for f in $(FAST_MOTIONS); do \
+	  servo_run $(OUT_DIR)/loop/$$m-$$(basename $$f .txt) --marker $$m --motion $$f --dt auto; \
+	done; done; \
+	for f in $(filter-out $(FAST_MOTIONS),$(SERVO_MOTIONS)); do \
+	  servo_run $(OUT_DIR)/loop/color-$$(basename $$f .txt) --marker color --motion $$f --dt auto; \
 	done
-	@set -e; for f in $(FAST_MOTIONS); do for p in none ff pose; do \
-	  depth=; [ $$p = pose ] && depth="--depth pose"; \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
-	    --out $(OUT_DIR)/compare/color-$$(basename $$f .txt)-$$p > /dev/null; \
-	done; done
+	@set -e; $(SERVO_RUN); for f in $(FAST_MOTIONS); do compare_runs $(OUT_DIR)/compare $$f; done
 	$(PYTHON) tools/report/collect_runs.py $(OUT_DIR)/loop/runs.csv $(OUT_DIR)/loop/*/
 	$(PYTHON) tools/report/collect_runs.py --compare $(OUT_DIR)/compare/runs.csv $(OUT_DIR)/compare/*/
 	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --run $(OUT_DIR)/loop/color-fast \

@@ -115,6 +115,9 @@ add_test(NAME ci_entry_point
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${VSERVO_TEST_TMPDIR}/ci_entry_point
           -P ${CMAKE_CURRENT_SOURCE_DIR}/CiEntryPoint.cmake)
 
+# A vservo-demo-<marker> for each marker the binary registers, and for no other.
+add_test(NAME demo_markers COMMAND ${CMAKE_COMMAND} -DVSERVO=$<TARGET_FILE:vservo> -P ${CMAKE_CURRENT_SOURCE_DIR}/DemoMarkers.cmake)
+
 # vservo-demo-color --out DIR puts the video into DIR too.
 add_test(NAME demo_out_folder
   COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:vservo-demo-color> -DMOTION=${PROJECT_SOURCE_DIR}/data/motions/fast.txt
