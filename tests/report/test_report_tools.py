@@ -171,7 +171,8 @@ class Checker(unittest.TestCase):
         write(os.path.join(self.templates, "10_a.md"),
               "# 1 Runs\nSection 2 lists {{value loop/runs.csv | * | count}} runs at 5 px.\n"
               "{{figure loop/error.png | the error}}\n{{include loop/table.md}}\n")
-        write(os.path.join(self.templates, "20_b.md"), "RMS {{value loop/runs.csv | marker=texture | rms_err_px}} px.\n")
+        write(os.path.join(self.templates, "20_b.md"), "RMS {{value loop/runs.csv | marker=texture | rms_err_px}} px.\n"
+              "Slower {{value loop/runs.csv | marker=color, dt=0.10 | rms_err_px}} px.\n")
 
     def tearDown(self):
         self.tmp.cleanup()
@@ -205,13 +206,24 @@ class Checker(unittest.TestCase):
         self.assertIn("10_a.md:2", found[0])
         self.assertEqual(len(self.spoil("RMS 20 px.", "RMS 20 px, 3 runs.")), 1)
 
-    def test_nan_inf_and_empty_cells_are_reported(self):
-        for old, new, reason in (("RMS 20 px", "RMS nan px", "'nan' is not a finite number"),
-                                 ("RMS 20 px", "RMS -inf px", "'-inf' is not a finite number"),
-                                 ("| 1 | 2.5 |", "| 1 |  |", "REPORT.md:6: empty table cell")):
+    def test_filled_nan_inf_and_empty_cells_are_reported(self):
+        # Spoilt in place, the same length, so that the filled spans of REPORT.sources.json still
+        # cover them: a filled value, a cell of an included table.
+        for old, new, reason in (("Slower 14.5 px", "Slower -inf px", "REPORT.md:10: '-inf', filled from the run, is not"),
+                                 ("| 1 | 2.5 |", "| 1 | nan |", "REPORT.md:6: 'nan', filled from the run, is not"),
+                                 ("| 1 | 2.5 |", "| 1 | Inf |", "REPORT.md:6: 'Inf', filled from the run, is not"),
+                                 ("| 1 | 2.5 |", "| 1 |     |", "REPORT.md:6: empty table cell")):
             with self.subTest(new=new):
                 found = self.spoil(old, new)
                 self.assertTrue(any(reason in problem for problem in found), found)
+
+    def test_prose_may_name_nan_and_infinities(self):
+        # The report's own prose describes these checks (docs/FILES.md, included): words, not values.
+        write(os.path.join(self.data, "FILES.md"), "stops when a value holds a NaN, an infinity or `inf`;\n"
+              "no `nan`, `inf` or empty table cell is left\n")
+        write(os.path.join(self.templates, "30_c.md"), "No NaN, -inf or infinity is typed here.\n{{include FILES.md}}\n")
+        self.assertIn("holds a NaN, an infinity", self.generate())
+        self.assertEqual(check_report.problems(self.report), [])
 
     def test_a_report_without_its_sources_or_with_lines_added_is_reported(self):
         self.generate()

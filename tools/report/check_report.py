@@ -1,8 +1,13 @@
 #!/usr/bin/env python3
 """Checks a generated report: no placeholder left unfilled, every referenced figure present,
-no "nan", "inf" or empty table cell, and every number either filled from the run or typed in
-the template line the report's line came from (REPORT.sources.json, written by
-tools/report/make_report.py beside the report, says which spans were filled and from which line).
+no empty table cell, no value filled from the run that is "nan" or "inf", and every number either
+filled from the run or typed in the template line the report's line came from
+(REPORT.sources.json, written by tools/report/make_report.py beside the report, says which spans
+were filled and from which line).
+
+A filled value is a filled span of one word (a value placeholder) or a word of a filled table
+row; prose, typed in a template or included from a Markdown file the run wrote (docs/FILES.md,
+which describes these very checks), may name NaN and infinities.
 
 Exit status 0 when the report is complete; otherwise one line per problem (line number and
 what is wrong) and exit status 1.
@@ -18,7 +23,7 @@ from make_report import PLACEHOLDER, sources_path
 
 IMAGE = re.compile(r"!\[[^\]]*\]\(([^)\s]+)\)")
 NUMBER = re.compile(r"(?<![\w.])[-+−]?\d+(?:[.,]\d+)*(?:[eE][-+]?\d+)?")
-NOT_FINITE = re.compile(r"(?<![\w.])[-+−]?(?:nan|inf|infinity)(?!\w)", re.IGNORECASE)
+NOT_FINITE = re.compile(r"[-+−]?(?:nan|inf|infinity)", re.IGNORECASE)
 CELL_SEPARATOR = re.compile(r"(?<!\\)\|")
 
 
@@ -42,6 +47,19 @@ class Templates:
         return PLACEHOLDER.sub(" ", self.files[path][number - 1])
 
 
+def filled_values(line, filled):
+    """The words of a report line filled from the run as values: a filled span of one word (a
+    value placeholder), and every word of a table row's filled spans (a table holds values, an
+    included page's prose does not)."""
+    table = line.lstrip().startswith("|")
+    values = []
+    for start, end in filled:
+        words = [w.strip(".,;:()`*") for w in re.split(r"[\s|]+", line[start:end]) if w]
+        if table or len(words) == 1:
+            values += words
+    return values
+
+
 def empty_cells(line):
     """True when a Markdown table row has a cell with nothing in it."""
     if not line.lstrip().startswith("|"):
@@ -52,8 +70,6 @@ def empty_cells(line):
 
 def number_problems(path, lines, sources):
     """Numbers of the report that were neither filled from the run nor typed in their template line."""
-    if len(sources) != len(lines):
-        return [f"{path}: {len(lines)} lines but {len(sources)} in {sources_path(path)}: edited after make_report.py?"]
     found, templates = [], Templates()
     for number, (line, source) in enumerate(zip(lines, sources), start=1):
         typed = unfilled_text(line, source["filled"])
@@ -80,14 +96,20 @@ def problems(path):
         for target in IMAGE.findall(line):
             if not os.path.isfile(os.path.join(base, target)):
                 found.append(f"{path}:{number}: figure {target} does not exist")
-        for value in NOT_FINITE.findall(line):
-            found.append(f"{path}:{number}: '{value}' is not a finite number")
         if empty_cells(line):
             found.append(f"{path}:{number}: empty table cell: {line.strip()}")
     if not os.path.isfile(sources_path(path)):
         return found + [f"{path}: {sources_path(path)} is missing (make_report.py writes it beside the report)"]
     with open(sources_path(path)) as f:
-        return found + number_problems(path, lines, json.load(f))
+        sources = json.load(f)
+    if len(sources) != len(lines):
+        return found + [f"{path}: {len(lines)} lines but {len(sources)} in {sources_path(path)}: "
+                        f"edited after make_report.py?"]
+    for number, (line, source) in enumerate(zip(lines, sources), start=1):
+        for value in filled_values(line, source["filled"]):
+            if NOT_FINITE.fullmatch(value):
+                found.append(f"{path}:{number}: '{value}', filled from the run, is not a finite number")
+    return found + number_problems(path, lines, sources)
 
 
 def main():
@@ -100,7 +122,7 @@ def main():
     if found:
         sys.exit(1)
     print(f"check_report: {args.report}: every placeholder filled, every figure present, every number from the run "
-          f"or its template, no nan, inf or empty cell")
+          f"or its template, none of them nan or inf, no empty cell")
 
 
 if __name__ == "__main__":
