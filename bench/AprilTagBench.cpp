@@ -12,7 +12,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/core/Statistics.h>
 #include <vservo/features/apriltag/AprilTagMarkerDetector.h>
 
 namespace vservo::bench {

@@ -12,7 +12,7 @@
 
 #include <opencv2/core.hpp>
 
-#include <vservo/eval/DetectionEvaluation.h>
+#include <vservo/core/Statistics.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/sim/BackgroundTexture.h>

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include <vservo/core/Statistics.h>
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/eval/DetectionRecord.h>
 #include <vservo/features/DetectorFactory.h>

@@ -22,6 +22,7 @@
 #include "LoopViewBench.h"
 #include "TextureBaseline.h"
 #include "TextureBench.h"
+#include <vservo/core/Statistics.h>
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/features/color/ColorMarkerDetector.h>

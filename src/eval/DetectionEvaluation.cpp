@@ -5,17 +5,9 @@
 #include <map>
 #include <numeric>
 
-namespace vservo {
+#include <vservo/core/Statistics.h>
 
-double percentile(std::vector<double> values, double q)
-{
-  std::sort(values.begin(), values.end());
-  const double position = q / 100.0 * static_cast<double>(values.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  const double t = position - static_cast<double>(below);
-  return values[below] + t * (values[above] - values[below]);
-}
+namespace vservo {
 
 Distribution distribution(const std::vector<double> &values)
 {

@@ -63,8 +63,6 @@ struct Evaluation {
 Evaluation evaluate(const std::vector<DetectionRecord> &detections, const std::vector<GroundTruthFrame> &truth,
                     double tolerance);
 
-/// Linear-interpolation percentile (q in 0..100) of a non-empty list.
-double percentile(std::vector<double> values, double q);
 Distribution distribution(const std::vector<double> &values);
 RuntimeStats runtime_stats(const std::vector<double> &ms);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include <vservo/core/Statistics.h>
+
 namespace vservo {
 namespace {
 
@@ -28,13 +30,6 @@ Samples sample_green(const cv::Mat &image, const std::vector<cv::Point2d> &point
     s.level.push_back(image.at<cv::Vec3b>(y, x)[kChannel]);
   }
   return s;
-}
-
-double median(std::vector<double> values)
-{
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
 }
 
 /// level ~ a + b (x - cx) + c (y - cy): the plate's light varies across a disc in the hard

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include <vservo/core/Statistics.h>
 #include <vservo/features/linegrid/LineGridGeometry.h>
 
 namespace vservo {
@@ -13,12 +14,6 @@ constexpr int kPlacesPerStripe = 10;
 // White plate is read this far (image px) beyond the stripe's edge plus the window.
 constexpr double kPlateGap = 2.0;
 constexpr double kProfileStep = 0.5;
-
-double median(std::vector<double> values)
-{
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
 
 struct StripeLevels {
   double contrast = -1.0;

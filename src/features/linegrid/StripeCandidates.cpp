@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <vservo/core/Statistics.h>
 #include <vservo/features/linegrid/WeightedScatter.h>
 
 namespace vservo {
@@ -197,12 +198,6 @@ std::pair<double, double> longest_support(const cv::Mat &support, const cv::Poin
     }
   }
   return {best_begin, best_end};
-}
-
-double median(std::vector<double> values)
-{
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
 }
 
 // Measures the mask's extent across the line at a few places: the stripe's centre offset

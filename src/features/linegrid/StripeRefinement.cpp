@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include <vservo/core/Statistics.h>
 #include <vservo/features/linegrid/LineGridGeometry.h>
 #include <vservo/features/linegrid/WeightedScatter.h>
 
@@ -161,9 +162,7 @@ std::vector<cv::Point2f> near_line(const std::vector<cv::Point2f> &points, const
   std::vector<double> residuals;
   for (const cv::Point2f &p : points)
     residuals.push_back(std::abs(signed_distance(line, p)));
-  std::vector<double> sorted = residuals;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double limit = std::max(0.3, 4.0 * 1.4826 * sorted[sorted.size() / 2]);
+  const double limit = std::max(0.3, 4.0 * 1.4826 * median(residuals));
   std::vector<cv::Point2f> inliers;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (residuals[i] <= limit)
