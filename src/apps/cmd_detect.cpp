@@ -18,6 +18,7 @@
 #include "apps/DetectionWindow.h"
 #include "apps/DetectorOptions.h"
 #include "apps/InterruptRequest.h"
+#include <vservo/core/TextList.h>
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/eval/UndistortedPoints.h>
@@ -31,14 +32,6 @@
 
 namespace vservo::cli {
 namespace {
-
-std::string joined(const std::vector<std::string> &names)
-{
-  std::string text;
-  for (const std::string &n : names)
-    text += (text.empty() ? "" : ", ") + n;
-  return text;
-}
 
 /// The frame with the points numbered 1..4, the quadrilateral and the centre drawn on it.
 cv::Mat annotated(const cv::Mat &image, const DetectionRecord &r)
@@ -126,7 +119,7 @@ int run_detect(const Arguments &args)
                  "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
                  "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
-  cl.value("marker", "NAME", "marker detector: " + joined(detector_names()))
+  cl.value("marker", "NAME", "marker detector: " + join_list(detector_names()))
       .value("config", "FILE", "detector parameters (YAML, see data/config/<marker>.yml); default: built-in", std::nullopt,
              true)
       .flag("track", "tracking mode: search around the previous frame's result first")

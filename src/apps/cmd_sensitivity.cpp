@@ -15,6 +15,7 @@
 #include "apps/ProgressLine.h"
 #include <vservo/synth/SensitivityReport.h>
 #include <vservo/synth/SensitivitySweep.h>
+#include <vservo/core/TextList.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>

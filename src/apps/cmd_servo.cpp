@@ -13,6 +13,7 @@
 #include "apps/DisplayWindow.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
+#include <vservo/core/TextList.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
@@ -29,14 +30,6 @@ namespace {
 
 // An optional value without default: empty when not given.
 std::string optional_text(const CommandLine &cl, const std::string &name) { return cl.has(name) ? cl.text(name) : ""; }
-
-std::string joined(const std::vector<std::string> &names)
-{
-  std::string text;
-  for (const std::string &n : names)
-    text += (text.empty() ? "" : "|") + n;
-  return text;
-}
 
 ImageDegradation degradation_from(const CommandLine &cl)
 {
@@ -66,7 +59,7 @@ private:
 
 void declare_servo_options(CommandLine &cl)
 {
-  cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
+  cl.value("marker", join_list(marker_kind_names(), "|"), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion, one 'X Y Z Roll Pitch Yaw' per line")
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau")
       .within(valid::time_step_s)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "apps/Commands.h"
+#include <vservo/core/TextList.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/io/OutputFiles.h>

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include <vservo/core/TextList.h>
 #include <vservo/features/apriltag/AprilTagMarkerDetector.h>
 #include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/linegrid/LineGridDetector.h>
@@ -28,10 +29,7 @@ std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std
     return std::make_unique<AprilTagMarkerDetector>(load_apriltag_params(config_path, overrides));
   if (!overrides.empty())
     throw std::invalid_argument("marker '" + name + "' has no parameter '" + overrides.begin()->first + "'");
-  std::string valid;
-  for (const std::string &n : detector_names())
-    valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown marker '" + name + "'; valid markers: " + valid);
+  throw std::invalid_argument("unknown marker '" + name + "'; valid markers: " + join_list(detector_names()));
 }
 
 }  // namespace vservo

@@ -1,10 +1,12 @@
 #include <vservo/io/CommandLine.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
 #include <vservo/core/DecimalNumber.h>
 #include <vservo/core/TextInput.h>
+#include <vservo/core/TextList.h>
 
 namespace vservo::cli {
 
@@ -28,14 +30,6 @@ std::vector<std::string> split_list(const std::string &text, char separator)
   while (std::getline(stream, part, separator))
     parts.push_back(part);
   return parts;
-}
-
-std::string join_list(const std::vector<std::string> &items, const std::string &separator)
-{
-  std::string text;
-  for (const std::string &item : items)
-    text += (text.empty() ? "" : separator) + item;
-  return text;
 }
 
 CommandLine::CommandLine(std::string command, std::string summary, const std::string &program)
@@ -278,13 +272,9 @@ long CommandLine::integer(const std::string &name) const
 std::string CommandLine::choice(const std::string &name, const std::vector<std::string> &choices) const
 {
   const std::string raw = text(name);
-  std::string listed;
-  for (const std::string &c : choices) {
-    if (c == raw)
-      return raw;
-    listed += (listed.empty() ? "" : ", ") + c;
-  }
-  throw UsageError(command_ + ": --" + name + " must be one of " + listed + ", got " + quoted_excerpt(raw));
+  if (std::find(choices.begin(), choices.end(), raw) != choices.end())
+    return raw;
+  throw UsageError(command_ + ": --" + name + " must be one of " + join_list(choices) + ", got " + quoted_excerpt(raw));
 }
 
 }  // namespace vservo::cli

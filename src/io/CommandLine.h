@@ -101,7 +101,4 @@ double checked_number(const std::string &text, const ValidRange &range, const st
 /// Splits "1,3" into {"1", "3"}.
 std::vector<std::string> split_list(const std::string &text, char separator = ',');
 
-/// Joins {"color", "texture"} into "color, texture" (for help texts and error messages).
-std::string join_list(const std::vector<std::string> &items, const std::string &separator = ", ");
-
 }  // namespace vservo::cli

@@ -1,5 +1,6 @@
 #include <vservo/io/CsvCells.h>
 
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -55,6 +56,12 @@ std::string cell(const std::string &text)
   for (const char c : text)
     quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
+}
+
+void write_number(std::ostream &out, double value)
+{
+  if (std::isfinite(value))
+    out << value;
 }
 
 std::vector<std::string> split_cells(const std::string &record)

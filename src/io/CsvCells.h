@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ std::string trimmed(const std::string &text);
 /// `text` as one RFC 4180 cell: in double quotes (inner quotes doubled) when it holds a comma,
 /// a quote, a line break or leading/trailing blanks, else as it is.
 std::string cell(const std::string &text);
+
+/// `value` as the stream's settings write it when finite; nothing (an empty cell) for an
+/// undefined value, never "nan" or "inf".
+void write_number(std::ostream &out, double value);
 
 /// The cells of one record: unquoted cells trimmed, quoted cells exactly as written; "a,,"
 /// gives three cells. Throws std::invalid_argument for a quote left open or text after a

@@ -1,6 +1,5 @@
 #include <vservo/loop/ClosedLoopLog.h>
 
-#include <cmath>
 #include <iomanip>
 
 #include <vservo/io/CsvCells.h>
@@ -8,13 +7,6 @@
 
 namespace vservo {
 namespace {
-
-// An undefined value is an empty cell, never "nan".
-void write_number(std::ostream &out, double value)
-{
-  if (std::isfinite(value))
-    out << value;
-}
 
 void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 {
@@ -31,16 +23,16 @@ void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &ste
   out << std::setprecision(10);
   for (const ClosedLoopStep &s : steps) {
     out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
-    write_number(out, s.err_max_px);
+    csv::write_number(out, s.err_max_px);
     out << ',';
-    write_number(out, s.det_err_max_px);
+    csv::write_number(out, s.det_err_max_px);
     for (const double q : s.q) {
       out << ',';
-      write_number(out, q);
+      csv::write_number(out, q);
     }
     for (const double qd : s.qd) {
       out << ',';
-      write_number(out, qd);
+      csv::write_number(out, qd);
     }
     out << ',' << s.tau_ms << ',' << s.unpainted_px << '\n';
   }
@@ -53,9 +45,9 @@ void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary>
   for (const ClosedLoopSummary &s : summaries) {
     write_run_key(out, s);
     out << ',';
-    write_number(out, s.max_err_px);
+    csv::write_number(out, s.max_err_px);
     out << ',';
-    write_number(out, s.rms_err_px);
+    csv::write_number(out, s.rms_err_px);
     out << ',' << s.lost_frames << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
   }
 }

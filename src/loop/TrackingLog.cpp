@@ -7,17 +7,6 @@
 #include <vservo/loop/TargetLog.h>
 
 namespace vservo {
-namespace {
-
-// An undefined error (a point out of view) is an empty cell, never "nan".
-void write_number(std::ostream &out, double value)
-{
-  if (std::isfinite(value))
-    out << value;
-}
-
-}  // namespace
-
 void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &steps)
 {
   out << "step,t,q1,q2,q3,q4,q5,q6,q7,tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,"
@@ -27,16 +16,16 @@ void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &st
     out << s.step << ',' << s.t;
     for (const double q : s.q) {
       out << ',';
-      write_number(out, q);
+      csv::write_number(out, q);
     }
     for (const double value : s.tool)
       out << ',' << value;
     for (const double value : s.camera)
       out << ',' << value;
     out << ',';
-    write_number(out, s.in_front ? s.err_max_px : std::nan(""));
+    csv::write_number(out, s.in_front ? s.err_max_px : std::nan(""));
     out << ',';
-    write_number(out, s.in_front ? s.err_after_max_px : std::nan(""));
+    csv::write_number(out, s.in_front ? s.err_after_max_px : std::nan(""));
     out << ',' << s.vel_ratio_max << ',' << (s.saturated ? 1 : 0) << '\n';
   }
 }
