@@ -1,24 +1,22 @@
 #include <vservo/control/RobotKind.h>
 
-#include <stdexcept>
-
 #include <vservo/control/FreeCamera.h>
 #include <vservo/control/Pa10Robot.h>
+#include <vservo/core/NameTable.h>
 
 namespace vservo {
 
-std::vector<std::string> robot_kind_names() { return {"pa10", "camera"}; }
+namespace {
 
-RobotKind parse_robot_kind(const std::string &name)
-{
-  if (name == "pa10")
-    return RobotKind::pa10;
-  if (name == "camera")
-    return RobotKind::camera;
-  throw std::invalid_argument("unknown robot '" + name + "'; valid: pa10, camera");
-}
+constexpr NameTable<RobotKind, 2> kRobotKindNames{{{RobotKind::pa10, "pa10"}, {RobotKind::camera, "camera"}}};
 
-std::string robot_kind_name(RobotKind kind) { return kind == RobotKind::pa10 ? "pa10" : "camera"; }
+}  // namespace
+
+std::vector<std::string> robot_kind_names() { return kRobotKindNames.names(); }
+
+RobotKind parse_robot_kind(const std::string &name) { return kRobotKindNames.parse(name, "robot"); }
+
+std::string robot_kind_name(RobotKind kind) { return kRobotKindNames.name_of(kind); }
 
 std::unique_ptr<ServoRobot> make_robot(RobotKind kind, const JointVector &start_q)
 {

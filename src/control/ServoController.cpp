@@ -8,9 +8,13 @@
 #include <visp3/visual_features/vpFeatureBuilder.h>
 
 #include <vservo/control/BoundedLeastSquares.h>
+#include <vservo/core/NameTable.h>
 
 namespace vservo {
 namespace {
+
+constexpr NameTable<StepLimit, 3> kStepLimitNames{
+    {{StepLimit::bounded, "bounded"}, {StepLimit::scale, "scale"}, {StepLimit::clamp, "clamp"}}};
 
 struct Bounds {
   vpColVector lower, upper;  ///< on the step (velocity x duration) of each degree of freedom
@@ -72,18 +76,9 @@ bool all_in_front(const std::vector<vpFeaturePoint> &features)
 
 }  // namespace
 
-std::vector<std::string> step_limit_names() { return {"bounded", "scale", "clamp"}; }
+std::vector<std::string> step_limit_names() { return kStepLimitNames.names(); }
 
-StepLimit parse_step_limit(const std::string &name)
-{
-  if (name == "bounded")
-    return StepLimit::bounded;
-  if (name == "scale")
-    return StepLimit::scale;
-  if (name == "clamp")
-    return StepLimit::clamp;
-  throw std::invalid_argument("unknown velocity limiting '" + name + "'; valid: bounded, scale, clamp");
-}
+StepLimit parse_step_limit(const std::string &name) { return kStepLimitNames.parse(name, "velocity limiting"); }
 
 vpColVector velocity_limit_weights(const RobotLimits &limits, double exponent)
 {

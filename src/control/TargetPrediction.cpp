@@ -1,11 +1,14 @@
 #include <vservo/control/TargetPrediction.h>
 
-#include <stdexcept>
-
 #include <opencv2/calib3d.hpp>
+
+#include <vservo/core/NameTable.h>
 
 namespace vservo {
 namespace {
+
+constexpr NameTable<Prediction, 3> kPredictionNames{
+    {{Prediction::none, "none"}, {Prediction::feed_forward, "ff"}, {Prediction::pose, "pose"}}};
 
 cv::Point3d world(const vpPoint &p) { return {p.get_oX(), p.get_oY(), p.get_oZ()}; }
 
@@ -42,31 +45,11 @@ std::vector<vpPoint> moved_on_rigidly(const std::vector<vpPoint> &previous, cons
 
 }  // namespace
 
-std::vector<std::string> prediction_names() { return {"none", "ff", "pose"}; }
+std::vector<std::string> prediction_names() { return kPredictionNames.names(); }
 
-Prediction parse_prediction(const std::string &name)
-{
-  if (name == "none")
-    return Prediction::none;
-  if (name == "ff")
-    return Prediction::feed_forward;
-  if (name == "pose")
-    return Prediction::pose;
-  throw std::invalid_argument("unknown prediction '" + name + "'; valid: none, ff, pose");
-}
+Prediction parse_prediction(const std::string &name) { return kPredictionNames.parse(name, "prediction"); }
 
-std::string prediction_name(Prediction prediction)
-{
-  switch (prediction) {
-  case Prediction::none:
-    return "none";
-  case Prediction::feed_forward:
-    return "ff";
-  case Prediction::pose:
-    return "pose";
-  }
-  throw std::logic_error("unhandled prediction");
-}
+std::string prediction_name(Prediction prediction) { return kPredictionNames.name_of(prediction); }
 
 std::vector<vpPoint> world_points(const std::vector<vpFeaturePoint> &features, const vpHomogeneousMatrix &world_T_camera)
 {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include <vservo/core/NameTable.h>
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/loop/ClosedLoopMetrics.h>
 #include <vservo/loop/MarkerPose.h>
@@ -16,6 +17,13 @@ namespace vservo {
 namespace {
 
 constexpr int kCentreIndex = 4;
+
+constexpr NameTable<DepthSource, 3> kDepthSourceNames{
+    {{DepthSource::fixed, "z"}, {DepthSource::pose, "pose"}, {DepthSource::truth, "true"}}};
+constexpr NameTable<PointModel, 2> kPointModelNames{{{PointModel::pose, "pose"}, {PointModel::features, "features"}}};
+constexpr NameTable<JointWeights, 3> kJointWeightsNames{{{JointWeights::velocity, "velocity"},
+                                                         {JointWeights::sqrt_velocity, "sqrt-velocity"},
+                                                         {JointWeights::equal, "equal"}}};
 
 void check_options(const ClosedLoopOptions &o, const SceneRenderer &renderer)
 {
@@ -224,42 +232,17 @@ ClosedLoopSummary run_description(const MarkerDetector &detector, const MarkerMo
 
 }  // namespace
 
-std::vector<std::string> depth_source_names() { return {"z", "pose", "true"}; }
+std::vector<std::string> depth_source_names() { return kDepthSourceNames.names(); }
 
-DepthSource parse_depth_source(const std::string &name)
-{
-  if (name == "z")
-    return DepthSource::fixed;
-  if (name == "pose")
-    return DepthSource::pose;
-  if (name == "true")
-    return DepthSource::truth;
-  throw std::invalid_argument("unknown depth source '" + name + "'; valid: z, pose, true");
-}
+DepthSource parse_depth_source(const std::string &name) { return kDepthSourceNames.parse(name, "depth source"); }
 
-std::vector<std::string> point_model_names() { return {"pose", "features"}; }
+std::vector<std::string> point_model_names() { return kPointModelNames.names(); }
 
-PointModel parse_point_model(const std::string &name)
-{
-  if (name == "pose")
-    return PointModel::pose;
-  if (name == "features")
-    return PointModel::features;
-  throw std::invalid_argument("unknown point model '" + name + "'; valid: pose, features");
-}
+PointModel parse_point_model(const std::string &name) { return kPointModelNames.parse(name, "point model"); }
 
-std::vector<std::string> joint_weights_names() { return {"velocity", "sqrt-velocity", "equal"}; }
+std::vector<std::string> joint_weights_names() { return kJointWeightsNames.names(); }
 
-JointWeights parse_joint_weights(const std::string &name)
-{
-  if (name == "sqrt-velocity")
-    return JointWeights::sqrt_velocity;
-  if (name == "velocity")
-    return JointWeights::velocity;
-  if (name == "equal")
-    return JointWeights::equal;
-  throw std::invalid_argument("unknown joint weights '" + name + "'; valid: velocity, sqrt-velocity, equal");
-}
+JointWeights parse_joint_weights(const std::string &name) { return kJointWeightsNames.parse(name, "joint weights"); }
 
 std::vector<int> servo_point_indices(int points)
 {

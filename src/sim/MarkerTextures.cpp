@@ -9,6 +9,7 @@
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 
+#include <vservo/core/NameTable.h>
 #include <vservo/io/ImageFile.h>
 
 namespace vservo {
@@ -124,21 +125,21 @@ std::array<cv::Point2d, 4> reference_points_250(MarkerKind kind)
 
 }  // namespace
 
-std::vector<std::string> marker_kind_names() { return {"color", "thinline", "thickline", "texture", "apriltag"}; }
+namespace {
 
-MarkerKind parse_marker_kind(const std::string &name)
-{
-  const std::vector<std::string> names = marker_kind_names();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name)
-      return static_cast<MarkerKind>(i);
-  std::string valid;
-  for (const std::string &n : names)
-    valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown marker '" + name + "'; valid markers: " + valid);
-}
+constexpr NameTable<MarkerKind, 5> kMarkerKindNames{{{MarkerKind::color, "color"},
+                                                     {MarkerKind::thinline, "thinline"},
+                                                     {MarkerKind::thickline, "thickline"},
+                                                     {MarkerKind::texture, "texture"},
+                                                     {MarkerKind::apriltag, "apriltag"}}};
 
-std::string marker_kind_name(MarkerKind kind) { return marker_kind_names().at(static_cast<std::size_t>(kind)); }
+}  // namespace
+
+std::vector<std::string> marker_kind_names() { return kMarkerKindNames.names(); }
+
+MarkerKind parse_marker_kind(const std::string &name) { return kMarkerKindNames.parse(name, "marker", "valid markers"); }
+
+std::string marker_kind_name(MarkerKind kind) { return kMarkerKindNames.name_of(kind); }
 
 vpImage<vpRGBa> draw_color_marker()
 {
