@@ -9,6 +9,7 @@
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/camera/CameraModel.h>
+#include <vservo/camera/CameraProjection.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {

@@ -15,6 +15,7 @@
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/camera/CameraModel.h>
+#include <vservo/camera/CameraProjection.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {

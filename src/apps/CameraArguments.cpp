@@ -1,7 +1,5 @@
 #include "apps/CameraArguments.h"
 
-#include <stdexcept>
-
 namespace vservo::cli {
 
 void declare_camera_options(CommandLine &cl, const std::string &params_help)
@@ -21,20 +19,7 @@ CameraModel simulated_camera_from(const CommandLine &cl)
 {
   if (!cl.has("camera-params"))
     return course_camera();
-  const std::string path = cl.text("camera-params");
-  const CameraCalibration calibration = load_pinhole_camera_parameters(path, cl.text("camera-name"));
-  const std::string camera = "camera parameters " + path + ": camera '" + calibration.name + "'";
-  if (calibration.width == 0 || calibration.height == 0)
-    throw std::runtime_error(camera + " gives no image size; the views are rendered at the camera's size: add "
-                             "<image_width> and <image_height>");
-  if (calibration.width > kMaxSimulatedSidePx || calibration.height > kMaxSimulatedSidePx)
-    throw std::runtime_error(camera + " takes " + std::to_string(calibration.width) + " x " +
-                             std::to_string(calibration.height) + " px images; the renderer draws at most " +
-                             std::to_string(kMaxSimulatedSidePx) + " px a side");
-  const CameraModel model{calibration.camera,
-                          cv::Size(static_cast<int>(calibration.width), static_cast<int>(calibration.height))};
-  check_pinhole_camera(model, camera);
-  return model;
+  return load_simulated_camera(cl.text("camera-params"), cl.text("camera-name"));
 }
 
 std::string simulated_camera_help()

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include <visp3/core/vpXmlParserCamera.h>
 
@@ -74,6 +75,23 @@ CameraCalibration load_pinhole_camera_parameters(const std::filesystem::path &pa
                              "' with a perspectiveProjWithoutDistortion model (the simulation renders a "
                              "distortion-free camera); give its <name> with --camera-name");
   return calibration_of(parser, camera);
+}
+
+CameraModel load_simulated_camera(const std::filesystem::path &path, const std::string &camera_name)
+{
+  const CameraCalibration calibration = load_pinhole_camera_parameters(path, camera_name);
+  const std::string camera = "camera parameters " + path.string() + ": camera '" + calibration.name + "'";
+  if (calibration.width == 0 || calibration.height == 0)
+    throw std::runtime_error(camera + " gives no image size; the views are rendered at the camera's size: add "
+                             "<image_width> and <image_height>");
+  if (calibration.width > kMaxSimulatedSidePx || calibration.height > kMaxSimulatedSidePx)
+    throw std::runtime_error(camera + " takes " + std::to_string(calibration.width) + " x " +
+                             std::to_string(calibration.height) + " px images; the renderer draws at most " +
+                             std::to_string(kMaxSimulatedSidePx) + " px a side");
+  const CameraModel model{calibration.camera,
+                          cv::Size(static_cast<int>(calibration.width), static_cast<int>(calibration.height))};
+  check_pinhole_camera(model, camera);
+  return model;
 }
 
 void check_calibrated_size(const CameraCalibration &calibration, const cv::Size &frame_size, const std::string &frame)

@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <visp3/core/vpCameraParameters.h>
 
+#include <vservo/camera/CameraModel.h>
+
 namespace vservo {
 
 /// One camera of the file: its intrinsics and the image size they were calibrated for.
@@ -35,6 +37,15 @@ CameraCalibration load_camera_parameters(const std::filesystem::path &path,
 /// std::runtime_error naming the file and the camera when there is none.
 CameraCalibration load_pinhole_camera_parameters(const std::filesystem::path &path,
                                                  const std::string &camera_name = kDefaultCameraName);
+
+/// The largest image side the renderer is asked for (a 8192 x 8192 view is 256 MB of RGBA).
+constexpr int kMaxSimulatedSidePx = 8192;
+
+/// The simulated camera of the file: the perspectiveProjWithoutDistortion model of
+/// `camera_name` at the file's image size. Throws std::runtime_error naming the file and the
+/// camera when load_pinhole_camera_parameters does, when the file gives no image size or one
+/// beyond kMaxSimulatedSidePx, and std::invalid_argument when check_pinhole_camera refuses it.
+CameraModel load_simulated_camera(const std::filesystem::path &path, const std::string &camera_name = kDefaultCameraName);
 
 /// Throws std::runtime_error when `frame_size` is not the calibration's image size (a
 /// calibration without a size fits every frame); `frame` names the frame in the message.

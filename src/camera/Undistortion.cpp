@@ -1,6 +1,8 @@
 #include <vservo/camera/Undistortion.h>
 
-#include <visp3/core/vpPixelMeterConversion.h>
+#include <visp3/core/vpMeterPixelConversion.h>
+
+#include <vservo/camera/CameraProjection.h>
 
 namespace vservo {
 
@@ -8,9 +10,11 @@ cv::Point2d undistorted_pixel(const vpCameraParameters &camera, const cv::Point2
 {
   if (camera.get_projModel() == vpCameraParameters::perspectiveProjWithoutDistortion)
     return pixel;
-  double x = 0.0, y = 0.0;
-  vpPixelMeterConversion::convertPoint(camera, pixel.x, pixel.y, x, y);
-  return {camera.get_u0() + camera.get_px() * x, camera.get_v0() + camera.get_py() * y};
+  const cv::Point2d normalised = normalised_of(camera, pixel);
+  cv::Point2d undistorted;
+  vpMeterPixelConversion::convertPointWithoutDistortion(camera, normalised.x, normalised.y, undistorted.x,
+                                                        undistorted.y);
+  return undistorted;
 }
 
 }  // namespace vservo

@@ -5,6 +5,7 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include <vservo/camera/CameraProjection.h>
 #include <vservo/camera/Undistortion.h>
 
 namespace vservo {
@@ -75,7 +76,7 @@ std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetect
     object.emplace_back(p[0], p[1], 0.0);
     image.push_back(undistorted_pixel(camera, cv::Point2d(detection.points[i].get_u(), detection.points[i].get_v())));
   }
-  const cv::Matx33d K(camera.get_px(), 0, camera.get_u0(), 0, camera.get_py(), camera.get_v0(), 0, 0, 1);
+  const cv::Matx33d K = camera_matrix(camera);
   // IPPE's two solutions, and SQPnP's: on a plate seen exactly face-on and square to the image
   // axes (the thin-line marker in the loop's first frame) OpenCV 4.6's IPPE returns rotation
   // vectors of 1e8 rad, whose refinement ends pixels off; SQPnP has no such case.

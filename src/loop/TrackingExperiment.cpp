@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <vservo/camera/CameraProjection.h>
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/sim/Scene.h>
 
@@ -29,8 +30,9 @@ std::vector<ProjectedPoint> project(const CameraModel &camera, std::vector<vpPoi
     out.y = p.get_y();
     out.Z = p.get_Z();
     out.in_front = out.Z > 1e-9;
-    out.u = camera.parameters.get_u0() + camera.parameters.get_px() * p.get_x();
-    out.v = camera.parameters.get_v0() + camera.parameters.get_py() * p.get_y();
+    const cv::Point2d pixel = pixel_of(camera.parameters, out.x, out.y);
+    out.u = pixel.x;
+    out.v = pixel.y;
     out.in_image = out.in_front && inside_image(camera.image_size, out.u, out.v);
     projected.push_back(out);
   }

@@ -1,6 +1,6 @@
 #include <vservo/sim/PlateGeometry.h>
 
-#include <vservo/sim/Scene.h>
+#include <vservo/camera/CameraProjection.h>
 
 namespace vservo {
 
@@ -46,7 +46,7 @@ bool project_plate_point(const vpCameraParameters &camera, const vpHomogeneousMa
 cv::Matx33d artwork_to_image(const vpCameraParameters &camera, const vpHomogeneousMatrix &camera_T_plate,
                              const Plate &plate)
 {
-  const cv::Matx33d K(camera.get_px(), 0, camera.get_u0(), 0, camera.get_py(), camera.get_v0(), 0, 0, 1);
+  const cv::Matx33d K = camera_matrix(camera);
   // A point (x, y, 0) of the plate maps to K [r1 r2 t] (x, y, 1).
   const cv::Matx33d Rt(camera_T_plate[0][0], camera_T_plate[0][1], camera_T_plate[0][3],  //
                        camera_T_plate[1][0], camera_T_plate[1][1], camera_T_plate[1][3],  //

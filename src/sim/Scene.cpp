@@ -28,14 +28,4 @@ std::vector<vpPoint> tracked_marker_points(int count)
   }
 }
 
-bool project_to_pixel(const vpCameraParameters &camera, const vpColVector &point_in_camera, double &u, double &v)
-{
-  const double z = point_in_camera[2];
-  if (!(z > 1e-9))
-    return false;
-  u = camera.get_u0() + camera.get_px() * point_in_camera[0] / z;
-  v = camera.get_v0() + camera.get_py() * point_in_camera[1] / z;
-  return true;
-}
-
 }  // namespace vservo

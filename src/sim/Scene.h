@@ -4,7 +4,6 @@
 
 #include <vector>
 
-#include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpPoint.h>
 
@@ -19,8 +18,5 @@ vpHomogeneousMatrix background_pose();
 /// Points tracked by the image-Jacobian experiment, in the marker frame (metres):
 /// 1 = the origin; 2 = the first two of 3; 3 = (0.15, 0.15, 0), (-0.15, 0.15, 0), (0.15, -0.15, 0).
 std::vector<vpPoint> tracked_marker_points(int count);
-
-/// Projects a point given in the camera frame to pixels; false when it lies behind the camera.
-bool project_to_pixel(const vpCameraParameters &camera, const vpColVector &point_in_camera, double &u, double &v);
 
 }  // namespace vservo

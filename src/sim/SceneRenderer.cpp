@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 
+#include <vservo/camera/CameraProjection.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {
@@ -117,7 +118,7 @@ cv::Matx33d mirrored_past_horizon(const vpCameraParameters &camera, const vpHomo
 {
   const cv::Vec3d n(camera_T_plane[0][2], camera_T_plane[1][2], camera_T_plane[2][2]);
   const cv::Matx33d R = cv::Matx33d::eye() - 2.0 * n * n.t();
-  const cv::Matx33d K(camera.get_px(), 0, camera.get_u0(), 0, camera.get_py(), camera.get_v0(), 0, 0, 1);
+  const cv::Matx33d K = camera_matrix(camera);
   return K * R * K.inv() * artwork_to_canvas;
 }
 

@@ -3,6 +3,7 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpRxyzVector.h>
 
+#include <vservo/camera/CameraProjection.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/PlateGeometry.h>
@@ -30,9 +31,7 @@ vpHomogeneousMatrix camera_T_marker(const MarkerView &view, const vpCameraParame
   const vpRotationMatrix R = about_z(vpMath::rad(view.roll_deg)) * about_x(vpMath::rad(view.tilt_x_deg)) *
                              about_y(vpMath::rad(view.tilt_y_deg)) * upright;
   const double z = view.distance_m;
-  const vpTranslationVector t((view.centre_px.x - camera.get_u0()) * z / camera.get_px(),
-                              (view.centre_px.y - camera.get_v0()) * z / camera.get_py(), z);
-  return vpHomogeneousMatrix(t, R);
+  return vpHomogeneousMatrix(vpTranslationVector(point_at_depth(camera, view.centre_px, z)), R);
 }
 
 vpHomogeneousMatrix synthetic_world_T_camera()
