@@ -147,7 +147,7 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
   options.tau = 0.02;
   // Without the avoidance the least-norm step backs off with the elbow, into its limit.
   options.step.joint_limit_avoidance = false;
-  const JointLimits limits = make_pa10_model().limits;
+  const RobotLimits limits = make_pa10_model().limits;
   options.start_q[3] = limits.position_max[3] - 0.02;
   const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), options.start_q);
   MarkerMotion motion;

@@ -15,7 +15,7 @@
 namespace vservo {
 namespace {
 
-JointVector random_configuration(std::mt19937 &rng, const JointLimits &limits)
+JointVector random_configuration(std::mt19937 &rng, const RobotLimits &limits)
 {
   JointVector q{};
   for (int i = 0; i < kPa10Joints; ++i)

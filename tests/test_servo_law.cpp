@@ -266,7 +266,7 @@ TEST(ServoLaw, FiniteAndBoundedOnRandomAndSingularConfigurations)
 {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(-1, 1);
-  const JointLimits joint = make_pa10_model().limits;
+  const RobotLimits joint = make_pa10_model().limits;
   int checked = 0, limited = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     JointVector q{};

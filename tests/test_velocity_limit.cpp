@@ -17,7 +17,7 @@ struct RandomCase {
   double dt;
 };
 
-RandomCase random_case(std::mt19937 &rng, const JointLimits &limits)
+RandomCase random_case(std::mt19937 &rng, const RobotLimits &limits)
 {
   RandomCase c{};
   std::uniform_real_distribution<double> unit(0, 1);
@@ -34,7 +34,7 @@ class VelocityLimitProperty : public ::testing::TestWithParam<LimitMode> {};
 
 TEST_P(VelocityLimitProperty, NeverExceedsVelocityOrPositionLimits)
 {
-  const JointLimits limits = make_pa10_model().limits;
+  const RobotLimits limits = make_pa10_model().limits;
   std::mt19937 rng(GetParam() == LimitMode::scale ? 1 : 2);
   int saturated = 0;
   for (int trial = 0; trial < 10000; ++trial) {
@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(BothModes, VelocityLimitProperty, ::testing::Values(Lim
 
 TEST(VelocityLimit, ScaleKeepsTheDirectionAndPutsTheWorstJointAtItsLimit)
 {
-  const JointLimits limits = make_pa10_model().limits;
+  const RobotLimits limits = make_pa10_model().limits;
   const JointVector q{};
   JointVector dq{};
   dq[0] = 0.5;   // 90 deg/s limit = 1.5708 rad/s
@@ -75,7 +75,7 @@ TEST(VelocityLimit, ScaleKeepsTheDirectionAndPutsTheWorstJointAtItsLimit)
 
 TEST(VelocityLimit, ClampLimitsJointsIndependently)
 {
-  const JointLimits limits = make_pa10_model().limits;
+  const RobotLimits limits = make_pa10_model().limits;
   JointVector dq{};
   dq[0] = 0.5;
   dq[3] = -0.1;
@@ -86,7 +86,7 @@ TEST(VelocityLimit, ClampLimitsJointsIndependently)
 
 TEST(VelocityLimit, StopsAtThePositionLimit)
 {
-  const JointLimits limits = make_pa10_model().limits;
+  const RobotLimits limits = make_pa10_model().limits;
   JointVector q{};
   q[1] = limits.position_max[1] - 0.01;
   JointVector dq{};
@@ -98,7 +98,7 @@ TEST(VelocityLimit, StopsAtThePositionLimit)
 
 TEST(VelocityLimit, RejectsNonFiniteInputAndBadTimeStep)
 {
-  const JointLimits limits = make_pa10_model().limits;
+  const RobotLimits limits = make_pa10_model().limits;
   JointVector dq{};
   dq[2] = std::nan("");
   EXPECT_THROW(limit_joint_step(JointVector{}, dq, 0.1, limits, LimitMode::scale), std::invalid_argument);

@@ -6,24 +6,8 @@
 #include <vservo/robot/VelocityLimit.h>
 
 namespace vservo {
-namespace {
-
-RobotLimits robot_limits(const JointLimits &joints)
-{
-  RobotLimits limits{vpColVector(kPa10Joints), vpColVector(kPa10Joints), vpColVector(kPa10Joints)};
-  for (unsigned int i = 0; i < kPa10Joints; ++i) {
-    limits.velocity_max[i] = joints.velocity_max[i];
-    limits.position_min[i] = joints.position_min[i];
-    limits.position_max[i] = joints.position_max[i];
-  }
-  return limits;
-}
-
-}  // namespace
-
 Pa10Robot::Pa10Robot(const JointVector &q)
-    : model_(make_pa10_model()), limits_(robot_limits(model_.limits)),
-      cVe_(model_.tool_T_camera.inverse()), q_(q)
+    : model_(make_pa10_model()), cVe_(model_.tool_T_camera.inverse()), q_(q)
 {
   compute_kinematics();
 }

@@ -23,7 +23,7 @@ public:
   vpHomogeneousMatrix end_effector_pose() const override;
   vpVelocityTwistMatrix cVe() const override { return cVe_; }
   vpMatrix eJe() const override { return eJe_; }
-  const RobotLimits &limits() const override { return limits_; }
+  const RobotLimits &limits() const override { return model_.limits; }
   vpColVector positions() const override;
   vpColVector set_velocity(const vpColVector &velocity, double duration) override;
   vpColVector velocity_to(const ServoRobot &other, double duration) const override;
@@ -40,7 +40,6 @@ private:
   void compute_kinematics();
 
   Pa10Model model_;
-  RobotLimits limits_;
   vpVelocityTwistMatrix cVe_;
   JointVector q_{};
   Pa10Frames frames_;

@@ -11,17 +11,9 @@
 #include <visp3/core/vpVelocityTwistMatrix.h>
 #include <visp3/vs/vpServo.h>
 
+#include <vservo/robot/RobotLimits.h>
+
 namespace vservo {
-
-/// Per degree of freedom: the velocity limit (unit/s) and the position range, if any.
-struct RobotLimits {
-  vpColVector velocity_max;  ///< > 0 each; +infinity when unbounded
-  vpColVector position_min;  ///< -infinity when unbounded
-  vpColVector position_max;  ///< +infinity when unbounded
-};
-
-/// max_i |velocity_i| / velocity_max_i (0 for unbounded degrees of freedom).
-double velocity_limit_ratio(const vpColVector &velocity, const RobotLimits &limits);
 
 class ServoRobot {
 public:

@@ -72,11 +72,11 @@ void write_servo_points(std::ostream &out, const std::vector<std::string> &names
     out << names.at(i) << ',' << points[i][0] << ',' << points[i][1] << ',' << points[i][2] << '\n';
 }
 
-void write_joint_limits(std::ostream &out, const JointLimits &limits)
+void write_joint_limits(std::ostream &out, const RobotLimits &limits)
 {
   out << "joint,q_min,q_max,qd_max\n";
   out << std::setprecision(10);
-  for (int i = 0; i < kPa10Joints; ++i)
+  for (unsigned int i = 0; i < limits.position_min.size(); ++i)
     out << i + 1 << ',' << limits.position_min[i] << ',' << limits.position_max[i] << ',' << limits.velocity_max[i]
         << '\n';
 }

@@ -27,7 +27,7 @@ void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> 
 void write_servo_points(std::ostream &out, const std::vector<std::string> &names, const std::vector<vpColVector> &points);
 
 /// joint_limits.csv: joint,q_min,q_max,qd_max (rad, rad/s), for scaling the plots.
-void write_joint_limits(std::ostream &out, const JointLimits &limits);
+void write_joint_limits(std::ostream &out, const RobotLimits &limits);
 
 /// The files `vservo servo` writes into its output directory: the CSVs above, the plots of
 /// tools/plot_servo.py and the video (*.avi) when --video names a file inside it.

@@ -20,12 +20,12 @@ vpRotationMatrix rows(double r00, double r01, double r02, double r10, double r11
   return R;
 }
 
-JointLimits pa10_limits()
+RobotLimits pa10_limits()
 {
   const std::array<double, kPa10Joints> position_deg{180, 94, 180, 143, 270, 120, 360};
   const std::array<double, kPa10Joints> velocity_deg{90, 94, 180, 143, 270, 120, 360};
-  JointLimits limits{};
-  for (int i = 0; i < kPa10Joints; ++i) {
+  RobotLimits limits{vpColVector(kPa10Joints), vpColVector(kPa10Joints), vpColVector(kPa10Joints)};
+  for (unsigned int i = 0; i < kPa10Joints; ++i) {
     limits.position_max[i] = deg_to_rad(position_deg[i]);
     limits.position_min[i] = -limits.position_max[i];
     limits.velocity_max[i] = deg_to_rad(velocity_deg[i]);

@@ -7,6 +7,8 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include <vservo/robot/RobotLimits.h>
+
 namespace vservo {
 
 constexpr int kPa10Joints = 7;
@@ -14,19 +16,13 @@ constexpr int kPa10Joints = 7;
 /// Joint angles (rad) or joint rates, joint 1 first.
 using JointVector = std::array<double, kPa10Joints>;
 
-struct JointLimits {
-  std::array<double, kPa10Joints> position_min;  ///< rad
-  std::array<double, kPa10Joints> position_max;  ///< rad
-  std::array<double, kPa10Joints> velocity_max;  ///< rad/s, symmetric
-};
-
 struct Pa10Model {
   vpHomogeneousMatrix world_T_base;
   /// Fixed transform from joint i-1's frame (the base for i = 0) to joint i's
   /// frame before its rotation: frame_i = frame_{i-1} * joint_offset[i] * Rz(q_i).
   std::array<vpHomogeneousMatrix, kPa10Joints> joint_offset;
   vpHomogeneousMatrix tool_T_camera;  ///< the tool frame is joint 7's frame
-  JointLimits limits;
+  RobotLimits limits;  ///< kPa10Joints entries each; the velocity limits are symmetric
 };
 
 /// The PA10 as simulated by the course (docs/closed_loop.md, "Robot, camera and scene").

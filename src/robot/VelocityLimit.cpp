@@ -6,9 +6,23 @@
 #include <string>
 
 namespace vservo {
+namespace {
 
-double velocity_ratio_max(const JointVector &dq, double dt, const JointLimits &limits)
+void require_joint_limits(const RobotLimits &limits)
 {
+  if (limits.velocity_max.size() != kPa10Joints || limits.position_min.size() != kPa10Joints ||
+      limits.position_max.size() != kPa10Joints)
+    throw std::invalid_argument("joint limits: " + std::to_string(kPa10Joints) + " entries each expected, got " +
+                                std::to_string(limits.velocity_max.size()) + " velocity and " +
+                                std::to_string(limits.position_min.size()) + " / " +
+                                std::to_string(limits.position_max.size()) + " position limits");
+}
+
+}  // namespace
+
+double velocity_ratio_max(const JointVector &dq, double dt, const RobotLimits &limits)
+{
+  require_joint_limits(limits);
   if (!(dt > 0))
     throw std::invalid_argument("time step dt must be > 0 s, got " + std::to_string(dt));
   double worst = 0;
@@ -17,13 +31,13 @@ double velocity_ratio_max(const JointVector &dq, double dt, const JointLimits &l
   return worst;
 }
 
-double velocity_limit_scale(const JointVector &dq, double dt, const JointLimits &limits)
+double velocity_limit_scale(const JointVector &dq, double dt, const RobotLimits &limits)
 {
   const double ratio = velocity_ratio_max(dq, dt, limits);
   return ratio > 1 ? 1 / ratio : 1.0;
 }
 
-LimitedStep limit_joint_step(const JointVector &q, const JointVector &dq, double dt, const JointLimits &limits,
+LimitedStep limit_joint_step(const JointVector &q, const JointVector &dq, double dt, const RobotLimits &limits,
                              LimitMode mode)
 {
   for (int i = 0; i < kPa10Joints; ++i) {

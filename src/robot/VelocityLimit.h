@@ -2,6 +2,7 @@
 // Keeping joint steps within the PA10's velocity and position limits.
 
 #include <vservo/robot/Pa10Model.h>
+#include <vservo/robot/RobotLimits.h>
 
 namespace vservo {
 
@@ -16,15 +17,18 @@ struct LimitedStep {
   bool saturated = false;
 };
 
+/// `limits` are the PA10's (kPa10Joints entries each, as Pa10Model::limits); the functions
+/// throw std::invalid_argument for limits of another size.
+
 /// max_i |dq_i| / (dt * velocity_max_i); dt must be > 0.
-double velocity_ratio_max(const JointVector &dq, double dt, const JointLimits &limits);
+double velocity_ratio_max(const JointVector &dq, double dt, const RobotLimits &limits);
 
 /// The factor (<= 1) by which `dq` must be scaled to respect the velocity limits over dt.
-double velocity_limit_scale(const JointVector &dq, double dt, const JointLimits &limits);
+double velocity_limit_scale(const JointVector &dq, double dt, const RobotLimits &limits);
 
 /// Applies the velocity limits over `dt`, then shortens joints that would leave their
 /// position range from `q` (they stop at the limit).
-LimitedStep limit_joint_step(const JointVector &q, const JointVector &dq, double dt, const JointLimits &limits,
+LimitedStep limit_joint_step(const JointVector &q, const JointVector &dq, double dt, const RobotLimits &limits,
                              LimitMode mode);
 
 }  // namespace vservo

@@ -1,4 +1,4 @@
-#include <vservo/control/ServoRobot.h>
+#include <vservo/robot/RobotLimits.h>
 
 #include <algorithm>
 #include <cmath>
