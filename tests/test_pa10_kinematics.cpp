@@ -9,12 +9,13 @@
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/camera/CameraModel.h>
+#include <vservo/camera/CameraProjection.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {
 namespace {
 
-JointVector random_configuration(std::mt19937 &rng, const JointLimits &limits)
+JointVector random_configuration(std::mt19937 &rng, const RobotLimits &limits)
 {
   JointVector q{};
   for (int i = 0; i < kPa10Joints; ++i)

@@ -14,6 +14,7 @@
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
 #include "apps/ShareDirectory.h"
+#include <vservo/core/TextList.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
@@ -35,14 +36,6 @@ std::string optional_text(const CommandLine &cl, const std::string &name) { retu
 std::string config_argument(const std::string &given)
 {
   return given.empty() ? given : data_file_argument(given, "config", ".yml", "--config").string();
-}
-
-std::string joined(const std::vector<std::string> &names)
-{
-  std::string text;
-  for (const std::string &n : names)
-    text += (text.empty() ? "" : "|") + n;
-  return text;
 }
 
 ImageDegradation degradation_from(const CommandLine &cl)
@@ -73,7 +66,7 @@ private:
 
 void declare_servo_options(CommandLine &cl)
 {
-  cl.value("marker", joined(marker_kind_names()), "marker to servo on (its detector and its artwork)")
+  cl.value("marker", join_list(marker_kind_names(), "|"), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion file, one 'X Y Z Roll Pitch Yaw' per line, or a shipped motion's name "
                        "(fast, slow, ...: the motions/ folder of vservo --data-dir)")
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau", "auto")

@@ -10,6 +10,7 @@
 
 #include "apps/Commands.h"
 #include "apps/ShareDirectory.h"
+#include <vservo/core/TextList.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/io/OutputFiles.h>
