@@ -1,14 +1,16 @@
 include(GoogleTest)
 
-# One test binary; each file test_<topic>.cpp holds the tests of one topic. The checks of the
-# kinematics and the servo law are compiled once into an object library that also makes
-# vservo_verification, the small binary `make report` runs without building the whole suite.
+# One test binary; tests/<module>/test_<File>.cpp holds the tests of src/<module>/<File>
+# (tests/apps the command-line tests, tests/reliability the cross-cutting ones, tests/support
+# the shared helpers). The checks of the kinematics and the servo law are compiled once into an
+# object library that also makes vservo_verification, the small binary `make report` runs
+# without building the whole suite.
 set(VSERVO_VERIFICATION_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_pa10_kinematics.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_servo_law.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_tracking.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_velocity_limit.cpp)
-file(GLOB VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_Pa10Kinematics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/control/test_ServoController.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/loop/test_TrackingExperiment.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_VelocityLimit.cpp)
+file(GLOB_RECURSE VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM VSERVO_TEST_SOURCES ${VSERVO_VERIFICATION_SOURCES})
 
 function(vservo_test_settings target)

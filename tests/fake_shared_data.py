@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs every real-data test (a GoogleTest case of tests/test_*.cpp that uses VSERVO_REQUIRE_SHARED)
+"""Runs every real-data test (a GoogleTest case of tests/**/test_*.cpp that uses VSERVO_REQUIRE_SHARED)
 against fake copies of ../shared/data and checks that none of them passes or skips quietly:
 
   absent         no data folder: every test skips; with VSERVO_REQUIRE_SHARED_DATA=1 every test fails
@@ -15,6 +15,7 @@ VSERVO_REQUIRE_SHARED_DATA=1.
 usage: fake_shared_data.py VSERVO_TESTS_BINARY
 """
 
+import glob
 import json
 import os
 import re
@@ -32,10 +33,8 @@ SKIPPED = 77
 def real_data_tests():
     """Suite.Name of every test whose body uses VSERVO_REQUIRE_SHARED."""
     found = []
-    for name in sorted(os.listdir(TESTS)):
-        if not (name.startswith("test_") and name.endswith(".cpp")):
-            continue
-        with open(os.path.join(TESTS, name)) as f:
+    for path in sorted(glob.glob(os.path.join(TESTS, "**", "test_*.cpp"), recursive=True)):
+        with open(path) as f:
             text = f.read()
         starts = list(TEST_CASE.finditer(text))
         for k, match in enumerate(starts):
@@ -46,7 +45,7 @@ def real_data_tests():
 
 
 def real_data_dir():
-    """The rule of tests/SharedData.h: $VSERVO_SHARED_DATA when set and not empty, else ../shared/data."""
+    """The rule of tests/support/SharedData.h: $VSERVO_SHARED_DATA when set and not empty, else ../shared/data."""
     return os.environ.get("VSERVO_SHARED_DATA") or os.path.join(os.path.dirname(SOURCE), "shared", "data")
 
 

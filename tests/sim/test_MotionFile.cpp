@@ -1,0 +1,123 @@
+// Motion files: parsing, precise errors, and the project's generated motions.
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "support/SharedData.h"
+#include <vservo/sim/MotionFile.h>
+#include <vservo/sim/MotionGenerator.h>
+#include <vservo/sim/Scene.h>
+
+namespace vservo {
+namespace {
+
+std::string error_of(const std::string &text)
+{
+  std::istringstream in(text);
+  try {
+    parse_motion(in, "motion.txt");
+  } catch (const std::runtime_error &e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MotionFile, ParsesTabsSpacesCrlfTrailingBlanksAndBlankLines)
+{
+  std::istringstream in("-0.0315\t-0.819\t1.649\t0\t0\t-1.571\r\n\n  0.1 0.2 0.3 0.4 0.5 0.6   \r\n");
+  const MarkerMotion motion = parse_motion(in, "dir/custom.txt");
+  ASSERT_EQ(motion.poses.size(), 2u);
+  EXPECT_EQ(motion.name, "custom");
+  EXPECT_DOUBLE_EQ(motion.poses[0][1], -0.819);
+  EXPECT_DOUBLE_EQ(motion.poses[1][5], 0.6);
+  EXPECT_NEAR(motion.world_T_marker[1][0][3], 0.1, 1e-15);
+}
+
+TEST(MotionFile, ErrorsNameFileLineAndWhatWasExpected)
+{
+  EXPECT_EQ(error_of("0 0 0 0 0 0\n1 2 3 4 5\n"),
+            "motion.txt:2: expected 6 columns 'X Y Z Roll Pitch Yaw', got 5: '1 2 3 4 5'");
+  EXPECT_EQ(error_of("0 0 0 0 0 0 7\n"), "motion.txt:1: expected 6 columns 'X Y Z Roll Pitch Yaw', got 7: '0 0 0 0 0 0 7'");
+  EXPECT_EQ(error_of("\n\n0 0 abc 0 0 0\n"), "motion.txt:3: column 3 (Z): expected a decimal number, got 'abc'");
+  EXPECT_EQ(error_of("0 0 0 nan 0 0\n"), "motion.txt:1: column 4 (Roll): expected a decimal number, got 'nan'");
+  EXPECT_EQ(error_of("0 0 0 0 inf 0\n"), "motion.txt:1: column 5 (Pitch): expected a decimal number, got 'inf'");
+  EXPECT_EQ(error_of("0 0 0 0 0 1e999\n"), "motion.txt:1: column 6 (Yaw): '1e999' is too large (overflow: beyond 1.8e308)");
+  EXPECT_EQ(error_of("0 0 0 0 0 1.5x\n"), "motion.txt:1: column 6 (Yaw): expected a decimal number, got '1.5x'");
+  EXPECT_EQ(error_of(""), "motion.txt:1: empty file (expected lines 'X Y Z Roll Pitch Yaw')");
+  EXPECT_EQ(error_of(" \r\n\t\n"), "motion.txt:2: no poses (expected lines 'X Y Z Roll Pitch Yaw')");
+}
+
+TEST(MotionFile, MissingFileIsNamed)
+{
+  try {
+    load_motion_file("/nonexistent/motion.txt");
+    FAIL() << "no error";
+  } catch (const std::runtime_error &e) {
+    EXPECT_STREQ(e.what(), "motion file /nonexistent/motion.txt: no such file");
+  }
+}
+
+TEST(MotionFile, WriteThenReadIsExact)
+{
+  const std::vector<XyzRpy> poses = sample_motion({0.1, 0.2, 0.3, 0.4, 0.5, 0.6}, project_motion_path(), 17);
+  std::stringstream buffer;
+  write_motion(buffer, poses);
+  const MarkerMotion back = parse_motion(buffer, "roundtrip");
+  ASSERT_EQ(back.poses.size(), poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    for (int i = 0; i < 6; ++i)
+      EXPECT_EQ(back.poses[k][i], poses[k][i]);
+}
+
+TEST(MotionGenerator, StartsAtTheStartPoseAndEndsAtThePathsEnd)
+{
+  const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
+  const std::vector<MotionSegment> path = project_motion_path();
+  const std::vector<XyzRpy> poses = sample_motion(start, path, 49);
+  ASSERT_EQ(poses.size(), 49u);
+  XyzRpy end = start;
+  for (const MotionSegment &segment : path)
+    for (int i = 0; i < 6; ++i)
+      end[i] += segment.delta[i];
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(poses.front()[i], start[i]);
+    EXPECT_NEAR(poses.back()[i], end[i], 1e-12);
+  }
+}
+
+TEST(MotionGenerator, CommittedMotionFilesAreTheGeneratorsOutput)
+{
+  const XyzRpy start = xyz_rpy_from_pose(marker_start_pose());
+  const std::pair<const char *, std::size_t> files[] = {{"slow", 500}, {"medium", 166}, {"fast", 49}};
+  for (const auto &[name, count] : files) {
+    const MarkerMotion committed =
+        load_motion_file(test::source_dir() / "data" / "motions" / (std::string(name) + ".txt"));
+    const std::vector<XyzRpy> generated = sample_motion(start, project_motion_path(), static_cast<int>(count));
+    ASSERT_EQ(committed.poses.size(), count) << name;
+    for (std::size_t k = 0; k < count; ++k)
+      for (int i = 0; i < 6; ++i)
+        ASSERT_EQ(committed.poses[k][i], generated[k][i]) << name << " pose " << k;
+  }
+}
+
+TEST(MotionGenerator, SpeedsAreComparableToTheCourseMotions)
+{
+  VSERVO_REQUIRE_SHARED("motions/MarkerMotionFast.txt");
+  // Largest per-pose translation of the fast motions, ours vs the course's.
+  const auto max_step = [](const MarkerMotion &m) {
+    double worst = 0;
+    for (std::size_t k = 1; k < m.poses.size(); ++k)
+      worst = std::max(worst, std::hypot(m.poses[k][0] - m.poses[k - 1][0], m.poses[k][1] - m.poses[k - 1][1],
+                                         m.poses[k][2] - m.poses[k - 1][2]));
+    return worst;
+  };
+  const double course = max_step(load_motion_file(test::shared_data_dir() / "motions" / "MarkerMotionFast.txt"));
+  const double ours = max_step(load_motion_file(test::source_dir() / "data" / "motions" / "fast.txt"));
+  EXPECT_GT(ours, 0.5 * course);
+  EXPECT_LT(ours, 2.0 * course);
+}
+
+}  // namespace
+}  // namespace vservo

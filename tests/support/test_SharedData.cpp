@@ -1,0 +1,128 @@
+// Where the tests find ../shared/data and how they read its real sequences (tests/SharedData.h,
+// tests/RealSequence.h), on small trees made in the test's scratch folder.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "support/RealSequence.h"
+#include "support/ScratchDir.h"
+#include "support/SharedData.h"
+
+namespace vservo {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Sets an environment variable for the lifetime of the object, then restores it.
+class ScopedVariable {
+public:
+  ScopedVariable(const char *name, const char *value) : name_(name)
+  {
+    if (const char *old = std::getenv(name))
+      old_ = old;
+    ::setenv(name, value, 1);
+  }
+  ~ScopedVariable()
+  {
+    if (old_)
+      ::setenv(name_, old_->c_str(), 1);
+    else
+      ::unsetenv(name_);
+  }
+  ScopedVariable(const ScopedVariable &) = delete;
+  ScopedVariable &operator=(const ScopedVariable &) = delete;
+
+private:
+  const char *name_;
+  std::optional<std::string> old_;
+};
+
+std::string message_of(const std::function<void()> &call)
+{
+  try {
+    call();
+  } catch (const std::runtime_error &e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SharedData, AnEmptyVariableIsIgnoredAndAnyOtherNamesTheFolder)
+{
+  const fs::path next_to_checkout = test::source_dir().parent_path() / "shared" / "data";
+  {
+    const ScopedVariable empty("VSERVO_SHARED_DATA", "");
+    EXPECT_EQ(test::shared_data_dir(), next_to_checkout);
+  }
+  const ScopedVariable elsewhere("VSERVO_SHARED_DATA", "/elsewhere/data");
+  EXPECT_EQ(test::shared_data_dir(), fs::path("/elsewhere/data"));
+}
+
+TEST(SharedData, RequiredOnlyWhenTheVariableIsOne)
+{
+  for (const auto &[value, required] : {std::pair("1", true), std::pair("0", false), std::pair("", false),
+                                        std::pair("yes", false)}) {
+    const ScopedVariable variable("VSERVO_REQUIRE_SHARED_DATA", value);
+    EXPECT_EQ(test::shared_data_required(), required) << "'" << value << "'";
+  }
+}
+
+/// A sequence "seq" of two frames with rows, in a fake data folder.
+fs::path fake_sequence()
+{
+  const fs::path data = test::scratch_dir("data");
+  fs::create_directories(data / "real" / "ground_truth");
+  fs::create_directories(data / "real" / "seq");
+  std::ofstream csv(data / "real" / "ground_truth" / "seq.csv");
+  csv << kGroundTruthHeader << '\n';
+  for (const char *frame : {"seq_01.png", "seq_02.png"}) {
+    csv << frame << ",0,0" << std::string(20, ',') << '\n';
+    cv::imwrite((data / "real" / "seq" / frame).string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(90)));
+  }
+  return data;
+}
+
+TEST(RealSequence, GroundTruthAndFolderMustListTheSameFrames)
+{
+  const fs::path data = fake_sequence();
+  const ScopedVariable variable("VSERVO_SHARED_DATA", data.c_str());
+  ASSERT_EQ(test::real_ground_truth("seq").size(), 2u);
+  EXPECT_EQ(test::ground_truth_row(test::real_ground_truth("seq"), "seq", "seq_02.png").frame, "seq_02.png");
+  EXPECT_NE(message_of([] { test::ground_truth_row(test::real_ground_truth("seq"), "seq", "seq_03.png"); })
+                .find("seq_03.png has no row in " + (data / "real/ground_truth/seq.csv").string()),
+            std::string::npos);
+
+  cv::imwrite((data / "real" / "seq" / "seq_03.png").string(), cv::Mat(8, 8, CV_8UC3));
+  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("1 images of " + (data / "real/seq").string() +
+                                                                  " have no row"),
+            std::string::npos);
+  fs::remove(data / "real" / "seq" / "seq_03.png");
+  fs::remove(data / "real" / "seq" / "seq_01.png");
+  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("1 frames of "), std::string::npos);
+  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find(": seq_01.png"), std::string::npos);
+
+  std::ofstream(data / "real" / "ground_truth" / "seq.csv") << kGroundTruthHeader << '\n';
+  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("seq.csv has no rows"), std::string::npos);
+  EXPECT_NE(message_of([] { test::real_ground_truth("other"); }).find("other.csv is missing"), std::string::npos);
+}
+
+TEST(RealSequence, AnUnreadableFrameIsAnErrorNamingIt)
+{
+  const fs::path data = fake_sequence();
+  const ScopedVariable variable("VSERVO_SHARED_DATA", data.c_str());
+  EXPECT_EQ(test::read_real_frame("seq", "seq_01.png").size(), cv::Size(8, 8));
+  std::ofstream(data / "real" / "seq" / "seq_02.png") << "not an image";
+  EXPECT_EQ(message_of([] { test::read_real_frame("seq", "seq_02.png"); }),
+            "cannot read frame " + (data / "real/seq/seq_02.png").string());
+}
+
+}  // namespace
+}  // namespace vservo
