@@ -75,7 +75,7 @@ TEST(ReliabilityNumbers, CommandLineNamesTheOptionOfAMissingValueAndOfARangeErro
   } catch (const cli::UsageError &e) {
     EXPECT_EQ(std::string(e.what()), "test: --dt must be in 0.001..10 s (time step), got '20'");
   }
-  EXPECT_NE(ranged.help().find("time step (0.001..10 s)"), std::string::npos) << ranged.help();
+  EXPECT_NE(ranged.help().find("time step (required; 0.001..10 s)"), std::string::npos) << ranged.help();
 }
 
 }  // namespace
