@@ -19,7 +19,7 @@ DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeig
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all deps build test test-sanitize fuzz reliability demo sweep servo-matrix sensitivity run-synth run-sensitivity bench readme \
-        report report-detection report-tracking report-loop clean
+        report report-data report-write report-detection report-tracking report-loop clean
 
 all: build
 
@@ -193,18 +193,26 @@ readme: sweep bench servo-matrix reliability
 	  echo "refreshing $$page"; $(PYTHON) tools/report/update_readme.py $$page || status=1; \
 	done; exit $$status
 
-# The report: every experiment into $(REPORT_DATA), then docs/report/*.md filled from what the run
-# wrote (tools/report/make_report.py) and checked (tools/report/check_report.py). The four experiment groups are
+# The report: every experiment into $(REPORT_DATA) (report-data), then docs/report/*.md filled from
+# what the run wrote (tools/report/make_report.py) and checked (tools/report/check_report.py)
+# (report-write; ctest report_smoke runs both on a small run). The four experiment groups are
 # independent and run two at a time, one per core. detection/detection.csv is the one output the run
 # may leave out (report-detection writes it only with the course data): the only path an {{if}} may test.
 REPORT_DIR  ?= $(OUT_DIR)/report
 REPORT_DATA := $(REPORT_DIR)/data
 REPORT_MAKE := $(MAKE) --no-print-directory OUT_DIR=$(REPORT_DATA)
+REPORT_SENSITIVITY ?= --samples 3
 report: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_verification
+	$(MAKE) --no-print-directory report-data
+	$(MAKE) --no-print-directory report-write
+
+report-data:
 	rm -rf $(REPORT_DIR) && mkdir -p $(REPORT_DATA)
 	$(REPORT_MAKE) -j2 run-sensitivity run-synth report-detection report-loop report-tracking \
-	  SENSITIVITY_OPTIONS="--samples 3"
+	  SENSITIVITY_OPTIONS="$(REPORT_SENSITIVITY)"
+
+report-write:
 	$(PYTHON) tools/report/synthetic_table.py $(REPORT_DATA)/synth > $(REPORT_DATA)/synth/table.md
 	tail -n +2 docs/FILES.md > $(REPORT_DATA)/FILES.md
 	$(PYTHON) tools/report/make_report.py --data $(REPORT_DATA) --templates docs/report --out $(REPORT_DIR)/REPORT.md \

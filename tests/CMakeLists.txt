@@ -91,6 +91,13 @@ add_test(NAME report_tools
   COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
 set_tests_properties(report_tools PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
+# make report on a small run: its experiments, templates, generator and checker fit together.
+find_program(VSERVO_GNU_MAKE NAMES make gmake REQUIRED)
+add_test(NAME report_smoke
+  COMMAND ${CMAKE_COMMAND} -DMAKE=${VSERVO_GNU_MAKE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${VSERVO_TEST_TMPDIR}/report_smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/ReportSmoke.cmake)
+set_tests_properties(report_smoke PROPERTIES LABELS report TIMEOUT 300 ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
+
 # No file of a module includes a header of a module its CMakeLists does not list in DEPENDS; and
 # the check itself finds a planted forbidden include.
 add_test(NAME module_includes COMMAND ${CMAKE_COMMAND} -DRULES=${PROJECT_BINARY_DIR}/module_rules.txt
