@@ -50,10 +50,12 @@ gtest_discover_tests(vservo_tests TEST_LIST vservo_tests_cases DISCOVERY_TIMEOUT
 #                  option (some 250 runs of the commands; the parsers it reaches are run in-process
 #                  by ReliabilityNumbers); package_consumer, because a program linking the
 #                  sanitized static libraries would need the sanitizer's link flags, which the
-#                  installed package does not carry
+#                  installed package does not carry; report_smoke and compare_builds, which test
+#                  the report tools on runs of commands the rest of the suite covers
 #   gui            draws in a window: needs an X display (it starts an Xvfb server of its own)
 #   reliability    prints what it checked ("checked ..."), which `make reliability` collects
 #                  for docs/reliability.md
+#   report         the report and developer tools of tools/report on real runs of the commands
 # The GoogleTest cases are known only once the binary is built, so they are labelled by rules
 # "LABEL,LABEL... REGEX" on their names SUITE.NAME, applied when ctest reads the discovered cases
 # (LabelDiscoveredTests.cmake); ctest test_labels fails when a rule matches no case.
@@ -96,7 +98,16 @@ find_program(VSERVO_GNU_MAKE NAMES make gmake REQUIRED)
 add_test(NAME report_smoke
   COMMAND ${CMAKE_COMMAND} -DMAKE=${VSERVO_GNU_MAKE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
           -DWORK_DIR=${VSERVO_TEST_TMPDIR}/report_smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/ReportSmoke.cmake)
-set_tests_properties(report_smoke PROPERTIES LABELS report TIMEOUT 300 ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
+set_tests_properties(report_smoke PROPERTIES LABELS "report;sanitize-skip" TIMEOUT 300
+                     ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
+
+# tools/report/compare_builds.py on the build compared with itself: every CSV identical.
+add_test(NAME compare_builds
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${VSERVO_PYTHON} -DSCRIPT=${PROJECT_SOURCE_DIR}/tools/report/compare_builds.py
+          -DVSERVO=$<TARGET_FILE:vservo> -DWORK_DIR=${VSERVO_TEST_TMPDIR}/compare_builds
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareBuilds.cmake)
+set_tests_properties(compare_builds PROPERTIES LABELS "report;sanitize-skip" TIMEOUT 600
+                     ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
 # No file of a module includes a header of a module its CMakeLists does not list in DEPENDS; and
 # the check itself finds a planted forbidden include.
