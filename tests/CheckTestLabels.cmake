@@ -5,11 +5,8 @@
 # of its rule would otherwise lose its labels silently: a slow test back in `make test-sanitize`,
 # a figure gone from `make reliability`.
 cmake_minimum_required(VERSION 3.22)
-foreach(variable CTEST BUILD_DIR RULES_FILE)
-  if(NOT ${variable})
-    message(FATAL_ERROR "CheckTestLabels: give -D${variable}=...")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
+require_arguments(CTEST BUILD_DIR RULES_FILE)
 
 execute_process(COMMAND ${CTEST} --show-only=json-v1 WORKING_DIRECTORY ${BUILD_DIR}
                 RESULT_VARIABLE status OUTPUT_VARIABLE json ERROR_VARIABLE error)

@@ -5,11 +5,8 @@
 # identical (the commands are deterministic once the measured times are blanked). The files are
 # listed, so a comparison of nothing would fail too.
 cmake_minimum_required(VERSION 3.22)
-foreach(variable PYTHON SCRIPT VSERVO WORK_DIR)
-  if(NOT ${variable})
-    message(FATAL_ERROR "CompareBuilds: give -D${variable}=...")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
+require_arguments(PYTHON SCRIPT VSERVO WORK_DIR)
 
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${PYTHON} ${SCRIPT} --base ${VSERVO} --new ${VSERVO} --out ${WORK_DIR}

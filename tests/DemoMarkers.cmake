@@ -5,9 +5,8 @@
 # other: src/apps/CMakeLists.txt names the demos' markers itself, as CMake must before anything
 # is built, and this keeps its list and the detectors' one the same.
 cmake_minimum_required(VERSION 3.22)
-if(NOT VSERVO)
-  message(FATAL_ERROR "DemoMarkers: give -DVSERVO=...")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
+require_arguments(VSERVO)
 execute_process(COMMAND ${VSERVO} sensitivity --list-markers RESULT_VARIABLE status OUTPUT_VARIABLE listed
                 ERROR_VARIABLE error)
 if(NOT status EQUAL 0)

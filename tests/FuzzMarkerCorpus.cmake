@@ -4,11 +4,8 @@
 # The marker inputs of the committed detectors' corpus (marker_*) are what make_marker_corpus.py
 # writes: the same files, byte for byte, so the script stays the way to regenerate them.
 cmake_minimum_required(VERSION 3.22)
-foreach(variable PYTHON SCRIPT CORPUS WORK_DIR)
-  if(NOT ${variable})
-    message(FATAL_ERROR "FuzzMarkerCorpus: give -D${variable}=...")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
+require_arguments(PYTHON SCRIPT CORPUS WORK_DIR)
 
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})

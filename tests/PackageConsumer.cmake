@@ -7,11 +7,8 @@
 # tree or the prefix, checks that the installed vservo runs its installed plot scripts, then
 # configures, builds and runs tests/consumer against that prefix.
 cmake_minimum_required(VERSION 3.25)
-foreach(variable BUILD_DIR SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER)
-  if(NOT ${variable})
-    message(FATAL_ERROR "PackageConsumer: give -D${variable}=...")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
+require_arguments(BUILD_DIR SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER)
 
 function(run step)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)

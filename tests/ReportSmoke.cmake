@@ -8,11 +8,8 @@
 # (make report-write). A template, a tool or a check that no longer fit together fails here in
 # a minute instead of at the end of a full run.
 cmake_minimum_required(VERSION 3.22)
-foreach(variable MAKE SOURCE_DIR BUILD_DIR WORK_DIR)
-  if(NOT ${variable})
-    message(FATAL_ERROR "ReportSmoke: give -D${variable}=...")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
+require_arguments(MAKE SOURCE_DIR BUILD_DIR WORK_DIR)
 
 file(REMOVE_RECURSE ${WORK_DIR})
 file(READ ${SOURCE_DIR}/data/sequences/color_easy.yml spec)
