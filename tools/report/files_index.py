@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Markdown list of the project's files, each with the one-line description its own
-header comment (C++) or docstring (Python) gives; files without one are listed as such.
+"""Markdown list of the project's files, each with the first sentence of its own header
+comment (C++, CMake) or docstring (Python); files without one are listed as such.
 
 usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current directory)
 """
@@ -37,11 +37,19 @@ def description(path):
     except (OSError, UnicodeDecodeError):
         return ""
     if path.endswith(".py"):
-        for i, line in enumerate(lines):
-            if line.startswith('"""'):
-                text = line.strip('"').strip()
-                return text or (lines[i + 1] if i + 1 < len(lines) else "")
-        return ""
+        start = next((i for i, line in enumerate(lines) if line.startswith('"""')), None)
+        if start is None:
+            return ""
+        paragraph = []
+        for line in [lines[start][3:]] + lines[start + 1:]:
+            text = line.split('"""')[0].strip()
+            if text:
+                paragraph.append(text)
+            elif paragraph:
+                break
+            if '"""' in line:
+                break
+        return first_sentence(" ".join(paragraph))
     block = []
     for line in lines:
         if line.startswith("#") and not line.startswith("# "):
@@ -52,9 +60,12 @@ def description(path):
             block.append(line.lstrip("/# ").strip())
         elif block or line:
             break
-    text = " ".join(block)
+    return first_sentence(" ".join(block))
+
+
+def first_sentence(text):
     end = text.find(". ")
-    return text[: end + 1] if end >= 0 else text  # the first sentence
+    return text[: end + 1] if end >= 0 else text
 
 
 def tracked_files(root):
