@@ -9,7 +9,12 @@ include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
 require_arguments(PYTHON SCRIPT VSERVO WORK_DIR)
 
 file(REMOVE_RECURSE ${WORK_DIR})
-execute_process(COMMAND ${PYTHON} ${SCRIPT} --base ${VSERVO} --new ${VSERVO} --out ${WORK_DIR}
+# The course data where the other tests look for it (tests/SharedData.h).
+set(shared "")
+if(NOT "$ENV{VSERVO_SHARED_DATA}" STREQUAL "")
+  set(shared --shared $ENV{VSERVO_SHARED_DATA})
+endif()
+execute_process(COMMAND ${PYTHON} ${SCRIPT} --base ${VSERVO} --new ${VSERVO} --out ${WORK_DIR} ${shared}
                 RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE error)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "CompareBuilds: the build differs from itself (${status}):\n${output}${error}")
