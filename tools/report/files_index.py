@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Markdown list of the project's files, each with the first sentence of its own header
-comment (C++, CMake) or docstring (Python); files without one are listed as such.
+comment (C++, CMake) or docstring (Python); files without one are listed as such. A source
+folder missing from FOLDERS is an error, so that a new module is described, not left out.
 
 usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current directory)
 """
@@ -8,6 +9,7 @@ usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current 
 import argparse
 import os
 import subprocess
+import sys
 
 FOLDERS = [
     ("src/features", "marker detectors: image in, ordered reference points out"),
@@ -29,6 +31,10 @@ FOLDERS = [
     ("tools/report", "the developer tools: table, doc and report generators (run with /usr/bin/python3)"),
     ("cmake", "the module function, package and data installation, options, dependency lookup"),
 ]
+
+# A tracked folder holding one of these (or a CMakeLists.txt) is source and must be in FOLDERS.
+SOURCE_EXTENSIONS = (".h", ".cpp", ".py", ".cmake")
+
 
 def description(path):
     try:
@@ -79,6 +85,13 @@ def main():
                         help="the repository (default: the current directory)")
     root = parser.parse_args().root
     files = tracked_files(root)
+    listed = {folder for folder, _ in FOLDERS}
+    # The top level's CMakeLists.txt and Makefile are docs/FILES.md's own subject, not a folder's.
+    unlisted = sorted({os.path.dirname(f) for f in files if os.path.dirname(f) not in listed | {""} and (
+        f.endswith(SOURCE_EXTENSIONS) or os.path.basename(f) == "CMakeLists.txt")})
+    if unlisted:
+        sys.exit(f"files_index.py: {', '.join(unlisted)}: source folders without a summary in FOLDERS "
+                 f"({os.path.abspath(__file__)}): add them, or their files are left out")
     for folder, summary in FOLDERS:
         members = sorted(f for f in files if os.path.dirname(f) == folder)
         if not members:
