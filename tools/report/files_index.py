@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Markdown list of the project's files, each with the first sentence of its own header
-comment (C++, CMake) or docstring (Python); files without one are listed as such.
+comment (C++, CMake) or docstring (Python); files without one are listed as such. A source
+folder missing from FOLDERS is an error, so that a new module is described, not left out.
 
 usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current directory)
 """
@@ -8,16 +9,23 @@ usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current 
 import argparse
 import os
 import subprocess
+import sys
 
 FOLDERS = [
-    ("src/features", "marker detectors: image in, ordered reference points out"),
-    ("src/robot", "PA10 model, kinematics, Jacobians, velocity limits"),
-    ("src/control", "the servo task on vpServo, the robots it drives, limits, joint-limit avoidance, prediction"),
-    ("src/io", "CSV tables, ground truth, output folders, tagged images, frame sources, camera files, the option parser"),
+    ("src/core", "numbers, text and YAML input, parameter files, image input, statistics, enum names, valid ranges"),
+    ("src/camera", "the camera: intrinsics and image size, ViSP camera files, projection, undistortion"),
+    ("src/features", "marker detectors: the shared interface (image in, ordered reference points out), the factory, the markers' definitions"),
+    ("src/features/color", "the colour-marker detector, its parameters and its layout"),
+    ("src/features/linegrid", "the line-grid detectors (thin and thick lines), their parameters and their layout"),
+    ("src/features/texture", "the textured-picture detector, its parameters and its layout"),
+    ("src/features/apriltag", "the AprilTag detector, its parameters and its layout"),
+    ("src/robot", "PA10 model, kinematics, Jacobians, limits"),
+    ("src/control", "the servo task on vpServo, the robots it drives, joint-limit avoidance, prediction"),
+    ("src/io", "CSV tables, ground truth, output folders, tagged images, frame sources, the option parser"),
     ("src/sim", "scene poses, marker plate and textures, backgrounds, renderer, degradations, motion files"),
-    ("src/synth", "synthetic sequence specs, their views, renders and exact ground truth"),
-    ("src/eval", "detection records, evaluation against ground truth, sensitivity sweeps"),
-    ("src/loop", "the closed loop, the tracking experiment, marker pose, their logs and videos"),
+    ("src/synth", "synthetic sequence specs, their views, renders and exact ground truth, sensitivity sweeps"),
+    ("src/eval", "detection records, evaluation against ground truth"),
+    ("src/loop", "the closed loop, the tracking experiment, their logs and videos"),
     ("src/apps", "the vservo command line and the demo executables"),
     ("bench", "benchmark binaries"),
     ("tests", "GoogleTest suite: its build, and the checks ctest runs besides it"),
@@ -25,7 +33,7 @@ FOLDERS = [
     ("tests/core", "tests of src/core"),
     ("tests/camera", "tests of src/camera"),
     ("tests/robot", "tests of src/robot"),
-    ("tests/features", "tests of src/features: the detector interface and factory"),
+    ("tests/features", "tests of src/features: the detector interface, the factory, the markers' definitions"),
     ("tests/features/color", "tests of src/features/color"),
     ("tests/features/linegrid", "tests of src/features/linegrid"),
     ("tests/features/texture", "tests of src/features/texture"),
@@ -39,13 +47,17 @@ FOLDERS = [
     ("tests/apps", "tests of the vservo commands and their shared options (src/apps)"),
     ("tests/reliability", "cross-cutting reliability tests: bad input, numbers, outputs, CSV cells, the soak run"),
     ("tests/fuzz", "fuzz targets and their replay driver"),
-    ("tests/report", "tests of the report generator (Python unittest, run by ctest)"),
+    ("tests/report", "tests of the report and documentation tools (Python unittest, run by ctest)"),
     ("tests/consumer", "a separate project using the installed package (ctest package_consumer)"),
     ("examples", "short programs in the style of ViSP's tutorials, run by ctest"),
     ("tools/plot", "the plot scripts the commands run, installed with them (run with /usr/bin/python3)"),
     ("tools/report", "the developer tools: table, doc and report generators (run with /usr/bin/python3)"),
     ("cmake", "the module function, package and data installation, options, dependency lookup"),
 ]
+
+# A tracked folder holding one of these (or a CMakeLists.txt) is source and must be in FOLDERS.
+SOURCE_EXTENSIONS = (".h", ".cpp", ".py", ".cmake")
+
 
 def description(path):
     try:
@@ -96,6 +108,13 @@ def main():
                         help="the repository (default: the current directory)")
     root = parser.parse_args().root
     files = tracked_files(root)
+    listed = {folder for folder, _ in FOLDERS}
+    # The top level's CMakeLists.txt and Makefile are docs/FILES.md's own subject, not a folder's.
+    unlisted = sorted({os.path.dirname(f) for f in files if os.path.dirname(f) not in listed | {""} and (
+        f.endswith(SOURCE_EXTENSIONS) or os.path.basename(f) == "CMakeLists.txt")})
+    if unlisted:
+        sys.exit(f"files_index.py: {', '.join(unlisted)}: source folders without a summary in FOLDERS "
+                 f"({os.path.abspath(__file__)}): add them, or their files are left out")
     for folder, summary in FOLDERS:
         members = sorted(f for f in files if os.path.dirname(f) == folder)
         if not members:
