@@ -13,6 +13,7 @@
 #include <visp3/core/vpImageConvert.h>
 
 #include "support/LiveTestSupport.h"
+#include "support/ScratchDirectory.h"
 #include "support/SharedData.h"
 #include "apps/DetectionWindow.h"
 #include <vservo/eval/DetectionCsv.h>
@@ -79,7 +80,8 @@ TEST(DetectionWindow, DrawsThePointsAndTheCentreOverTheFrame)
   ASSERT_EQ(shown.getHeight(), static_cast<unsigned>(frame.rows));
   cv::Mat shown_bgr;
   vpImageConvert::convert(shown, shown_bgr);
-  cv::imwrite((test::scratch_dir() / "vservo_detection_window.png").string(), shown_bgr);
+  const test::ScratchDirectory dir;
+  cv::imwrite((dir / "vservo_detection_window.png").string(), shown_bgr);
 
   // The frame's own pixels there are the marker's red, blue and green: none is the overlay's colour.
   for (int k = 0; k < 4; ++k) {
@@ -106,13 +108,13 @@ TEST(DetectionWindow, DetectCommandOpensItOnEveryFrame)
       << "Xvfb (Debian package xvfb, a dependency `make deps` installs) is missing: " << XvfbServer::kBinary;
   if (xvfb.display().empty())
     GTEST_SKIP() << "Xvfb is installed but did not start a display here: " << XvfbServer::kBinary;
-  const fs::path dir = test::fresh_directory("vservo_display_frames");
+  const test::ScratchDirectory dir("frames"), out("out");
   const std::vector<cv::Mat> frames = test::colour_marker_frames(3);
   for (std::size_t k = 0; k < frames.size(); ++k)
     cv::imwrite((dir / ("f" + std::to_string(k) + ".png")).string(), frames[k]);
-  const fs::path csv = dir.parent_path() / "detections.csv";
+  const fs::path csv = out / "detections.csv";
   const test::CommandResult run = test::run_vservo(
-      "detect --marker color --display --out " + csv.string() + " " + dir.string(), "DISPLAY=" + xvfb.display());
+      "detect --marker color --display --out " + csv.string() + " " + dir.path().string(), "DISPLAY=" + xvfb.display());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::vector<DetectionRecord> records = load_detections(csv);
   ASSERT_EQ(records.size(), 3u);
@@ -122,11 +124,11 @@ TEST(DetectionWindow, DetectCommandOpensItOnEveryFrame)
 
 TEST(DetectionWindow, WithoutADisplayCommandsFailWithOneLine)
 {
-  const fs::path dir = test::fresh_directory("vservo_display_none");
+  const test::ScratchDirectory dir;
   cv::imwrite((dir / "f0.png").string(), test::colour_marker_frames(1).front());
   const std::string no_display = "env -u DISPLAY -u WAYLAND_DISPLAY";
   const test::CommandResult detect = test::run_vservo(
-      "detect --marker color --display --out " + (dir / "d.csv").string() + " " + dir.string(), no_display);
+      "detect --marker color --display --out " + (dir / "d.csv").string() + " " + dir.path().string(), no_display);
   EXPECT_EQ(detect.exit_code, 1) << detect.output;
   EXPECT_EQ(std::count(detect.output.begin(), detect.output.end(), '\n'), 1) << detect.output;
   EXPECT_NE(detect.output.find("--display: no display"), std::string::npos) << detect.output;
@@ -142,7 +144,7 @@ TEST(DetectionWindow, WithoutADisplayCommandsFailWithOneLine)
 
   // An unreachable X server: vpDisplayX's error, still one line.
   const test::CommandResult unreachable =
-      test::run_vservo("detect --marker color --display --out " + (dir / "d.csv").string() + " " + dir.string(),
+      test::run_vservo("detect --marker color --display --out " + (dir / "d.csv").string() + " " + dir.path().string(),
                        "env -u WAYLAND_DISPLAY DISPLAY=:65000");
   EXPECT_EQ(unreachable.exit_code, 1) << unreachable.output;
   EXPECT_EQ(std::count(unreachable.output.begin(), unreachable.output.end(), '\n'), 1) << unreachable.output;

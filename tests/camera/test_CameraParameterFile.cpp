@@ -15,6 +15,7 @@
 #include <visp3/core/vpMeterPixelConversion.h>
 
 #include "support/LiveTestSupport.h"
+#include "support/ScratchDirectory.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/camera/Undistortion.h>
 #include <vservo/eval/UndistortedPoints.h>
@@ -37,10 +38,11 @@ namespace fs = std::filesystem;
 // kdu is close to kud's inverse over the marker's part of the image.
 constexpr double kKud = -0.35, kKdu = 0.37;
 
-/// A camera file as ViSP's calibration writes it: both models of one camera.
-fs::path camera_file(const std::string &name, unsigned width = 1024, unsigned height = 768)
+/// A camera file in `dir` as ViSP's calibration writes it: both models of one camera.
+fs::path camera_file(const test::ScratchDirectory &dir, const std::string &name, unsigned width = 1024,
+                     unsigned height = 768)
 {
-  const fs::path path = test::fresh_directory("vservo_camera_xml") / name;
+  const fs::path path = dir / name;
   std::ofstream(path) << "<?xml version=\"1.0\"?>\n<root>\n  <camera>\n    <name>Camera</name>\n"
                       << "    <image_width>" << width << "</image_width>\n    <image_height>" << height
                       << "</image_height>\n"
@@ -63,7 +65,8 @@ cv::Point2d expected_undistorted(const cv::Point2d &p)
 
 TEST(CameraParameterFile, ReadsTheModelWithDistortionAndTheImageSize)
 {
-  const CameraCalibration c = load_camera_parameters(camera_file("both.xml"));
+  const test::ScratchDirectory dir;
+  const CameraCalibration c = load_camera_parameters(camera_file(dir, "both.xml"));
   EXPECT_EQ(c.camera.get_projModel(), vpCameraParameters::perspectiveProjWithDistortion);
   EXPECT_DOUBLE_EQ(c.camera.get_px(), 823);
   EXPECT_DOUBLE_EQ(c.camera.get_v0(), 384);
@@ -78,7 +81,8 @@ TEST(CameraParameterFile, ReadsTheModelWithDistortionAndTheImageSize)
 
 TEST(CameraParameterFile, WithoutADistortionModelTheOtherIsUsed)
 {
-  const fs::path path = test::fresh_directory("vservo_camera_xml_plain") / "plain.xml";
+  const test::ScratchDirectory dir;
+  const fs::path path = dir / "plain.xml";
   std::ofstream(path) << "<?xml version=\"1.0\"?>\n<root><camera><name>webcam</name><model>"
                       << "<type>perspectiveProjWithoutDistortion</type><px>600</px><py>601</py><u0>320</u0>"
                       << "<v0>240</v0></model></camera></root>\n";
@@ -92,7 +96,8 @@ TEST(CameraParameterFile, WithoutADistortionModelTheOtherIsUsed)
 
 TEST(CameraParameterFile, ErrorsNameTheFileAndTheCamera)
 {
-  const fs::path path = camera_file("named.xml");
+  const test::ScratchDirectory dir;
+  const fs::path path = camera_file(dir, "named.xml");
   try {
     load_camera_parameters(path, "Other");
     FAIL() << "expected an error";
@@ -108,7 +113,8 @@ TEST(CameraParameterFile, ErrorsNameTheFileAndTheCamera)
 
 TEST(UndistortedPoints, FollowViSPsDistortionModel)
 {
-  const vpCameraParameters camera = load_camera_parameters(camera_file("model.xml")).camera;
+  const test::ScratchDirectory dir;
+  const vpCameraParameters camera = load_camera_parameters(camera_file(dir, "model.xml")).camera;
   for (const cv::Point2d p : {cv::Point2d(512, 384), cv::Point2d(100.5, 50.25), cv::Point2d(1000, 700)}) {
     const cv::Point2d got = undistorted_pixel(camera, p), want = expected_undistorted(p);
     EXPECT_NEAR(got.x, want.x, 1e-9) << p;
@@ -118,14 +124,14 @@ TEST(UndistortedPoints, FollowViSPsDistortionModel)
 
 TEST(UndistortedPoints, DetectWritesThemAfterTheRawColumnsAndEvalReadsTheFile)
 {
-  const fs::path dir = test::fresh_directory("vservo_camera_params_frames");
+  const test::ScratchDirectory dir("frames"), out("out"), xml("xml");
   const std::vector<cv::Mat> frames = test::colour_marker_frames(2);
   for (std::size_t k = 0; k < frames.size(); ++k)
     cv::imwrite((dir / ("f" + std::to_string(k) + ".png")).string(), frames[k]);
-  const fs::path csv = test::fresh_directory("vservo_camera_params_out") / "d.csv";
+  const fs::path csv = out / "d.csv";
   const test::CommandResult run =
-      test::run_vservo("detect --marker color --camera-params " + camera_file("detect.xml").string() + " --out " +
-                       csv.string() + " " + dir.string());
+      test::run_vservo("detect --marker color --camera-params " + camera_file(xml, "detect.xml").string() + " --out " +
+                       csv.string() + " " + dir.path().string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
 
   std::ifstream in(csv);
@@ -156,8 +162,8 @@ TEST(UndistortedPoints, DetectWritesThemAfterTheRawColumnsAndEvalReadsTheFile)
 
   // A calibration for another image size is refused, in one line.
   const test::CommandResult other =
-      test::run_vservo("detect --marker color --camera-params " + camera_file("vga.xml", 640, 480).string() +
-                       " --out " + csv.string() + " " + dir.string());
+      test::run_vservo("detect --marker color --camera-params " + camera_file(xml, "vga.xml", 640, 480).string() +
+                       " --out " + csv.string() + " " + dir.path().string());
   EXPECT_EQ(other.exit_code, 1) << other.output;
   EXPECT_EQ(std::count(other.output.begin(), other.output.end(), '\n'), 1) << other.output;
   EXPECT_NE(other.output.find("640 x 480"), std::string::npos) << other.output;
@@ -165,7 +171,8 @@ TEST(UndistortedPoints, DetectWritesThemAfterTheRawColumnsAndEvalReadsTheFile)
 
 TEST(UndistortedPoints, TheMarkerPoseComesBackFromDistortedPoints)
 {
-  const vpCameraParameters distorted = load_camera_parameters(camera_file("pose.xml")).camera;
+  const test::ScratchDirectory dir;
+  const vpCameraParameters distorted = load_camera_parameters(camera_file(dir, "pose.xml")).camera;
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
   const Plate plate{cv::Size(kArtworkSizePx, kArtworkSizePx)};
   const vpHomogeneousMatrix truth = camera_T_marker(MarkerView{{430, 330}, 0.6, 25, 15, -10}, course_camera().parameters);
@@ -197,9 +204,9 @@ TEST(UndistortedPoints, TheMarkerPoseComesBackFromDistortedPoints)
 constexpr double kPx = 600, kPy = 600, kU0 = 410, kV0 = 290;
 constexpr int kWidth = 800, kHeight = 600;
 
-fs::path pinhole_camera_file(const std::string &name, bool with_size = true)
+fs::path pinhole_camera_file(const test::ScratchDirectory &dir, const std::string &name, bool with_size = true)
 {
-  const fs::path path = test::fresh_directory("vservo_pinhole_xml") / name;
+  const fs::path path = dir / name;
   std::ofstream out(path);
   out << "<?xml version=\"1.0\"?>\n<root>\n  <camera>\n    <name>sim</name>\n";
   if (with_size)
@@ -209,10 +216,10 @@ fs::path pinhole_camera_file(const std::string &name, bool with_size = true)
   return path;
 }
 
-// The first three poses of the project's fast motion: enough for the first frame's targets.
-fs::path short_motion()
+// The first three poses of the project's fast motion, in `dir`: enough for the first frame's targets.
+fs::path short_motion(const test::ScratchDirectory &dir)
 {
-  const fs::path path = test::fresh_directory("vservo_camera_motion") / "short.txt";
+  const fs::path path = dir / "short.txt";
   std::ifstream in(std::string(VSERVO_SOURCE_DIR) + "/data/motions/fast.txt");
   std::ofstream out(path);
   std::string line;
@@ -222,11 +229,11 @@ fs::path short_motion()
 }
 
 // The pinhole projection written out: u = u0 + px X / Z, v = v0 + py Y / Z, of a point given
-// in the marker frame, seen from the PA10's start camera with the marker at the motion's first pose.
-cv::Point2d projected(double px, double py, double u0, double v0, const vpColVector &in_marker)
+// in the marker frame, seen from the PA10's start camera with the marker at the first pose of `motion`.
+cv::Point2d projected(double px, double py, double u0, double v0, const vpColVector &in_marker, const fs::path &motion)
 {
   const vpHomogeneousMatrix camera_T_marker = world_T_camera(make_pa10_model(), pa10_start_configuration()).inverse() *
-                                              load_motion_file(short_motion()).world_T_marker.front();
+                                              load_motion_file(motion).world_T_marker.front();
   const vpColVector p = camera_T_marker * vpColVector({in_marker[0], in_marker[1], in_marker[2], 1.0});
   return {u0 + px * p[0] / p[2], v0 + py * p[1] / p[2]};
 }
@@ -246,7 +253,7 @@ struct TargetRow {
   cv::Point2d desired, exact;
 };
 
-std::vector<TargetRow> targets_of(const fs::path &dir)
+std::vector<TargetRow> targets_of(const test::ScratchDirectory &dir)
 {
   const auto rows = csv_rows(dir / "targets.csv");
   EXPECT_FALSE(rows.empty());
@@ -260,15 +267,14 @@ std::vector<TargetRow> targets_of(const fs::path &dir)
 
 TEST(SimulatedCamera, ServoTargetsAreTheFilesProjections)
 {
-  const fs::path motion = short_motion();
-  const fs::path with_file = test::fresh_directory("vservo_servo_camera_file");
-  const fs::path course = test::fresh_directory("vservo_servo_camera_course");
+  const test::ScratchDirectory inputs("inputs"), with_file("camera_file"), course("course");
+  const fs::path motion = short_motion(inputs);
   const std::string common = "servo --marker color --motion " + motion.string() + " --dt 0.05 --tau 0.02 --out ";
   const test::CommandResult run =
-      test::run_vservo(common + with_file.string() + " --camera-params " + pinhole_camera_file("servo.xml").string() +
-                       " --camera-name sim");
+      test::run_vservo(common + with_file.path().string() + " --camera-params " +
+                       pinhole_camera_file(inputs, "servo.xml").string() + " --camera-name sim");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const test::CommandResult default_run = test::run_vservo(common + course.string());
+  const test::CommandResult default_run = test::run_vservo(common + course.path().string());
   ASSERT_EQ(default_run.exit_code, 0) << default_run.output;
 
   // The servoed points on the plate (metres, marker frame), as the command reports them.
@@ -281,12 +287,12 @@ TEST(SimulatedCamera, ServoTargetsAreTheFilesProjections)
     SCOPED_TRACE(targets[i].name);
     ASSERT_EQ(plate[i + 1].at(0), targets[i].name);
     const vpColVector point({std::stod(plate[i + 1][1]), std::stod(plate[i + 1][2]), std::stod(plate[i + 1][3])});
-    const cv::Point2d want = projected(kPx, kPy, kU0, kV0, point);
+    const cv::Point2d want = projected(kPx, kPy, kU0, kV0, point, motion);
     EXPECT_NEAR(targets[i].exact.x, want.x, 1e-6);
     EXPECT_NEAR(targets[i].exact.y, want.y, 1e-6);
     // The desired features are the first frame's detections of the view rendered by that camera.
     EXPECT_LT(cv::norm(targets[i].desired - want), 0.5);
-    const cv::Point2d course_want = projected(823, 823, 512, 384, point);
+    const cv::Point2d course_want = projected(823, 823, 512, 384, point, motion);
     EXPECT_NEAR(course_targets[i].exact.x, course_want.x, 1e-6);
     EXPECT_NEAR(course_targets[i].exact.y, course_want.y, 1e-6);
     EXPECT_LT(cv::norm(course_targets[i].desired - course_want), 0.5);
@@ -296,14 +302,14 @@ TEST(SimulatedCamera, ServoTargetsAreTheFilesProjections)
 
 TEST(SimulatedCamera, TrackTargetsAndErrorsFollowTheFilesIntrinsics)
 {
-  const fs::path motion = short_motion();
-  const fs::path with_file = test::fresh_directory("vservo_track_camera_file");
-  const fs::path course = test::fresh_directory("vservo_track_camera_course");
+  const test::ScratchDirectory inputs("inputs"), with_file("camera_file"), course("course");
+  const fs::path motion = short_motion(inputs);
   const std::string common = "track --motion " + motion.string() + " --points 3 --dt 0.05 --out ";
-  const test::CommandResult run = test::run_vservo(common + with_file.string() + " --camera-params " +
-                                                   pinhole_camera_file("track.xml").string() + " --camera-name sim");
+  const test::CommandResult run = test::run_vservo(common + with_file.path().string() + " --camera-params " +
+                                                   pinhole_camera_file(inputs, "track.xml").string() +
+                                                   " --camera-name sim");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  ASSERT_EQ(test::run_vservo(common + course.string()).exit_code, 0);
+  ASSERT_EQ(test::run_vservo(common + course.path().string()).exit_code, 0);
 
   // The course's tracked points (marker frame, metres).
   const std::vector<vpColVector> points{vpColVector({0.15, 0.15, 0}), vpColVector({-0.15, 0.15, 0}),
@@ -312,10 +318,10 @@ TEST(SimulatedCamera, TrackTargetsAndErrorsFollowTheFilesIntrinsics)
   ASSERT_EQ(targets.size(), 3u);
   ASSERT_EQ(course_targets.size(), 3u);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const cv::Point2d want = projected(kPx, kPy, kU0, kV0, points[i]);
+    const cv::Point2d want = projected(kPx, kPy, kU0, kV0, points[i], motion);
     EXPECT_NEAR(targets[i].desired.x, want.x, 1e-6) << targets[i].name;
     EXPECT_NEAR(targets[i].desired.y, want.y, 1e-6) << targets[i].name;
-    const cv::Point2d course_want = projected(823, 823, 512, 384, points[i]);
+    const cv::Point2d course_want = projected(823, 823, 512, 384, points[i], motion);
     EXPECT_NEAR(course_targets[i].desired.x, course_want.x, 1e-6);
     EXPECT_NEAR(course_targets[i].desired.y, course_want.y, 1e-6);
   }
@@ -333,22 +339,23 @@ TEST(SimulatedCamera, TrackTargetsAndErrorsFollowTheFilesIntrinsics)
 
 TEST(SimulatedCamera, AFileWithoutImageSizeOrWithOnlyADistortionIsRefusedInOneLine)
 {
-  const fs::path out = test::fresh_directory("vservo_camera_refused");
-  const std::string track = "track --motion " + short_motion().string() + " --points 1 --dt 0.05 --out " + out.string();
-  const test::CommandResult no_size =
-      test::run_vservo(track + " --camera-name sim --camera-params " + pinhole_camera_file("nosize.xml", false).string());
+  const test::ScratchDirectory inputs("inputs"), out("out");
+  const fs::path motion = short_motion(inputs);
+  const std::string track = "track --motion " + motion.string() + " --points 1 --dt 0.05 --out " + out.path().string();
+  const test::CommandResult no_size = test::run_vservo(track + " --camera-name sim --camera-params " +
+                                                       pinhole_camera_file(inputs, "nosize.xml", false).string());
   EXPECT_EQ(no_size.exit_code, 1) << no_size.output;
   EXPECT_EQ(std::count(no_size.output.begin(), no_size.output.end(), '\n'), 1) << no_size.output;
   EXPECT_NE(no_size.output.find("no image size"), std::string::npos) << no_size.output;
 
-  const fs::path distorted = test::fresh_directory("vservo_camera_distorted") / "distorted.xml";
+  const fs::path distorted = inputs / "distorted.xml";
   std::ofstream(distorted) << "<?xml version=\"1.0\"?>\n<root><camera><name>Camera</name><image_width>1024"
                            << "</image_width><image_height>768</image_height><model><type>perspectiveProjWithDistortion"
                            << "</type><px>823</px><py>823</py><u0>512</u0><v0>384</v0><kud>-0.3</kud><kdu>0.3</kdu>"
                            << "</model></camera></root>\n";
   const test::CommandResult servo =
-      test::run_vservo("servo --marker color --motion " + short_motion().string() + " --dt 0.05 --tau 0.02 --out " +
-                       out.string() + " --camera-params " + distorted.string());
+      test::run_vservo("servo --marker color --motion " + motion.string() + " --dt 0.05 --tau 0.02 --out " +
+                       out.path().string() + " --camera-params " + distorted.string());
   EXPECT_EQ(servo.exit_code, 1) << servo.output;
   EXPECT_EQ(std::count(servo.output.begin(), servo.output.end(), '\n'), 1) << servo.output;
   EXPECT_NE(servo.output.find("perspectiveProjWithoutDistortion"), std::string::npos) << servo.output;

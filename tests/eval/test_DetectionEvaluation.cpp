@@ -9,7 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/io/GroundTruth.h>
@@ -18,12 +19,6 @@ namespace vservo {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path write_file(const fs::path &path, const std::string &text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
 
 // Ground truth: four frames. a: trusted, points on a 100 px square; b: trusted; c: visible but
 // not trusted; d: visible=0 (geometry present, marker partly outside).
@@ -50,9 +45,9 @@ std::string detections_text()
 
 TEST(Evaluation, HandMadePairGivesTheHandComputedFigures)
 {
-  const fs::path dir = test::scratch_dir();
-  const auto truth = load_ground_truth(write_file(dir / "vservo_eval_gt.csv", ground_truth_text()));
-  const auto detections = load_detections(write_file(dir / "vservo_eval_det.csv", detections_text()));
+  const test::ScratchDirectory dir;
+  const auto truth = load_ground_truth(test::write_file(dir / "vservo_eval_gt.csv", ground_truth_text()));
+  const auto detections = load_detections(test::write_file(dir / "vservo_eval_det.csv", detections_text()));
   const EvaluationSummary s = evaluate(detections, truth, 5.0).summary;
   EXPECT_EQ(s.frames, 5u);
   EXPECT_EQ(s.only_in_detections, 1u);
@@ -80,9 +75,9 @@ TEST(Evaluation, HandMadePairGivesTheHandComputedFigures)
 
 TEST(Evaluation, ToleranceDecidesSuccess)
 {
-  const fs::path dir = test::scratch_dir();
-  const auto truth = load_ground_truth(write_file(dir / "vservo_eval_gt.csv", ground_truth_text()));
-  const auto detections = load_detections(write_file(dir / "vservo_eval_det.csv", detections_text()));
+  const test::ScratchDirectory dir;
+  const auto truth = load_ground_truth(test::write_file(dir / "vservo_eval_gt.csv", ground_truth_text()));
+  const auto detections = load_detections(test::write_file(dir / "vservo_eval_det.csv", detections_text()));
   EXPECT_EQ(evaluate(detections, truth, 6.5).summary.successes, 2u);
   EXPECT_EQ(evaluate(detections, truth, 0.4).summary.successes, 0u);
 }
@@ -100,7 +95,8 @@ TEST(DetectionCsv, WrittenRowsReadBack)
     write_detection_row(out, r);
   EXPECT_NE(out.str().find("g.png,0,0.5000,,,,,,,,,,\n"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("h.png,unreadable,,,,,,,,,,,\n"), std::string::npos) << out.str();
-  const auto back = load_detections(write_file(test::scratch_dir() / "rt.csv", out.str()));
+  const test::ScratchDirectory dir;
+  const auto back = load_detections(test::write_file(dir / "rt.csv", out.str()));
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[0].status, DetectionStatus::found);
   EXPECT_DOUBLE_EQ(back[0].points[3].y, 60.125);
@@ -111,7 +107,8 @@ TEST(DetectionCsv, WrittenRowsReadBack)
 
 TEST(DetectionCsv, ErrorsNameFileAndLine)
 {
-  const fs::path path = test::scratch_dir() / "bad.csv";
+  const test::ScratchDirectory dir;
+  const fs::path path = dir / "bad.csv";
   const std::string header = std::string(kDetectionHeader) + "\n";
   const std::pair<std::string, std::string> cases[] = {
       {header + "a.png,yes,1,,,,,,,,,,\n", ":2: column 'found' must be 1, 0 or unreadable"},
@@ -121,7 +118,7 @@ TEST(DetectionCsv, ErrorsNameFileAndLine)
       {"frame,found\n", ":1: expected the header"},
   };
   for (const auto &[text, expected] : cases) {
-    write_file(path, text);
+    test::write_file(path, text);
     try {
       load_detections(path);
       ADD_FAILURE() << "no error for " << text;
@@ -133,15 +130,14 @@ TEST(DetectionCsv, ErrorsNameFileAndLine)
 
 TEST(EvalCommand, WritesSummaryPerFrameCsvAndPlots)
 {
-  const fs::path dir = test::scratch_dir();
-  const fs::path gt = write_file(dir / "gt.csv", ground_truth_text());
-  const fs::path det = write_file(dir / "det.csv", detections_text());
+  const test::ScratchDirectory dir;
+  const fs::path gt = test::write_file(dir / "gt.csv", ground_truth_text());
+  const fs::path det = test::write_file(dir / "det.csv", detections_text());
   const std::string command = std::string(VSERVO_VSERVO_BINARY) + " eval --detections " + det.string() + " --gt " +
                               gt.string() + " --out " + (dir / "out").string() + " > " + (dir / "stdout.txt").string() +
                               " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
-  std::ifstream printed(dir / "stdout.txt");
-  const std::string text((std::istreambuf_iterator<char>(printed)), std::istreambuf_iterator<char>());
+  const std::string text = test::read_file(dir / "stdout.txt");
   EXPECT_NE(text.find("1 / 3 trusted"), std::string::npos) << text;
   EXPECT_NE(text.find("median 0.500  p95 4.075  max 6.000"), std::string::npos) << text;
   EXPECT_TRUE(fs::exists(dir / "out/summary.txt"));

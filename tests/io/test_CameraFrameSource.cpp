@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "support/LiveTestSupport.h"
+#include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/io/CsvCells.h>
 
@@ -19,15 +21,6 @@ namespace vservo {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> lines(const fs::path &path)
-{
-  std::vector<std::string> out;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);)
-    out.push_back(line);
-  return out;
-}
 
 /// The row without its `ms` cell (the only one that differs between two runs).
 std::vector<std::string> without_time(const std::string &row)
@@ -38,11 +31,13 @@ std::vector<std::string> without_time(const std::string &row)
   return cells;
 }
 
-/// A video of the colour marker, written once for the tests of this file.
+/// A video of the colour marker, written once for the tests of this file (its folder lives as
+/// long as the process).
 const fs::path &marker_video()
 {
+  static const test::ScratchDirectory dir("video");
   static const fs::path video = [] {
-    const fs::path path = test::fresh_directory("vservo_camera_video") / "clip.avi";
+    const fs::path path = dir / "clip.avi";
     return test::write_video(path, test::colour_marker_frames(6), 18) ? path : fs::path();
   }();
   return video;
@@ -52,7 +47,8 @@ TEST(CameraInput, AMissingCameraIsOneLineNamingIt)
 {
   if (fs::exists("/dev/video7"))
     GTEST_SKIP() << "this machine has a camera 7";
-  const fs::path out = test::fresh_directory("vservo_camera_missing") / "X.csv";
+  const test::ScratchDirectory dir("missing");
+  const fs::path out = dir / "X.csv";
   const test::CommandResult run =
       test::run_vservo("detect --marker color --camera 7 --frames 10 --out " + out.string());
   EXPECT_EQ(run.exit_code, 1) << run.output;
@@ -69,7 +65,7 @@ TEST(CameraInput, AMissingCameraIsOneLineNamingIt)
 TEST(CameraInput, AVideoReadAsTheCameraGivesTheRowsOfDetectOnTheVideo)
 {
   ASSERT_FALSE(marker_video().empty()) << "OpenCV cannot write MJPG/AVI here (libopencv-dev's videoio is required)";
-  const fs::path dir = test::fresh_directory("vservo_camera_rows");
+  const test::ScratchDirectory dir("rows");
   const test::CommandResult files = test::run_vservo("detect --marker color --track --out " +
                                                      (dir / "files.csv").string() + " " + marker_video().string());
   ASSERT_EQ(files.exit_code, 0) << files.output;
@@ -77,7 +73,8 @@ TEST(CameraInput, AVideoReadAsTheCameraGivesTheRowsOfDetectOnTheVideo)
                                                       " --out " + (dir / "camera.csv").string());
   ASSERT_EQ(camera.exit_code, 0) << camera.output;
 
-  const std::vector<std::string> expected = lines(dir / "files.csv"), got = lines(dir / "camera.csv");
+  const std::vector<std::string> expected = test::read_lines(dir / "files.csv");
+  const std::vector<std::string> got = test::read_lines(dir / "camera.csv");
   ASSERT_EQ(got.size(), 19u);  // header + 18 frames
   ASSERT_EQ(got.size(), expected.size());
   EXPECT_EQ(got[0], expected[0]);
@@ -89,7 +86,7 @@ TEST(CameraInput, AVideoReadAsTheCameraGivesTheRowsOfDetectOnTheVideo)
   const test::CommandResult limited = test::run_vservo("detect --marker color --camera " + marker_video().string() +
                                                                 " --frames 5 --out " + (dir / "five.csv").string());
   ASSERT_EQ(limited.exit_code, 0) << limited.output;
-  const std::vector<std::string> five = lines(dir / "five.csv");
+  const std::vector<std::string> five = test::read_lines(dir / "five.csv");
   ASSERT_EQ(five.size(), 6u);
   for (std::size_t k = 1; k < five.size(); ++k)
     EXPECT_EQ(without_time(five[k]), without_time(expected[k])) << "row " << k;
@@ -97,7 +94,7 @@ TEST(CameraInput, AVideoReadAsTheCameraGivesTheRowsOfDetectOnTheVideo)
 
 TEST(CameraInput, CtrlCEndsTheRunWithACompleteCsv)
 {
-  const fs::path dir = test::fresh_directory("vservo_camera_interrupt");
+  const test::ScratchDirectory dir("interrupt");
   const fs::path video = dir / "long.avi";
   const int total = 600;
   ASSERT_TRUE(test::write_video(video, test::colour_marker_frames(4), total))
@@ -109,16 +106,16 @@ TEST(CameraInput, CtrlCEndsTheRunWithACompleteCsv)
   // Rows are flushed as they come into the temporary file; SIGINT once a few are there.
   const fs::path partial = dir / (".c.partial-" + std::to_string(run.pid()) + ".csv");
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (run.running() && lines(partial).size() < 4 && std::chrono::steady_clock::now() < give_up)
+  while (run.running() && test::read_lines(partial).size() < 4 && std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_TRUE(run.running()) << "vservo ended before it could be interrupted: " << test::file_text(dir / "log.txt");
+  ASSERT_TRUE(run.running()) << "vservo ended before it could be interrupted: " << test::read_file(dir / "log.txt");
   ::kill(run.pid(), SIGINT);
-  ASSERT_EQ(run.wait(), 0) << test::file_text(dir / "log.txt");
+  ASSERT_EQ(run.wait(), 0) << test::read_file(dir / "log.txt");
 
-  const std::string log = test::file_text(dir / "log.txt");
+  const std::string log = test::read_file(dir / "log.txt");
   EXPECT_NE(log.find("stopped by Ctrl-C"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(partial));
-  const std::string text = test::file_text(out);
+  const std::string text = test::read_file(out);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   const std::vector<DetectionRecord> records = load_detections(out);  // strict: throws on a cut row

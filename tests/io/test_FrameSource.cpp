@@ -14,7 +14,8 @@
 #include <opencv2/videoio.hpp>
 
 #include "support/RealSequence.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/io/FrameSource.h>
 
@@ -25,11 +26,10 @@ namespace fs = std::filesystem;
 
 cv::Mat test_image(int value) { return cv::Mat(48, 64, CV_8UC3, cv::Scalar(value, 255 - value, 40)); }
 
-/// A directory with good images, a zero-byte PNG, a truncated PNG, a truncated JPEG and a text
-/// file with an image name, in the test's scratch folder.
-fs::path mixed_directory()
+/// `dir` given good images, a zero-byte PNG, a truncated PNG, a truncated JPEG and a text file
+/// with an image name; its path.
+fs::path mixed_directory(const test::ScratchDirectory &dir)
 {
-  const fs::path dir = test::scratch_dir("frames");
   cv::imwrite((dir / "b_good.png").string(), test_image(10));
   cv::imwrite((dir / "a_good.png").string(), test_image(200));
   std::ofstream(dir / "c_empty.png");
@@ -40,12 +40,13 @@ fs::path mixed_directory()
   std::ofstream(dir / "e_cut.jpg", std::ios::binary).write(reinterpret_cast<const char *>(jpg.data()), jpg.size() - 40);
   std::ofstream(dir / "f_text.png") << "not an image";
   std::ofstream(dir / "notes.txt") << "ignored: not an image file name";
-  return dir;
+  return dir.path();
 }
 
 TEST(FrameSource, ReadsADirectoryInOrderAndReportsEveryBadFrame)
 {
-  FrameSource source({mixed_directory().string()});
+  const test::ScratchDirectory dir("frames");
+  FrameSource source({mixed_directory(dir).string()});
   EXPECT_EQ(source.expected_count(), 6u);
   std::vector<Frame> frames;
   while (auto frame = source.next())
@@ -69,12 +70,14 @@ TEST(FrameSource, ReadsADirectoryInOrderAndReportsEveryBadFrame)
 TEST(FrameSource, MissingInputsAreErrors)
 {
   EXPECT_THROW(FrameSource({"/nonexistent/frames"}), std::runtime_error);
-  EXPECT_THROW(FrameSource({test::scratch_dir("empty").string()}), std::runtime_error);
+  const test::ScratchDirectory empty("empty");
+  EXPECT_THROW(FrameSource({empty.path().string()}), std::runtime_error);
 }
 
 TEST(FrameSource, VideoFramesAreNamedByIndex)
 {
-  const fs::path video = test::scratch_dir() / "clip.avi";
+  const test::ScratchDirectory dir;
+  const fs::path video = dir / "clip.avi";
   {
     // OpenCV's own MJPG/AVI writer is always built (the loop video needs it): not a reason to skip.
     cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(64, 48));
@@ -97,25 +100,19 @@ int run(const std::string &arguments, const fs::path &log)
   return std::system(command.c_str());
 }
 
-std::string read_text(const fs::path &path)
-{
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 TEST(DetectCommand, RecordsUnreadableFramesAndNamesThem)
 {
-  const fs::path dir = mixed_directory();
-  const fs::path out = test::scratch_dir("out");
+  const test::ScratchDirectory frames("frames"), out("out");
+  const fs::path dir = mixed_directory(frames);
   ASSERT_EQ(run("detect --marker color --out " + (out / "d.csv").string() + " " + dir.string(), out / "log.txt"), 0)
-      << read_text(out / "log.txt");
+      << test::read_file(out / "log.txt");
   const auto records = load_detections(out / "d.csv");
   ASSERT_EQ(records.size(), 6u);
   EXPECT_EQ(records[0].status, DetectionStatus::not_found);
   EXPECT_TRUE(records[0].ms);
   for (std::size_t k = 2; k < 6; ++k)
     EXPECT_EQ(records[k].status, DetectionStatus::unreadable) << records[k].frame;
-  const std::string log = read_text(out / "log.txt");
+  const std::string log = test::read_file(out / "log.txt");
   EXPECT_NE(log.find("unreadable frame d_cut.png"), std::string::npos) << log;
   EXPECT_NE(log.find("6 frames, 0 found, 2 not found, 4 unreadable"), std::string::npos) << log;
 }
@@ -131,7 +128,7 @@ TEST(DetectCommand, RealFramesWithTrackingAndAnnotation)
     test::read_real_frame("marker_color", name);
     inputs += " " + (test::real_data_dir() / "marker_color" / name).string();
   }
-  const fs::path out = test::scratch_dir();
+  const test::ScratchDirectory out;
   ASSERT_EQ(run("detect --marker color --out " + (out / "full.csv").string() + inputs, out / "log1.txt"), 0);
   ASSERT_EQ(run("detect --marker color --track --annotate " + (out / "img").string() + " --out " +
                     (out / "track.csv").string() + inputs,
@@ -152,14 +149,15 @@ TEST(DetectCommand, RealFramesWithTrackingAndAnnotation)
 
 TEST(DetectCommand, BadCommandLinesFailWithOneLine)
 {
-  const fs::path out = test::scratch_dir();
+  const test::ScratchDirectory out;
   const std::pair<std::string, std::string> cases[] = {
-      {"detect --marker nosuch --out " + (out / "d.csv").string() + " " + out.string(), "color"},  // lists the valid markers
+      // lists the valid markers
+      {"detect --marker nosuch --out " + (out / "d.csv").string() + " " + out.path().string(), "color"},
       {"detect --marker color --out " + (out / "d.csv").string() + " /nonexistent.png", "/nonexistent.png"},
   };
   for (const auto &[arguments, expected] : cases) {
     EXPECT_NE(run(arguments, out / "log.txt"), 0) << arguments;
-    const std::string log = read_text(out / "log.txt");
+    const std::string log = test::read_file(out / "log.txt");
     EXPECT_NE(log.find(expected), std::string::npos) << arguments << " printed: " << log;
     EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << arguments << " printed: " << log;
   }

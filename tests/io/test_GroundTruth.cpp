@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <algorithm>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -10,7 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "support/RealSequence.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/io/GroundTruth.h>
 
 namespace vservo {
@@ -21,16 +21,10 @@ const std::string kRow =
     "4.852021121e-05,-9.225137175e-05,1,774.690,273.817,685.512,185.683,860.435,186.986,864.277,362.344,687.658,"
     "361.976";
 
-std::filesystem::path write_file(const std::filesystem::path &path, const std::string &text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
-
 /// The message of the error load_ground_truth throws for `text` written to `path`, or "" when it does not throw.
 std::string error_for(const std::filesystem::path &path, const std::string &text)
 {
-  write_file(path, text);
+  test::write_file(path, text);
   try {
     load_ground_truth(path);
   } catch (const std::runtime_error &e) {
@@ -43,7 +37,8 @@ TEST(GroundTruth, ReadsRowsWithCrlfBlanksAndEmptyGeometry)
 {
   const std::string text = std::string(kGroundTruthHeader) + "\r\n" + kRow + "  \r\n" +
                            "f02.png,0,0,,,,,,,,,,,,,,,,,,,,\r\n\r\n";
-  const auto frames = load_ground_truth(write_file(test::scratch_dir() / "ok.csv", text));
+  const test::ScratchDirectory dir;
+  const auto frames = load_ground_truth(test::write_file(dir / "ok.csv", text));
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[0].frame, "f01.png");
   EXPECT_TRUE(frames[0].visible && frames[0].trusted);
@@ -63,11 +58,11 @@ TEST(GroundTruth, WriteThenReadGivesTheSameRows)
   // Rows with ecc and geometry, neither, and ecc alone.
   const std::string text = std::string(kGroundTruthHeader) + "\n" + kRow + "\nf02.png,1,0,,,,,,,,,,,,,,,,,,,,\n" +
                            "f03.png,0,0,0.875" + std::string(19, ',') + "\n";
-  const auto dir = test::scratch_dir();
-  const auto frames = load_ground_truth(write_file(dir / "in.csv", text));
+  const test::ScratchDirectory dir;
+  const auto frames = load_ground_truth(test::write_file(dir / "in.csv", text));
   std::ostringstream out;
   write_ground_truth(out, frames);
-  const auto again = load_ground_truth(write_file(dir / "out.csv", out.str()));
+  const auto again = load_ground_truth(test::write_file(dir / "out.csv", out.str()));
   ASSERT_EQ(frames.size(), 3u);
   ASSERT_EQ(again.size(), frames.size());
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -93,7 +88,8 @@ TEST(GroundTruth, WriteThenReadGivesTheSameRows)
 TEST(GroundTruth, ErrorsNameFileLineAndWhatWasExpected)
 {
   const std::string header = std::string(kGroundTruthHeader) + "\n";
-  const std::string file = (test::scratch_dir() / "error.csv").string();
+  const test::ScratchDirectory dir;
+  const std::string file = (dir / "error.csv").string();
   struct Case {
     std::string text, line, expected;
   };

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "support/CommandRunner.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
 #include "support/SharedData.h"
 #include <vservo/loop/TrackingExperiment.h>
 #include <vservo/robot/Pa10Kinematics.h>
@@ -25,14 +25,6 @@ std::string first_line(const std::filesystem::path &file)
   std::string line;
   std::getline(in, line);
   return line;
-}
-
-// A folder that does not exist yet, inside the test's own scratch folder.
-std::filesystem::path fresh_dir(const std::string &name)
-{
-  const std::filesystem::path dir = test::scratch_dir(name);
-  std::filesystem::remove(dir);
-  return dir;
 }
 
 const std::filesystem::path kProjectFast = test::source_dir() / "data" / "motions" / "fast.txt";
@@ -138,6 +130,7 @@ TEST(VservoCommand, FkPrintsTheCameraPose)
 
 TEST(VservoCommand, BadArgumentsGiveOneLineAndANonZeroExit)
 {
+  const test::ScratchDirectory scratch;
   const std::pair<std::string, std::string> cases[] = {
       {"fk 0 0 0", "expected at least 7 Q argument(s), got 3"},
       {"fk 0 0 0 0 0 0 x", "joint angle Q7: expected a decimal number, got 'x'"},
@@ -147,7 +140,7 @@ TEST(VservoCommand, BadArgumentsGiveOneLineAndANonZeroExit)
       {"track --motion M --points 1 --dt 1", "missing --out DIR"},
       {"track --motion M --points 1 --dt 1 --out /tmp/x --limit soft", "--limit must be one of scale, clamp"},
       {"track --bogus 1", "unknown option --bogus"},
-      {"track --motion /nonexistent.txt --points 1 --dt 1 --out " + fresh_dir("badmotion").string(),
+      {"track --motion /nonexistent.txt --points 1 --dt 1 --out " + (scratch / "badmotion").string(),
        "motion file /nonexistent.txt: no such file"},
       {"nonsense", "unknown command 'nonsense'"},
   };
@@ -161,7 +154,8 @@ TEST(VservoCommand, BadArgumentsGiveOneLineAndANonZeroExit)
 
 TEST(VservoCommand, TrackWritesTheContractedCsvFilesAndPlots)
 {
-  const auto dir = fresh_dir("track");
+  const test::ScratchDirectory scratch;
+  const auto dir = scratch / "track";  // not there yet: track makes it
   const CommandResult r = run_vservo("track --motion " + kProjectFast.string() + " --points 3 --dt 0.1 --out " +
                                      dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -178,7 +172,8 @@ TEST(VservoCommand, TrackWritesTheContractedCsvFilesAndPlots)
 
 TEST(VservoCommand, SweepRunsEveryDtAndWritesTheTableAndPlot)
 {
-  const auto dir = fresh_dir("sweep");
+  const test::ScratchDirectory scratch;
+  const auto dir = scratch / "sweep";  // not there yet: sweep makes it
   const CommandResult r = run_vservo("sweep --motion " + kProjectFast.string() + " --points 1,3 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(first_line(dir / "sweep.csv"), "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot");

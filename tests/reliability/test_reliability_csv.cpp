@@ -12,6 +12,7 @@
 
 #include "support/CommandRunner.h"
 #include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/io/CsvCells.h>
 #include <vservo/io/GroundTruth.h>
@@ -60,8 +61,9 @@ TEST(ReliabilityCsv, DetectionsAndGroundTruthWithAwkwardFrameNamesReadBack)
     truth.push_back(frame);
   }
   write_ground_truth(truth_text, truth);
-  const std::vector<DetectionRecord> back = load_detections(test::write_bytes(dir / "d.csv", detections.str()));
-  const std::vector<GroundTruthFrame> truth_back = load_ground_truth(test::write_bytes(dir / "gt.csv", truth_text.str()));
+  const std::vector<DetectionRecord> back = load_detections(test::write_file(dir / "d.csv", detections.str()));
+  const std::vector<GroundTruthFrame> truth_back =
+      load_ground_truth(test::write_file(dir / "gt.csv", truth_text.str()));
   ASSERT_EQ(back.size(), awkward_names().size());
   ASSERT_EQ(truth_back.size(), awkward_names().size());
   for (std::size_t k = 0; k < back.size(); ++k) {

@@ -22,6 +22,7 @@
 
 #include "support/CommandRunner.h"
 #include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/io/OutputFiles.h>
 
 extern char **environ;
@@ -46,7 +47,7 @@ struct ForeignCase {
 
 fs::path user_file(const fs::path &path, const std::string &text = "the user's own file\n")
 {
-  return test::write_bytes(path, text);
+  return test::write_file(path, text);
 }
 
 fs::path user_image(const fs::path &path)
@@ -114,11 +115,11 @@ TEST(ReliabilityOutputs, NoCommandReplacesAFileItDidNotWrite)
     ++per_command[c.what.substr(0, c.what.find(':'))];
     const test::ScratchDirectory dir("foreign");
     const fs::path foreign = c.foreign(dir.path());
-    const std::string before = test::read_bytes(foreign);
+    const std::string before = test::read_file(foreign);
     const auto contents_before = test::directory_contents(dir.path());
     const test::CommandResult run = test::run_vservo(c.command(dir.path()));
     ++tried;
-    const bool ok = run.exit_code != 0 && test::read_bytes(foreign) == before &&
+    const bool ok = run.exit_code != 0 && test::read_file(foreign) == before &&
                     test::directory_contents(dir.path()) == contents_before &&
                     std::count(run.output.begin(), run.output.end(), '\n') == 1 &&
                     run.output.find(c.expected) != std::string::npos;
@@ -133,7 +134,7 @@ TEST(ReliabilityOutputs, NoCommandReplacesAFileItDidNotWrite)
                                                       " --csv " + q(dir / "csv"));
     ++tried;
     ++per_command["vservo_bench"];
-    const bool ok = run.exit_code != 0 && test::read_bytes(foreign) == "the user's own file\n";
+    const bool ok = run.exit_code != 0 && test::read_file(foreign) == "the user's own file\n";
     failures += ok ? 0 : 1;
     EXPECT_TRUE(ok) << "vservo_bench --csv: " << run.output;
   }
@@ -169,9 +170,9 @@ TEST(ReliabilityOutputs, AnOutputDirectoryTakesOnlyItsDeclaredFiles)
   EXPECT_THROW(out.file("other.csv"), std::logic_error);
   EXPECT_TRUE(out.holds(dir / "run" / "loop.avi"));
   EXPECT_FALSE(out.holds(dir / "loop.avi"));
-  test::write_bytes(out.file("steps.csv"), "step,t\n0,0\n");
+  test::write_file(out.file("steps.csv"), "step,t\n0,0\n");
   out.commit();
-  EXPECT_EQ(test::read_bytes(dir / "run" / "steps.csv"), "step,t\n0,0\n");
+  EXPECT_EQ(test::read_file(dir / "run" / "steps.csv"), "step,t\n0,0\n");
   const fs::path cwd = fs::current_path();
   fs::current_path(dir / "run");
   EXPECT_THROW(OutputDirectory(".", "vservo test", {csv_kind("steps.csv", "step,t")}), std::runtime_error);
@@ -362,7 +363,7 @@ TEST(ReliabilityOutputs, KilledServoRunsLeaveTheVideoAndTheResultsWhole)
   const auto complete = shape_of(test::directory_contents(dir / "reference"));
   ASSERT_GE(complete.size(), 7u);  // four CSVs and three plots
   auto before = test::directory_contents(out);
-  auto video_before = test::read_bytes(video);
+  auto video_before = test::read_file(video);
   std::size_t killed = 0, failures = 0;
   const std::vector<std::function<bool()>> moments{
       [&] { return fs::exists(temporary_video(video)); },               // while the loop runs
@@ -371,7 +372,7 @@ TEST(ReliabilityOutputs, KilledServoRunsLeaveTheVideoAndTheResultsWhole)
   for (const auto &moment : moments) {
     killed += run_and_kill(servo(out, video), moment) ? 1 : 0;
     const auto now = test::directory_contents(out);
-    const std::string video_now = test::read_bytes(video);
+    const std::string video_now = test::read_file(video);
     const bool ok = (now == before || shape_of(now) == complete) &&
                     (video_now == video_before || complete_avi(video_now));
     failures += ok ? 0 : 1;

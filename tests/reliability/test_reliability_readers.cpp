@@ -16,6 +16,7 @@
 
 #include "support/CommandRunner.h"
 #include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/features/texture/TextureMarkerDetector.h>
@@ -126,19 +127,19 @@ TEST(ReliabilityReaders, EveryTextReaderRefusesBadInputsWithFileAndLine)
       EXPECT_TRUE(ok) << reader.name << ", " << what << ": '" << message << "'";
     };
     const fs::path file = dir / reader.file_name;
-    ASSERT_EQ(message_of(reader.read, test::write_bytes(file, reader.valid)), "") << reader.name;
+    ASSERT_EQ(message_of(reader.read, test::write_file(file, reader.valid)), "") << reader.name;
     ++tried;
-    EXPECT_EQ(message_of(reader.read, test::write_bytes(file, "\xEF\xBB\xBF" + reader.valid)), "")
+    EXPECT_EQ(message_of(reader.read, test::write_file(file, "\xEF\xBB\xBF" + reader.valid)), "")
         << reader.name << " with a UTF-8 BOM";
     fs::create_directories(dir / "a_directory");
     expect_refused("a directory", dir / "a_directory", 0);
     EXPECT_NE(message_of(reader.read, dir / "a_directory").find("is a directory"), std::string::npos);
-    expect_refused("an empty file", test::write_bytes(file, ""), 1);
-    expect_refused("a hexadecimal number", test::write_bytes(file, reader.hexadecimal), reader.bad_line);
+    expect_refused("an empty file", test::write_file(file, ""), 1);
+    expect_refused("a hexadecimal number", test::write_file(file, reader.hexadecimal), reader.bad_line);
     EXPECT_NE(message_of(reader.read, file).find("0x"), std::string::npos) << reader.name;
-    expect_refused("a value out of range", test::write_bytes(file, reader.out_of_range), reader.bad_line);
+    expect_refused("a value out of range", test::write_file(file, reader.out_of_range), reader.bad_line);
     for (unsigned seed = 1; seed <= 20; ++seed)
-      expect_refused("random bytes " + std::to_string(seed), test::write_bytes(file, test::random_bytes(300, seed)), -1);
+      expect_refused("random bytes " + std::to_string(seed), test::write_file(file, test::random_bytes(300, seed)), -1);
   }
   std::cout << "checked " << tried << " inputs on " << text_readers().size()
             << " text readers (motion file, ground truth, detections, sequence spec, detector config): BOM accepted, "
@@ -151,15 +152,15 @@ TEST(ReliabilityReaders, EveryImageReaderRefusesBadFilesNamingThem)
   const test::ScratchDirectory dir("readers-image");
   const fs::path good = dir / "good.png";
   ASSERT_TRUE(cv::imwrite(good.string(), cv::Mat(40, 40, CV_8UC3, cv::Scalar(10, 200, 30))));
-  std::string corrupt_header = test::read_bytes(good);
+  std::string corrupt_header = test::read_file(good);
   corrupt_header[1] = 'X';
   const std::vector<std::pair<std::string, fs::path>> bad{
       {"is a directory", dir / "folder.png"},
-      {"empty file", test::write_bytes(dir / "empty.png", "")},
-      {"not a PNG file", test::write_bytes(dir / "text.png", "this is text, not an image\n")},
-      {"not a PNG file", test::write_bytes(dir / "header.png", corrupt_header)},
-      {"not a JPEG file", test::write_bytes(dir / "random.jpg", test::random_bytes(2000, 7))},
-      {"truncated PNG", test::write_bytes(dir / "cut.png", test::read_bytes(good).substr(0, 60))},
+      {"empty file", test::write_file(dir / "empty.png", "")},
+      {"not a PNG file", test::write_file(dir / "text.png", "this is text, not an image\n")},
+      {"not a PNG file", test::write_file(dir / "header.png", corrupt_header)},
+      {"not a JPEG file", test::write_file(dir / "random.jpg", test::random_bytes(2000, 7))},
+      {"truncated PNG", test::write_file(dir / "cut.png", test::read_file(good).substr(0, 60))},
   };
   fs::create_directories(dir / "folder.png");
   std::size_t tried = 0, failures = 0;
@@ -186,10 +187,10 @@ TEST(ReliabilityReaders, DetectReportsEachBadFrameInItsRowGoesOnAndKeepsLibraryN
   fs::create_directories(dir / "frames");
   ASSERT_TRUE(cv::imwrite((dir / "frames" / "a.png").string(), image));
   ASSERT_TRUE(cv::imwrite((dir / "frames" / "c.png").string(), image));
-  std::string corrupt = test::read_bytes(dir / "frames" / "a.png");
+  std::string corrupt = test::read_file(dir / "frames" / "a.png");
   corrupt[0] = 'X';
-  test::write_bytes(dir / "frames" / "b.png", corrupt);
-  test::write_bytes(dir / "clip.avi", test::random_bytes(5000, 3));  // a video that will not open
+  test::write_file(dir / "frames" / "b.png", corrupt);
+  test::write_file(dir / "clip.avi", test::random_bytes(5000, 3));  // a video that will not open
   const test::CommandResult run = test::run_vservo("detect --marker color --out '" + (dir / "d.csv").string() + "' '" +
                                                    (dir / "frames").string() + "' '" + (dir / "clip.avi").string() +
                                                    "'");

@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "support/LiveTestSupport.h"
+#include "support/CommandRunner.h"
+#include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 
 namespace vservo {
 namespace {
@@ -55,11 +57,11 @@ std::vector<double> numbers_before(const std::string &text, const std::string &s
 
 TEST(PrintableMarker, ThePlateIs250mmOnAnA3Page)
 {
-  const fs::path dir = test::fresh_directory("vservo_print");
+  const test::ScratchDirectory dir;
   const test::CommandResult run = test::run_vservo("texture --marker color --print " + (dir / "m.pdf").string() +
                                                    " --out " + (dir / "m.png").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const std::string pdf = test::file_text(dir / "m.pdf");
+  const std::string pdf = test::read_file(dir / "m.pdf");
   ASSERT_EQ(pdf.rfind("%PDF-", 0), 0u);
 
   const std::vector<double> box = numbers_after(pdf, "/MediaBox [0 0 ", 2);
@@ -114,7 +116,7 @@ TEST(PrintableMarker, ThePlateIs250mmOnAnA3Page)
 
 TEST(PrintableMarker, OnlyPdfIsWritten)
 {
-  const fs::path dir = test::fresh_directory("vservo_print_png");
+  const test::ScratchDirectory dir;
   const test::CommandResult run = test::run_vservo("texture --marker color --print " + (dir / "m.png").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find(".pdf"), std::string::npos) << run.output;

@@ -1,5 +1,5 @@
 #pragma once
-// What the live-use tests (camera, window, calibration, print) share: frames of the colour
+// What the live-use tests (camera, window, calibration) share: frames of the colour
 // marker, a video of them, a private Xvfb server, and vservo running in the background.
 
 #include <fcntl.h>
@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,24 +22,11 @@
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
 #include "support/CommandRunner.h"
-#include "support/ScratchDir.h"
 #include <vservo/synth/SyntheticScene.h>
 
 extern char **environ;
 
 namespace vservo::test {
-
-/// The test's own scratch folder (ScratchDir.h) with an empty sub-folder `name`.
-inline std::filesystem::path fresh_directory(const std::string &name)
-{
-  return scratch_dir(name);
-}
-
-inline std::string file_text(const std::filesystem::path &path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 /// `count` renders of the colour marker (1024 x 768 BGR), moving across the image and turning.
 inline std::vector<cv::Mat> colour_marker_frames(int count)

@@ -37,7 +37,7 @@ inline const RealSequenceCounts &real_sequence_counts(const std::string &sequenc
   for (const RealSequenceCounts &counts : kRealSequences)
     if (sequence == counts.sequence)
       return counts;
-  throw std::invalid_argument("no real sequence '" + sequence + "' in tests/RealSequence.h");
+  throw std::invalid_argument("no real sequence '" + sequence + "' in tests/support/RealSequence.h");
 }
 
 inline std::filesystem::path real_data_dir() { return shared_data_dir() / "real"; }

@@ -1,5 +1,5 @@
-// Where the tests find ../shared/data and how they read its real sequences (tests/SharedData.h,
-// tests/RealSequence.h), on small trees made in the test's scratch folder.
+// Where the tests find ../shared/data and how they read its real sequences (tests/support/SharedData.h,
+// tests/support/RealSequence.h), on small trees made in the test's scratch folder.
 
 #include <cstdlib>
 #include <filesystem>
@@ -13,7 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "support/RealSequence.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
 #include "support/SharedData.h"
 
 namespace vservo {
@@ -75,10 +75,9 @@ TEST(SharedData, RequiredOnlyWhenTheVariableIsOne)
   }
 }
 
-/// A sequence "seq" of two frames with rows, in a fake data folder.
-fs::path fake_sequence()
+/// A sequence "seq" of two frames with rows, in `data`, a fake data folder; its path.
+fs::path fake_sequence(const test::ScratchDirectory &data)
 {
-  const fs::path data = test::scratch_dir("data");
   fs::create_directories(data / "real" / "ground_truth");
   fs::create_directories(data / "real" / "seq");
   std::ofstream csv(data / "real" / "ground_truth" / "seq.csv");
@@ -87,12 +86,13 @@ fs::path fake_sequence()
     csv << frame << ",0,0" << std::string(20, ',') << '\n';
     cv::imwrite((data / "real" / "seq" / frame).string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(90)));
   }
-  return data;
+  return data.path();
 }
 
 TEST(RealSequence, GroundTruthAndFolderMustListTheSameFrames)
 {
-  const fs::path data = fake_sequence();
+  const test::ScratchDirectory scratch("data");
+  const fs::path data = fake_sequence(scratch);
   const ScopedVariable variable("VSERVO_SHARED_DATA", data.c_str());
   ASSERT_EQ(test::real_ground_truth("seq").size(), 2u);
   EXPECT_EQ(test::ground_truth_row(test::real_ground_truth("seq"), "seq", "seq_02.png").frame, "seq_02.png");
@@ -116,7 +116,8 @@ TEST(RealSequence, GroundTruthAndFolderMustListTheSameFrames)
 
 TEST(RealSequence, AnUnreadableFrameIsAnErrorNamingIt)
 {
-  const fs::path data = fake_sequence();
+  const test::ScratchDirectory scratch("data");
+  const fs::path data = fake_sequence(scratch);
   const ScopedVariable variable("VSERVO_SHARED_DATA", data.c_str());
   EXPECT_EQ(test::read_real_frame("seq", "seq_01.png").size(), cv::Size(8, 8));
   std::ofstream(data / "real" / "seq" / "seq_02.png") << "not an image";

@@ -2,7 +2,6 @@
 // rows, and a tiny sweep through the command (header, values, table, plots).
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -10,7 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "support/CommandRunner.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 #include <vservo/synth/SensitivityReport.h>
 #include <vservo/synth/SensitivitySweep.h>
 #include <vservo/io/CsvCells.h>
@@ -22,15 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::run_vservo;
-
-std::vector<std::string> lines_of(const fs::path &path)
-{
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    lines.push_back(line);
-  return lines;
-}
 
 SensitivityRow row(const std::string &marker, const std::string &factor, double value, double success,
                    std::size_t samples = 5)
@@ -153,11 +144,12 @@ TEST(SensitivityCsv, EmptyCellsForUndefinedFigures)
 
 TEST(SensitivityCommand, TinySweepWritesTheContractFiles)
 {
-  const fs::path dir = test::scratch_dir() / "out";
+  const test::ScratchDirectory scratch;
+  const fs::path dir = scratch / "out";
   const auto r = run_vservo("sensitivity --marker color --factors noise_sigma --values 0,40 --samples 1 --out " +
                             dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::vector<std::string> lines = lines_of(dir / "sensitivity.csv");
+  const std::vector<std::string> lines = test::read_lines(dir / "sensitivity.csv");
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], "marker,factor,value,samples,success_rate,median_err_px,p95_err_px,median_ms");
   for (std::size_t k = 1; k < lines.size(); ++k) {
@@ -177,7 +169,7 @@ TEST(SensitivityCommand, TinySweepWritesTheContractFiles)
       EXPECT_LE(std::stod(cells[5]), std::stod(cells[6]));
     }
   }
-  const std::vector<std::string> table = lines_of(dir / "stops_working_at.md");
+  const std::vector<std::string> table = test::read_lines(dir / "stops_working_at.md");
   ASSERT_EQ(table.size(), 3u);
   EXPECT_EQ(table[0], "| factor (swept range, nominal) | color |");
   EXPECT_EQ(table[2].rfind("| noise_sigma (0–40, 0) |", 0), 0u) << table[2];
@@ -186,7 +178,8 @@ TEST(SensitivityCommand, TinySweepWritesTheContractFiles)
 
 TEST(SensitivityCommand, RejectsUnknownFactorsAndMarkers)
 {
-  const std::string out = " --out " + (test::scratch_dir() / "out").string();
+  const test::ScratchDirectory scratch;
+  const std::string out = " --out " + (scratch / "out").string();
   const auto factor = run_vservo("sensitivity --marker color --factors tilt" + out);
   EXPECT_EQ(factor.exit_code, 2);
   EXPECT_NE(factor.output.find("tilt_x_deg"), std::string::npos) << factor.output;  // lists the factors

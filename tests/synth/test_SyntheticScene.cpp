@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -13,8 +11,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "support/CommandRunner.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
 #include "support/SharedData.h"
+#include "support/TestFiles.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/io/GroundTruth.h>
@@ -32,17 +31,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::run_vservo;
 
-std::string file_bytes(const fs::path &path)
+fs::path write_spec(const test::ScratchDirectory &dir, const std::string &name, const std::string &body)
 {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path write_spec(const fs::path &dir, const std::string &name, const std::string &body)
-{
-  const fs::path path = dir / (name + ".yml");
-  std::ofstream(path) << "%YAML:1.0\n" << body;
-  return path;
+  return test::write_file(dir / (name + ".yml"), "%YAML:1.0\n" + body);
 }
 
 // Coverage-weighted centroid of one disc colour of the colour marker near `seed` (plate pure
@@ -211,7 +202,7 @@ TEST(SequenceSpec, EveryCommittedSpecLoadsAndEachMarkerHasEasyAndHard)
 
 TEST(SequenceSpec, ErrorsNameTheFileAndTheKey)
 {
-  const fs::path dir = test::scratch_dir();
+  const test::ScratchDirectory dir;
   const auto message = [&](const std::string &body) {
     try {
       load_sequence_spec(write_spec(dir, "bad", body));
@@ -257,10 +248,10 @@ TEST(SequencePlan, HardSpecHasOccludedAndOutOfViewFramesMarkedInvisible)
 
 TEST(SynthCommand, GroundTruthLoadsWithTheRealLoaderAndIsTheProjectArtworksH)
 {
-  const fs::path dir = test::scratch_dir();
+  const test::ScratchDirectory dir;
   const auto r = run_vservo("synth --marker thinline --spec " +
                             (test::source_dir() / "data" / "sequences" / "thinline_hard.yml").string() +
-                            " --frames 6 --out " + dir.string());
+                            " --frames 6 --out " + dir.path().string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::vector<GroundTruthFrame> truth = load_ground_truth(dir / "ground_truth.csv");
   ASSERT_EQ(truth.size(), 6u);
@@ -284,7 +275,7 @@ TEST(SynthCommand, GroundTruthLoadsWithTheRealLoaderAndIsTheProjectArtworksH)
 
 TEST(SynthCommand, SameSpecAndSeedGiveIdenticalFramesAndGroundTruth)
 {
-  const fs::path dir = test::scratch_dir();
+  const test::ScratchDirectory dir;
   const std::string body =
       "frames: 2\nseed: 5\nbackground: clutter\nroll_deg: [-90, 90]\ntilt_x_deg: [0, 40]\nnoise_sigma: [5, 8]\n"
       "motion_blur_px: [2, 6]\ngradient: [0.2, 0.4]\njpeg_quality: [50, 80]\nocclusion_probability: 1\n";
@@ -293,18 +284,18 @@ TEST(SynthCommand, SameSpecAndSeedGiveIdenticalFramesAndGroundTruth)
   for (const std::string run : {"a", "b"})
     ASSERT_EQ(run_vservo("synth --marker apriltag --spec " + spec.string() + " --out " + (dir / run).string()).exit_code, 0);
   ASSERT_EQ(run_vservo("synth --marker apriltag --spec " + other.string() + " --out " + (dir / "c").string()).exit_code, 0);
-  EXPECT_EQ(file_bytes(dir / "a" / "ground_truth.csv"), file_bytes(dir / "b" / "ground_truth.csv"));
+  EXPECT_EQ(test::read_file(dir / "a" / "ground_truth.csv"), test::read_file(dir / "b" / "ground_truth.csv"));
   for (const char *frame : {"det_001.png", "det_002.png"}) {
-    ASSERT_FALSE(file_bytes(dir / "a" / frame).empty());
-    EXPECT_EQ(file_bytes(dir / "a" / frame), file_bytes(dir / "b" / frame)) << frame;
+    ASSERT_FALSE(test::read_file(dir / "a" / frame).empty());
+    EXPECT_EQ(test::read_file(dir / "a" / frame), test::read_file(dir / "b" / frame)) << frame;
   }
   // Another seed is another sequence.
-  EXPECT_NE(file_bytes(dir / "a" / "det_002.png"), file_bytes(dir / "c" / "det_seed6_002.png"));
+  EXPECT_NE(test::read_file(dir / "a" / "det_002.png"), test::read_file(dir / "c" / "det_seed6_002.png"));
 }
 
 TEST(SynthCommand, ColourMarkerEasySequenceDetectsAndEvaluates)
 {
-  const fs::path dir = test::scratch_dir();
+  const test::ScratchDirectory dir;
   const fs::path spec = test::source_dir() / "data" / "sequences" / "color_easy.yml";
   ASSERT_EQ(run_vservo("synth --marker color --spec " + spec.string() + " --frames 5 --out " + (dir / "frames").string())
                 .exit_code,
@@ -324,7 +315,7 @@ TEST(SynthCommand, ColourMarkerEasySequenceDetectsAndEvaluates)
 
 TEST(SynthCommand, RejectsBadInputWithOneLine)
 {
-  const fs::path dir = test::scratch_dir();
+  const test::ScratchDirectory dir;
   const std::string out = " --out " + (dir / "out").string();
   const std::pair<std::string, std::string> cases[] = {
       {"synth --marker colour --spec x.yml" + out, "colour"},

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,8 +11,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "support/RealSequence.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
 #include "support/ShippedConfig.h"
+#include "support/TestFiles.h"
 #include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/color/ColorMarkerLayout.h>
 #include <vservo/features/color/ColorSegmentation.h>
@@ -262,12 +262,6 @@ TEST(ColorMarkerParams, ShippedYamlHoldsEveryParameterAtItsDefault)
   EXPECT_TRUE(load_color_marker_params((test::source_dir() / "data/config/color.yml").string()) == ColorMarkerParams{});
 }
 
-std::string write_file(const std::filesystem::path &path, const std::string &text)
-{
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 void expect_error_mentions(const std::string &path, const std::string &what)
 {
   try {
@@ -281,22 +275,23 @@ void expect_error_mentions(const std::string &path, const std::string &what)
 
 TEST(ColorMarkerParams, BadFilesAreReportedByNameAndKey)
 {
-  const std::filesystem::path dir = test::scratch_dir();
-  const std::string partial = write_file(dir / "partial.yml", "%YAML:1.0\nscan_step: 2\n");
+  const test::ScratchDirectory dir;
+  const std::string partial = test::write_file(dir / "partial.yml", "%YAML:1.0\nscan_step: 2\n");
   const ColorMarkerParams p = load_color_marker_params(partial);
   EXPECT_EQ(p.scan_step, 2);
   EXPECT_EQ(p.ring_scale, ColorMarkerParams{}.ring_scale);
-  expect_error_mentions(write_file(dir / "typo.yml", "%YAML:1.0\nscan_stpe: 2\n"), "scan_stpe");
-  expect_error_mentions(write_file(dir / "text.yml", "%YAML:1.0\nring_scale: wide\n"), "ring_scale");
-  expect_error_mentions(write_file(dir / "range.yml", "%YAML:1.0\nscan_step: 0\n"), "scan_step");
-  expect_error_mentions(write_file(dir / "syntax.yml", "scan_step: [\n"), "YAML");
+  expect_error_mentions(test::write_file(dir / "typo.yml", "%YAML:1.0\nscan_stpe: 2\n"), "scan_stpe");
+  expect_error_mentions(test::write_file(dir / "text.yml", "%YAML:1.0\nring_scale: wide\n"), "ring_scale");
+  expect_error_mentions(test::write_file(dir / "range.yml", "%YAML:1.0\nscan_step: 0\n"), "scan_step");
+  expect_error_mentions(test::write_file(dir / "syntax.yml", "scan_step: [\n"), "YAML");
   expect_error_mentions("/nonexistent/color.yml", "no such file");
   EXPECT_THROW(make_detector("color", "/nonexistent/color.yml"), std::runtime_error);
 }
 
 TEST(ColorMarkerParams, CommandLineOverridesReplaceFileValues)
 {
-  const std::string file = write_file(test::scratch_dir() / "override.yml", "%YAML:1.0\nscan_step: 2\nring_scale: 1.5\n");
+  const test::ScratchDirectory dir;
+  const std::string file = test::write_file(dir / "override.yml", "%YAML:1.0\nscan_step: 2\nring_scale: 1.5\n");
   const ColorMarkerParams p = load_color_marker_params(file, {{"scan_step", "3"}});
   EXPECT_EQ(p.scan_step, 3);
   EXPECT_EQ(p.ring_scale, 1.5);

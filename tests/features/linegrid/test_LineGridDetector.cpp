@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <string>
@@ -18,8 +17,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "support/RealSequence.h"
-#include "support/ScratchDir.h"
+#include "support/ScratchDirectory.h"
 #include "support/ShippedConfig.h"
+#include "support/TestFiles.h"
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/features/linegrid/GreySampler.h>
 #include <vservo/features/linegrid/LineGridDetector.h>
@@ -364,21 +364,16 @@ TEST(LineGridParams, ShippedConfigsHoldEveryParameterAtItsDefault)
 
 TEST(LineGridParams, BadFilesAndValuesNameTheProblem)
 {
-  const auto dir = test::scratch_dir();
-  const auto write = [&](const std::string &name, const std::string &text) {
-    const auto path = dir / name;
-    std::ofstream(path) << text;
-    return path.string();
-  };
+  const test::ScratchDirectory dir;
   const LineGridParams defaults = default_line_grid_params("thinline");
   try {
-    load_line_grid_params(write("unknown.yml", "%YAML:1.0\nblackhat_kernal: 5\n"), defaults);
+    load_line_grid_params(test::write_file(dir / "unknown.yml", "%YAML:1.0\nblackhat_kernal: 5\n"), defaults);
     FAIL() << "unknown key accepted";
   } catch (const std::runtime_error &e) {
     EXPECT_NE(std::string(e.what()).find("blackhat_kernal"), std::string::npos) << e.what();
   }
   try {
-    load_line_grid_params(write("even.yml", "%YAML:1.0\nblackhat_kernel: 6\n"), defaults);
+    load_line_grid_params(test::write_file(dir / "even.yml", "%YAML:1.0\nblackhat_kernel: 6\n"), defaults);
     FAIL() << "even kernel accepted";
   } catch (const std::runtime_error &e) {
     EXPECT_NE(std::string(e.what()).find("blackhat_kernel"), std::string::npos) << e.what();
