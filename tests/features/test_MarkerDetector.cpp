@@ -13,7 +13,6 @@
 #include <map>
 #include <memory>
 #include <random>
-#include <set>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -296,14 +295,6 @@ TEST(DetectorRobustness, FuzzCorpusHoldsFindableMarkersUnderStress)
   EXPECT_GE(inputs, 30);
   for (const std::string &name : kinds)
     EXPECT_GE(found_by_marker[name], 2) << "too few inputs of the corpus show a " << name << " marker its detector finds";
-}
-
-TEST(DetectorFactory, EveryMarkerKindHasItsDetector)
-{
-  const std::vector<std::string> names = detector_names(), kinds = marker_kind_names();
-  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), std::set<std::string>(kinds.begin(), kinds.end()));
-  for (const std::string &name : names)
-    EXPECT_EQ(make_detector(name)->name(), name);
 }
 
 TEST(DetectorRobustness, EmptyImageIsNotFound)

@@ -1,5 +1,5 @@
-// The colour-marker detector against independent truth: colour classes of measured pixels,
-// synthetic frames warped through a known homography, and the real frames' ground truth.
+// The colour-marker detector against independent truth: synthetic frames warped through a known
+// homography, and the real frames' ground truth.
 
 #include <algorithm>
 #include <array>
@@ -10,14 +10,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "support/ColorMarkerColours.h"
 #include "support/RealSequence.h"
-#include "support/ScratchDirectory.h"
-#include "support/ShippedConfig.h"
-#include "support/TestFiles.h"
 #include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/color/ColorMarkerLayout.h>
-#include <vservo/features/color/ColorSegmentation.h>
-#include <vservo/features/DetectorFactory.h>
 #include <vservo/io/GroundTruth.h>
 
 namespace vservo {
@@ -25,13 +21,10 @@ namespace {
 
 namespace cm = color_marker;
 
-const cv::Vec3b kPlate(79, 105, 70), kRed(30, 48, 130), kBlue(60, 31, 27), kFoam(120, 180, 200);  // BGR
-
-cv::Vec3b scaled(const cv::Vec3b &bgr, double factor)
-{
-  return cv::Vec3b(cv::saturate_cast<uchar>(bgr[0] * factor), cv::saturate_cast<uchar>(bgr[1] * factor),
-                   cv::saturate_cast<uchar>(bgr[2] * factor));
-}
+using test::kBlue;
+using test::kFoam;
+using test::kPlate;
+using test::kRed;
 
 /// Marker 1's artwork: plate and the printed circles (radius kDiscRadius at kArtworkPoints),
 /// anti-aliased by drawing at 16x and averaging down, so each pixel holds its exact coverage.
@@ -79,74 +72,6 @@ double max_error(const MarkerDetection &d, const cv::Matx33d &H)
     worst = std::max(worst, std::hypot(d.points[k].get_u() - truth.x, d.points[k].get_v() - truth.y));
   }
   return worst;
-}
-
-TEST(ColorSegmentation, ClassesAreRatiosSoBrightnessDoesNotChangeThem)
-{
-  const ColorClassifier classify{ColorMarkerParams{}};
-  for (const double factor : {0.6, 1.0, 1.6}) {
-    EXPECT_EQ(classify(scaled(kPlate, factor)), ColorClass::plate) << factor;
-    EXPECT_EQ(classify(scaled(kRed, factor)), ColorClass::red) << factor;
-    EXPECT_EQ(classify(scaled(kBlue, factor)), ColorClass::blue) << factor;
-    EXPECT_EQ(classify(scaled(kFoam, factor)), ColorClass::other) << factor;
-  }
-  // The brightest plate of the hard sequence is nearly cyan (G/B = 1.07), still plate.
-  EXPECT_EQ(classify(cv::Vec3b(161, 173, 113)), ColorClass::plate);
-  EXPECT_EQ(classify(cv::Vec3b(8, 6, 14)), ColorClass::other) << "too dark to have a colour";
-  EXPECT_EQ(classify(cv::Vec3b(128, 128, 128)), ColorClass::other) << "grey";
-}
-
-TEST(ColorSegmentation, KeepsOnlyDiscsSurroundedByThePlate)
-{
-  cv::Mat frame(400, 600, CV_8UC3, kFoam);
-  cv::rectangle(frame, cv::Rect(50, 50, 250, 250), kPlate, cv::FILLED);
-  cv::circle(frame, {120, 120}, 35, kRed, cv::FILLED);
-  cv::circle(frame, {230, 120}, 35, kBlue, cv::FILLED);
-  cv::circle(frame, {450, 200}, 35, kRed, cv::FILLED);          // a red thing off the plate
-  cv::rectangle(frame, cv::Rect(80, 220, 150, 8), kBlue, cv::FILLED);  // a blue line on it: far too thin
-  const std::vector<DiscBlob> blobs = find_disc_blobs(frame, ColorMarkerParams{});
-  ASSERT_EQ(blobs.size(), 2u);
-  for (const DiscBlob &b : blobs) {
-    const cv::Point2d expected = b.color == DiscColor::red ? cv::Point2d(120, 120) : cv::Point2d(230, 120);
-    EXPECT_LT(cv::norm(b.centre - expected), 2.0);
-    EXPECT_NEAR(b.area, CV_PI * 35 * 35, 0.1 * CV_PI * 35 * 35);
-  }
-}
-
-TEST(ColorMarkerOrder, AllFourRotationsStartAtRedAndTurnClockwise)
-{
-  // A square in image coordinates listed clockwise on screen: TL, TR, BR, BL.
-  const std::array<cv::Point2d, 4> square{cv::Point2d(100, 100), cv::Point2d(200, 100), cv::Point2d(200, 200),
-                                          cv::Point2d(100, 200)};
-  for (int red = 0; red < 4; ++red) {
-    // Shuffle the input so the order comes from geometry, not from the listing.
-    const std::array<int, 4> listing{(red + 2) % 4, red, (red + 3) % 4, (red + 1) % 4};
-    std::array<cv::Point2d, 4> shuffled;
-    for (int k = 0; k < 4; ++k)
-      shuffled[k] = square[listing[k]];
-    const auto order = cm::clockwise_order(shuffled, 1);  // listing[1] is the red corner
-    ASSERT_TRUE(order) << red;
-    for (int k = 0; k < 4; ++k)
-      EXPECT_EQ(shuffled[(*order)[k]], square[(red + k) % 4]) << "rotation " << red << " point p" << k + 1;
-  }
-}
-
-TEST(ColorMarkerOrder, AMirroredListingIsNeverReturnedAndNonConvexLayoutsAreRejected)
-{
-  // Listed counter-clockwise (the mirror image's order): the result is still clockwise, so
-  // p2 is the corner that follows red clockwise, never the mirrored one.
-  const std::array<cv::Point2d, 4> counter_clockwise{cv::Point2d(100, 100), cv::Point2d(100, 200),
-                                                     cv::Point2d(200, 200), cv::Point2d(200, 100)};
-  const auto order = cm::clockwise_order(counter_clockwise, 0);
-  ASSERT_TRUE(order);
-  EXPECT_EQ((*order), (std::array<int, 4>{0, 3, 2, 1}));
-  // A bow-tie cannot be ordered into a mirrored quadrilateral either: the angular order untangles it.
-  // Layouts no plate seen from the front produces: one disc inside the others' triangle, collinear discs.
-  EXPECT_FALSE(cm::clockwise_order({cv::Point2d(100, 100), cv::Point2d(300, 100), cv::Point2d(200, 300),
-                                    cv::Point2d(200, 160)},
-                                   0));
-  EXPECT_FALSE(cm::clockwise_order({cv::Point2d(0, 0), cv::Point2d(100, 0), cv::Point2d(200, 0), cv::Point2d(100, 1)},
-                                   0));
 }
 
 TEST(ColorMarkerDetector, FindsAllFourRotationsWithRedAsP1)
@@ -254,50 +179,6 @@ TEST(ColorMarkerDetector, ADiscPartlyHiddenGivesNotFoundRatherThanAPointOff)
       worst_unchecked = std::max(worst_unchecked, max_error(d, H));
   }
   EXPECT_GT(worst_unchecked, 3.0) << "the occluders must be large enough to matter";
-}
-
-TEST(ColorMarkerParams, ShippedYamlHoldsEveryParameterAtItsDefault)
-{
-  test::expect_every_parameter_in_shipped_config("color", "color/ColorMarkerParams");
-  EXPECT_TRUE(load_color_marker_params((test::source_dir() / "data/config/color.yml").string()) == ColorMarkerParams{});
-}
-
-void expect_error_mentions(const std::string &path, const std::string &what)
-{
-  try {
-    load_color_marker_params(path);
-    ADD_FAILURE() << "no error for " << path;
-  } catch (const std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-  }
-}
-
-TEST(ColorMarkerParams, BadFilesAreReportedByNameAndKey)
-{
-  const test::ScratchDirectory dir;
-  const std::string partial = test::write_file(dir / "partial.yml", "%YAML:1.0\nscan_step: 2\n");
-  const ColorMarkerParams p = load_color_marker_params(partial);
-  EXPECT_EQ(p.scan_step, 2);
-  EXPECT_EQ(p.ring_scale, ColorMarkerParams{}.ring_scale);
-  expect_error_mentions(test::write_file(dir / "typo.yml", "%YAML:1.0\nscan_stpe: 2\n"), "scan_stpe");
-  expect_error_mentions(test::write_file(dir / "text.yml", "%YAML:1.0\nring_scale: wide\n"), "ring_scale");
-  expect_error_mentions(test::write_file(dir / "range.yml", "%YAML:1.0\nscan_step: 0\n"), "scan_step");
-  expect_error_mentions(test::write_file(dir / "syntax.yml", "scan_step: [\n"), "YAML");
-  expect_error_mentions("/nonexistent/color.yml", "no such file");
-  EXPECT_THROW(make_detector("color", "/nonexistent/color.yml"), std::runtime_error);
-}
-
-TEST(ColorMarkerParams, CommandLineOverridesReplaceFileValues)
-{
-  const test::ScratchDirectory dir;
-  const std::string file = test::write_file(dir / "override.yml", "%YAML:1.0\nscan_step: 2\nring_scale: 1.5\n");
-  const ColorMarkerParams p = load_color_marker_params(file, {{"scan_step", "3"}});
-  EXPECT_EQ(p.scan_step, 3);
-  EXPECT_EQ(p.ring_scale, 1.5);
-  EXPECT_THROW(load_color_marker_params("", {{"scan_step", "x"}}), std::runtime_error);
-  EXPECT_THROW(make_detector("color", "", {{"no_such_parameter", "1"}}), std::runtime_error);
-  EXPECT_EQ(load_color_marker_params("") == ColorMarkerParams{}, true);
 }
 
 // Real frames: a few of each colour sequence against the ground truth, every frame tracked

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
@@ -16,15 +15,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "support/LineGridViews.h"
 #include "support/RealSequence.h"
-#include "support/ScratchDirectory.h"
-#include "support/ShippedConfig.h"
-#include "support/TestFiles.h"
+#include <vservo/core/Homography.h>
 #include <vservo/features/DetectorFactory.h>
-#include <vservo/features/linegrid/GreySampler.h>
 #include <vservo/features/linegrid/LineGridDetector.h>
-#include <vservo/features/linegrid/LineGridGeometry.h>
-#include <vservo/features/linegrid/StripeRefinement.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/synth/SyntheticScene.h>
@@ -32,60 +27,10 @@
 namespace vservo {
 namespace {
 
-constexpr int kWidth = 640, kHeight = 480;
-constexpr double kPlateGrey = 215.0, kInkGrey = 30.0, kBackgroundGrey = 95.0;
-
-/// Camera looking at the plate: artwork pixel -> image pixel for a plate of 0.25 m (1 mm per
-/// artwork pixel) at `distance` m, turned by `roll` in its plane and tilted by `tilt` about the
-/// image's x axis (both degrees).
-cv::Matx33d plate_homography(double roll, double tilt, double distance = 0.55, cv::Point2d shift = {0.0, 0.0})
-{
-  const double r = roll * CV_PI / 180.0, t = tilt * CV_PI / 180.0;
-  const cv::Matx33d Rz(std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r), 0, 0, 0, 1);
-  const cv::Matx33d Rx(1, 0, 0, 0, std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t));
-  const cv::Matx33d R = Rx * Rz;
-  const cv::Matx33d K(823.0, 0, kWidth / 2.0 + shift.x, 0, 823.0, kHeight / 2.0 + shift.y, 0, 0, 1);
-  const cv::Matx33d plane(R(0, 0), R(0, 1), 0, R(1, 0), R(1, 1), 0, R(2, 0), R(2, 1), distance);
-  const cv::Matx33d artwork_to_metres(0.001, 0, -0.125, 0, 0.001, -0.125, 0, 0, 1);
-  return K * plane * artwork_to_metres;
-}
-
-bool on_stripe(const std::vector<Stripe> &stripes, double x, double y)
-{
-  return std::any_of(stripes.begin(), stripes.end(), [&](const Stripe &s) {
-    return std::abs((s.vertical ? x : y) - s.center) <= 0.5 * s.width;
-  });
-}
-
-/// The plate ([-0.5, 249.5]^2 in artwork pixels) with `stripes`, seen through H: each pixel is
-/// the mean of 4 x 4 exact point samples of the artwork, then a slight blur and noise.
-cv::Mat render(const std::vector<Stripe> &stripes, const cv::Matx33d &H, unsigned seed = 1)
-{
-  const cv::Matx33d to_artwork = H.inv();
-  cv::Mat image(kHeight, kWidth, CV_32F);
-  constexpr int kSub = 4;
-  for (int y = 0; y < kHeight; ++y)
-    for (int x = 0; x < kWidth; ++x) {
-      double sum = 0.0;
-      for (int j = 0; j < kSub; ++j)
-        for (int i = 0; i < kSub; ++i) {
-          const cv::Vec3d a = to_artwork * cv::Vec3d(x - 0.5 + (i + 0.5) / kSub, y - 0.5 + (j + 0.5) / kSub, 1.0);
-          const double u = a[0] / a[2], v = a[1] / a[2];
-          const bool plate = a[2] > 0 && u >= -0.5 && u <= 249.5 && v >= -0.5 && v <= 249.5;
-          sum += !plate ? kBackgroundGrey : on_stripe(stripes, u, v) ? kInkGrey : kPlateGrey;
-        }
-      image.at<float>(y, x) = static_cast<float>(sum / (kSub * kSub));
-    }
-  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.7);
-  cv::Mat noise(image.size(), CV_32F);
-  cv::RNG rng(seed);
-  rng.fill(noise, cv::RNG::NORMAL, 0.0, 2.0);
-  cv::Mat grey;
-  cv::Mat(image + noise).convertTo(grey, CV_8U);
-  cv::Mat bgr;
-  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  return bgr;
-}
+using test::kHeight;
+using test::kWidth;
+using test::plate_homography;
+using test::render;
 
 LineGridDetector detector_for(const LineGridMarker &marker)
 {
@@ -261,130 +206,6 @@ TEST(LineGridSynthetic, NominalViewOfEachLineMarkerIsFoundAtItsExactPoints)
         }
       }
   }
-}
-
-TEST(StripeRefinement, CentrelineMatchesTheHomographyForThinLinesAndTheBar)
-{
-  const LineGridMarker m = thick_line_marker();
-  const LineGridParams params = default_line_grid_params("thickline");
-  for (const double tilt : {0.0, 50.0}) {
-    const cv::Matx33d H = plate_homography(21.0, tilt);
-    cv::Mat grey;
-    cv::cvtColor(render(m.stripes, H), grey, cv::COLOR_BGR2GRAY);
-    const GreySampler sampler(grey);
-    for (int index = 0; index < static_cast<int>(m.stripes.size()); ++index) {
-      // Started from a homography 2 px off, as the coarse search leaves it.
-      const cv::Matx33d off = cv::Matx33d(1, 0, 1.5, 0, 1, -1.3, 0, 0, 1) * H;
-      const std::optional<ImageLine> line = refine_stripe(sampler, m, index, off, params.edge_search, params.profile_spacing, params);
-      ASSERT_TRUE(line.has_value()) << index;
-      for (const double along : {40.0, 210.0}) {
-        const cv::Point2d p = apply_homography(H, stripe_point(m.stripes[index], 0.0, along));
-        EXPECT_LT(std::abs((*line)[0] * p.x + (*line)[1] * p.y + (*line)[2]), 0.06)
-            << "stripe " << index << " tilt " << tilt << " at " << along;
-      }
-    }
-  }
-}
-
-/// The largest distance of H's image of the stripe's centreline (sampled along the plate) from `line`.
-double centreline_distance(const ImageLine &line, const cv::Matx33d &H, const Stripe &stripe)
-{
-  double worst = 0.0;
-  for (double along = 40.0; along <= 210.0; along += 10.0) {
-    const cv::Point2d p = apply_homography(H, stripe_point(stripe, 0.0, along));
-    worst = std::max(worst, std::abs(line[0] * p.x + line[1] * p.y + line[2]));
-  }
-  return worst;
-}
-
-TEST(StripeRefinement, ALargeViewIsFitFromAtMostMaxProfilesAsPrecisely)
-{
-  // At 0.4 m the lines are about 500 px long: 250 profiles at the 2 px spacing, capped to 64.
-  const LineGridMarker m = thick_line_marker();
-  const LineGridParams params = default_line_grid_params("thickline");
-  ASSERT_EQ(params.max_profiles, 64);
-  const cv::Matx33d H = plate_homography(8.0, 20.0, 0.4);
-  cv::Mat grey;
-  cv::cvtColor(render(m.stripes, H), grey, cv::COLOR_BGR2GRAY);
-  const GreySampler sampler(grey);
-  for (int index = 0; index < static_cast<int>(m.stripes.size()); ++index) {
-    const std::optional<ImageLine> line =
-        refine_stripe(sampler, m, index, H, params.edge_search, params.profile_spacing, params);
-    ASSERT_TRUE(line.has_value()) << index;
-    EXPECT_LT(centreline_distance(*line, H, m.stripes[index]), 0.06) << "stripe " << index;
-  }
-}
-
-TEST(StripeRefinement, ADarkCableAcrossAStripeDoesNotPullItsLine)
-{
-  // A 5 px dark cable crossing each thin stripe at a shallow angle spoils a run of its
-  // profiles; the robust fit leaves them out.
-  const LineGridMarker m = thick_line_marker();
-  const LineGridParams params = default_line_grid_params("thickline");
-  const cv::Matx33d H = plate_homography(0.0, 0.0);
-  cv::Mat grey;
-  cv::cvtColor(render(m.stripes, H), grey, cv::COLOR_BGR2GRAY);
-  for (int index = 1; index < static_cast<int>(m.stripes.size()); ++index) {
-    const Stripe &stripe = m.stripes[index];
-    cv::Mat spoilt = grey.clone();
-    const cv::Point2d from = apply_homography(H, stripe_point(stripe, -12.0, 90.0));
-    const cv::Point2d to = apply_homography(H, stripe_point(stripe, 12.0, 150.0));
-    cv::line(spoilt, from, to, cv::Scalar(40), 5, cv::LINE_AA);
-    const GreySampler sampler(spoilt);
-    const std::optional<ImageLine> line =
-        refine_stripe(sampler, m, index, H, params.edge_search, params.profile_spacing, params);
-    ASSERT_TRUE(line.has_value()) << index;
-    EXPECT_LT(centreline_distance(*line, H, stripe), 0.1) << "stripe " << index;
-  }
-}
-
-TEST(StripeRefinement, IntersectionOfTwoLines)
-{
-  // x = 3 and y = -2, and two diagonals through (1, 1).
-  EXPECT_NEAR(intersect({1, 0, -3}, {0, 1, 2})->x, 3.0, 1e-12);
-  EXPECT_NEAR(intersect({1, 0, -3}, {0, 1, 2})->y, -2.0, 1e-12);
-  const double r = std::sqrt(0.5);
-  const std::optional<cv::Point2d> p = intersect({r, r, -2 * r}, {r, -r, 0});
-  ASSERT_TRUE(p.has_value());
-  EXPECT_NEAR(p->x, 1.0, 1e-12);
-  EXPECT_NEAR(p->y, 1.0, 1e-12);
-  EXPECT_FALSE(intersect({1, 0, -3}, {1, 0, 4}).has_value());
-}
-
-TEST(LineGridParams, ShippedConfigsHoldEveryParameterAtItsDefault)
-{
-  for (const std::string name : {"thinline", "thickline"}) {
-    test::expect_every_parameter_in_shipped_config(name, "linegrid/LineGridParams");
-    const auto path = test::source_dir() / "data" / "config" / (name + ".yml");
-    EXPECT_TRUE(load_line_grid_params(path.string(), default_line_grid_params("thinline")) ==
-                default_line_grid_params(name))
-        << path;
-  }
-}
-
-TEST(LineGridParams, BadFilesAndValuesNameTheProblem)
-{
-  const test::ScratchDirectory dir;
-  const LineGridParams defaults = default_line_grid_params("thinline");
-  try {
-    load_line_grid_params(test::write_file(dir / "unknown.yml", "%YAML:1.0\nblackhat_kernal: 5\n"), defaults);
-    FAIL() << "unknown key accepted";
-  } catch (const std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find("blackhat_kernal"), std::string::npos) << e.what();
-  }
-  try {
-    load_line_grid_params(test::write_file(dir / "even.yml", "%YAML:1.0\nblackhat_kernel: 6\n"), defaults);
-    FAIL() << "even kernel accepted";
-  } catch (const std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find("blackhat_kernel"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(load_line_grid_params((dir / "missing.yml").string(), defaults), std::runtime_error);
-  EXPECT_EQ(load_line_grid_params("", defaults, {{"min_side", "55"}}).min_side, 55.0);
-  EXPECT_THROW(make_detector("thinline", "", {{"no_such_parameter", "1"}}), std::exception);
-  // The bar cannot be found with the wide search off.
-  LineGridParams no_wide = default_line_grid_params("thickline");
-  no_wide.wide_search_level = 0;
-  EXPECT_THROW(LineGridDetector(thick_line_marker(), no_wide), std::invalid_argument);
 }
 
 /// Every trusted frame of the four real line sequences against the ground truth: found, and the
