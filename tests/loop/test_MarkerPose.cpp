@@ -1,21 +1,28 @@
 // The marker pose that `--depth pose` uses, against independent truth: the pose from exact
-// projections.
+// projections, and from the points a distorted camera sees.
 
 #include <cmath>
 #include <utility>
 
 #include <gtest/gtest.h>
+#include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpThetaUVector.h>
 
+#include "support/DistortedCameraFile.h"
+#include "support/ScratchDirectory.h"
+#include <vservo/camera/CameraParameterFile.h>
 #include <vservo/loop/MarkerPose.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
 #include <vservo/camera/CameraModel.h>
+#include <vservo/synth/SyntheticView.h>
 
 namespace vservo {
 namespace {
+
+using test::camera_file;
 
 double translation_distance(const vpHomogeneousMatrix &a, const vpHomogeneousMatrix &b)
 {
@@ -91,6 +98,35 @@ TEST(MarkerPose, StartsNearTheExpectedPoseButNeverEndsWorse)
     EXPECT_LT(translation_distance(*estimate, camera_T_marker), 1e-6);
     EXPECT_LT(rotation_angle(*estimate, camera_T_marker), 1e-6);
   }
+}
+
+TEST(UndistortedPoints, TheMarkerPoseComesBackFromDistortedPoints)
+{
+  const test::ScratchDirectory dir;
+  const vpCameraParameters distorted = load_camera_parameters(camera_file(dir, "pose.xml")).camera;
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  const Plate plate{cv::Size(kArtworkSizePx, kArtworkSizePx)};
+  const vpHomogeneousMatrix truth = camera_T_marker(MarkerView{{430, 330}, 0.6, 25, 15, -10}, course_camera().parameters);
+  // The points where the distorted camera sees the plate's reference points (ViSP's kud model).
+  MarkerDetection detection;
+  detection.found = true;
+  for (const cv::Point2d &a : artwork.reference_points) {
+    const vpColVector on_plate = plate_point(plate, a);
+    vpColVector homogeneous(4, 1.0);
+    for (unsigned k = 0; k < 3; ++k)
+      homogeneous[k] = on_plate[k];
+    const vpColVector p = truth * homogeneous;
+    vpImagePoint ip;
+    vpMeterPixelConversion::convertPoint(distorted, p[0] / p[2], p[1] / p[2], ip);
+    detection.points.push_back(ip);
+  }
+  // kud and kdu are each other's inverse only approximately: a fraction of a millimetre is left.
+  const auto pose = marker_pose_from_detection(detection, artwork, plate, distorted);
+  ASSERT_TRUE(pose);
+  EXPECT_LT((pose->getTranslationVector() - truth.getTranslationVector()).frobeniusNorm(), 0.0005);
+  const auto ignoring = marker_pose_from_detection(detection, artwork, plate, course_camera().parameters);
+  ASSERT_TRUE(ignoring);
+  EXPECT_GT((ignoring->getTranslationVector() - truth.getTranslationVector()).frobeniusNorm(), 0.005);
 }
 
 }  // namespace
