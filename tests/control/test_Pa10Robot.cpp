@@ -1,14 +1,17 @@
-// Compute, then get: the PA10's kinematic state (forward kinematics and the tool Jacobian) is
-// computed once per joint update, and a servo step plus the move computes it once per planned
-// joint update and once for the move, however often the poses and the Jacobian are read.
+// The PA10 as the servo drives it: joint rates integrated within its limits, against its forward
+// kinematics; and compute, then get: its kinematic state (forward kinematics and the tool
+// Jacobian) is computed once per joint update, and a servo step plus the move computes it once
+// per planned joint update and once for the move, however often the poses and the Jacobian are read.
 
 #include <memory>
 
 #include <gtest/gtest.h>
 
 #include <vservo/control/Pa10Robot.h>
+#include <vservo/control/RobotKind.h>
 #include <vservo/control/ServoController.h>
 #include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/Pa10Model.h>
 
 namespace vservo {
 namespace {
@@ -108,6 +111,30 @@ TEST(KinematicState, OneLoopStepComputesItOncePerPlannedUpdateAndOnceForTheMove)
     robot.set_velocity(step.velocity, 0.05);
     EXPECT_EQ(*updates, static_cast<std::size_t>(iterations) + 1);
   }
+}
+
+TEST(ServoRobots, Pa10IntegratesItsJointRatesWithinTheLimits)
+{
+  Pa10Robot arm;
+  const JointVector q0 = arm.q();
+  const vpColVector qd({0.1, -0.2, 0.3, -0.1, 0.2, -0.3, 0.4});
+  arm.set_velocity(qd, 0.5);
+  JointVector expected = q0;
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    expected[i] += 0.5 * qd[i];
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    EXPECT_NEAR(arm.q()[i], expected[i], 1e-15);
+  const vpHomogeneousMatrix fk = world_T_camera(make_pa10_model(), expected);
+  for (unsigned int r = 0; r < 3; ++r)
+    for (unsigned int c = 0; c < 4; ++c)
+      EXPECT_NEAR(arm.camera_pose()[r][c], fk[r][c], 1e-12);
+  // Twice the slowest joint's limit: the whole request is scaled down to it (vpRobot's saturation).
+  const vpColVector too_fast({2 * arm.limits().velocity_max[0], 0, 0, 0.1, 0, 0, 0});
+  const vpColVector executed = arm.set_velocity(too_fast, 0.1);
+  EXPECT_NEAR(executed[0], arm.limits().velocity_max[0], 1e-12);
+  EXPECT_NEAR(executed[3], 0.05, 1e-12);
+  EXPECT_EQ(make_robot(RobotKind::camera, q0)->camera_pose()[1][3], Pa10Robot(q0).camera_pose()[1][3])
+      << "the free camera starts where the arm's camera is";
 }
 
 }  // namespace
