@@ -7,6 +7,7 @@ include(GoogleTest)
 # without building the whole suite.
 set(VSERVO_VERIFICATION_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_Pa10Kinematics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_PoseConversion.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/control/test_ServoController.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/loop/test_TrackingExperiment.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_VelocityLimit.cpp)

@@ -7,7 +7,6 @@
 
 #include <vservo/robot/DhTable.h>
 #include <vservo/robot/Pa10Kinematics.h>
-#include <vservo/robot/PoseConversion.h>
 #include <vservo/camera/CameraModel.h>
 #include <vservo/sim/Scene.h>
 
@@ -115,23 +114,6 @@ TEST(Pa10Kinematics, CameraFrameJacobianIsTheBaseJacobianRotatedIntoTheCamera)
         EXPECT_NEAR(back[r], base_part[r], 1e-12);
     }
   }
-}
-
-TEST(PoseConversion, RpyRoundTripsAndFollowsRzRyRx)
-{
-  const XyzRpy pose{0.1, -0.2, 0.3, 0.4, -0.5, 0.6};
-  const vpHomogeneousMatrix M = pose_from_xyz_rpy(pose);
-  vpHomogeneousMatrix rz, ry, rx;
-  rz.buildFrom(0, 0, 0, 0, 0, 0.4);
-  ry.buildFrom(0, 0, 0, 0, -0.5, 0);
-  rx.buildFrom(0, 0, 0, 0.6, 0, 0);
-  const vpRotationMatrix expected = (rz * ry * rx).getRotationMatrix();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      EXPECT_NEAR(M[r][c], expected[r][c], 1e-12);
-  const XyzRpy back = xyz_rpy_from_pose(M);
-  for (int i = 0; i < 6; ++i)
-    EXPECT_NEAR(back[i], pose[i], 1e-12);
 }
 
 }  // namespace
