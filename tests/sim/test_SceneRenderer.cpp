@@ -1,43 +1,48 @@
 // The renderer puts the marker where the exact projection says. Checked against
 // render-independent truth: the exact centroid of each projected disc (integrated through
 // the homography), AprilTag corners found by ViSP's detector, and the colour detector.
+//
+// The rendered scene fills the camera's view: no pixel is left unpainted in any frame the
+// PA10's camera sees while it follows a motion, nor at any view within 52 degrees of the
+// background's normal, nor past the background's horizon (its mirror image fills the view there).
+// The truth is independent of the renderer's count: the project's background and colour
+// marker have no pure black pixel, so a black pixel is one nothing painted.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
 #include <visp3/robot/vpImageSimulator.h>
 
+#include "support/SharedData.h"
+#include "support/StartCameraViews.h"
+#include <vservo/camera/CameraModel.h>
+#include <vservo/core/Homography.h>
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/loop/TrackingExperiment.h>
 #include <vservo/robot/Pa10Kinematics.h>
+#include <vservo/robot/Pa10Model.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/MotionFile.h>
 #include <vservo/sim/PlateGeometry.h>
-#include <vservo/camera/CameraModel.h>
 #include <vservo/sim/Scene.h>
 #include <vservo/sim/SceneRenderer.h>
 
 namespace vservo {
 namespace {
 
-vpHomogeneousMatrix start_camera() { return world_T_camera(make_pa10_model(), pa10_start_configuration()); }
-
-// Marker poses seen from the start camera: the start pose, then tilted, rotated and shifted
-// versions of it (in the marker's own frame).
-std::vector<vpHomogeneousMatrix> test_marker_poses()
-{
-  const vpHomogeneousMatrix start = marker_start_pose();
-  return {start,
-          start * pose_from_xyz_rpy({0.0, 0.0, 0.0, deg_to_rad(30), 0.0, 0.0}),
-          start * pose_from_xyz_rpy({0.05, -0.03, 0.0, deg_to_rad(-20), deg_to_rad(35), deg_to_rad(10)}),
-          start * pose_from_xyz_rpy({0.0, -0.06, 0.05, deg_to_rad(60), deg_to_rad(-20), deg_to_rad(25)})};
-}
+using test::start_camera;
+using test::test_marker_poses;
 
 // Every test pose shows the whole plate, so every reference point is visible.
 void expect_plate_in_view(const cv::Matx33d &H, const cv::Size &artwork)
@@ -61,12 +66,6 @@ double projected_radius(const cv::Matx33d &H, const cv::Point2d &c, double r)
     radius = std::max(radius, std::hypot(q[0] / q[2] - centre[0] / centre[2], q[1] / q[2] - centre[1] / centre[2]));
   }
   return radius;
-}
-
-cv::Point2d apply(const cv::Matx33d &H, const cv::Point2d &p)
-{
-  const cv::Vec3d q = H * cv::Vec3d(p.x, p.y, 1.0);
-  return {q[0] / q[2], q[1] / q[2]};
 }
 
 // The exact image-area centroid of the disc (centre c, radius r, artwork pixels) mapped by
@@ -112,86 +111,6 @@ cv::Point2d rendered_disc_centroid(const cv::Mat &bgr, bool red, const cv::Point
     }
   }
   return total > 0 ? sum / total : cv::Point2d(-1, -1);
-}
-
-TEST(PlateGeometry, HomographyAgreesWithPointProjection)
-{
-  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
-  const Plate plate{cv::Size(250, 250), kMarkerPlateSizeM, kMarkerPlateSizeM};
-  const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
-  for (const vpHomogeneousMatrix &marker : test_marker_poses()) {
-    const cv::Matx33d H = artwork_to_image(course_camera().parameters, camera_T_world * marker, plate);
-    for (const cv::Point2d &a : artwork.reference_points) {
-      cv::Point2d projected;
-      ASSERT_TRUE(project_plate_point(course_camera().parameters, camera_T_world * marker, plate_point(plate, a), projected));
-      const cv::Point2d through_h = apply(H, a);
-      EXPECT_NEAR(projected.x, through_h.x, 1e-9);
-      EXPECT_NEAR(projected.y, through_h.y, 1e-9);
-    }
-  }
-}
-
-TEST(PlateGeometry, ArtworkCentreIsMarkerOrigin)
-{
-  // Artwork (124.5, 124.5) is the middle of a 250 px artwork whose pixels span -0.5..249.5.
-  const Plate plate{cv::Size(250, 250), kMarkerPlateSizeM, kMarkerPlateSizeM};
-  const vpColVector centre = plate_point(plate, {124.5, 124.5});
-  EXPECT_NEAR(centre[0], 0.0, 1e-15);
-  EXPECT_NEAR(centre[1], 0.0, 1e-15);
-  const vpColVector corner = plate_point(plate, {-0.5, -0.5});
-  // The picture's top-left corner is at (-x, +y): see Plate.
-  EXPECT_NEAR(corner[0], -0.125, 1e-15);
-  EXPECT_NEAR(corner[1], 0.125, 1e-15);
-  // At q0 the marker origin projects to (563.86, 458.06) (issue 2 check value).
-  cv::Point2d origin;
-  ASSERT_TRUE(project_plate_point(course_camera().parameters, start_camera().inverse() * marker_start_pose(), centre, origin));
-  EXPECT_NEAR(origin.x, 563.86, 0.01);
-  EXPECT_NEAR(origin.y, 458.06, 0.01);
-}
-
-TEST(MarkerTextures, ColorDiscsHaveTheirAreaAndCentre)
-{
-  const vpImage<vpRGBa> art = draw_color_marker();
-  ASSERT_EQ(art.getWidth(), 250u);
-  ASSERT_EQ(art.getHeight(), 250u);
-  cv::Point2d sum(0, 0);
-  double area = 0;
-  for (unsigned i = 0; i < 125; ++i)
-    for (unsigned j = 0; j < 125; ++j) {
-      const double coverage = art[i][j].R / 255.0;  // only the red disc is in this quadrant
-      sum += coverage * cv::Point2d(j, i);
-      area += coverage;
-    }
-  EXPECT_NEAR(area, CV_PI * 35 * 35, 0.002 * CV_PI * 35 * 35);
-  EXPECT_NEAR(sum.x / area, 70.0, 0.01);
-  EXPECT_NEAR(sum.y / area, 71.5, 0.01);
-  EXPECT_EQ(art[177][175].B, 255);
-  EXPECT_EQ(art[5][5].G, 255);
-}
-
-TEST(MarkerTextures, LineMarkersHaveTheirLinesWhereTheGroundTruthSays)
-{
-  const vpImage<vpRGBa> thin = draw_thinline_marker();
-  // Row 124 crosses the three vertical lines: darkness-weighted centres of each.
-  for (const double x : {36.503, 71.72, 212.497}) {
-    double sum = 0, weight = 0;
-    for (int j = int(x) - 4; j <= int(x) + 4; ++j) {
-      const double dark = 1.0 - thin[124][j].G / 255.0;
-      sum += dark * j;
-      weight += dark;
-    }
-    EXPECT_NEAR(sum / weight, x, 0.03) << "line x = " << x;
-    EXPECT_NEAR(weight, 2.0, 0.05);
-  }
-  const vpImage<vpRGBa> thick = draw_thickline_marker();
-  double sum = 0, weight = 0;
-  for (int j = 25; j < 80; ++j) {
-    const double dark = 1.0 - thick[124][j].G / 255.0;
-    sum += dark * j;
-    weight += dark;
-  }
-  EXPECT_NEAR(sum / weight, (34.26 + 69.72) / 2, 0.02);
-  EXPECT_NEAR(weight, 69.72 - 34.26, 0.05);
 }
 
 TEST(SceneRenderer, BackgroundFillsTheStartView)
@@ -280,7 +199,7 @@ TEST(SceneRenderer, DiscCentroidsMatchTheExactProjection)
       const cv::Point2d truth = projected_disc_centroid(H, centre, 35.0);
       // Discs are 105 artwork px apart: a window 1.2 radii wide holds one disc only.
       const cv::Point2d seen =
-          rendered_disc_centroid(view, k == 0, apply(H, centre), 1.2 * projected_radius(H, centre, 35.0));
+          rendered_disc_centroid(view, k == 0, apply_homography(H, centre), 1.2 * projected_radius(H, centre, 35.0));
       EXPECT_LT(cv::norm(seen - truth), 0.1) << "disc " << k + 1 << " seen at " << seen << ", exact " << truth;
     }
   }
@@ -304,7 +223,7 @@ TEST(SceneRenderer, AprilTagCornersFoundWhereTheExactProjectionSays)
     const cv::Matx33d H = artwork_to_image(course_camera().parameters, camera_T_world * marker, renderer.marker_plate());
     expect_plate_in_view(H, renderer.marker_plate().artwork_size);
     for (const cv::Point2d &a : artwork.reference_points) {
-      const cv::Point2d exact = apply(H, a);
+      const cv::Point2d exact = apply_homography(H, a);
       cv::Point2d nearest(1e9, 1e9);
       for (const vpImagePoint &c : corners) {
         // The AprilTag library puts pixel centres at +0.5 (the top-left pixel spans 0..1);
@@ -330,34 +249,151 @@ TEST(SceneRenderer, ColorDetectorFindsRenderedDiscsAtTheExactProjection)
     ASSERT_EQ(found.points.size(), artwork.reference_points.size());
     const cv::Matx33d H = artwork_to_image(course_camera().parameters, camera_T_world * marker, renderer.marker_plate());
     for (std::size_t k = 0; k < artwork.reference_points.size(); ++k) {
-      const cv::Point2d exact = apply(H, artwork.reference_points[k]);
+      const cv::Point2d exact = apply_homography(H, artwork.reference_points[k]);
       const cv::Point2d seen(found.points[k].get_u(), found.points[k].get_v());
       EXPECT_LT(cv::norm(seen - exact), 0.5) << "p" << k + 1 << " detected at " << seen << ", exact " << exact;
     }
   }
 }
 
-TEST(ImageDegradation, GainBlurAndNoiseChangeTheImageRepeatably)
+int black_pixels(const cv::Mat &bgr)
 {
-  cv::Mat flat(64, 64, CV_8UC3, cv::Scalar(100, 100, 100));
-  ImageDegradation degradation;
-  degradation.illumination_gain = 1.5;
-  cv::Mat brighter = flat.clone();
-  degrade_image(brighter, degradation, 0);
-  EXPECT_EQ(brighter.at<cv::Vec3b>(10, 10), cv::Vec3b(150, 150, 150));
-  degradation = {};
-  degradation.noise_sigma = 10;
-  cv::Mat a = flat.clone(), b = flat.clone(), c = flat.clone();
-  degrade_image(a, degradation, 3);
-  degrade_image(b, degradation, 3);
-  degrade_image(c, degradation, 4);
-  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
-  EXPECT_GT(cv::norm(a, c, cv::NORM_INF), 0.0);
-  cv::Scalar mean, deviation;
-  cv::meanStdDev(a, mean, deviation);
-  EXPECT_NEAR(deviation[0], 10.0, 1.0);
-  degradation.noise_sigma = -1;
-  EXPECT_THROW(degrade_image(a, degradation, 0), std::invalid_argument);
+  cv::Mat black;
+  cv::inRange(bgr, cv::Scalar::all(0), cv::Scalar::all(0), black);
+  return cv::countNonZero(black);
+}
+
+// Every *.txt of `folder`, sorted: motion files added there are tested too.
+std::vector<std::filesystem::path> motion_files(const std::filesystem::path &folder)
+{
+  std::vector<std::filesystem::path> files;
+  for (const auto &entry : std::filesystem::directory_iterator(folder))
+    if (entry.is_regular_file() && entry.path().extension() == ".txt")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The frames of a tracking run of each motion (3 points, dt 0.1 s: the arm follows every
+// motion of the project and the course): frame k shows the marker at pose k from the camera
+// where the arm's step k - 1 left it, the last frame the camera after the last step.
+void expect_every_frame_filled(const std::vector<std::filesystem::path> &files)
+{
+  ASSERT_FALSE(files.empty());
+  const Pa10Model model = make_pa10_model();
+  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
+  for (const std::filesystem::path &file : files) {
+    const MarkerMotion motion = load_motion_file(file);
+    TrackingOptions options;
+    options.camera = course_camera();
+    options.points = 3;
+    options.dt = 0.1;
+    const TrackingRun run = run_tracking(motion, options);
+    ASSERT_EQ(run.steps.size(), motion.world_T_marker.size())
+        << file << ": the arm lost the marker at step " << run.steps.size() - 1 << "; later poses are not tested";
+    int frames = 0, unpainted_frames = 0, black_frames = 0, worst_step = -1, worst_px = 0;
+    JointVector q = pa10_start_configuration();
+    for (std::size_t k = 0; k <= run.steps.size(); ++k) {
+      const std::size_t pose = std::min(k, motion.world_T_marker.size() - 1);
+      const cv::Mat view = renderer.render_bgr(world_T_camera(model, q), motion.world_T_marker[pose]);
+      const int unpainted = renderer.unpainted_pixels(), black = black_pixels(view);
+      ++frames;
+      unpainted_frames += unpainted > 0 ? 1 : 0;
+      black_frames += black > 0 ? 1 : 0;
+      if (std::max(unpainted, black) > worst_px) {
+        worst_px = std::max(unpainted, black);
+        worst_step = static_cast<int>(k);
+      }
+      if (k < run.steps.size())
+        q = run.steps[k].q;
+    }
+    EXPECT_EQ(unpainted_frames, 0) << file << ": " << unpainted_frames << " of " << frames
+                                   << " frames with unpainted pixels reported, worst step " << worst_step << " ("
+                                   << worst_px << " px)";
+    EXPECT_EQ(black_frames, 0) << file << ": " << black_frames << " of " << frames
+                               << " frames with black pixels, worst step " << worst_step << " (" << worst_px << " px)";
+  }
+}
+
+TEST(SceneCoverage, EveryFrameOfTheProjectsMotionsIsFilled)
+{
+  expect_every_frame_filled(motion_files(test::source_dir() / "data" / "motions"));
+}
+
+TEST(SceneCoverage, EveryFrameOfTheCoursesMotionsIsFilled)
+{
+  VSERVO_REQUIRE_SHARED("motions");
+  expect_every_frame_filled(motion_files(test::shared_data_dir() / "motions"));
+}
+
+// A camera at `height` metres in front of the background plane, looking along the plane's
+// normal (towards it) and then turned by `turn` (in its own frame).
+vpHomogeneousMatrix camera_over_background(double height, const vpHomogeneousMatrix &turn)
+{
+  const vpHomogeneousMatrix facing = pose_from_xyz_rpy({0, 0, height, 0, 0, deg_to_rad(180)});
+  return background_pose() * facing * turn;
+}
+
+// The marker 1 m in front of the camera showing its back: vpImageSimulator culls it, the
+// renderer fills the pixels it left with the background.
+vpHomogeneousMatrix turned_away(const vpHomogeneousMatrix &world_T_camera)
+{
+  return world_T_camera * pose_from_xyz_rpy({0, 0, 1.0, 0, 0, 0});
+}
+
+// The plane is unbounded: a view whose rays all meet it is filled, at any distance. The image
+// diagonal's half-angle is atan(640 / 823) = 37.9 degrees, so a camera turned 52 degrees from
+// the normal towards a corner still sees the plane there (at 89.9 degrees).
+TEST(SceneCoverage, ViewsWithin52DegreesOfTheNormalAreFilled)
+{
+  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
+  const double corner_direction = std::atan2(384.0, 512.0);
+  for (const double height : {0.5, 2.0, 20.0}) {
+    for (const double tilt_deg : {0.0, 30.0, 52.0}) {
+      for (const double sign : {-1.0, 1.0}) {
+        // Turning about the image axis perpendicular to the diagonal moves the view towards a corner.
+        const double tilt = sign * deg_to_rad(tilt_deg);
+        const vpHomogeneousMatrix turn = pose_from_xyz_rpy({0, 0, 0, corner_direction, 0, 0}) *
+                                         pose_from_xyz_rpy({0, 0, 0, 0, tilt, 0}) *
+                                         pose_from_xyz_rpy({0, 0, 0, -corner_direction, 0, 0});
+        const vpHomogeneousMatrix camera = camera_over_background(height, turn);
+        const cv::Mat view = renderer.render_bgr(camera, turned_away(camera));
+        EXPECT_EQ(renderer.unpainted_pixels(), 0) << "height " << height << " m, tilt " << sign * tilt_deg;
+        EXPECT_EQ(black_pixels(view), 0) << "height " << height << " m, tilt " << sign * tilt_deg;
+      }
+    }
+  }
+}
+
+// Looking past the plane's horizon the view continues as the wall's mirror image in the
+// horizon line: nothing unpainted, nothing black. A camera with its axis parallel to the plane,
+// turned away from it by theta about its x axis, sees the horizon at row v0 + f tan(theta); with
+// theta = 0 the horizon is the principal row v0 = 384, and the ray of row v0 - k is the mirror
+// image of that of row v0 + k, so the two rows show the same texels.
+TEST(SceneCoverage, PastTheHorizonTheWallsMirrorImageFillsTheView)
+{
+  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
+  // Axis along the plane, image rows (down) towards it.
+  const vpHomogeneousMatrix along = pose_from_xyz_rpy({0, 0, 0, 0, 0, deg_to_rad(90)});
+  for (const double horizon_row : {100.5, 384.0, 467.5, 700.5}) {
+    const double theta = std::atan((horizon_row - course_camera().image_size.height / 2.0) / course_camera().parameters.get_px());
+    const vpHomogeneousMatrix camera =
+        camera_over_background(1.5, along * pose_from_xyz_rpy({0, 0, 0, 0, 0, theta}));
+    const cv::Mat view = renderer.render_bgr(camera, turned_away(camera));
+    EXPECT_EQ(renderer.unpainted_pixels(), 0) << "horizon at row " << horizon_row;
+    EXPECT_EQ(black_pixels(view), 0) << "horizon at row " << horizon_row;
+    if (horizon_row != 384.0)
+      continue;
+    double worst = 0;
+    for (int k = 1; k < 384; ++k) {
+      cv::Mat difference;
+      cv::absdiff(view.row(384 - k), view.row(384 + k), difference);
+      double row_max = 0;
+      cv::minMaxLoc(difference.reshape(1), nullptr, &row_max);
+      worst = std::max(worst, row_max);
+    }
+    EXPECT_LE(worst, 2.0) << "rows mirrored about the horizon differ by up to " << worst << " grey levels";
+  }
 }
 
 }  // namespace
