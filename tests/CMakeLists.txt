@@ -10,6 +10,9 @@ set(VSERVO_VERIFICATION_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_PoseConversion.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/control/test_ServoController.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/loop/test_TrackingExperiment.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_cmd_fk.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_cmd_track.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_cmd_sweep.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/robot/test_VelocityLimit.cpp)
 file(GLOB_RECURSE VSERVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM VSERVO_TEST_SOURCES ${VSERVO_VERIFICATION_SOURCES})

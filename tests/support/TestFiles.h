@@ -38,6 +38,15 @@ inline std::vector<std::string> read_lines(const std::filesystem::path &path)
   return lines;
 }
 
+/// The first line of `path`, without its line end; empty when it cannot be read.
+inline std::string first_line(const std::filesystem::path &path)
+{
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 /// Every file under `dir` (relative path -> contents): what a directory holds, to compare two states.
 inline std::map<std::string, std::string> directory_contents(const std::filesystem::path &dir)
 {
