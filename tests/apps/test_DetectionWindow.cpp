@@ -3,9 +3,7 @@
 // without a display the commands fail with one line.
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -13,6 +11,7 @@
 #include <visp3/core/vpImageConvert.h>
 
 #include "support/LiveTestSupport.h"
+#include "support/ScopedVariable.h"
 #include "support/ScratchDirectory.h"
 #include "support/SharedData.h"
 #include "apps/DetectionWindow.h"
@@ -29,27 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::XvfbServer;
 
-/// DISPLAY set to `display` for the test's own process (the window is opened in-process).
-class DisplayVariable {
-public:
-  explicit DisplayVariable(const std::string &display)
-  {
-    if (const char *old = std::getenv("DISPLAY"))
-      previous_ = old;
-    ::setenv("DISPLAY", display.c_str(), 1);
-  }
-  ~DisplayVariable()
-  {
-    if (previous_)
-      ::setenv("DISPLAY", previous_->c_str(), 1);
-    else
-      ::unsetenv("DISPLAY");
-  }
-
-private:
-  std::optional<std::string> previous_;
-};
-
 bool is_colour(const vpRGBa &pixel, const vpColor &colour)
 {
   return pixel.R == colour.R && pixel.G == colour.G && pixel.B == colour.B;
@@ -62,7 +40,7 @@ TEST(DetectionWindow, DrawsThePointsAndTheCentreOverTheFrame)
       << "Xvfb (Debian package xvfb, a dependency `make deps` installs) is missing: " << XvfbServer::kBinary;
   if (xvfb.display().empty())
     GTEST_SKIP() << "Xvfb is installed but did not start a display here: " << XvfbServer::kBinary;
-  const DisplayVariable display(xvfb.display());
+  const test::ScopedVariable display("DISPLAY", xvfb.display().c_str());  // the window is opened in-process
   const cv::Mat frame = test::colour_marker_frames(1).front();
   const MarkerDetection detection = make_detector("color")->detect(frame);
   ASSERT_TRUE(detection.found);

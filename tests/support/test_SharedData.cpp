@@ -1,19 +1,12 @@
-// Where the tests find ../shared/data and how they read its real sequences (tests/support/SharedData.h,
-// tests/support/RealSequence.h), on small trees made in the test's scratch folder.
+// Where the tests find ../shared/data (tests/support/SharedData.h): $VSERVO_SHARED_DATA when
+// set and not empty, and required only when $VSERVO_REQUIRE_SHARED_DATA is 1.
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <functional>
-#include <optional>
-#include <stdexcept>
-#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
-#include "support/RealSequence.h"
-#include "support/ScratchDirectory.h"
+#include "support/ScopedVariable.h"
 #include "support/SharedData.h"
 
 namespace vservo {
@@ -21,39 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Sets an environment variable for the lifetime of the object, then restores it.
-class ScopedVariable {
-public:
-  ScopedVariable(const char *name, const char *value) : name_(name)
-  {
-    if (const char *old = std::getenv(name))
-      old_ = old;
-    ::setenv(name, value, 1);
-  }
-  ~ScopedVariable()
-  {
-    if (old_)
-      ::setenv(name_, old_->c_str(), 1);
-    else
-      ::unsetenv(name_);
-  }
-  ScopedVariable(const ScopedVariable &) = delete;
-  ScopedVariable &operator=(const ScopedVariable &) = delete;
-
-private:
-  const char *name_;
-  std::optional<std::string> old_;
-};
-
-std::string message_of(const std::function<void()> &call)
-{
-  try {
-    call();
-  } catch (const std::runtime_error &e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ScopedVariable;
 
 TEST(SharedData, AnEmptyVariableIsIgnoredAndAnyOtherNamesTheFolder)
 {
@@ -73,56 +34,6 @@ TEST(SharedData, RequiredOnlyWhenTheVariableIsOne)
     const ScopedVariable variable("VSERVO_REQUIRE_SHARED_DATA", value);
     EXPECT_EQ(test::shared_data_required(), required) << "'" << value << "'";
   }
-}
-
-/// A sequence "seq" of two frames with rows, in `data`, a fake data folder; its path.
-fs::path fake_sequence(const test::ScratchDirectory &data)
-{
-  fs::create_directories(data / "real" / "ground_truth");
-  fs::create_directories(data / "real" / "seq");
-  std::ofstream csv(data / "real" / "ground_truth" / "seq.csv");
-  csv << kGroundTruthHeader << '\n';
-  for (const char *frame : {"seq_01.png", "seq_02.png"}) {
-    csv << frame << ",0,0" << std::string(20, ',') << '\n';
-    cv::imwrite((data / "real" / "seq" / frame).string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(90)));
-  }
-  return data.path();
-}
-
-TEST(RealSequence, GroundTruthAndFolderMustListTheSameFrames)
-{
-  const test::ScratchDirectory scratch("data");
-  const fs::path data = fake_sequence(scratch);
-  const ScopedVariable variable("VSERVO_SHARED_DATA", data.c_str());
-  ASSERT_EQ(test::real_ground_truth("seq").size(), 2u);
-  EXPECT_EQ(test::ground_truth_row(test::real_ground_truth("seq"), "seq", "seq_02.png").frame, "seq_02.png");
-  EXPECT_NE(message_of([] { test::ground_truth_row(test::real_ground_truth("seq"), "seq", "seq_03.png"); })
-                .find("seq_03.png has no row in " + (data / "real/ground_truth/seq.csv").string()),
-            std::string::npos);
-
-  cv::imwrite((data / "real" / "seq" / "seq_03.png").string(), cv::Mat(8, 8, CV_8UC3));
-  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("1 images of " + (data / "real/seq").string() +
-                                                                  " have no row"),
-            std::string::npos);
-  fs::remove(data / "real" / "seq" / "seq_03.png");
-  fs::remove(data / "real" / "seq" / "seq_01.png");
-  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("1 frames of "), std::string::npos);
-  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find(": seq_01.png"), std::string::npos);
-
-  std::ofstream(data / "real" / "ground_truth" / "seq.csv") << kGroundTruthHeader << '\n';
-  EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("seq.csv has no rows"), std::string::npos);
-  EXPECT_NE(message_of([] { test::real_ground_truth("other"); }).find("other.csv is missing"), std::string::npos);
-}
-
-TEST(RealSequence, AnUnreadableFrameIsAnErrorNamingIt)
-{
-  const test::ScratchDirectory scratch("data");
-  const fs::path data = fake_sequence(scratch);
-  const ScopedVariable variable("VSERVO_SHARED_DATA", data.c_str());
-  EXPECT_EQ(test::read_real_frame("seq", "seq_01.png").size(), cv::Size(8, 8));
-  std::ofstream(data / "real" / "seq" / "seq_02.png") << "not an image";
-  EXPECT_EQ(message_of([] { test::read_real_frame("seq", "seq_02.png"); }),
-            "cannot read frame " + (data / "real/seq/seq_02.png").string());
 }
 
 }  // namespace
