@@ -1,9 +1,9 @@
 #pragma once
 // The image a detector fuzz input stands for, shared by the fuzz target (fuzz_detectors.cpp)
-// and the test that checks its corpus (test_detector_robustness.cpp). Random bytes alone never
-// make a findable marker, so half of the inputs describe one: a marker's artwork seen through a
-// camera, then stressed (cut by the image border, tiny, steeply tilted, occluded, noisy) by
-// what the bytes say.
+// and the test that checks its corpus (tests/features/test_MarkerDetector.cpp). Random bytes
+// alone never make a findable marker, so half of the inputs describe one: a marker's artwork
+// seen through a camera, then stressed (cut by the image border, tiny, steeply tilted,
+// occluded, noisy) by what the bytes say.
 //
 // Layout: byte 0 picks the kind of input.
 //  even, raw pixels: width, height, channels (bit 0: colour), then pixel bytes repeated over the image;

@@ -141,8 +141,8 @@ std::vector<BadRun> bad_runs(const std::vector<CommandCase> &cases)
 {
   // Every class of bad value, both sides of the range and a missing value on the first option of
   // each command; on the others a value beyond the range and a missing value (all of them go
-  // through the shared parser, which tests/test_reliability_numbers.cpp checks class by class):
-  // every run is a process start, loading ViSP and OpenCV.
+  // through the shared parser, which tests/reliability/test_reliability_numbers.cpp checks class
+  // by class): every run is a process start, loading ViSP and OpenCV.
   const std::vector<std::string> every_class{"abc", "1.5x", "0x10", "1e999", "1e-400", "nan", "inf", ""};
   std::vector<BadRun> runs;
   for (const CommandCase &c : cases) {

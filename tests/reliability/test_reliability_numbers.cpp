@@ -1,4 +1,4 @@
-// The one decimal-number reader (features/DecimalNumber.h) that every option and file goes
+// The one decimal-number reader (core/DecimalNumber.h) that every option and file goes
 // through, class by class, and the command line's handling of ranges and missing values.
 
 #include <string>
