@@ -28,7 +28,7 @@ TEST(VservoCommand, BadArgumentsGiveOneLineAndANonZeroExit)
       {"fk 0 0 0 0 0 0 x", "joint angle Q7: expected a decimal number, got 'x'"},
       {"track --motion M --points 1 --dt 0 --out /tmp/x", "--dt must be in 0.001..10 s"},
       {"track --motion M --points 1 --dt nan --out /tmp/x", "--dt S (time step per pose, seconds): expected a decimal number, got 'nan'"},
-      {"track --motion M --points 4 --dt 1 --out /tmp/x", "--points must be 1, 2 or 3, got '4'"},
+      {"track --motion M --points 4 --dt 1 --out /tmp/x", "--points must be one of 1, 2, 3, got '4'"},
       {"track --motion M --points 1 --dt 1", "missing --out DIR"},
       {"track --motion M --points 1 --dt 1 --out /tmp/x --limit soft", "--limit must be one of scale, clamp"},
       {"track --bogus 1", "unknown option --bogus"},

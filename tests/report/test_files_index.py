@@ -39,9 +39,9 @@ class FilesIndex(unittest.TestCase):
         self.assertIn("- `table.py`: One Markdown table of the runs, one row per run.\n", result.stdout)
 
     def test_a_source_folder_without_a_summary_is_an_error(self):
-        result = self.index(dict(FILES, **{"src/core/Clock.h": "// A clock.\n"}))
+        result = self.index(dict(FILES, **{"src/newmodule/Clock.h": "// A clock.\n"}))
         self.assertNotEqual(result.returncode, 0)
-        self.assertIn("files_index.py: src/core: source folders without a summary in FOLDERS", result.stderr)
+        self.assertIn("files_index.py: src/newmodule: source folders without a summary in FOLDERS", result.stderr)
 
 
 if __name__ == "__main__":
