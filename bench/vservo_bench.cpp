@@ -26,6 +26,7 @@
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/features/MarkerKind.h>
 #include <vservo/features/texture/TextureMarkerDetector.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/CsvCells.h>
@@ -317,7 +318,7 @@ int main(int argc, char **argv)
     if (sequences.empty())
       throw std::runtime_error("no sequence folder with a ground_truth/<sequence>.csv in " + real.string());
 
-    std::vector<std::string> detectors = vservo::detector_names();
+    std::vector<std::string> detectors = vservo::marker_kind_names();
     if (!cl.all("marker").empty()) {
       for (const std::string &name : cl.all("marker"))
         if (std::find(detectors.begin(), detectors.end(), name) == detectors.end())

@@ -20,7 +20,7 @@
 #include <vservo/eval/UndistortedPoints.h>
 #include <vservo/camera/CameraParameterFile.h>
 #include <vservo/io/CsvCells.h>
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/features/MarkerPose.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/MarkerTextures.h>

@@ -13,7 +13,7 @@
 #include <map>
 #include <memory>
 #include <random>
-#include <set>
+#include <stdexcept>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -62,7 +62,7 @@ void expect_sane(const MarkerDetection &result, const cv::Mat &image, const std:
 std::vector<std::unique_ptr<MarkerDetector>> all_detectors()
 {
   std::vector<std::unique_ptr<MarkerDetector>> detectors;
-  for (const std::string &name : detector_names())
+  for (const std::string &name : marker_kind_names())
     detectors.push_back(make_detector(name));
   return detectors;
 }
@@ -300,10 +300,9 @@ TEST(DetectorRobustness, FuzzCorpusHoldsFindableMarkersUnderStress)
 
 TEST(DetectorFactory, EveryMarkerKindHasItsDetector)
 {
-  const std::vector<std::string> names = detector_names(), kinds = marker_kind_names();
-  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), std::set<std::string>(kinds.begin(), kinds.end()));
-  for (const std::string &name : names)
+  for (const std::string &name : marker_kind_names())
     EXPECT_EQ(make_detector(name)->name(), name);
+  EXPECT_THROW(make_detector("marker4"), std::invalid_argument);
 }
 
 TEST(DetectorRobustness, EmptyImageIsNotFound)

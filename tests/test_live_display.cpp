@@ -17,7 +17,7 @@
 #include "apps/DetectionWindow.h"
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/features/DetectorFactory.h>
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/features/MarkerPose.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
 #include <vservo/camera/CameraModel.h>

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <visp3/core/vpThetaUVector.h>
 
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/features/MarkerPose.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/MarkerTextures.h>

@@ -14,6 +14,7 @@
 #include <visp3/robot/vpImageSimulator.h>
 
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/features/color/ColorMarkerLayout.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/sim/BackgroundTexture.h>
@@ -162,36 +163,42 @@ TEST(MarkerTextures, ColorDiscsHaveTheirAreaAndCentre)
       sum += coverage * cv::Point2d(j, i);
       area += coverage;
     }
-  EXPECT_NEAR(area, CV_PI * 35 * 35, 0.002 * CV_PI * 35 * 35);
-  EXPECT_NEAR(sum.x / area, 70.0, 0.01);
-  EXPECT_NEAR(sum.y / area, 71.5, 0.01);
+  const double r = color_marker::kDiscRadius;
+  EXPECT_NEAR(area, CV_PI * r * r, 0.002 * CV_PI * r * r);
+  EXPECT_NEAR(sum.x / area, color_marker::kArtworkPoints[0].x, 0.01);
+  EXPECT_NEAR(sum.y / area, color_marker::kArtworkPoints[0].y, 0.01);
   EXPECT_EQ(art[177][175].B, 255);
   EXPECT_EQ(art[5][5].G, 255);
+}
+
+// Where row `row` of the artwork, interpolated linearly between pixels as the renderer's
+// bilinear lookup does, crosses half-way between white and black, in columns from..to: where
+// the line detectors put the edges.
+std::vector<double> half_level_crossings(const vpImage<vpRGBa> &art, unsigned row, int from, int to)
+{
+  std::vector<double> crossings;
+  for (int j = from; j < to; ++j) {
+    const double a = art[row][j].G - 127.5, b = art[row][j + 1].G - 127.5;
+    if (a * b < 0)
+      crossings.push_back(j + a / (a - b));
+  }
+  return crossings;
 }
 
 TEST(MarkerTextures, LineMarkersHaveTheirLinesWhereTheGroundTruthSays)
 {
   const vpImage<vpRGBa> thin = draw_thinline_marker();
-  // Row 124 crosses the three vertical lines: darkness-weighted centres of each.
+  // Row 124 crosses the three vertical lines, 2 px wide.
   for (const double x : {36.503, 71.72, 212.497}) {
-    double sum = 0, weight = 0;
-    for (int j = int(x) - 4; j <= int(x) + 4; ++j) {
-      const double dark = 1.0 - thin[124][j].G / 255.0;
-      sum += dark * j;
-      weight += dark;
-    }
-    EXPECT_NEAR(sum / weight, x, 0.03) << "line x = " << x;
-    EXPECT_NEAR(weight, 2.0, 0.05);
+    const std::vector<double> edges = half_level_crossings(thin, 124, int(x) - 4, int(x) + 4);
+    ASSERT_EQ(edges.size(), 2u) << "line x = " << x;
+    EXPECT_NEAR((edges[0] + edges[1]) / 2, x, 0.01) << "line x = " << x;
+    EXPECT_NEAR(edges[1] - edges[0], 2.0, 0.01) << "line x = " << x;
   }
-  const vpImage<vpRGBa> thick = draw_thickline_marker();
-  double sum = 0, weight = 0;
-  for (int j = 25; j < 80; ++j) {
-    const double dark = 1.0 - thick[124][j].G / 255.0;
-    sum += dark * j;
-    weight += dark;
-  }
-  EXPECT_NEAR(sum / weight, (34.26 + 69.72) / 2, 0.02);
-  EXPECT_NEAR(weight, 69.72 - 34.26, 0.05);
+  const std::vector<double> bar = half_level_crossings(draw_thickline_marker(), 124, 25, 80);
+  ASSERT_EQ(bar.size(), 2u);
+  EXPECT_NEAR(bar[0], 34.26, 0.01);
+  EXPECT_NEAR(bar[1], 69.72, 0.01);
 }
 
 TEST(SceneRenderer, BackgroundFillsTheStartView)
@@ -223,7 +230,8 @@ cv::Mat bilinear_marker_rgba(const MarkerArtwork &artwork, const vpHomogeneousMa
 
 // The renderer's shortcuts (background skipped under the marker, the marker's nearest-texel
 // lookup on a finer artwork) change no background pixel, and marker pixels only at sharp
-// edges, by what a sampling position 1/16 + 1/32 artwork pixel off makes of a full step.
+// edges, by a fraction of a full step (the sampling position is off by up to half a pre-sampled
+// texel, 1/32 artwork pixel).
 TEST(SceneRenderer, ViewIsTheBackgroundWithTheBilinearMarkerOnIt)
 {
   const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
@@ -277,10 +285,10 @@ TEST(SceneRenderer, DiscCentroidsMatchTheExactProjection)
     expect_plate_in_view(H, renderer.marker_plate().artwork_size);
     for (std::size_t k = 0; k < artwork.reference_points.size(); ++k) {
       const cv::Point2d &centre = artwork.reference_points[k];
-      const cv::Point2d truth = projected_disc_centroid(H, centre, 35.0);
+      const cv::Point2d truth = projected_disc_centroid(H, centre, color_marker::kDiscRadius);
       // Discs are 105 artwork px apart: a window 1.2 radii wide holds one disc only.
       const cv::Point2d seen =
-          rendered_disc_centroid(view, k == 0, apply(H, centre), 1.2 * projected_radius(H, centre, 35.0));
+          rendered_disc_centroid(view, k == 0, apply(H, centre), 1.2 * projected_radius(H, centre, color_marker::kDiscRadius));
       EXPECT_LT(cv::norm(seen - truth), 0.1) << "disc " << k + 1 << " seen at " << seen << ", exact " << truth;
     }
   }

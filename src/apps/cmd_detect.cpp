@@ -22,12 +22,14 @@
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/eval/UndistortedPoints.h>
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/features/MarkerKind.h>
+#include <vservo/features/MarkerPose.h>
 #include <vservo/io/CameraFrameSource.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/FrameSource.h>
 #include <vservo/io/OutputFiles.h>
 #include <vservo/io/TaggedImage.h>
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/sim/MarkerTextures.h>
 
 namespace vservo::cli {
 namespace {
@@ -126,7 +128,7 @@ int run_detect(const Arguments &args)
                  "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
                  "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
-  cl.value("marker", "NAME", "marker detector: " + joined(detector_names()))
+  cl.value("marker", "NAME", "marker detector: " + joined(marker_kind_names()))
       .value("config", "FILE", "detector parameters (YAML, see data/config/<marker>.yml); default: built-in", std::nullopt,
              true)
       .flag("track", "tracking mode: search around the previous frame's result first")
@@ -147,7 +149,7 @@ int run_detect(const Arguments &args)
   if (!cl.parse(args))
     return 0;
 
-  const std::string marker = cl.choice("marker", detector_names());
+  const std::string marker = cl.choice("marker", marker_kind_names());
   std::unique_ptr<MarkerDetector> detector =
       make_detector(marker, cl.has("config") ? cl.text("config") : "", detector_parameter_overrides(cl));
   const bool live = cl.has("camera");

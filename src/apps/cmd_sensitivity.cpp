@@ -16,6 +16,7 @@
 #include <vservo/synth/SensitivityReport.h>
 #include <vservo/synth/SensitivitySweep.h>
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/features/MarkerKind.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
 #include <vservo/sim/BackgroundTexture.h>
@@ -65,16 +66,13 @@ std::vector<SensitivityFactor> selected_factors(const CommandLine &cl)
   return factors;
 }
 
-// The markers to run: those with a detector; each must have a project artwork.
+// The markers to run: every marker has its detector and a project artwork.
 std::vector<std::string> selected_markers(const std::string &choice)
 {
   std::vector<std::string> markers;
-  for (const std::string &name : detector_names()) {
-    if (choice != "all" && name != choice)
-      continue;
-    parse_marker_kind(name);  // throws naming the valid artworks when a detector has none
-    markers.push_back(name);
-  }
+  for (const std::string &name : marker_kind_names())
+    if (choice == "all" || name == choice)
+      markers.push_back(name);
   return markers;
 }
 
@@ -113,7 +111,7 @@ int run_sensitivity(const Arguments &args)
                  "nominal, where success < 90 %) and one plot per factor, DIR/<factor>.png, plus DIR/overview.png.\n"
                  "Factors: " + join_list(factor_names()) + ".\n"
                  "--marker and --out are required, except with --list-markers.");
-  cl.value("marker", "NAME|all", "marker detector (" + join_list(detector_names()) + ") or all of them", std::nullopt,
+  cl.value("marker", "NAME|all", "marker detector (" + join_list(marker_kind_names()) + ") or all of them", std::nullopt,
            true)
       .flag("list-markers", "print the markers `all` runs, one per line, and exit")
       .value("texture", "IMG", "picture of the texture marker (with all: of the texture marker only)", "", true)
@@ -138,7 +136,7 @@ int run_sensitivity(const Arguments &args)
   }
   if (!cl.has("marker") || !cl.has("out"))
     throw UsageError("sensitivity: --marker and --out are required (see vservo sensitivity --help)");
-  std::vector<std::string> choices = detector_names();
+  std::vector<std::string> choices = marker_kind_names();
   choices.push_back("all");
   const std::string choice = cl.choice("marker", choices);
   SensitivityOptions options;

@@ -1,6 +1,8 @@
 # Marker detectors: an image in, the ordered reference points out (MarkerDetection,
 # vpFeaturePoint). The shared interface sits here; each detector, its parameters and its marker
-# layout in a folder of its own (color/, linegrid/, texture/, apriltag/). Knows nothing of robots,
-# scenes or files beyond its own parameter files. The AprilTag families that Debian's ViSP build
-# leaves out come from the apriltag library.
+# layout in a folder of its own (color/, linegrid/, texture/, apriltag/); gathered from those
+# layouts, each marker's one definition (its name, its reference points, the plate carrying it)
+# and the marker's pose from a detection. Knows nothing of robots, scenes or files beyond its
+# own parameter files. The AprilTag families that Debian's ViSP build leaves out come from the
+# apriltag library.
 vservo_add_module(features LAYER 2 DEPENDS core camera PRIVATE_LIBRARIES apriltag::apriltag)

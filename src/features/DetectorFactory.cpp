@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include <vservo/features/MarkerKind.h>
 #include <vservo/features/apriltag/AprilTagMarkerDetector.h>
 #include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/linegrid/LineGridDetector.h>
@@ -9,29 +10,25 @@
 
 namespace vservo {
 
-std::vector<std::string> detector_names() { return {"color", "texture", "apriltag", "thinline", "thickline"}; }
-
 std::unique_ptr<MarkerDetector> make_detector(const std::string &name, const std::string &config_path,
                                               const ParameterOverrides &overrides)
 {
-  if (name == "texture") {
+  switch (parse_marker_kind(name)) {
+  case MarkerKind::texture: {
     const TextureMarkerParams params = load_texture_marker_params(config_path, overrides);
     return std::make_unique<TextureMarkerDetector>(
         read_texture_reference(params.reference.empty() ? default_texture_reference() : params.reference), params);
   }
-  if (name == "thinline" || name == "thickline")
+  case MarkerKind::thinline:
+  case MarkerKind::thickline:
     return std::make_unique<LineGridDetector>(name == "thinline" ? thin_line_marker() : thick_line_marker(),
                                               load_line_grid_params(config_path, default_line_grid_params(name), overrides));
-  if (name == "color")
+  case MarkerKind::color:
     return std::make_unique<ColorMarkerDetector>(load_color_marker_params(config_path, overrides));
-  if (name == "apriltag")
+  case MarkerKind::apriltag:
     return std::make_unique<AprilTagMarkerDetector>(load_apriltag_params(config_path, overrides));
-  if (!overrides.empty())
-    throw std::invalid_argument("marker '" + name + "' has no parameter '" + overrides.begin()->first + "'");
-  std::string valid;
-  for (const std::string &n : detector_names())
-    valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown marker '" + name + "'; valid markers: " + valid);
+  }
+  throw std::logic_error("unhandled marker kind");
 }
 
 }  // namespace vservo

@@ -3,16 +3,13 @@
 
 #include <memory>
 #include <string>
-#include <vector>
 
 #include <vservo/features/MarkerDetector.h>
 #include <vservo/core/ParameterFile.h>
 
 namespace vservo {
 
-/// The names `make_detector` accepts, for help texts and error messages.
-std::vector<std::string> detector_names();
-
+/// `name` is one of marker_kind_names() (MarkerKind.h): every marker has its detector.
 /// `config_path` is the detector's YAML parameter file; empty means the compiled-in defaults.
 /// `overrides` replace parameters by name after the file (command-line settings such as
 /// {"reference", IMG} for texture); a detector without such a parameter throws.

@@ -9,7 +9,7 @@
 
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/loop/ClosedLoopMetrics.h>
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/features/MarkerPose.h>
 #include <vservo/sim/PlateGeometry.h>
 
 namespace vservo {

@@ -37,7 +37,7 @@ DepthSource parse_depth_source(const std::string &name);
 
 /// The servoed points in 3-D that the prediction extrapolates and the step is planned on.
 /// pose: the plate points placed by the marker pose estimated from the detection (the four
-/// reference points and the plate geometry, src/loop/MarkerPose). features: the feature points
+/// reference points and the plate geometry, src/features/MarkerPose). features: the feature points
 /// back-projected to their depth Z. With the fixed depth, the features of a plate seen at an
 /// angle back-project to a flat, distorted copy of it that no camera pose sees as the first
 /// frame did; a step planned to convergence on that model turns the camera the wrong way (the

@@ -9,6 +9,10 @@
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 
+#include <vservo/features/apriltag/AprilTagMarkerLayout.h>
+#include <vservo/features/color/ColorMarkerLayout.h>
+#include <vservo/features/linegrid/LineGridMarker.h>
+#include <vservo/features/texture/TextureMarkerDetector.h>
 #include <vservo/io/ImageFile.h>
 
 namespace vservo {
@@ -51,16 +55,31 @@ struct Bar {
   double x0, x1, y0, y1;
 };
 
-double overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
-
-double pixel_overlap(const Bar &bar, int i, int j)
+// How dark pixel k is, along one axis, under a bar covering [a0, a1] (at least 2 px long):
+// 1 inside, 0 outside, and where an edge crosses the pixel the value whose linear
+// interpolation with the neighbouring pixel passes one half exactly at the edge. The line
+// detectors place an edge where the profile crosses half-way, and the renderer interpolates
+// the artwork bilinearly: so the rendered edges lie where the marker's definition puts them.
+// (The pixel's covered fraction, exact in area, moves that crossing by up to 0.08 px when an
+// edge falls mid-pixel.)
+double darkness(double a0, double a1, int k)
 {
-  return overlap(bar.x0, bar.x1, j - 0.5, j + 0.5) * overlap(bar.y0, bar.y1, i - 0.5, i + 0.5);
+  // Darkness of the pixel holding an edge at `t` px from its centre with the bar on the + side.
+  const auto at_edge = [](double t) { return t < 0.0 ? 0.5 / (1.0 + t) : (0.5 - t) / (1.0 - t); };
+  if (a1 <= a0)
+    return 0.0;
+  if (a0 >= k - 0.5 && a0 < k + 0.5)
+    return at_edge(a0 - k);
+  if (a1 > k - 0.5 && a1 <= k + 0.5)
+    return at_edge(k - a1);
+  return a0 < k && k < a1 ? 1.0 : 0.0;
 }
 
-// Black bars on white with the exact covered area of every pixel (no sampling bias, so the
-// lines' sub-pixel positions are exact). Vertical bars do not overlap each other, nor do
-// horizontal ones; where a vertical and a horizontal bar cross the overlap counts once.
+double pixel_darkness(const Bar &bar, int i, int j) { return darkness(bar.x0, bar.x1, j) * darkness(bar.y0, bar.y1, i); }
+
+// Black bars on white, each pixel as dark as darkness() says. Vertical bars do not overlap
+// each other, nor do horizontal ones; where a vertical and a horizontal bar cross the overlap
+// counts once.
 vpImage<vpRGBa> draw_bars(const std::vector<Bar> &vertical, const std::vector<Bar> &horizontal)
 {
   vpImage<vpRGBa> image(kArtworkSizePx, kArtworkSizePx);
@@ -68,12 +87,12 @@ vpImage<vpRGBa> draw_bars(const std::vector<Bar> &vertical, const std::vector<Ba
     for (int j = 0; j < kArtworkSizePx; ++j) {
       double dark = 0.0;
       for (const Bar &v : vertical)
-        dark += pixel_overlap(v, i, j);
+        dark += pixel_darkness(v, i, j);
       for (const Bar &h : horizontal) {
-        dark += pixel_overlap(h, i, j);
+        dark += pixel_darkness(h, i, j);
         for (const Bar &v : vertical)
-          dark -= pixel_overlap({std::max(v.x0, h.x0), std::min(v.x1, h.x1), std::max(v.y0, h.y0), std::min(v.y1, h.y1)},
-                                i, j);
+          dark -= pixel_darkness({std::max(v.x0, h.x0), std::min(v.x1, h.x1), std::max(v.y0, h.y0), std::min(v.y1, h.y1)},
+                                 i, j);
       }
       const auto grey = static_cast<unsigned char>(std::lround(255.0 * (1.0 - std::min(1.0, dark))));
       image[i][j] = vpRGBa(grey, grey, grey, 255);
@@ -82,95 +101,39 @@ vpImage<vpRGBa> draw_bars(const std::vector<Bar> &vertical, const std::vector<Ba
   return image;
 }
 
-// The course's line artwork stops 1.3 px short of the plate's top/left edge and 1.8 px of
-// the bottom/right one (measured on Marker2a/2b).
-constexpr double kLineStart = 1.3;
-constexpr double kLineEnd = 247.7;
-
-const std::array<cv::Point2d, 4> kColorDiscCentres{cv::Point2d(70, 71.5), cv::Point2d(175.5, 71.5),
-                                                  cv::Point2d(175.5, 177), cv::Point2d(70, 177)};
-constexpr double kColorDiscRadius = 35.0;
-
-const std::array<cv::Point2d, 4> kThinlineCorners{cv::Point2d(36.503, 36.503), cv::Point2d(212.497, 36.503),
-                                                 cv::Point2d(212.497, 212.497), cv::Point2d(36.503, 212.497)};
-const std::array<cv::Point2d, 4> kThicklineCorners{cv::Point2d(51.99, 36.46), cv::Point2d(212.54, 36.46),
-                                                  cv::Point2d(212.54, 212.54), cv::Point2d(51.99, 212.54)};
-
-// tag36h11 is 10 x 10 cells including its white border: 25 px per cell on 250 px, the
-// black square spans cells 1..8, i.e. the pixel edges 24.5 .. 224.5.
-constexpr int kTagCells = 10;
-constexpr double kTagBlackFrom = 24.5;
-constexpr double kTagBlackTo = 224.5;
-
-std::array<cv::Point2d, 4> reference_points_250(MarkerKind kind)
+// A stripe of the line artwork as the bar it covers, over the extent of the marker's lines.
+Bar stripe_bar(const Stripe &stripe, const LineGridMarker &marker)
 {
-  switch (kind) {
-  case MarkerKind::color:
-    return kColorDiscCentres;
-  case MarkerKind::thinline:
-    return kThinlineCorners;
-  case MarkerKind::thickline:
-    return kThicklineCorners;
-  case MarkerKind::apriltag:
-    // The apriltag library's corner order (AprilTagMarkerDetector.h): for the tag upright,
-    // bottom-left, bottom-right, top-right, top-left.
-    return {cv::Point2d(kTagBlackFrom, kTagBlackTo), cv::Point2d(kTagBlackTo, kTagBlackTo),
-            cv::Point2d(kTagBlackTo, kTagBlackFrom), cv::Point2d(kTagBlackFrom, kTagBlackFrom)};
-  case MarkerKind::texture:
-    return {cv::Point2d(0, 0), cv::Point2d(250, 0), cv::Point2d(250, 250), cv::Point2d(0, 250)};
-  }
-  throw std::logic_error("unhandled marker kind");
+  const double from = stripe.center - 0.5 * stripe.width, to = stripe.center + 0.5 * stripe.width;
+  return stripe.vertical ? Bar{from, to, marker.line_begin, marker.line_end}
+                         : Bar{marker.line_begin, marker.line_end, from, to};
+}
+
+vpImage<vpRGBa> draw_line_grid(const LineGridMarker &marker)
+{
+  std::vector<Bar> vertical, horizontal;
+  for (const Stripe &stripe : marker.stripes)
+    (stripe.vertical ? vertical : horizontal).push_back(stripe_bar(stripe, marker));
+  return draw_bars(vertical, horizontal);
 }
 
 }  // namespace
 
-std::vector<std::string> marker_kind_names() { return {"color", "thinline", "thickline", "texture", "apriltag"}; }
-
-MarkerKind parse_marker_kind(const std::string &name)
-{
-  const std::vector<std::string> names = marker_kind_names();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name)
-      return static_cast<MarkerKind>(i);
-  std::string valid;
-  for (const std::string &n : names)
-    valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown marker '" + name + "'; valid markers: " + valid);
-}
-
-std::string marker_kind_name(MarkerKind kind) { return marker_kind_names().at(static_cast<std::size_t>(kind)); }
-
 vpImage<vpRGBa> draw_color_marker()
 {
   return draw_supersampled(kArtworkSizePx, [](double x, double y) {
-    for (std::size_t k = 0; k < kColorDiscCentres.size(); ++k) {
-      if (std::hypot(x - kColorDiscCentres[k].x, y - kColorDiscCentres[k].y) <= kColorDiscRadius)
+    const std::array<cv::Point2d, 4> &centres = color_marker::kArtworkPoints;
+    for (std::size_t k = 0; k < centres.size(); ++k) {
+      if (std::hypot(x - centres[k].x, y - centres[k].y) <= color_marker::kDiscRadius)
         return k == 0 ? Rgb{255, 0, 0} : Rgb{0, 0, 255};
     }
     return Rgb{0, 255, 0};
   });
 }
 
-vpImage<vpRGBa> draw_thinline_marker()
-{
-  constexpr double half = 1.0;  // 2 px wide
-  std::vector<Bar> vertical, horizontal;
-  for (const double x : {36.503, 71.72, 212.497})
-    vertical.push_back({x - half, x + half, kLineStart, kLineEnd});
-  for (const double y : {36.503, 212.497})
-    horizontal.push_back({kLineStart, kLineEnd, y - half, y + half});
-  return draw_bars(vertical, horizontal);
-}
+vpImage<vpRGBa> draw_thinline_marker() { return draw_line_grid(thin_line_marker()); }
 
-vpImage<vpRGBa> draw_thickline_marker()
-{
-  constexpr double half = 6.95 / 2;
-  const std::vector<Bar> vertical{{34.26, 69.72, kLineStart, kLineEnd}, {212.54 - half, 212.54 + half, kLineStart, kLineEnd}};
-  std::vector<Bar> horizontal;
-  for (const double y : {36.46, 212.54})
-    horizontal.push_back({kLineStart, kLineEnd, y - half, y + half});
-  return draw_bars(vertical, horizontal);
-}
+vpImage<vpRGBa> draw_thickline_marker() { return draw_line_grid(thick_line_marker()); }
 
 vpImage<vpRGBa> draw_apriltag_marker(int id)
 {
@@ -183,11 +146,11 @@ vpImage<vpRGBa> draw_apriltag_marker(int id)
   }
   image_u8_t *cells = apriltag_to_image(family, id);
   tag36h11_destroy(family);
-  if (cells->width != kTagCells || cells->height != kTagCells) {
+  if (cells->width != apriltag_marker::kTagCells || cells->height != apriltag_marker::kTagCells) {
     image_u8_destroy(cells);
     throw std::logic_error("apriltag_to_image gave an unexpected tag36h11 size");
   }
-  constexpr int cell_px = kArtworkSizePx / kTagCells;
+  constexpr int cell_px = kArtworkSizePx / apriltag_marker::kTagCells;
   vpImage<vpRGBa> image(kArtworkSizePx, kArtworkSizePx);
   for (int i = 0; i < kArtworkSizePx; ++i) {
     for (int j = 0; j < kArtworkSizePx; ++j) {
@@ -197,23 +160,6 @@ vpImage<vpRGBa> draw_apriltag_marker(int id)
   }
   image_u8_destroy(cells);
   return image;
-}
-
-std::string default_texture_path() { return "/usr/share/visp-images-data/ViSP-images/Klimt/Klimt.ppm"; }
-
-MarkerArtwork with_reference_points(MarkerKind kind, vpImage<vpRGBa> image)
-{
-  const double sx = image.getWidth() / static_cast<double>(kArtworkSizePx);
-  const double sy = image.getHeight() / static_cast<double>(kArtworkSizePx);
-  MarkerArtwork artwork;
-  artwork.image = std::move(image);
-  cv::Point2d sum(0, 0);
-  for (const cv::Point2d &p : reference_points_250(kind)) {
-    artwork.reference_points.emplace_back(p.x * sx, p.y * sy);
-    sum += artwork.reference_points.back();
-  }
-  artwork.center = sum / 4.0;
-  return artwork;
 }
 
 MarkerArtwork make_marker_artwork(MarkerKind kind, const std::string &texture_path)
@@ -230,7 +176,7 @@ MarkerArtwork make_marker_artwork(MarkerKind kind, const std::string &texture_pa
   case MarkerKind::apriltag:
     return with_reference_points(kind, draw_apriltag_marker());
   case MarkerKind::texture:
-    return with_reference_points(kind, read_colour_image(default_texture_path(), "marker texture"));
+    return with_reference_points(kind, read_colour_image(default_texture_reference(), "marker texture"));
   }
   throw std::logic_error("unhandled marker kind");
 }

@@ -1,7 +1,7 @@
 #pragma once
-// Exact geometry of a textured plate: where an artwork pixel lies on the plate, where a
-// plate point projects in the camera, and the artwork -> image homography. This is the
-// ground truth the renderer, the loop's true tracking error and the tests rely on.
+// Exact geometry of a textured plate (features/MarkerPlate.h) seen by a camera: where a plate
+// point projects, and the artwork -> image homography. This is the ground truth the renderer,
+// the loop's true tracking error and the tests rely on.
 
 #include <array>
 
@@ -10,33 +10,9 @@
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include <vservo/features/MarkerPlate.h>
+
 namespace vservo {
-
-/// The marker plate's side (metres); its centre is the marker-frame origin.
-constexpr double kMarkerPlateSizeM = 0.25;
-
-/// A plate of `width_m` x `height_m` in the xy-plane of its frame, centred on the origin,
-/// carrying an artwork of `artwork_size` pixels stretched over it. Pixel (i, j) covers
-/// [j-0.5, j+0.5] x [i-0.5, i+0.5] in artwork coordinates, so the plate's edges are the
-/// artwork's outer pixel edges.
-///
-/// Orientation: artwork x runs along the frame's +x, artwork y (down the picture) along the
-/// frame's -y, i.e. the picture's top edge is at +y (the y-up texture convention). The
-/// scene's marker and background frames both have +z towards the camera; with artwork y
-/// along +y the camera would see the back of the print (mirrored, and culled by
-/// vpImageSimulator). With this convention both read correctly from the camera: the
-/// background upright, the marker turned by 180 degrees at the start pose.
-struct Plate {
-  cv::Size artwork_size;
-  double width_m = kMarkerPlateSizeM;
-  double height_m = kMarkerPlateSizeM;
-};
-
-/// The point of the plate (its frame, z = 0) under artwork coordinates `a`.
-vpColVector plate_point(const Plate &plate, const cv::Point2d &a);
-
-/// Artwork coordinates -> plate-frame (x, y, 1), as a 3x3 matrix.
-cv::Matx33d artwork_to_plate(const Plate &plate);
 
 /// The corners X[0..3] (top-left, top-right, bottom-right, bottom-left) that
 /// vpImageSimulator::init needs: it maps them to the centres of the artwork's corner pixels.

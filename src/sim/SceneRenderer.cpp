@@ -12,12 +12,15 @@ namespace vservo {
 namespace {
 
 // vpImageSimulator's bilinear lookup (in double, three libm round() a pixel) is half of the
-// marker's render time. Its nearest-texel lookup on the artwork pre-sampled 8x finer, once,
-// gives the bilinear image to within 1/16 artwork pixel in sampling position at half the cost.
-constexpr unsigned kPresampleFactor = 8;
-// Beyond this side the fine texture would pass 16 MB (the 558 x 560 Klimt): such artworks
+// marker's render time. Its nearest-texel lookup on the artwork pre-sampled 16x finer, once,
+// gives the bilinear image to within 1/32 artwork pixel in sampling position at half the cost.
+// On a plate square to the image axes every pixel along a line reads the artwork at the same
+// offset, so nothing averages it out: at 16x the edges of the line markers seen face-on at
+// 0.5 m stay within 0.02 px (MarkerGeometry test); at 8x they would be up to 0.07 px off.
+constexpr unsigned kPresampleFactor = 16;
+// Beyond this side the fine texture would pass 64 MB (the 558 x 560 Klimt): such artworks
 // keep the bilinear lookup.
-constexpr unsigned kMaxPresampledSidePx = 2048;
+constexpr unsigned kMaxPresampledSidePx = 4096;
 
 // Alpha 0 is what marks a pixel nothing painted: the artworks' own pixels are opaque.
 void make_opaque(cv::Mat &rgba)

@@ -8,8 +8,8 @@
 // the plane fills every view whose rays all meet it, i.e. every view with the camera's axis
 // within 90 degrees minus the image diagonal's half-angle of the plane's normal (52 degrees
 // for the course camera, whose half-angle is 37.9 degrees). vpImageSimulator reads artworks
-// of up to 256 px a side from a copy pre-sampled 8x finer with its nearest-texel lookup: its
-// bilinear image to within 1/16 artwork pixel in sampling position, at less cost.
+// of up to 256 px a side from a copy pre-sampled 16x finer with its nearest-texel lookup: its
+// bilinear image to within 1/32 artwork pixel in sampling position, at less cost.
 
 #include <cstdint>
 

@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
   static std::vector<std::unique_ptr<vservo::MarkerDetector>> detectors = [] {
     std::vector<std::unique_ptr<vservo::MarkerDetector>> all;
-    for (const std::string &name : vservo::detector_names())
+    for (const std::string &name : vservo::marker_kind_names())
       all.push_back(vservo::make_detector(name));
     return all;
   }();

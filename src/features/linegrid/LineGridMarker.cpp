@@ -1,6 +1,17 @@
 #include <vservo/features/linegrid/LineGridMarker.h>
 
 namespace vservo {
+namespace {
+
+// The course's lines stop 1.8 px short of the plate's edges, which lie at -0.5 and 249.5
+// (measured on Marker2a/2b).
+void set_course_line_extent(LineGridMarker &marker)
+{
+  marker.line_begin = 1.3;
+  marker.line_end = 247.7;
+}
+
+}  // namespace
 
 std::array<cv::Point2d, 4> LineGridMarker::reference_points() const
 {
@@ -33,6 +44,7 @@ LineGridMarker thin_line_marker()
   marker.stripes = {{true, 36.503, kWidth},  {true, 71.72, kWidth},    {true, 212.497, kWidth},
                     {false, 36.503, kWidth}, {false, 212.497, kWidth}};
   marker.reference_stripes = {0, 3, 2, 4};
+  set_course_line_extent(marker);
   return marker;
 }
 
@@ -46,6 +58,7 @@ LineGridMarker thick_line_marker()
                     {false, 36.46, kThin},
                     {false, 212.54, kThin}};
   marker.reference_stripes = {0, 2, 1, 3};
+  set_course_line_extent(marker);
   return marker;
 }
 

@@ -25,7 +25,8 @@ struct LineGridMarker {
   /// The stripes whose centrelines bound the reference rectangle: left (through p1 and p4),
   /// top (p1 p2), right (p2 p3), bottom (p3 p4). Indices into `stripes`.
   std::array<int, 4> reference_stripes{};
-  /// Where the printed lines run on the artwork (they reach the plate's border).
+  /// Where the printed lines run on the artwork: from line_begin to line_end along their
+  /// length, every line alike.
   double line_begin = 0.0;
   double line_end = 250.0;
 
@@ -38,17 +39,17 @@ struct LineGridMarker {
   const Stripe &side_stripe(int k) const;
 };
 
-/// Stripes at least this wide (artwork px) are searched as wide stripes (the 2b bar: 35.5;
-/// the thin lines: 2.0 and 6.9).
+/// Stripes at least this wide (artwork px) are searched as wide stripes (the 2b bar; not the
+/// thin lines of either marker).
 constexpr double kWideStripeWidth = 15.0;
 inline bool is_wide(const Stripe &stripe) { return stripe.width >= kWideStripeWidth; }
 
-/// Marker 2a: vertical lines x = 36.503, 71.72 (the orientation line), 212.497 and horizontal
-/// lines y = 36.503, 212.497, all 2 artwork pixels wide (ground-truth README, Marker2a.ppm).
+/// Marker 2a: three vertical lines (the middle one the orientation line) and two horizontal
+/// ones, all thin, where the ground-truth README and Marker2a.ppm put them.
 LineGridMarker thin_line_marker();
 
-/// Marker 2b: a bar from x = 34.26 to 69.72 (centreline 51.99), thin lines x = 212.54,
-/// y = 36.46 and y = 212.54, 6.9 artwork pixels wide.
+/// Marker 2b: a vertical bar (its centreline the left reference line), a thin vertical line
+/// and two thin horizontal ones, where the ground-truth README and Marker2b.ppm put them.
 LineGridMarker thick_line_marker();
 
 }  // namespace vservo

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <vservo/core/ImageInput.h>
+#include <vservo/features/texture/TextureMarkerLayout.h>
 #include <vservo/features/texture/TiltedViews.h>
 
 namespace vservo {
@@ -49,13 +50,6 @@ cv::Mat to_grey(const cv::Mat &image, cv::Mat &buffer)
   return buffer;
 }
 
-/// p1..p4 then the centre, in artwork pixels.
-std::array<cv::Point2d, 5> artwork_points(const cv::Size &size)
-{
-  const double w = size.width, h = size.height;
-  return {cv::Point2d(0, 0), cv::Point2d(w, 0), cv::Point2d(w, h), cv::Point2d(0, h), cv::Point2d(w / 2, h / 2)};
-}
-
 double cross(const cv::Point2d &a, const cv::Point2d &b) { return a.x * b.y - a.y * b.x; }
 
 /// Convex, clockwise in the image like the artwork itself (a mirrored view is impossible for
@@ -87,7 +81,7 @@ bool inside(const cv::Point2d &p, const cv::Size &size)
 
 std::array<cv::Point2d, 5> mapped(const cv::Matx33d &h, const cv::Size &reference_size)
 {
-  const std::array<cv::Point2d, 5> artwork = artwork_points(reference_size);
+  const std::array<cv::Point2d, 5> artwork = texture_marker::artwork_points(reference_size);
   std::vector<cv::Point2d> image(artwork.begin(), artwork.end());
   cv::perspectiveTransform(image, image, h);
   std::array<cv::Point2d, 5> points;

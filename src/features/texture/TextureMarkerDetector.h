@@ -16,9 +16,9 @@
 
 namespace vservo {
 
-/// Points are the reference image's corners (0,0), (W,0), (W,H), (0,H) as p1..p4 and its
-/// centre (W/2, H/2) mapped through the homography: for the 250 x 250 Marker3 artwork the
-/// ground-truth README's definition. The result carries the reference-to-image homography.
+/// Points are the reference image's corners as p1..p4 and its centre (texture_marker::
+/// artwork_points, TextureMarkerLayout.h) mapped through the homography. The result carries
+/// the reference-to-image homography.
 ///
 /// detect(): keypoints of the frame at params.detection_scale, ratio-test matches to the
 /// reference's keypoints (exhaustive, so every run gives the same answer), RANSAC

@@ -1,4 +1,4 @@
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/features/MarkerPose.h>
 
 #include <cmath>
 #include <vector>

@@ -8,8 +8,8 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include <vservo/features/MarkerDetection.h>
-#include <vservo/sim/MarkerTextures.h>
-#include <vservo/sim/PlateGeometry.h>
+#include <vservo/features/MarkerGeometry.h>
+#include <vservo/features/MarkerPlate.h>
 
 namespace vservo {
 
