@@ -98,7 +98,8 @@ TEST(SyntheticView, ClockwiseRollAndUprightNominalView)
   // Upright: red (p1) top-left, p2 to its right, p4 below it; 0.25 m at 0.5 m = 411.5 px.
   EXPECT_LT(t.geometry->points[0].x, t.geometry->points[1].x);
   EXPECT_LT(t.geometry->points[0].y, t.geometry->points[3].y);
-  EXPECT_NEAR(t.geometry->points[1].x - t.geometry->points[0].x, 105.5 * 0.001 * 823 / 0.5, 1e-6);
+  const double p1_to_p2_mm = artwork.reference_points[1].x - artwork.reference_points[0].x;  // 1 mm per artwork px
+  EXPECT_NEAR(t.geometry->points[1].x - t.geometry->points[0].x, p1_to_p2_mm * 0.001 * 823 / 0.5, 1e-6);
   view.roll_deg = 90;  // clockwise in the image: p1 goes to the top-right
   t = exact_ground_truth("f", artwork, course_camera(), camera_T_marker(view, course_camera().parameters));
   EXPECT_GT(t.geometry->points[0].x, 512);
