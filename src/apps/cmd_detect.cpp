@@ -24,12 +24,14 @@
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/eval/UndistortedPoints.h>
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/features/MarkerKind.h>
+#include <vservo/features/MarkerPose.h>
 #include <vservo/io/CameraFrameSource.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/FrameSource.h>
 #include <vservo/io/OutputFiles.h>
 #include <vservo/io/TaggedImage.h>
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/sim/MarkerTextures.h>
 
 namespace vservo::cli {
 namespace {
@@ -134,7 +136,7 @@ int run_detect(const Arguments &args)
                  "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
                  "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
-  cl.value("marker", "NAME", "marker detector: " + join_list(detector_names()))
+  cl.value("marker", "NAME", "marker detector: " + join_list(marker_kind_names()))
       .value("config", "FILE", "detector parameters: a YAML file, or a shipped config's name (color, texture, ...: the config/ folder of vservo --data-dir); default: built-in", std::nullopt,
              true)
       .flag("track", "tracking mode: search around the previous frame's result first")
@@ -155,7 +157,7 @@ int run_detect(const Arguments &args)
   if (!cl.parse(args))
     return 0;
 
-  const std::string marker = cl.choice("marker", detector_names());
+  const std::string marker = cl.choice("marker", marker_kind_names());
   std::unique_ptr<MarkerDetector> detector =
       make_detector(marker, cl.has("config") ? data_file_argument(cl.text("config"), "config", ".yml", "--config").string() : "",
                     detector_parameter_overrides(cl));

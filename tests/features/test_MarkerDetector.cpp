@@ -61,7 +61,7 @@ void expect_sane(const MarkerDetection &result, const cv::Mat &image, const std:
 std::vector<std::unique_ptr<MarkerDetector>> all_detectors()
 {
   std::vector<std::unique_ptr<MarkerDetector>> detectors;
-  for (const std::string &name : detector_names())
+  for (const std::string &name : marker_kind_names())
     detectors.push_back(make_detector(name));
   return detectors;
 }

@@ -27,6 +27,7 @@
 #include <vservo/camera/CameraModel.h>
 #include <vservo/core/Homography.h>
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/features/color/ColorMarkerLayout.h>
 #include <vservo/loop/TrackingExperiment.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/Pa10Model.h>
@@ -142,7 +143,8 @@ cv::Mat bilinear_marker_rgba(const MarkerArtwork &artwork, const vpHomogeneousMa
 
 // The renderer's shortcuts (background skipped under the marker, the marker's nearest-texel
 // lookup on a finer artwork) change no background pixel, and marker pixels only at sharp
-// edges, by what a sampling position 1/16 + 1/32 artwork pixel off makes of a full step.
+// edges, by a fraction of a full step (the sampling position is off by up to half a pre-sampled
+// texel, 1/32 artwork pixel).
 TEST(SceneRenderer, ViewIsTheBackgroundWithTheBilinearMarkerOnIt)
 {
   const vpHomogeneousMatrix camera_T_world = start_camera().inverse();
@@ -196,10 +198,10 @@ TEST(SceneRenderer, DiscCentroidsMatchTheExactProjection)
     expect_plate_in_view(H, renderer.marker_plate().artwork_size);
     for (std::size_t k = 0; k < artwork.reference_points.size(); ++k) {
       const cv::Point2d &centre = artwork.reference_points[k];
-      const cv::Point2d truth = projected_disc_centroid(H, centre, 35.0);
+      const cv::Point2d truth = projected_disc_centroid(H, centre, color_marker::kDiscRadius);
       // Discs are 105 artwork px apart: a window 1.2 radii wide holds one disc only.
       const cv::Point2d seen =
-          rendered_disc_centroid(view, k == 0, apply_homography(H, centre), 1.2 * projected_radius(H, centre, 35.0));
+          rendered_disc_centroid(view, k == 0, apply_homography(H, centre), 1.2 * projected_radius(H, centre, color_marker::kDiscRadius));
       EXPECT_LT(cv::norm(seen - truth), 0.1) << "disc " << k + 1 << " seen at " << seen << ", exact " << truth;
     }
   }

@@ -11,7 +11,7 @@
 #include "support/DistortedCameraFile.h"
 #include "support/ScratchDirectory.h"
 #include <vservo/camera/CameraParameterFile.h>
-#include <vservo/loop/MarkerPose.h>
+#include <vservo/features/MarkerPose.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/MarkerTextures.h>
