@@ -48,24 +48,19 @@ test: build
 MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/MarkerMotionMedium.txt \
              $(SHARED)/motions/MarkerMotionFast.txt) data/motions/slow.txt data/motions/medium.txt data/motions/fast.txt
 
-# The whole suite built with -fsanitize=address,undefined (its own build directory).
-# Two tests run in `make test` only, to keep CI under 30 minutes: the soak (10^5 closed-loop
-# steps; over 5 minutes under the sanitizers, and no code the other closed-loop tests do not
-# reach) and the table of bad values for every numeric option (some 250 runs of the commands,
-# 100 s; the parsers it reaches are run in-process by ReliabilityNumbers). package_consumer is
-# left out too: a program linking the sanitized static libraries would need the sanitizer's
-# link flags, which the installed package does not carry.
+# The whole suite built with -fsanitize=address,undefined (its own build directory), except the
+# tests labelled sanitize-skip (tests/CMakeLists.txt says which and why).
 test-sanitize: deps
 	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF
 	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS)
 	cd $(BUILD_DIR)-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan_suppressions.txt:print_suppressions=0 \
-	  ctest --output-on-failure -j $(JOBS) -E '^(Soak\.|ReliabilityCli\.EveryNumericOption|package_consumer$$)'
+	  ctest --output-on-failure -j $(JOBS) -LE sanitize-skip
 
-# libFuzzer with clang: each target for FUZZ_SECONDS, starting from the committed corpus
-# (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
+# libFuzzer with clang: each target of tests/fuzz/targets.txt for FUZZ_SECONDS, starting from the
+# committed corpus (new inputs it finds go to $(BUILD_DIR)-fuzz/corpus-<target>/, not into the repository).
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := motion_file ground_truth sequence_spec detectors
+FUZZ_TARGETS := $(shell awk '!/^#/ && NF { print $$1 }' tests/fuzz/targets.txt)
 fuzz: deps
 	@command -v clang++ >/dev/null || { $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev; }
@@ -85,13 +80,12 @@ fuzz: deps
 
 # The figures of docs/reliability.md: what the property tests and the reliability
 # tests (bad inputs per command and reader, foreign outputs, killed runs) checked, and a longer
-# replay of every fuzz target.
+# replay of every fuzz target. The tests are those labelled reliability (tests/CMakeLists.txt),
+# run one at a time so that their "checked" lines come in the suite's order.
 RELIABILITY_RUNS ?= 20000
 reliability: build
 	mkdir -p $(OUT_DIR)
-	{ $(BUILD_DIR)/tests/vservo_tests \
-	    --gtest_filter='DetectorRobustness.*:*VelocityLimitProperty*:ServoLaw.FiniteAndBounded*:JointLimitAvoidance.AJointInItsZone*:Soak.*:Reliability*' \
-	    | grep '^checked'; \
+	{ ctest --test-dir $(BUILD_DIR) -L reliability --parallel 1 --verbose | sed -n 's/^[0-9]*: \(checked \)/\1/p'; \
 	  for t in $(FUZZ_TARGETS); do \
 	    $(BUILD_DIR)/tests/fuzz/replay_$$t --runs $(RELIABILITY_RUNS) --max-len 8192 tests/fuzz/corpus/$$t; \
 	  done; } | tee $(OUT_DIR)/reliability.txt
@@ -105,42 +99,49 @@ demo: build
 sweep: build
 	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep-all
 
+# How a servo run is invoked and named, for servo-matrix and report-loop alike: a recipe line that
+# starts with $(SERVO_RUN); can call the shell functions
+#   servo_run DIR OPTION...     `vservo servo OPTION... --out DIR`, announced as "servo: DIR" (with the
+#                               shell variable progress set: "servo [PROGRESS]: DIR"), its output in
+#                               $(OUT_DIR)/logs/<DIR below $(OUT_DIR)>.log, shown when it fails;
+#   compare_runs DIR MOTION     the delay compensations compared: the colour marker at dt 0.05 s and
+#                               tau 3 ms without prediction and with each one (pose with the pose's
+#                               depth), into DIR/<motion>-none, -ff, -pose (tools/report/servo_compare.py).
+SERVO_RUN = servo_run() { dir=$$1; shift; log=$(OUT_DIR)/logs/$${dir\#$(OUT_DIR)/}.log; \
+    echo "servo$${progress:+ [$$progress]}: $$dir"; mkdir -p $$(dirname $$log); \
+    $(VSERVO) servo "$$@" --out $$dir > $$log 2>&1 || { cat $$log; return 1; }; }; \
+  compare_runs() { for p in none ff pose; do depth=; [ $$p = pose ] && depth="--depth pose"; \
+    servo_run $$1/$$(basename $$2 .txt)-$$p --marker color --motion $$2 --dt 0.05 --tau 0.003 --predict $$p $$depth; \
+  done; }
+# The markers: the binary's own list (every registered detector), never one of ours. In a recipe
+# line under set -e, `markers=$$($(LIST_MARKERS))` stops the recipe when the binary fails.
+LIST_MARKERS = $(VSERVO) sensitivity --list-markers
+
 # Closed loop (docs/closed_loop.md): every marker on every motion with both robots, with the
 # defaults (`vservo servo --marker M --motion F --dt auto --robot R`) and with --predict none
-# (out/servo, tabled against the ideal loops by tools/servo_table.py); the colour marker with
-# each compensation at the same dt and tau (out/servo-compare) and the ideal loops for its
-# points (out/servo-bound.csv).
-SERVO_MARKERS := color thinline thickline texture apriltag
+# (out/servo, tabled against the ideal loops by tools/report/servo_table.py); the colour marker with
+# each compensation at the same dt and tau, and with 3 and 4 points at several dampings
+# (out/servo-compare); the ideal loops for its points (out/servo-bound.csv).
 SERVO_MOTIONS := $(MOTIONS) data/motions/smooth.txt data/motions/smooth_fast.txt
 SERVO_ROBOTS  := pa10 camera
 servo-matrix: build
 	rm -rf $(OUT_DIR)/servo $(OUT_DIR)/servo-compare $(OUT_DIR)/logs/servo $(OUT_DIR)/logs/servo-compare
 	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
-	@set -e; total=$$(( $(words $(SERVO_MARKERS)) * $(words $(SERVO_MOTIONS)) * $(words $(SERVO_ROBOTS)) * 2 )); n=0; \
-	for m in $(SERVO_MARKERS); do for f in $(SERVO_MOTIONS); do for r in $(SERVO_ROBOTS); do for p in default none; do \
-	  n=$$((n + 1)); dir=$(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$r-$$p; echo "servo [$$n/$$total]: $$dir"; \
-	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
-	  predict=; [ $$p = none ] && predict="--predict none"; \
-	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --robot $$r $$predict --out $$dir \
-	    > $$log 2>&1 || { cat $$log; exit 1; }; \
+	@set -e; $(SERVO_RUN); markers=$$($(LIST_MARKERS)); \
+	total=$$(( $$(echo $$markers | wc -w) * $(words $(SERVO_MOTIONS)) * $(words $(SERVO_ROBOTS)) * 2 )); n=0; \
+	for m in $$markers; do for f in $(SERVO_MOTIONS); do for r in $(SERVO_ROBOTS); do for p in default none; do \
+	  n=$$((n + 1)); progress=$$n/$$total; predict=; [ $$p = none ] && predict="--predict none"; \
+	  servo_run $(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$r-$$p --marker $$m --motion $$f --dt auto --robot $$r $$predict; \
 	done; done; done; done
-	@set -e; for f in $(SERVO_MOTIONS); do for p in none ff pose; do \
-	  dir=$(OUT_DIR)/servo-compare/$$(basename $$f .txt)-$$p; echo "servo: $$dir"; \
-	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
-	  depth=; [ $$p = pose ] && depth="--depth pose"; \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
-	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
-	done; done
-	@set -e; for n in 3 4; do for d in 0.5 1 3 10; do for f in data/motions/slow.txt data/motions/fast.txt; do \
-	  dir=$(OUT_DIR)/servo-compare/points$$n-damping$$d-$$(basename $$f .txt); echo "servo: $$dir"; \
-	  log=$(OUT_DIR)/logs/$${dir#$(OUT_DIR)/}.log; mkdir -p $$(dirname $$log); \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d \
-	    --out $$dir > $$log 2>&1 || { cat $$log; exit 1; }; \
+	@set -e; $(SERVO_RUN); for f in $(SERVO_MOTIONS); do compare_runs $(OUT_DIR)/servo-compare $$f; done
+	@set -e; $(SERVO_RUN); for n in 3 4; do for d in 0.5 1 3 10; do for f in data/motions/slow.txt data/motions/fast.txt; do \
+	  servo_run $(OUT_DIR)/servo-compare/points$$n-damping$$d-$$(basename $$f .txt) \
+	    --marker color --motion $$f --dt 0.05 --tau 0.003 --points $$n --damping $$d; \
 	done; done; done
-	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/servo-compare/fast-ff/servo_points.csv \
+	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --run $(OUT_DIR)/servo-compare/fast-ff \
 	  --out $(OUT_DIR)/servo-bound.csv $(SERVO_MOTIONS)
-	$(PYTHON) tools/servo_table.py --vservo $(VSERVO) $(OUT_DIR)/servo/* | tail -1
-	for m in $(SERVO_MARKERS); do cp $(OUT_DIR)/servo/$$m-fast-pa10-default/error.png docs/figures/closed_loop_$${m}_fast_error.png; done
+	$(PYTHON) tools/report/servo_table.py --vservo $(VSERVO) $(OUT_DIR)/servo/* | tail -1
+	set -e; markers=$$($(LIST_MARKERS)); for m in $$markers; do cp $(OUT_DIR)/servo/$$m-fast-pa10-default/error.png docs/figures/closed_loop_$${m}_fast_error.png; done
 	for p in none ff pose; do cp $(OUT_DIR)/servo-compare/fast-$$p/error.png docs/figures/closed_loop_color_fast_$${p}_error.png; done
 	cp $(OUT_DIR)/servo-compare/fast-ff/joints.png docs/figures/closed_loop_color_fast_ff_joints.png
 	cp $(OUT_DIR)/servo-compare/fast-ff/velocities.png docs/figures/closed_loop_color_fast_ff_velocities.png
@@ -153,7 +154,7 @@ sensitivity: build
 
 # The two halves without the build step (make report runs them beside other experiments).
 run-synth:
-	@set -e; detectors=" $$($(VSERVO) sensitivity --list-markers | tr '\n' ' ')"; \
+	@set -e; detectors=" $$($(LIST_MARKERS) | tr '\n' ' ')"; \
 	for spec in $(SEQUENCE_SPECS); do \
 	  name=$$(basename $$spec .yml); marker=$${name%_*}; dir=$(OUT_DIR)/synth/$$name; \
 	  echo "== $$name"; \
@@ -189,27 +190,26 @@ readme: sweep bench servo-matrix reliability
 	cp $(OUT_DIR)/sensitivity/tilt_x_deg.png docs/figures/sensitivity_tilt_x_deg.png
 	@status=0; for page in $(DOC_PAGES); do \
 	  grep -q '^<!-- generated by: ' $$page || continue; \
-	  echo "refreshing $$page"; $(PYTHON) tools/update_readme.py $$page || status=1; \
+	  echo "refreshing $$page"; $(PYTHON) tools/report/update_readme.py $$page || status=1; \
 	done; exit $$status
 
 # The report: every experiment into $(REPORT_DATA), then docs/report/*.md filled from what the run
-# wrote (tools/make_report.py) and checked (tools/check_report.py). The four experiment groups are
+# wrote (tools/report/make_report.py) and checked (tools/report/check_report.py). The four experiment groups are
 # independent and run two at a time, one per core. detection/detection.csv is the one output the run
 # may leave out (report-detection writes it only with the course data): the only path an {{if}} may test.
 REPORT_DIR  ?= $(OUT_DIR)/report
 REPORT_DATA := $(REPORT_DIR)/data
 REPORT_MAKE := $(MAKE) --no-print-directory OUT_DIR=$(REPORT_DATA)
-LOOP_MARKERS := color thinline thickline texture apriltag
 report: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target vservo vservo_bench vservo_verification
 	rm -rf $(REPORT_DIR) && mkdir -p $(REPORT_DATA)
 	$(REPORT_MAKE) -j2 run-sensitivity run-synth report-detection report-loop report-tracking \
 	  SENSITIVITY_OPTIONS="--samples 3"
-	$(PYTHON) tools/synthetic_table.py $(REPORT_DATA)/synth > $(REPORT_DATA)/synth/table.md
+	$(PYTHON) tools/report/synthetic_table.py $(REPORT_DATA)/synth > $(REPORT_DATA)/synth/table.md
 	tail -n +2 docs/FILES.md > $(REPORT_DATA)/FILES.md
-	$(PYTHON) tools/make_report.py --data $(REPORT_DATA) --templates docs/report --out $(REPORT_DIR)/REPORT.md \
+	$(PYTHON) tools/report/make_report.py --data $(REPORT_DATA) --templates docs/report --out $(REPORT_DIR)/REPORT.md \
 	  --optional detection/detection.csv --words 2000-4000
-	$(PYTHON) tools/check_report.py $(REPORT_DIR)/REPORT.md
+	$(PYTHON) tools/report/check_report.py $(REPORT_DIR)/REPORT.md
 
 # Real sequences when $(SHARED)/real exists: the benchmark's tables and per-frame evaluations (CSV)
 # and the per-frame error plot. Without them the report's detection section uses the synthetic sequences.
@@ -217,39 +217,35 @@ report-detection:
 	@set -e; if [ -d $(SHARED)/real ]; then \
 	  $(BUILD_DIR)/bench/vservo_bench --real $(SHARED)/real --repeats 3 --csv $(OUT_DIR)/detection \
 	    > $(OUT_DIR)/bench.md; \
-	  $(PYTHON) tools/plot_frame_errors.py $(OUT_DIR)/detection $(OUT_DIR)/detection/frame_errors.png; \
+	  $(PYTHON) tools/report/plot_frame_errors.py $(OUT_DIR)/detection $(OUT_DIR)/detection/frame_errors.png; \
 	else echo "$(SHARED)/real not found: the report's detection section uses the synthetic sequences"; fi
 
 # Image-Jacobian tracking: the dt sweep over every motion, two runs for the joint and pose plots, and
 # the checks of the kinematics and the servo law from the test suite.
 report-tracking:
 	$(VSERVO) sweep $(addprefix --motion ,$(MOTIONS)) --points 1,3 --out $(OUT_DIR)/sweep
-	$(PYTHON) tools/sweep_table.py $(OUT_DIR)/sweep/sweep.csv > $(OUT_DIR)/sweep/table.md
+	$(PYTHON) tools/report/sweep_table.py $(OUT_DIR)/sweep/sweep.csv > $(OUT_DIR)/sweep/table.md
 	$(VSERVO) track --motion data/motions/fast.txt --points 1 --dt 1 --out $(OUT_DIR)/track-fast-1pt
 	$(VSERVO) track --motion data/motions/fast.txt --points 3 --dt 0.1 --out $(OUT_DIR)/track-fast-3pt
 	$(BUILD_DIR)/tests/vservo_verification --gtest_brief=1 --gtest_output=json:$(OUT_DIR)/verification.json \
 	  > /dev/null
-	$(PYTHON) tools/gtest_table.py $(OUT_DIR)/verification.json $(OUT_DIR)/verification.csv
+	$(PYTHON) tools/report/gtest_table.py $(OUT_DIR)/verification.json $(OUT_DIR)/verification.csv
 
 # Closed loop: every marker on the fast motions and the colour marker on every motion, with the
 # defaults (dt and tau measured), and without prediction against the two predictions at the same dt
 # and tau on the fast motions; the ideal loops for the colour marker's servoed points.
 FAST_MOTIONS := $(filter %Fast.txt %fast.txt,$(MOTIONS))
 report-loop:
-	@set -e; for run in $(foreach m,$(LOOP_MARKERS),$(addprefix $(m):,$(FAST_MOTIONS))) \
-	    $(addprefix color:,$(filter-out $(FAST_MOTIONS),$(SERVO_MOTIONS))); do \
-	  m=$${run%%:*}; f=$${run#*:}; dir=$(OUT_DIR)/loop/$$m-$$(basename $$f .txt); \
-	  $(VSERVO) servo --marker $$m --motion $$f --dt auto --out $$dir > /dev/null; \
-	  echo "loop: $$dir"; \
+	@set -e; $(SERVO_RUN); markers=$$($(LIST_MARKERS)); for m in $$markers; do for f in $(FAST_MOTIONS); do \
+	  servo_run $(OUT_DIR)/loop/$$m-$$(basename $$f .txt) --marker $$m --motion $$f --dt auto; \
+	done; done; \
+	for f in $(filter-out $(FAST_MOTIONS),$(SERVO_MOTIONS)); do \
+	  servo_run $(OUT_DIR)/loop/color-$$(basename $$f .txt) --marker color --motion $$f --dt auto; \
 	done
-	@set -e; for f in $(FAST_MOTIONS); do for p in none ff pose; do \
-	  depth=; [ $$p = pose ] && depth="--depth pose"; \
-	  $(VSERVO) servo --marker color --motion $$f --dt 0.05 --tau 0.003 --predict $$p $$depth \
-	    --out $(OUT_DIR)/compare/color-$$(basename $$f .txt)-$$p > /dev/null; \
-	done; done
-	$(PYTHON) tools/collect_runs.py $(OUT_DIR)/loop/runs.csv $(OUT_DIR)/loop/*/
-	$(PYTHON) tools/collect_runs.py --compare $(OUT_DIR)/compare/runs.csv $(OUT_DIR)/compare/*/
-	$(PYTHON) tools/ff_bound.py --vservo $(VSERVO) --points-csv $(OUT_DIR)/loop/color-fast/servo_points.csv \
+	@set -e; $(SERVO_RUN); for f in $(FAST_MOTIONS); do compare_runs $(OUT_DIR)/compare $$f; done
+	$(PYTHON) tools/report/collect_runs.py $(OUT_DIR)/loop/runs.csv $(OUT_DIR)/loop/*/
+	$(PYTHON) tools/report/collect_runs.py --compare $(OUT_DIR)/compare/runs.csv $(OUT_DIR)/compare/*/
+	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --run $(OUT_DIR)/loop/color-fast \
 	  --out $(OUT_DIR)/compare/bound.csv $(SERVO_MOTIONS) > /dev/null
 
 clean:
