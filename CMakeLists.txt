@@ -1,5 +1,5 @@
-cmake_minimum_required(VERSION 3.25)
-project(vservo VERSION 0.1.0 LANGUAGES CXX)
+cmake_minimum_required(VERSION 3.22)
+project(vservo VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,11 +18,21 @@ option(VSERVO_BENCHMARKS "Build the benchmark binaries in bench/" ${PROJECT_IS_T
 option(VSERVO_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(VSERVO_EXAMPLES "Build the example programs in examples/" ${PROJECT_IS_TOP_LEVEL})
 option(VSERVO_FUZZ "Build libFuzzer targets (needs clang; see `make fuzz`)" OFF)
+option(VSERVO_APPS "Build the vservo command and the vservo-demo-* programs (the tests need them)" ON)
+# The modules are static libraries unless BUILD_SHARED_LIBS is ON (cmake/VservoModule.cmake).
+if(VSERVO_TESTS AND NOT VSERVO_APPS)
+  message(FATAL_ERROR "VSERVO_TESTS needs VSERVO_APPS: the tests run the commands")
+endif()
 
 include(cmake/Dependencies.cmake)
 include(cmake/CompilerOptions.cmake)
 include(cmake/VservoModule.cmake)
 include(cmake/VservoData.cmake)
+# Installed, the programs of a shared build find the libraries in <prefix>/<libdir>.
+if(BUILD_SHARED_LIBS)
+  file(RELATIVE_PATH bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/${bin_to_lib}")
+endif()
 
 # One folder, one module; each names the modules it may use, and comes after them.
 add_subdirectory(src/core)
@@ -35,7 +45,9 @@ add_subdirectory(src/sim)
 add_subdirectory(src/eval)
 add_subdirectory(src/synth)
 add_subdirectory(src/loop)
-add_subdirectory(src/apps)
+if(VSERVO_APPS)
+  add_subdirectory(src/apps)
+endif()
 vservo_write_module_rules(${PROJECT_BINARY_DIR}/module_rules.txt)
 include(cmake/VservoPackage.cmake)
 

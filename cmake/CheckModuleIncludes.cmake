@@ -3,7 +3,7 @@
 # Fails when a source file of a module includes <vservo/<other>/...> (or "<other>/...") for a
 # module <other> its CMakeLists does not list in DEPENDS. RULES holds one line per module:
 # "<name> <dir> <dependency>..." (written by vservo_write_module_rules).
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22)
 if(NOT RULES OR NOT EXISTS "${RULES}")
   message(FATAL_ERROR "CheckModuleIncludes: give -DRULES=<module rules file> (got '${RULES}')")
 endif()

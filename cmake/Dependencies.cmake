@@ -2,11 +2,10 @@
 # The same lists are looked up again by an installed vservo's vservoConfig.cmake (cmake/vservoConfig.cmake.in).
 set(VSERVO_VISP_COMPONENTS visp_core visp_vision visp_vs visp_robot visp_detection visp_io visp_gui visp_imgproc)
 set(VSERVO_OPENCV_COMPONENTS core imgproc imgcodecs videoio features2d calib3d flann video)
-set(VSERVO_APRILTAG_CONFIG_DIR /usr/share/apriltag/cmake)  # where Debian's libapriltag-dev puts its config
 find_package(VISP REQUIRED COMPONENTS ${VSERVO_VISP_COMPONENTS})
 find_package(OpenCV REQUIRED COMPONENTS ${VSERVO_OPENCV_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(apriltag REQUIRED CONFIG PATHS ${VSERVO_APRILTAG_CONFIG_DIR})
+find_package(apriltag REQUIRED CONFIG)  # Debian's libapriltag-dev: /usr/share/apriltag/cmake
 find_package(ZLIB REQUIRED)  # the CRC of the PNG text chunk that tags vservo's images
 if(VSERVO_TESTS)
   find_package(GTest REQUIRED)

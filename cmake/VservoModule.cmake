@@ -1,4 +1,5 @@
-# vservo_add_module(<name> LAYER <n> [DEPENDS <module>...] [PRIVATE_LIBRARIES <target>...])
+# vservo_add_module(<name> LAYER <n> [DEPENDS <module>...] [PRIVATE_LIBRARIES <target>...]
+#                   PUBLIC_HEADERS <header>...)
 #
 # One folder src/<name> is one library, vservo_<name> (alias vservo::<name>), made of every .cpp
 # in the folder and its subfolders (one per detector in features). DEPENDS names the other vservo
@@ -7,27 +8,42 @@
 # depend only on modules of a lower layer, so two modules of one layer never know each other.
 # Headers are included as <vservo/<name>/X.h> (<vservo/<name>/<sub>/X.h>): in the build tree
 # through a link include/vservo/<name> -> src/<name>, once installed from include/vservo/<name>/.
-# The library joins the export set vservoTargets (cmake/VservoPackage.cmake), as vservo::<name>.
+# PUBLIC_HEADERS (paths relative to the folder) are the only headers installed: the API, and every
+# header it includes (the ctest package_headers compiles each installed header alone and compares
+# the installed set with the list in docs/library.md). The other headers stay in the build tree.
+# The library is static or, with BUILD_SHARED_LIBS, shared (symbols as cmake/vservo.map says), and
+# joins the export set vservoTargets (cmake/VservoPackage.cmake), as vservo::<name>.
 include(GNUInstallDirs)
 
 function(vservo_add_module name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "LAYER" "DEPENDS;PRIVATE_LIBRARIES")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "LAYER" "DEPENDS;PRIVATE_LIBRARIES;PUBLIC_HEADERS")
   if(NOT ARG_LAYER MATCHES "^[0-9]+$")
     message(FATAL_ERROR "vservo module '${name}': give LAYER <n> (0 = depends on no other module)")
   endif()
+  if(NOT ARG_PUBLIC_HEADERS)
+    message(FATAL_ERROR "vservo module '${name}': give PUBLIC_HEADERS <header>... (the headers to install)")
+  endif()
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   set(target vservo_${name})
-  add_library(${target} STATIC ${sources})
+  add_library(${target} ${sources})
   add_library(vservo::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  vservo_set_shared_library_properties(${target})
 
   file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include/vservo)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/vservo/${name} SYMBOLIC)
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vservo/${name}
-          FILES_MATCHING PATTERN "*.h")
-  install(TARGETS ${target} EXPORT vservoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  foreach(header IN LISTS ARG_PUBLIC_HEADERS)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${header})
+      message(FATAL_ERROR "vservo module '${name}': PUBLIC_HEADERS names ${header}, which is not in ${CMAKE_CURRENT_SOURCE_DIR}")
+    endif()
+    get_filename_component(subfolder ${header} DIRECTORY)
+    install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vservo/${name}/${subfolder})
+  endforeach()
+  install(TARGETS ${target} EXPORT vservoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+                                                 LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
   set(dependencies vservo_thirdparty)
   foreach(module IN LISTS ARG_DEPENDS)
@@ -52,6 +68,20 @@ function(vservo_add_module name)
   set_property(GLOBAL PROPERTY VSERVO_MODULE_DEPENDS_${name} "${ARG_DEPENDS}")
   set_property(GLOBAL PROPERTY VSERVO_MODULE_DIR_${name} "${CMAKE_CURRENT_SOURCE_DIR}")
   set_property(GLOBAL PROPERTY VSERVO_MODULE_LAYER_${name} "${ARG_LAYER}")
+endfunction()
+
+# A shared module exports the symbols of namespace vservo only (cmake/vservo.map), so that the
+# ViSP, OpenCV and standard-library code instantiated inside it stays its own. A linker version
+# script rather than -fvisibility=hidden with export macros: it needs no edit in any header.
+# Installed, a module finds the others beside itself ($ORIGIN).
+function(vservo_set_shared_library_properties target)
+  if(NOT BUILD_SHARED_LIBS)
+    return()
+  endif()
+  set(map ${PROJECT_SOURCE_DIR}/cmake/vservo.map)
+  target_link_options(${target} PRIVATE "LINKER:--version-script=${map}")
+  set_target_properties(${target} PROPERTIES LINK_DEPENDS ${map} INSTALL_RPATH "$ORIGIN"
+                                             VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 endfunction()
 
 # Writes the declared module graph (one line per module: "<name> <dir> <dependency>...") for

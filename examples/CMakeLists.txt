@@ -1,25 +1,25 @@
 # The example programs: short, read top to bottom, each linking only the vservo modules whose
-# headers it includes (ViSP and OpenCV come with them). ctest runs each on a short case.
+# headers it includes (ViSP and OpenCV come with them). Each folder <name>/ holds <name>.cpp and
+# the CMakeLists.txt that builds it against an installed vservo (installed with it to
+# <prefix>/share/vservo/examples/<name>, cmake/VservoPackage.cmake); here, its find_package(vservo)
+# finds this build (cmake/VservoPackage.cmake writes that package). ctest runs each on a short case.
+set(vservo_DIR ${VSERVO_IN_TREE_PACKAGE_DIR})
 function(vservo_add_example name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "MODULES")
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARG_MODULES})
+  add_subdirectory(${name})
   vservo_configure_target(${name})
 endfunction()
 
-vservo_add_example(detect_marker MODULES vservo::features vservo::sim)
-vservo_add_example(ibvs_free_camera MODULES vservo::features vservo::sim)
-vservo_add_example(pa10_closed_loop MODULES vservo::features vservo::sim vservo::loop)
-# The default motion is the source tree's: the examples run in the build tree and are not installed.
-target_compile_definitions(pa10_closed_loop PRIVATE VSERVO_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+vservo_add_example(detect_marker)
+vservo_add_example(ibvs_free_camera)
+vservo_add_example(pa10_closed_loop)
 
 if(VSERVO_TESTS)
   set(apriltag_benchmark /usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480)
-  set(fast_motion ${PROJECT_SOURCE_DIR}/data/motions/fast.txt)
+  set(fast_motion ${vservo_SOURCE_DIR}/data/motions/fast.txt)
   # A view the program renders; a real image (ViSP's tag 36h11 id 0); a real image without the marker.
-  add_test(NAME example_detect_marker COMMAND detect_marker)
-  add_test(NAME example_detect_marker_image COMMAND detect_marker apriltag ${apriltag_benchmark}/tag36_11_640x480.png)
-  add_test(NAME example_detect_marker_not_found COMMAND detect_marker color ${apriltag_benchmark}/tag16_05_640x480.png)
+  add_test(NAME example_detect_marker COMMAND detect_marker --no-display)
+  add_test(NAME example_detect_marker_image COMMAND detect_marker --no-display apriltag ${apriltag_benchmark}/tag36_11_640x480.png)
+  add_test(NAME example_detect_marker_not_found COMMAND detect_marker --no-display color ${apriltag_benchmark}/tag16_05_640x480.png)
   set_tests_properties(example_detect_marker_not_found PROPERTIES WILL_FAIL TRUE)
   add_test(NAME example_ibvs_free_camera COMMAND ibvs_free_camera)
   # The fast motion's first second: the marker's jump and the arm catching up.

@@ -1,2 +1,3 @@
 # The camera: its intrinsics and image size (CameraModel), ViSP camera files, undistortion.
-vservo_add_module(camera LAYER 1 DEPENDS core)
+vservo_add_module(camera LAYER 1 DEPENDS core
+                  PUBLIC_HEADERS CameraModel.h CameraParameterFile.h Undistortion.h)

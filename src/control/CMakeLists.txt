@@ -1,3 +1,4 @@
 # The servo task and the robots it drives: vpServo point-feature tasks, the PA10 and a free
 # camera behind one interface, delay prediction. Knows nothing of images, detectors or the scene.
-vservo_add_module(control LAYER 2 DEPENDS core robot)
+vservo_add_module(control LAYER 2 DEPENDS core robot
+                  PUBLIC_HEADERS ServoRobot.h FreeCamera.h Pa10Robot.h RobotKind.h ServoController.h JointLimitAvoidance.h PointServoTask.h TargetPrediction.h)

@@ -3,4 +3,9 @@
 # layout in a folder of its own (color/, linegrid/, texture/, apriltag/). Knows nothing of robots,
 # scenes or files beyond its own parameter files. The AprilTag families that Debian's ViSP build
 # leaves out come from the apriltag library.
-vservo_add_module(features LAYER 2 DEPENDS core camera PRIVATE_LIBRARIES apriltag::apriltag)
+vservo_add_module(features LAYER 2 DEPENDS core camera PRIVATE_LIBRARIES apriltag::apriltag
+                  PUBLIC_HEADERS DetectorFactory.h MarkerDetector.h MarkerDetection.h FeatureAdapters.h
+                  color/ColorMarkerDetector.h color/ColorMarkerParams.h color/ColorMarkerLayout.h
+                  linegrid/LineGridDetector.h linegrid/LineGridParams.h linegrid/LineGridMarker.h linegrid/StripeCandidates.h
+                  texture/TextureMarkerDetector.h texture/TextureMarkerParams.h texture/KeypointFeatures.h texture/PlateAlignment.h
+                  apriltag/AprilTagMarkerDetector.h apriltag/AprilTagParams.h apriltag/AprilTagLibrary.h)

@@ -7,7 +7,8 @@
 //   pa10_closed_loop [MARKER [MOTION_FILE [STEPS]]]
 //
 // MARKER: color (default), thinline, thickline, texture, apriltag. MOTION_FILE: the marker's
-// poses (default: the source tree's data/motions/fast.txt). STEPS: the first STEPS poses only.
+// poses (default: vservo's motions/fast.txt, from <prefix>/share/vservo installed, from the source
+// tree's data/ in vservo's build). STEPS: the first STEPS poses only.
 
 #include <charconv>
 #include <cstddef>
@@ -31,7 +32,7 @@ namespace {
 
 const char *const usage = "usage: pa10_closed_loop [MARKER [MOTION_FILE [STEPS]]]\n"
                           "  MARKER: color (default), thinline, thickline, texture, apriltag\n"
-                          "  MOTION_FILE: the marker's poses (default: data/motions/fast.txt)\n"
+                          "  MOTION_FILE: the marker's poses (default: vservo's motions/fast.txt)\n"
                           "  STEPS: run the first STEPS poses only (a whole number >= 1)\n";
 
 std::size_t parse_steps(const std::string &text)

@@ -1,11 +1,14 @@
 // Detects a marker in one image and prints its reference points p1..p4, in pixels and as the
 // vpFeaturePoints (x, y, Z) a vpServo task takes. Exits with 1 when the marker is not found.
 //
-//   detect_marker [MARKER [IMAGE]]     MARKER: color (default), thinline, thickline, texture, apriltag
+//   detect_marker [--no-display] [MARKER [IMAGE]]
+//                                      MARKER: color (default), thinline, thickline, texture, apriltag
 //
 // Without IMAGE the program renders its own view with the project's renderer: the marker's
 // plate 0.5 m in front of the camera, slightly turned, on the project's background. (x, y) are
 // normalised with the project's camera; for another camera's images, set `camera` to its own.
+// A window (vpDisplayX) shows the image with the points and waits for a click; --no-display
+// runs without it (the tests do).
 
 #include <cstdlib>
 #include <iostream>
@@ -15,6 +18,7 @@
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
+#include <visp3/gui/vpDisplayX.h>
 #include <visp3/io/vpImageIo.h>
 
 #include <vservo/features/DetectorFactory.h>
@@ -27,20 +31,30 @@
 
 int main(int argc, char **argv)
 {
-  const char *const usage = "usage: detect_marker [MARKER [IMAGE]]\n"
+  const char *const usage = "usage: detect_marker [--no-display] [MARKER [IMAGE]]\n"
+                            "  --no-display: no window (the window needs an X display)\n"
                             "  MARKER: color (default), thinline, thickline, texture, apriltag\n"
                             "  IMAGE: an image file (default: a view the program renders)\n";
-  if (argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
-    std::cout << usage;
-    return EXIT_SUCCESS;
+  bool display = true;
+  std::vector<std::string> arguments;
+  for (int i = 1; i < argc; i++) {
+    const std::string argument = argv[i];
+    if (argument == "-h" || argument == "--help") {
+      std::cout << usage;
+      return EXIT_SUCCESS;
+    }
+    if (argument == "--no-display")
+      display = false;
+    else
+      arguments.push_back(argument);
   }
-  if (argc > 3) {
+  if (arguments.size() > 2) {
     std::cerr << usage;
     return EXIT_FAILURE;
   }
   try {
-    const std::string marker = argc > 1 ? argv[1] : "color";
-    std::string image_name = argc > 2 ? argv[2] : "";
+    const std::string marker = arguments.size() > 0 ? arguments[0] : "color";
+    std::string image_name = arguments.size() > 1 ? arguments[1] : "";
 
     // The project's camera: 1024 x 768 pixels, f = 823 px, principal point at the image centre.
     const vservo::CameraModel camera = vservo::course_camera();
@@ -62,8 +76,23 @@ int main(int argc, char **argv)
 
     const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector(marker);
     const vservo::MarkerDetection detection = detector->detect(I);
+
+    vpDisplayX window;
+    if (display) {
+      window.init(I, 0, 0, "detect_marker: " + marker);
+      vpDisplay::display(I);
+      for (size_t i = 0; i < detection.points.size(); i++) {
+        vpDisplay::displayCross(I, detection.points[i], 20, vpColor::red, 2);
+        vpDisplay::displayText(I, detection.points[i] + vpImagePoint(-12, 8), "p" + std::to_string(i + 1), vpColor::red);
+      }
+      vpDisplay::displayText(I, 20, 20, detection.found ? "click to quit" : "no marker found; click to quit",
+                             vpColor::yellow);
+      vpDisplay::flush(I);
+    }
     if (!detection.found) {
       std::cout << "No " << marker << " marker in " << image_name << std::endl;
+      if (display)
+        vpDisplay::getClick(I);
       return EXIT_FAILURE;
     }
 
@@ -76,6 +105,8 @@ int main(int argc, char **argv)
                 << detection.points[i].get_v() << ") px   (x, y, Z) = (" << features[i].get_x() << ", "
                 << features[i].get_y() << ", " << features[i].get_Z() << ")" << std::endl;
     }
+    if (display)
+      vpDisplay::getClick(I);
     return EXIT_SUCCESS;
   } catch (const vpException &e) {
     std::cerr << "ViSP error: " << e.getMessage() << std::endl;
