@@ -48,9 +48,9 @@ gtest_discover_tests(vservo_tests TEST_LIST vservo_tests_cases DISCOVERY_TIMEOUT
 #                  closed-loop steps; over 5 minutes under the sanitizers, and no code the other
 #                  closed-loop tests do not reach) and the table of bad values for every numeric
 #                  option (some 250 runs of the commands; the parsers it reaches are run in-process
-#                  by ReliabilityNumbers); package_consumer, because a program linking the
-#                  sanitized static libraries would need the sanitizer's link flags, which the
-#                  installed package does not carry
+#                  by ReliabilityNumbers); package_consumer, _headers and _shared, because a
+#                  program linking the sanitized static libraries would need the sanitizer's
+#                  link flags, which the installed package does not carry
 #   gui            draws in a window: needs an X display (it starts an Xvfb server of its own)
 #   reliability    prints what it checked ("checked ..."), which `make reliability` collects
 #                  for docs/reliability.md
@@ -123,12 +123,20 @@ add_test(NAME demo_out_folder
   COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:vservo-demo-color> -DMOTION=${PROJECT_SOURCE_DIR}/data/motions/fast.txt
           -DWORK_DIR=${VSERVO_TEST_TMPDIR}/demo_out_folder -P ${CMAKE_CURRENT_SOURCE_DIR}/DemoOutFolder.cmake)
 
-# The installed package: `cmake --install` into a scratch prefix, then tests/consumer, a separate
-# project, finds it, builds against vservo::features and runs a detector.
-add_test(NAME package_consumer
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${VSERVO_TEST_TMPDIR}/package_consumer
-          -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-          -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
-set_tests_properties(package_consumer PROPERTIES TIMEOUT 300 LABELS sanitize-skip)
+# The installed package (tests/PackageConsumer.cmake says what each part checks): package_consumer
+# installs this build into a scratch prefix and builds tests/consumer, a pkg-config command line
+# and the installed examples against it; package_headers compiles each installed header alone;
+# package_shared builds the libraries anew with BUILD_SHARED_LIBS=ON (two compile jobs, hence
+# PROCESSORS 2) and runs the consumer against them.
+find_program(VSERVO_PKG_CONFIG NAMES pkg-config pkgconf)
+foreach(part IN ITEMS consumer headers shared)
+  add_test(NAME package_${part}
+    COMMAND ${CMAKE_COMMAND} -DPART=${part} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${VSERVO_TEST_TMPDIR}/package_${part}
+            -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+            -DPKG_CONFIG=${VSERVO_PKG_CONFIG} -DJOBS=$<IF:$<STREQUAL:${part},shared>,2,1>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
+  set_tests_properties(package_${part} PROPERTIES TIMEOUT 600 LABELS sanitize-skip)
+endforeach()
+set_tests_properties(package_shared PROPERTIES PROCESSORS 2 LABELS "slow;sanitize-skip")

@@ -1,7 +1,7 @@
 # cmake -DVSERVO=<vservo binary> -DEXPECTED=<project version> -P CheckVersionOutput.cmake
 #
 # `vservo --version` prints "vservo <project(VERSION)>" and exits 0; `vservo --help` lists it.
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22)
 execute_process(COMMAND ${VSERVO} --version RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0 OR NOT out STREQUAL "vservo ${EXPECTED}\n")
   message(FATAL_ERROR "vservo --version: exit ${status}, printed '${out}${err}'; expected 'vservo ${EXPECTED}'")

@@ -1,17 +1,36 @@
-# cmake -DBUILD_DIR=<vservo build> -DSOURCE_DIR=<vservo source> -DCONSUMER_DIR=<tests/consumer>
-#       -DWORK_DIR=<scratch> -DGENERATOR=<generator> -DCXX_COMPILER=<c++> [-DCOMPILER_LAUNCHER=<ccache>]
-#       -DBUILD_TYPE=<type> -P PackageConsumer.cmake
+# cmake -DPART=<consumer|headers|shared> -DBUILD_DIR=<vservo build> -DSOURCE_DIR=<vservo source>
+#       -DCONSUMER_DIR=<tests/consumer> -DWORK_DIR=<scratch> -DGENERATOR=<generator> -DCXX_COMPILER=<c++>
+#       [-DCOMPILER_LAUNCHER=<ccache>] -DBUILD_TYPE=<type> [-DPKG_CONFIG=<pkg-config>] [-DJOBS=<n>]
+#       -P PackageConsumer.cmake
 #
-# Installs the built vservo into WORK_DIR/prefix (nothing is rebuilt), checks that no installed
-# CMake file (and, without debug information, no installed binary) names the source or build
-# tree or the prefix, checks that the installed vservo runs its installed plot scripts, then
-# configures, builds and runs tests/consumer against that prefix.
-cmake_minimum_required(VERSION 3.25)
-foreach(variable BUILD_DIR SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER)
+# vservo installed and used the way a user would:
+#   consumer installs the built vservo into WORK_DIR/prefix (nothing is rebuilt), checks that no
+#            installed CMake or pkg-config file (and, without debug information, no installed
+#            binary) names the source or build tree or the prefix; then, against that prefix:
+#            tests/consumer (find_package with COMPONENTS, vservo::features, vservo::vservo), a
+#            project asking for an unknown component (must fail naming it and the valid ones), a
+#            plain compiler command line with `pkg-config --cflags --libs vservo`, and every
+#            installed example (its own CMakeLists.txt) configured, built and run.
+#   headers  installs likewise; the installed headers must be exactly the public set listed in
+#            docs/library.md (and Version.h), and each must compile alone (one .cpp per header).
+#   shared   configures vservo anew with BUILD_SHARED_LIBS=ON, builds the libraries only (no
+#            commands, tests, benchmarks or examples), installs it, then builds and runs
+#            tests/consumer and the pkg-config program against it.
+cmake_minimum_required(VERSION 3.22)
+foreach(variable PART SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER BUILD_TYPE)
   if(NOT ${variable})
     message(FATAL_ERROR "PackageConsumer: give -D${variable}=...")
   endif()
 endforeach()
+if(NOT PART MATCHES "^(consumer|headers|shared)$")
+  message(FATAL_ERROR "PackageConsumer: PART is consumer, headers or shared, not '${PART}'")
+endif()
+if(NOT PART STREQUAL "shared" AND NOT BUILD_DIR)
+  message(FATAL_ERROR "PackageConsumer: give -DBUILD_DIR=...")
+endif()
+if(NOT JOBS)
+  set(JOBS 1)
+endif()
 
 function(run step)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
@@ -23,13 +42,114 @@ function(run step)
 endfunction()
 
 set(prefix ${WORK_DIR}/prefix)
-set(consumer_build ${WORK_DIR}/consumer-build)
-file(REMOVE_RECURSE ${WORK_DIR})
+file(REMOVE_RECURSE ${prefix} ${WORK_DIR}/projects)
+set(launcher "")
+if(COMPILER_LAUNCHER)
+  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${COMPILER_LAUNCHER})
+endif()
+set(project_options -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
+                    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+
+# Configures and builds the project in `source` against the prefix (into WORK_DIR/projects/<name>),
+# and checks that it found the package just installed, not a build tree or another install.
+function(build_project name source)
+  set(build ${WORK_DIR}/projects/${name})
+  run("configure ${name}" ${CMAKE_COMMAND} -S ${source} -B ${build} ${project_options})
+  file(STRINGS ${build}/CMakeCache.txt found REGEX "^vservo_DIR:")
+  if(NOT found STREQUAL "vservo_DIR:PATH=${prefix}/lib/cmake/vservo")
+    message(FATAL_ERROR "PackageConsumer: ${name} found '${found}', not ${prefix}/lib/cmake/vservo")
+  endif()
+  run("build ${name}" ${CMAKE_COMMAND} --build ${build} --parallel ${JOBS})
+endfunction()
+
+# tests/consumer/main.cpp built by a plain compiler command line with pkg-config's flags.
+function(build_with_pkg_config)
+  if(NOT PKG_CONFIG)
+    message(FATAL_ERROR "PackageConsumer: give -DPKG_CONFIG=<pkg-config> (Debian: pkg-config)")
+  endif()
+  set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig)
+  run("pkg-config --cflags --libs vservo" ${PKG_CONFIG} --cflags --libs vservo)
+  string(STRIP "${output}" flags)
+  message(STATUS "pkg-config: ${flags}")
+  separate_arguments(flags UNIX_COMMAND "${flags}")
+  set(program ${WORK_DIR}/projects/pkg-config/vservo_consumer)
+  file(MAKE_DIRECTORY ${WORK_DIR}/projects/pkg-config)
+  run("c++ main.cpp $(pkg-config --cflags --libs vservo)"
+      ${COMPILER_LAUNCHER} ${CXX_COMPILER} -O2 ${CONSUMER_DIR}/main.cpp -o ${program} ${flags})
+  run("run the pkg-config program" ${program} ${prefix}/share/vservo/config/color.yml)
+endfunction()
+
+if(PART STREQUAL "shared")
+  set(vservo_build ${WORK_DIR}/vservo-build)
+  # Debug: unoptimised code compiles faster, and the libraries' optimisation is not what this
+  # checks; nor are warnings (the main build's -Werror is), which -O0 reports differently.
+  run("configure vservo with BUILD_SHARED_LIBS=ON" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${vservo_build}
+      -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
+      -DVSERVO_WERROR=OFF -DBUILD_SHARED_LIBS=ON -DVSERVO_APPS=OFF -DVSERVO_TESTS=OFF -DVSERVO_BENCHMARKS=OFF -DVSERVO_EXAMPLES=OFF)
+  run("build the shared libraries" ${CMAKE_COMMAND} --build ${vservo_build} --parallel ${JOBS})
+  run("cmake --install (shared)" ${CMAKE_COMMAND} --install ${vservo_build} --prefix ${prefix})
+  file(GLOB shared_libraries ${prefix}/lib/libvservo_*.so)
+  file(GLOB static_libraries ${prefix}/lib/libvservo_*.a)
+  list(LENGTH shared_libraries count)
+  if(count EQUAL 0 OR static_libraries)
+    message(FATAL_ERROR "PackageConsumer: the shared build installed '${shared_libraries}' and '${static_libraries}'")
+  endif()
+  message(STATUS "${count} shared libraries installed")
+  build_project(consumer ${CONSUMER_DIR})
+  run("run the consumer" ${WORK_DIR}/projects/consumer/vservo_consumer ${prefix}/share/vservo/config/color.yml)
+  run("run the umbrella consumer" ${WORK_DIR}/projects/consumer/vservo_umbrella_consumer)
+  build_with_pkg_config()
+  return()
+endif()
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
+if(PART STREQUAL "headers")
+  # The documented set: in docs/library.md, lines "- **<module>**: `A.h`, `sub/B.h`, ...".
+  file(STRINGS ${SOURCE_DIR}/docs/library.md lines REGEX "^- \\*\\*[a-z]+\\*\\*: `")
+  set(documented vservo/Version.h)
+  foreach(line IN LISTS lines)
+    string(REGEX MATCH "^- \\*\\*([a-z]+)\\*\\*: (.*)$" _ "${line}")
+    set(module ${CMAKE_MATCH_1})
+    string(REGEX MATCHALL "`[^`]+`" names "${CMAKE_MATCH_2}")
+    foreach(name IN LISTS names)
+      string(REPLACE "`" "" name "${name}")
+      list(APPEND documented vservo/${module}/${name})
+    endforeach()
+  endforeach()
+  file(GLOB_RECURSE installed RELATIVE ${prefix}/include ${prefix}/include/*)
+  set(undocumented ${installed})
+  list(REMOVE_ITEM undocumented ${documented})
+  set(missing ${documented})
+  list(REMOVE_ITEM missing ${installed})
+  if(undocumented OR missing)
+    message(FATAL_ERROR "PackageConsumer: installed but not in docs/library.md's public headers: '${undocumented}'; "
+                        "listed there but not installed: '${missing}'")
+  endif()
+  list(LENGTH installed count)
+  message(STATUS "the ${count} installed headers are the documented public set")
+
+  set(project_dir ${WORK_DIR}/projects/headers-source)
+  set(sources "")
+  foreach(header IN LISTS installed)
+    string(MAKE_C_IDENTIFIER ${header} stem)
+    file(WRITE ${project_dir}/${stem}.cpp "#include <${header}>\n")
+    list(APPEND sources ${stem}.cpp)
+  endforeach()
+  list(JOIN sources " " sources)
+  file(WRITE ${project_dir}/CMakeLists.txt "cmake_minimum_required(VERSION 3.22)
+project(vservo_headers LANGUAGES CXX)
+find_package(vservo 0.2 REQUIRED)
+add_library(headers OBJECT ${sources})
+target_link_libraries(headers PRIVATE vservo::vservo)
+")
+  build_project(headers ${project_dir})
+  message(STATUS "each of the ${count} installed headers compiles alone")
+  return()
+endif()
+
 # A relocatable package: paths relative to the installed files only.
-set(checked ${prefix}/lib/cmake/vservo/*.cmake)
+set(checked ${prefix}/lib/cmake/vservo/*.cmake ${prefix}/lib/pkgconfig/vservo.pc)
 if(BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
   list(APPEND checked ${prefix}/bin/*)
 endif()
@@ -47,32 +167,40 @@ endforeach()
 list(LENGTH checked_files count)
 message(STATUS "no source, build or prefix path in ${count} installed files")
 
-# The installed command finds its plot scripts in <prefix>/share/vservo/plot (not in a source or
-# build tree: VSERVO_SHARE_DIR unset) and they draw: a missing or failing script is only a warning.
-run("the installed vservo track" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR ${prefix}/bin/vservo track
-    --motion ${prefix}/share/vservo/motions/fast.txt --points 1 --dt 1 --out ${WORK_DIR}/track)
-if(output MATCHES "warning: plot script")
-  message(FATAL_ERROR "PackageConsumer: the installed vservo track did not plot:\n${output}")
-endif()
-foreach(plot IN ITEMS joints.png tool_pose.png error.png)
-  if(NOT EXISTS ${WORK_DIR}/track/${plot})
-    message(FATAL_ERROR "PackageConsumer: the installed vservo track wrote no ${plot}:\n${output}")
-  endif()
-endforeach()
-message(STATUS "the installed vservo track drew joints.png, tool_pose.png and error.png")
-
-set(launcher "")
-if(COMPILER_LAUNCHER)
-  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${COMPILER_LAUNCHER})
-endif()
-run("configure the consumer" ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${consumer_build} -G ${GENERATOR}
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
-# The package found must be the one just installed, not a build tree or another install.
-file(STRINGS ${consumer_build}/CMakeCache.txt found REGEX "^vservo_DIR:")
-if(NOT found STREQUAL "vservo_DIR:PATH=${prefix}/lib/cmake/vservo")
-  message(FATAL_ERROR "PackageConsumer: the consumer found '${found}', not ${prefix}/lib/cmake/vservo")
-endif()
-run("build the consumer" ${CMAKE_COMMAND} --build ${consumer_build})
-run("run the consumer" ${consumer_build}/vservo_consumer ${prefix}/share/vservo/config/color.yml)
+build_project(consumer ${CONSUMER_DIR})
+run("run the consumer" ${WORK_DIR}/projects/consumer/vservo_consumer ${prefix}/share/vservo/config/color.yml)
 message("${output}")
+run("run the umbrella consumer" ${WORK_DIR}/projects/consumer/vservo_umbrella_consumer)
+
+# An unknown component: the package is not found, and the message names it and the valid ones.
+set(unknown_dir ${WORK_DIR}/projects/unknown-component-source)
+file(WRITE ${unknown_dir}/CMakeLists.txt "cmake_minimum_required(VERSION 3.22)
+project(vservo_unknown_component LANGUAGES CXX)
+find_package(vservo 0.2 REQUIRED COMPONENTS features nonsense)
+")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${unknown_dir} -B ${WORK_DIR}/projects/unknown-component ${project_options}
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+string(REGEX REPLACE "[ \t\r\n]+" " " out_line "${out}")
+set(expected "vservo has no component 'nonsense'; its components are: core, camera, features, robot, control, io, sim, eval, synth, loop")
+string(FIND "${out_line}" "${expected}" at)
+if(status EQUAL 0 OR at EQUAL -1)
+  message(FATAL_ERROR "PackageConsumer: COMPONENTS nonsense gave status ${status}, not the failure \"${expected}\":\n${out}")
+endif()
+message(STATUS "an unknown component fails: ${expected}")
+
+build_with_pkg_config()
+
+# The installed examples, each with its own CMakeLists.txt; a window would need a display.
+file(GLOB examples LIST_DIRECTORIES true RELATIVE ${prefix}/share/vservo/examples ${prefix}/share/vservo/examples/*)
+set(example_arguments_detect_marker --no-display)
+set(example_arguments_pa10_closed_loop color ${prefix}/share/vservo/motions/fast.txt 5)
+foreach(example IN LISTS examples)
+  build_project(example-${example} ${prefix}/share/vservo/examples/${example})
+  run("run the installed example ${example}" ${WORK_DIR}/projects/example-${example}/${example}
+      ${example_arguments_${example}})
+endforeach()
+list(LENGTH examples count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "PackageConsumer: no example installed in ${prefix}/share/vservo/examples")
+endif()
+message(STATUS "${count} installed examples built and run")

@@ -3,7 +3,7 @@
 # Builds two modules in WORK_DIR, "low" and "high" (high DEPENDS low), and runs the checker:
 # it must pass on the clean tree, then fail, naming the file and the module, once low includes
 # a header of high.
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22)
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(WRITE "${WORK_DIR}/low/Low.h" "#pragma once\n#include <vector>\n")
 file(WRITE "${WORK_DIR}/high/High.h" "#pragma once\n#include <vservo/low/Low.h>\n")

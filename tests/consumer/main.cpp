@@ -1,5 +1,6 @@
 // The installed vservo's colour-marker detector, with the installed parameter file, on a marker
 // drawn here at a known place: exits 0 when it finds the four disc centres where they were drawn.
+// It also takes the default camera (module camera, which features brings along).
 // usage: vservo_consumer <prefix>/share/vservo/config/color.yml
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <vservo/Version.h>
+#include <vservo/camera/CameraModel.h>
 #include <vservo/features/color/ColorMarkerLayout.h>
 #include <vservo/features/DetectorFactory.h>
 
@@ -52,6 +54,9 @@ int main(int argc, char **argv)
   }
   try {
     std::printf("vservo %s\n", VSERVO_VERSION_STRING);
+    const vservo::CameraModel camera = vservo::course_camera();
+    vservo::check_pinhole_camera(camera, "vservo_consumer");
+    std::printf("course camera: %d x %d px\n", camera.image_size.width, camera.image_size.height);
     const std::unique_ptr<vservo::MarkerDetector> detector = vservo::make_detector("color", argv[1]);
     const vservo::MarkerDetection detection = detector->detect(draw_marker());
     if (!detection.found || detection.points.size() != 4) {
