@@ -248,5 +248,10 @@ report-loop:
 	$(PYTHON) tools/report/ff_bound.py --vservo $(VSERVO) --run $(OUT_DIR)/loop/color-fast \
 	  --out $(OUT_DIR)/compare/bound.csv $(SERVO_MOTIONS) > /dev/null
 
+# The Dockerfile's Debian 12 image: packages (make deps), build and `make test`, for other systems.
+.PHONY: docker
+docker:
+	docker build -t vservo:$$(sed -n 's/^project(vservo VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt) -t vservo .
+
 clean:
 	rm -rf $(BUILD_DIR) $(OUT_DIR)
