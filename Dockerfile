@@ -7,15 +7,13 @@ FROM debian:12
 # make deps needs make itself; as root it calls apt-get without sudo.
 RUN apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends make \
     && rm -rf /var/lib/apt/lists/*
-# Only the Makefile first, so the package layer is reused while the sources change.
-COPY Makefile /tmp/vservo-deps/Makefile
-RUN make -C /tmp/vservo-deps deps && rm -rf /var/lib/apt/lists/* /tmp/vservo-deps
-
-# Build and test as an ordinary user: a test that expects a file to be refused must not run as root.
 RUN useradd --create-home vservo
-USER vservo
 WORKDIR /home/vservo/vservo
 COPY --chown=vservo:vservo . .
+RUN make deps && rm -rf /var/lib/apt/lists/*
+
+# Build and test as an ordinary user: a test that expects a file to be refused must not run as root.
+USER vservo
 RUN make build
 RUN make test
 
