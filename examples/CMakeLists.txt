@@ -4,14 +4,23 @@
 # <prefix>/share/vservo/examples/<name>, cmake/VservoPackage.cmake); here, its find_package(vservo)
 # finds this build (cmake/VservoPackage.cmake writes that package). ctest runs each on a short case.
 set(vservo_DIR ${VSERVO_IN_TREE_PACKAGE_DIR})
+
+# vservo_add_example(<name> [RUN <argument>...]): builds examples/<name>/ here. RUN is how ctest
+# package_consumer runs the installed copy: briefly and without a window ({share} stands for the
+# installed share/vservo).
+set(VSERVO_EXAMPLE_RUNS_FILE ${CMAKE_CURRENT_BINARY_DIR}/installed_example_runs.txt)
+file(WRITE ${VSERVO_EXAMPLE_RUNS_FILE} "")
 function(vservo_add_example name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "RUN")
   add_subdirectory(${name})
   vservo_configure_target(${name})
+  list(JOIN ARG_RUN " " run)
+  file(APPEND ${VSERVO_EXAMPLE_RUNS_FILE} "${name} ${run}\n")
 endfunction()
 
-vservo_add_example(detect_marker)
+vservo_add_example(detect_marker RUN --no-display)
 vservo_add_example(ibvs_free_camera)
-vservo_add_example(pa10_closed_loop)
+vservo_add_example(pa10_closed_loop RUN color {share}/motions/fast.txt 5)
 
 if(VSERVO_TESTS)
   set(apriltag_benchmark /usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480)

@@ -135,7 +135,7 @@ foreach(part IN ITEMS consumer headers shared)
             -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${VSERVO_TEST_TMPDIR}/package_${part}
             -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
             -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-            -DPKG_CONFIG=${VSERVO_PKG_CONFIG} -DJOBS=$<IF:$<STREQUAL:${part},shared>,2,1>
+            -DPKG_CONFIG=${VSERVO_PKG_CONFIG} -DEXAMPLE_RUNS=${PROJECT_BINARY_DIR}/examples/installed_example_runs.txt -DJOBS=$<IF:$<STREQUAL:${part},shared>,2,1>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
   set_tests_properties(package_${part} PROPERTIES TIMEOUT 600 LABELS sanitize-skip)
 endforeach()

@@ -1,6 +1,7 @@
 # cmake -DPART=<consumer|headers|shared> -DBUILD_DIR=<vservo build> -DSOURCE_DIR=<vservo source>
 #       -DCONSUMER_DIR=<tests/consumer> -DWORK_DIR=<scratch> -DGENERATOR=<generator> -DCXX_COMPILER=<c++>
 #       [-DCOMPILER_LAUNCHER=<ccache>] -DBUILD_TYPE=<type> [-DPKG_CONFIG=<pkg-config>] [-DJOBS=<n>]
+#       [-DEXAMPLE_RUNS=<build>/examples/installed_example_runs.txt]
 #       -P PackageConsumer.cmake
 #
 # vservo installed and used the way a user would:
@@ -76,7 +77,9 @@ function(build_with_pkg_config)
   file(MAKE_DIRECTORY ${WORK_DIR}/projects/pkg-config)
   run("c++ main.cpp $(pkg-config --cflags --libs vservo)"
       ${COMPILER_LAUNCHER} ${CXX_COMPILER} -O2 ${CONSUMER_DIR}/main.cpp -o ${program} ${flags})
-  run("run the pkg-config program" ${program} ${prefix}/share/vservo/config/color.yml)
+  # The command line sets no run path: shared libraries in a prefix of one's own are found by LD_LIBRARY_PATH.
+  run("run the pkg-config program" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib
+      ${program} ${prefix}/share/vservo/config/color.yml)
 endfunction()
 
 if(PART STREQUAL "shared")
@@ -95,6 +98,20 @@ if(PART STREQUAL "shared")
     message(FATAL_ERROR "PackageConsumer: the shared build installed '${shared_libraries}' and '${static_libraries}'")
   endif()
   message(STATUS "${count} shared libraries installed")
+  # Exported: namespace vservo only (cmake/vservo.map), with its vtables, type information etc.
+  find_program(NM nm REQUIRED)
+  foreach(library IN LISTS shared_libraries)
+    run("nm ${library}" ${NM} --dynamic --defined-only --demangle ${library})
+    string(REGEX REPLACE "\n$" "" symbols "${output}")
+    string(REPLACE ";" "," symbols "${symbols}")
+    string(REPLACE "\n" ";" symbols "${symbols}")
+    list(FILTER symbols EXCLUDE REGEX "^[0-9a-f]+ [A-Za-z] (typeinfo for |typeinfo name for |vtable for |VTT for |(non-)?virtual thunk to |guard variable for )?vservo::")
+    if(symbols)
+      list(GET symbols 0 symbol)
+      message(FATAL_ERROR "PackageConsumer: ${library} exports a symbol outside namespace vservo: '${symbol}'")
+    endif()
+  endforeach()
+  message(STATUS "the shared libraries export namespace vservo only")
   build_project(consumer ${CONSUMER_DIR})
   run("run the consumer" ${WORK_DIR}/projects/consumer/vservo_consumer ${prefix}/share/vservo/config/color.yml)
   run("run the umbrella consumer" ${WORK_DIR}/projects/consumer/vservo_umbrella_consumer)
@@ -190,17 +207,28 @@ message(STATUS "an unknown component fails: ${expected}")
 
 build_with_pkg_config()
 
-# The installed examples, each with its own CMakeLists.txt; a window would need a display.
-file(GLOB examples LIST_DIRECTORIES true RELATIVE ${prefix}/share/vservo/examples ${prefix}/share/vservo/examples/*)
-set(example_arguments_detect_marker --no-display)
-set(example_arguments_pa10_closed_loop color ${prefix}/share/vservo/motions/fast.txt 5)
-foreach(example IN LISTS examples)
-  build_project(example-${example} ${prefix}/share/vservo/examples/${example})
-  run("run the installed example ${example}" ${WORK_DIR}/projects/example-${example}/${example}
-      ${example_arguments_${example}})
-endforeach()
-list(LENGTH examples count)
-if(count EQUAL 0)
-  message(FATAL_ERROR "PackageConsumer: no example installed in ${prefix}/share/vservo/examples")
+# The installed examples, each with its own CMakeLists.txt, run as examples/CMakeLists.txt says
+# (EXAMPLE_RUNS: one line "<name> <argument>..." per example).
+if(NOT EXAMPLE_RUNS OR NOT EXISTS "${EXAMPLE_RUNS}")
+  message(STATUS "the examples are not built here (VSERVO_EXAMPLES=OFF): their installed copies are not checked")
+  return()
 endif()
+set(examples_dir ${prefix}/share/vservo/examples)
+file(STRINGS ${EXAMPLE_RUNS} runs)
+file(GLOB installed LIST_DIRECTORIES true RELATIVE ${examples_dir} ${examples_dir}/*)
+set(listed "")
+foreach(line IN LISTS runs)
+  string(REPLACE "{share}" "${prefix}/share/vservo" line "${line}")
+  separate_arguments(arguments UNIX_COMMAND "${line}")
+  list(POP_FRONT arguments example)
+  list(APPEND listed ${example})
+  build_project(example-${example} ${examples_dir}/${example})
+  run("run the installed example ${example}" ${WORK_DIR}/projects/example-${example}/${example} ${arguments})
+endforeach()
+set(listed_sorted ${listed})
+list(SORT listed_sorted)
+if(NOT installed STREQUAL listed_sorted)
+  message(FATAL_ERROR "PackageConsumer: installed examples '${installed}', examples/CMakeLists.txt lists '${listed}'")
+endif()
+list(LENGTH listed count)
 message(STATUS "${count} installed examples built and run")
