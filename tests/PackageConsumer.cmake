@@ -7,8 +7,8 @@
 # vservo installed and used the way a user would:
 #   consumer installs the built vservo into WORK_DIR/prefix (nothing is rebuilt), checks that no
 #            installed CMake or pkg-config file (and, without debug information, no installed
-#            binary) names the source or build tree or the prefix; then, against that prefix:
-#            tests/consumer (find_package with COMPONENTS, vservo::features, vservo::vservo), a
+#            binary) names the source or build tree or the prefix, that the installed vservo
+#            runs its installed plot scripts; then, against that prefix: tests/consumer (find_package with COMPONENTS, vservo::features, vservo::vservo), a
 #            project asking for an unknown component (must fail naming it and the valid ones), a
 #            plain compiler command line with `pkg-config --cflags --libs vservo`, and every
 #            installed example (its own CMakeLists.txt) configured, built and run.
@@ -18,16 +18,13 @@
 #            commands, tests, benchmarks or examples), installs it, then builds and runs
 #            tests/consumer and the pkg-config program against it.
 cmake_minimum_required(VERSION 3.22)
-foreach(variable PART SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER BUILD_TYPE)
-  if(NOT ${variable})
-    message(FATAL_ERROR "PackageConsumer: give -D${variable}=...")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
+require_arguments(PART SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER BUILD_TYPE)
 if(NOT PART MATCHES "^(consumer|headers|shared)$")
   message(FATAL_ERROR "PackageConsumer: PART is consumer, headers or shared, not '${PART}'")
 endif()
-if(NOT PART STREQUAL "shared" AND NOT BUILD_DIR)
-  message(FATAL_ERROR "PackageConsumer: give -DBUILD_DIR=...")
+if(NOT PART STREQUAL "shared")
+  require_arguments(BUILD_DIR)
 endif()
 if(NOT JOBS)
   set(JOBS 1)
@@ -43,7 +40,7 @@ function(run step)
 endfunction()
 
 set(prefix ${WORK_DIR}/prefix)
-file(REMOVE_RECURSE ${prefix} ${WORK_DIR}/projects)
+file(REMOVE_RECURSE ${prefix} ${WORK_DIR}/projects ${WORK_DIR}/track)
 set(launcher "")
 if(COMPILER_LAUNCHER)
   set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${COMPILER_LAUNCHER})
@@ -183,6 +180,20 @@ foreach(path IN ITEMS ${SOURCE_DIR} ${BUILD_DIR} ${prefix})
 endforeach()
 list(LENGTH checked_files count)
 message(STATUS "no source, build or prefix path in ${count} installed files")
+
+# The installed command finds its plot scripts in <prefix>/share/vservo/plot (not in a source or
+# build tree: VSERVO_SHARE_DIR unset) and they draw: a missing or failing script is only a warning.
+run("the installed vservo track" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR ${prefix}/bin/vservo track
+    --motion ${prefix}/share/vservo/motions/fast.txt --points 1 --dt 1 --out ${WORK_DIR}/track)
+if(output MATCHES "warning: plot script")
+  message(FATAL_ERROR "PackageConsumer: the installed vservo track did not plot:\n${output}")
+endif()
+foreach(plot IN ITEMS joints.png tool_pose.png error.png)
+  if(NOT EXISTS ${WORK_DIR}/track/${plot})
+    message(FATAL_ERROR "PackageConsumer: the installed vservo track wrote no ${plot}:\n${output}")
+  endif()
+endforeach()
+message(STATUS "the installed vservo track drew joints.png, tool_pose.png and error.png")
 
 build_project(consumer ${CONSUMER_DIR})
 run("run the consumer" ${WORK_DIR}/projects/consumer/vservo_consumer ${prefix}/share/vservo/config/color.yml)
