@@ -60,6 +60,14 @@ function(build_project name source)
   run("build ${name}" ${CMAKE_COMMAND} --build ${build} --parallel ${JOBS})
 endfunction()
 
+# tests/consumer built against the prefix; both its programs run.
+function(build_and_run_consumer)
+  build_project(consumer ${CONSUMER_DIR})
+  run("run the consumer" ${WORK_DIR}/projects/consumer/vservo_consumer ${prefix}/share/vservo/config/color.yml)
+  message("${output}")
+  run("run the umbrella consumer" ${WORK_DIR}/projects/consumer/vservo_umbrella_consumer)
+endfunction()
+
 # tests/consumer/main.cpp built by a plain compiler command line with pkg-config's flags.
 function(build_with_pkg_config)
   if(NOT PKG_CONFIG)
@@ -109,9 +117,7 @@ if(PART STREQUAL "shared")
     endif()
   endforeach()
   message(STATUS "the shared libraries export namespace vservo only")
-  build_project(consumer ${CONSUMER_DIR})
-  run("run the consumer" ${WORK_DIR}/projects/consumer/vservo_consumer ${prefix}/share/vservo/config/color.yml)
-  run("run the umbrella consumer" ${WORK_DIR}/projects/consumer/vservo_umbrella_consumer)
+  build_and_run_consumer()
   build_with_pkg_config()
   return()
 endif()
@@ -195,10 +201,7 @@ foreach(plot IN ITEMS joints.png tool_pose.png error.png)
 endforeach()
 message(STATUS "the installed vservo track drew joints.png, tool_pose.png and error.png")
 
-build_project(consumer ${CONSUMER_DIR})
-run("run the consumer" ${WORK_DIR}/projects/consumer/vservo_consumer ${prefix}/share/vservo/config/color.yml)
-message("${output}")
-run("run the umbrella consumer" ${WORK_DIR}/projects/consumer/vservo_umbrella_consumer)
+build_and_run_consumer()
 
 # An unknown component: the package is not found, and the message names it and the valid ones.
 set(unknown_dir ${WORK_DIR}/projects/unknown-component-source)
