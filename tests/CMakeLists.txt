@@ -159,5 +159,5 @@ foreach(part IN ITEMS consumer headers shared)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
   set_tests_properties(package_${part} PROPERTIES TIMEOUT 600 LABELS sanitize-skip)
 endforeach()
-# Cold (no ccache, as in a fresh container) its build of every module took 15 minutes here on a loaded machine.
+# Cold (no ccache, as in a fresh container) it compiles every module anew: allow it a long time.
 set_tests_properties(package_shared PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS "slow;sanitize-skip")
