@@ -25,7 +25,7 @@ def main():
     for line in overview.splitlines():
         if line == "commands:":
             listing = True
-        elif listing and line.startswith("  "):
+        elif listing and line.startswith("  ") and not line.startswith("   "):  # deeper: a wrapped summary
             commands.append(line.split()[0])
     print("```\n" + overview + "\n```\n")
     for command in commands:
