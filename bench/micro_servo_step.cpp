@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <visp3/core/vpExponentialMap.h>
 
-#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/Pa10KinematicModel.h>
 #include <vservo/control/ServoController.h>
 
 namespace {
@@ -23,16 +23,17 @@ std::vector<vpPoint> plate_ahead(const vpHomogeneousMatrix &world_T_camera, int 
 
 void BM_ServoTaskStep(benchmark::State &state)
 {
-  const vservo::Pa10Robot arm;
+  const vservo::Pa10KinematicModel arm;
+  const vservo::RobotState at = arm.state_at(vservo::pa10_configuration(vservo::pa10_start_configuration()));
   const int count = static_cast<int>(state.range(0));
-  const std::vector<vpPoint> points = plate_ahead(arm.camera_pose(), count);
+  const std::vector<vpPoint> points = plate_ahead(at.world_T_camera, count);
   const vpHomogeneousMatrix moved =
-      arm.camera_pose() * vpExponentialMap::direct(vpColVector({0.01, -0.005, 0.01, 0.02, -0.01, 0.03}), 1.0);
+      at.world_T_camera * vpExponentialMap::direct(vpColVector({0.01, -0.005, 0.01, 0.02, -0.01, 0.03}), 1.0);
   vservo::ServoStepOptions options;
   options.iterations = static_cast<int>(state.range(1));
   vservo::ServoController controller(vservo::project_points(points, moved), arm.servo_type(), options);
   for (auto _ : state) {
-    const vservo::ServoStep step = controller.step(arm, points, 0.047);
+    const vservo::ServoStep step = controller.step(arm, at, points, 0.047);
     benchmark::DoNotOptimize(step.velocity.data);
   }
   state.SetLabel(std::to_string(count) + " point(s), " + std::to_string(options.iterations) + " task evaluation(s)");

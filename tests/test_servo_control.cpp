@@ -12,12 +12,16 @@
 
 #include <vservo/control/BoundedLeastSquares.h>
 #include <vservo/control/FreeCamera.h>
+#include <vservo/control/FreeCameraModel.h>
 #include <vservo/control/JointLimitAvoidance.h>
-#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/Pa10KinematicModel.h>
+#include <vservo/control/SimulatedRobot.h>
 #include <vservo/control/RobotKind.h>
 #include <vservo/control/ServoController.h>
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/robot/Pa10Kinematics.h>
+
+#include "Pa10At.h"
 
 namespace vservo {
 namespace {
@@ -146,12 +150,12 @@ TEST(BoundedLeastSquares, DampingCapsTheGainOfASingularDirection)
 
 TEST(JointLimitAvoidance, ActsOnlyInsideTheActivationZonesAndPullsOutward)
 {
-  const Pa10Robot arm;
+  const Pa10At arm;
   const RobotLimits &limits = arm.limits();
   std::mt19937 rng(5);
   const vpMatrix J = random_matrix(rng, 6, 7);
   JointLimitAvoidanceOptions options;
-  vpColVector q = arm.positions();  // every joint well inside its range at q0
+  vpColVector q = arm.state.configuration.joints;  // every joint well inside its range at q0
   EXPECT_EQ(joint_limit_avoidance(J, q, limits, options).frobeniusNorm(), 0.0) << "no pull to mid-range";
   for (unsigned int i = 0; i < kPa10Joints; ++i) {
     for (const double side : {-1.0, 1.0}) {
@@ -171,7 +175,7 @@ TEST(JointLimitAvoidance, AJointInItsZoneNeverCrossesItsLimit)
 {
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> unit(0, 1);
-  const RobotLimits limits = Pa10Robot().limits();
+  const RobotLimits limits = Pa10KinematicModel().limits();
   int in_zone = 0, pressed_toward = 0;
   for (int trial = 0; trial < 10000; ++trial) {
     JointVector q = pa10_start_configuration();
@@ -181,7 +185,7 @@ TEST(JointLimitAvoidance, AJointInItsZoneNeverCrossesItsLimit)
         q[i] = unit(rng) < 0.5 ? limits.position_max[i] - 0.1 * range * unit(rng)
                                : limits.position_min[i] + 0.1 * range * unit(rng);
     }
-    Pa10Robot arm(q);
+    const Pa10At arm(q);
     const vpHomogeneousMatrix camera = arm.camera_pose();
     std::vector<vpPoint> points;
     for (int n = 0; n < 4; ++n) {
@@ -193,7 +197,7 @@ TEST(JointLimitAvoidance, AJointInItsZoneNeverCrossesItsLimit)
     const std::vector<vpFeaturePoint> desired = project_points(points, camera * vpExponentialMap::direct(screw, 1.0));
     ServoController controller(desired, arm.servo_type(), ServoStepOptions{});
     const double duration = 0.02 + 0.2 * unit(rng);
-    const ServoStep step = controller.step(arm, points, duration);
+    const ServoStep step = controller.step(arm.model, arm.state, points, duration);
     for (unsigned int i = 0; i < kPa10Joints; ++i) {
       const double range = limits.position_max[i] - limits.position_min[i];
       const bool zone = q[i] > limits.position_max[i] - 0.1 * range || q[i] < limits.position_min[i] + 0.1 * range;
@@ -247,45 +251,56 @@ TEST(TargetPrediction, ExtrapolatesConstantVelocityMotionsExactly)
 
 TEST(ServoRobots, FreeCameraIntegratesItsTwistWithTheExponentialMap)
 {
-  const vpHomogeneousMatrix start = Pa10Robot().camera_pose();
+  const vpHomogeneousMatrix start = Pa10At().camera_pose();
   FreeCamera camera(start);
+  const FreeCameraModel model;
   const vpColVector v({0.1, -0.2, 0.05, 0.3, -0.1, 0.2});
-  const std::unique_ptr<ServoRobot> copy = camera.clone();
-  camera.set_velocity(v, 0.5);
+  const RobotConfiguration planned = model.moved(free_camera_configuration(start), v, 0.5).to;
+  EXPECT_EQ(camera.getPosition().world_T_camera[0][3], start[0][3]) << "planning on the model moves no camera";
+  camera.setVelocity(vpRobot::CAMERA_FRAME, v, 0.5);
   const vpHomogeneousMatrix expected = start * vpExponentialMap::direct(v, 0.5);
   for (unsigned int r = 0; r < 3; ++r)
-    for (unsigned int c = 0; c < 4; ++c)
-      EXPECT_NEAR(camera.camera_pose()[r][c], expected[r][c], 1e-12);
-  EXPECT_EQ(copy->camera_pose()[0][3], start[0][3]) << "a clone moves independently";
-  EXPECT_EQ(camera.positions().size(), 0u);
-  EXPECT_EQ(camera.servo_type(), vpServo::EYEINHAND_CAMERA);
+    for (unsigned int c = 0; c < 4; ++c) {
+      EXPECT_NEAR(camera.getPosition().world_T_camera[r][c], expected[r][c], 1e-12);
+      EXPECT_EQ(planned.world_T_camera[r][c], camera.getPosition().world_T_camera[r][c])
+          << "the model integrates the twist as vpSimulatorCamera does";
+    }
+  const vpColVector back = model.velocity_between(free_camera_configuration(start), camera.getPosition(), 0.5);
+  for (unsigned int i = 0; i < 6; ++i)
+    EXPECT_NEAR(back[i], v[i], 1e-12) << "the logarithm of the relative pose";
+  EXPECT_EQ(camera.getPosition().joints.size(), 0u);
+  EXPECT_EQ(model.servo_type(), vpServo::EYEINHAND_CAMERA);
+  EXPECT_THROW(camera.setVelocity(vpRobot::JOINT_STATE, v, 0.1), std::invalid_argument);
   // No limits: a fast twist is executed as asked (vpSimulatorCamera alone would cap it at 1 m/s).
   const vpColVector fast({5, 0, 0, 0, 0, 4});
-  const vpColVector executed = camera.set_velocity(fast, 0.1);
+  const vpColVector executed = camera.setVelocity(vpRobot::CAMERA_FRAME, fast, 0.1);
   EXPECT_EQ(executed[0], 5.0);
 }
 
 TEST(ServoRobots, Pa10IntegratesItsJointRatesWithinTheLimits)
 {
-  Pa10Robot arm;
-  const JointVector q0 = arm.q();
+  const auto model = std::make_shared<const Pa10KinematicModel>();
+  SimulatedRobot arm(model, pa10_configuration(pa10_start_configuration()));
+  const JointVector q0 = pa10_start_configuration();
   const vpColVector qd({0.1, -0.2, 0.3, -0.1, 0.2, -0.3, 0.4});
-  arm.set_velocity(qd, 0.5);
+  arm.setVelocity(vpRobot::JOINT_STATE, qd, 0.5);
   JointVector expected = q0;
   for (unsigned int i = 0; i < kPa10Joints; ++i)
     expected[i] += 0.5 * qd[i];
   for (unsigned int i = 0; i < kPa10Joints; ++i)
-    EXPECT_NEAR(arm.q()[i], expected[i], 1e-15);
+    EXPECT_NEAR(arm.getPosition().joints[i], expected[i], 1e-15);
   const vpHomogeneousMatrix fk = world_T_camera(make_pa10_model(), expected);
+  const RobotState state = model->state_at(arm.getPosition());
   for (unsigned int r = 0; r < 3; ++r)
     for (unsigned int c = 0; c < 4; ++c)
-      EXPECT_NEAR(arm.camera_pose()[r][c], fk[r][c], 1e-12);
+      EXPECT_NEAR(state.world_T_camera[r][c], fk[r][c], 1e-12);
   // Twice the slowest joint's limit: the whole request is scaled down to it (vpRobot's saturation).
-  const vpColVector too_fast({2 * arm.limits().velocity_max[0], 0, 0, 0.1, 0, 0, 0});
-  const vpColVector executed = arm.set_velocity(too_fast, 0.1);
-  EXPECT_NEAR(executed[0], arm.limits().velocity_max[0], 1e-12);
+  const vpColVector too_fast({2 * model->limits().velocity_max[0], 0, 0, 0.1, 0, 0, 0});
+  const vpColVector executed = arm.setVelocity(vpRobot::JOINT_STATE, too_fast, 0.1);
+  EXPECT_NEAR(executed[0], model->limits().velocity_max[0], 1e-12);
   EXPECT_NEAR(executed[3], 0.05, 1e-12);
-  EXPECT_EQ(make_robot(RobotKind::camera, q0)->camera_pose()[1][3], Pa10Robot(q0).camera_pose()[1][3])
+  EXPECT_THROW(arm.setVelocity(vpRobot::CAMERA_FRAME, qd, 0.1), std::invalid_argument);
+  EXPECT_EQ(make_robot(RobotKind::camera, q0).state().world_T_camera[1][3], Pa10At(q0).camera_pose()[1][3])
       << "the free camera starts where the arm's camera is";
 }
 

@@ -11,13 +11,15 @@
 #include <visp3/visual_features/vpFeaturePoint.h>
 
 #include <vservo/control/FreeCamera.h>
-#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/FreeCameraModel.h>
 #include <vservo/control/ServoController.h>
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/sim/MarkerTextures.h>
 #include <vservo/sim/PlateGeometry.h>
 #include <vservo/sim/Scene.h>
+
+#include "Pa10At.h"
 
 namespace vservo {
 namespace {
@@ -93,7 +95,7 @@ ServoStepOptions one_classical_step()
 
 TEST(ServoLaw, OneStepEqualsTheCoursePseudoInverseFormula)
 {
-  const Pa10Robot arm;
+  const Pa10At arm;
   for (int n = 1; n <= 4; ++n) {
     const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), n);
     const std::vector<vpFeaturePoint> current = with_depth(project_points(points, arm.camera_pose()), 0.5);
@@ -101,9 +103,9 @@ TEST(ServoLaw, OneStepEqualsTheCoursePseudoInverseFormula)
     const std::vector<vpFeaturePoint> desired =
         with_depth(seen_from(points, arm.camera_pose(), vpColVector({0.004, -0.003, 0.005, 0.01, -0.008, 0.012})), 0.5);
     ServoController controller(desired, arm.servo_type(), one_classical_step());
-    const ServoStep step = controller.step(arm, world_points(current, arm.camera_pose()), 1.0);
+    const ServoStep step = controller.step(arm.model, arm.state, world_points(current, arm.camera_pose()), 1.0);
     EXPECT_FALSE(step.limited) << n << " points";
-    const vpColVector expected = course_joint_step(arm.q(), current, desired, 0.5);
+    const vpColVector expected = course_joint_step(arm.q, current, desired, 0.5);
     for (unsigned int i = 0; i < kPa10Joints; ++i)
       EXPECT_NEAR(step.velocity[i], expected[i], 1e-9) << n << " points, joint " << i + 1;
   }
@@ -111,34 +113,36 @@ TEST(ServoLaw, OneStepEqualsTheCoursePseudoInverseFormula)
 
 TEST(ServoLaw, EqualsViSPsOwnControlLawWhereNoLimitOrDampingActs)
 {
-  const Pa10Robot arm;
-  const FreeCamera camera(arm.camera_pose());
+  const Pa10At arm;
+  const FreeCameraModel camera;
   const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 4);
   const std::vector<vpFeaturePoint> current = project_points(points, arm.camera_pose());
   const std::vector<vpFeaturePoint> desired =
       seen_from(points, arm.camera_pose(), vpColVector({-0.003, 0.002, 0.004, -0.006, 0.01, 0.02}));
-  for (const ServoRobot *robot : {static_cast<const ServoRobot *>(&arm), static_cast<const ServoRobot *>(&camera)}) {
-    PointServoTask task(desired, robot->servo_type());
-    const vpColVector visp = task.update(current, robot->cVe(), robot->eJe());  // -(L cVe eJe)^+ e, lambda 1
-    ServoController controller(desired, robot->servo_type(), one_classical_step());
-    const ServoStep step = controller.step(*robot, world_points(current, robot->camera_pose()), 1.0);
+  const std::pair<const RobotModel *, RobotState> robots[] = {
+      {&arm.model, arm.state}, {&camera, camera.state_at(free_camera_configuration(arm.camera_pose()))}};
+  for (const auto &[model, state] : robots) {
+    PointServoTask task(desired, model->servo_type());
+    const vpColVector visp = task.update(current, state.cVe, state.eJe);  // -(L cVe eJe)^+ e, lambda 1
+    ServoController controller(desired, model->servo_type(), one_classical_step());
+    const ServoStep step = controller.step(*model, state, world_points(current, state.world_T_camera), 1.0);
     ASSERT_EQ(step.velocity.size(), visp.size());
     for (unsigned int i = 0; i < visp.size(); ++i)
-      EXPECT_NEAR(step.velocity[i], visp[i], 1e-9) << robot->dof() << " dof, component " << i + 1;
+      EXPECT_NEAR(step.velocity[i], visp[i], 1e-9) << model->dof() << " dof, component " << i + 1;
   }
 }
 
 TEST(ServoLaw, ArmTaskJacobianIsTheInteractionMatrixTimesTheCameraJacobian)
 {
-  const Pa10Robot arm(JointVector{0.3, -0.4, 0.2, 1.5, -0.3, 0.6, 0.1});
+  const Pa10At arm(JointVector{0.3, -0.4, 0.2, 1.5, -0.3, 0.6, 0.1});
   const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 3);
   const std::vector<vpFeaturePoint> current = project_points(points, arm.camera_pose());
   PointServoTask task(current, arm.servo_type());
-  task.update(current, arm.cVe(), arm.eJe());
+  task.update(current, arm.state.cVe, arm.state.eJe);
   vpMatrix L;
   for (const vpFeaturePoint &f : current)
     L.stack(vpFeaturePoint(f).interaction());
-  const vpMatrix expected = L * camera_jacobian_camera(arm.model(), arm.q());
+  const vpMatrix expected = L * camera_jacobian_camera(arm.model.model(), arm.q);
   const vpMatrix J = task.task_jacobian();
   for (unsigned int r = 0; r < J.getRows(); ++r)
     for (unsigned int c = 0; c < J.getCols(); ++c)
@@ -150,23 +154,25 @@ TEST(ServoLaw, ArmTaskJacobianIsTheInteractionMatrixTimesTheCameraJacobian)
 TEST(ServoLaw, FreeCameraConvergesExponentiallyOnAStaticTarget)
 {
   const double lambda = 4.0, dt = 0.05;
-  const vpHomogeneousMatrix start = Pa10Robot().camera_pose();
+  const vpHomogeneousMatrix start = Pa10At().camera_pose();
   const std::vector<vpPoint> points = points_ahead(start, 4);
   const std::vector<vpFeaturePoint> desired = project_points(points, start);
   FreeCamera camera(start * vpExponentialMap::direct(vpColVector({0.002, -0.001, 0.003, 0.002, -0.003, 0.004}), 1.0));
+  const FreeCameraModel model;
   ServoStepOptions options = one_classical_step();
   options.gain = lambda * dt;
-  ServoController controller(desired, camera.servo_type(), options);
-  PointServoTask error_of(desired, camera.servo_type());
+  ServoController controller(desired, model.servo_type(), options);
+  PointServoTask error_of(desired, model.servo_type());
   const auto error = [&] {
-    error_of.update(project_points(points, camera.camera_pose()), camera.cVe(), camera.eJe());
+    const RobotState state = model.state_at(camera.getPosition());
+    error_of.update(project_points(points, state.world_T_camera), state.cVe, state.eJe);
     return norm(error_of.error());
   };
   double before = error();
   ASSERT_GT(before, 1e-3);
   for (int k = 0; k < 10; ++k) {
-    const ServoStep step = controller.step(camera, points, dt);
-    camera.set_velocity(step.velocity, dt);
+    const ServoStep step = controller.step(model, model.state_at(camera.getPosition()), points, dt);
+    camera.setVelocity(vpRobot::CAMERA_FRAME, step.velocity, dt);
     const double after = error();
     EXPECT_NEAR(after / before, 1 - lambda * dt, 1e-3) << "step " << k;
     before = after;
@@ -177,20 +183,23 @@ TEST(ServoLaw, FreeCameraConvergesExponentiallyOnAStaticTarget)
 // 1 lands on the desired features even from a displacement of tens of pixels.
 TEST(ServoLaw, IteratedStepRemovesALargeErrorExactly)
 {
-  const vpHomogeneousMatrix start = Pa10Robot().camera_pose();
+  const vpHomogeneousMatrix start = Pa10At().camera_pose();
   const std::vector<vpPoint> points = points_ahead(start, 4);
   const std::vector<vpFeaturePoint> desired = project_points(points, start);
-  FreeCamera camera(start * vpExponentialMap::direct(vpColVector({0.03, -0.02, 0.04, 0.05, -0.04, 0.1}), 1.0));
+  const FreeCameraModel model;
+  const RobotState camera =
+      model.state_at(free_camera_configuration(start * vpExponentialMap::direct(vpColVector({0.03, -0.02, 0.04, 0.05, -0.04, 0.1}), 1.0)));
   ServoStepOptions options = one_classical_step();
-  PointServoTask error_of(desired, camera.servo_type());
-  error_of.update(project_points(points, camera.camera_pose()), camera.cVe(), camera.eJe());
+  PointServoTask error_of(desired, model.servo_type());
+  error_of.update(project_points(points, camera.world_T_camera), camera.cVe, camera.eJe);
   ASSERT_GT(kF * error_of.error().getMaxValue(), 20.0) << "tens of pixels";
   for (const int iterations : {1, 3}) {
     options.iterations = iterations;
-    ServoController controller(desired, camera.servo_type(), options);
-    std::unique_ptr<ServoRobot> moved = camera.clone();
-    moved->set_velocity(controller.step(camera, points, 0.05).velocity, 0.05);
-    error_of.update(project_points(points, moved->camera_pose()), moved->cVe(), moved->eJe());
+    ServoController controller(desired, model.servo_type(), options);
+    FreeCamera moved(camera.world_T_camera);
+    moved.setVelocity(vpRobot::CAMERA_FRAME, controller.step(model, camera, points, 0.05).velocity, 0.05);
+    const RobotState after = model.state_at(moved.getPosition());
+    error_of.update(project_points(points, after.world_T_camera), after.cVe, after.eJe);
     const double left_px = kF * norm(error_of.error());
     if (iterations == 1)
       EXPECT_GT(left_px, 0.1) << "one linear step leaves a second-order error";
@@ -199,13 +208,13 @@ TEST(ServoLaw, IteratedStepRemovesALargeErrorExactly)
   }
 }
 
-void expect_within_limits(const Pa10Robot &arm, const ServoStep &step, double duration, const std::string &what)
+void expect_within_limits(const Pa10At &arm, const ServoStep &step, double duration, const std::string &what)
 {
   const RobotLimits &limits = arm.limits();
   for (unsigned int i = 0; i < kPa10Joints; ++i) {
     ASSERT_TRUE(std::isfinite(step.velocity[i])) << what << " joint " << i + 1;
     EXPECT_LE(std::abs(step.velocity[i]), limits.velocity_max[i] * (1 + 1e-9)) << what << " joint " << i + 1;
-    const double next = arm.q()[i] + step.velocity[i] * duration;
+    const double next = arm.q[i] + step.velocity[i] * duration;
     EXPECT_GE(next, limits.position_min[i] - 1e-12) << what << " joint " << i + 1;
     EXPECT_LE(next, limits.position_max[i] + 1e-12) << what << " joint " << i + 1;
   }
@@ -216,7 +225,7 @@ void expect_within_limits(const Pa10Robot &arm, const ServoStep &step, double du
 // the 3-point interaction matrix is singular. The fourth point lifts the weakest direction.
 TEST(ServoLaw, FourPointsLiftTheThreePointTasksWeakestDirectionAtTheStart)
 {
-  const Pa10Robot arm;
+  const Pa10At arm;
   const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
   const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
   std::vector<vpPoint> corners;
@@ -228,7 +237,7 @@ TEST(ServoLaw, FourPointsLiftTheThreePointTasksWeakestDirectionAtTheStart)
   const auto weakest_px_per_rad = [&](const std::vector<vpPoint> &points) {
     const std::vector<vpFeaturePoint> features = project_points(points, arm.camera_pose());
     PointServoTask task(features, arm.servo_type());
-    task.update(features, arm.cVe(), arm.eJe());
+    task.update(features, arm.state.cVe, arm.state.eJe);
     vpMatrix Jt = task.task_jacobian().t();
     vpColVector s;
     vpMatrix V;
@@ -250,13 +259,13 @@ TEST(ServoLaw, FourPointsLiftTheThreePointTasksWeakestDirectionAtTheStart)
 // q2 = q4 = q6 = 0: the arm stretched out, joints 1, 3, 5 and 7 on one line.
 TEST(ServoLaw, StepAtTheSingularPostureIsFiniteAndWithinTheLimits)
 {
-  const Pa10Robot arm(JointVector{0, 0, 0, 0, 0, 0, 0});
+  const Pa10At arm(JointVector{0, 0, 0, 0, 0, 0, 0});
   const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 4);
   for (const double shift : {0.001, 0.05}) {
     const std::vector<vpFeaturePoint> desired =
         seen_from(points, arm.camera_pose(), vpColVector({shift, -shift, shift, shift, shift, -2 * shift}));
     ServoController controller(desired, arm.servo_type(), ServoStepOptions{});
-    const ServoStep step = controller.step(arm, points, 0.047);
+    const ServoStep step = controller.step(arm.model, arm.state, points, 0.047);
     expect_within_limits(arm, step, 0.047, "shift " + std::to_string(shift));
     EXPECT_GT(norm(step.velocity), 0) << "the step must still move toward the target";
   }
@@ -272,14 +281,14 @@ TEST(ServoLaw, FiniteAndBoundedOnRandomAndSingularConfigurations)
     JointVector q{};
     for (int i = 0; i < kPa10Joints; ++i)
       q[i] = trial % 4 == 0 && i % 2 == 1 ? 0.0 : 0.95 * joint.position_max[i] * unit(rng);  // every 4th singular
-    const Pa10Robot arm(q);
+    const Pa10At arm(q);
     const std::vector<vpPoint> points = points_ahead(arm.camera_pose(), 1 + trial % 4, 0.02 + 0.2 * std::abs(unit(rng)));
     vpColVector screw(6);
     for (unsigned int c = 0; c < 6; ++c)
       screw[c] = 0.1 * unit(rng);
     ServoController controller(seen_from(points, arm.camera_pose(), screw), arm.servo_type(), ServoStepOptions{});
     const double duration = 0.01 + 0.2 * std::abs(unit(rng));
-    const ServoStep step = controller.step(arm, points, duration);
+    const ServoStep step = controller.step(arm.model, arm.state, points, duration);
     expect_within_limits(arm, step, duration, "trial " + std::to_string(trial));
     limited += step.limited ? 1 : 0;
     ++checked;

@@ -10,7 +10,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/Pa10KinematicModel.h>
+#include <vservo/control/SimulatedRobot.h>
 #include <vservo/control/ServoController.h>
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/robot/PoseConversion.h>
@@ -99,13 +100,15 @@ SoakResult soak(unsigned seed, Prediction prediction)
   const std::vector<vpPoint> points{vpPoint(0.053, -0.053, 0), vpPoint(-0.053, -0.053, 0), vpPoint(-0.053, 0.053, 0),
                                     vpPoint(0.053, 0.053, 0)};
   const double dt = 0.05, tau = 0.01, lost_decay = 0.5;
-  Pa10Robot arm;
+  const auto model = std::make_shared<const Pa10KinematicModel>();
+  SimulatedRobot arm(model, pa10_configuration(pa10_start_configuration()));
+  RobotState state = model->state_at(arm.getPosition());
   bool in_image = true;
-  const auto camera_T = [&](double t) { return arm.camera_pose().inverse() * motion.world_T_marker(t); };
+  const auto camera_T = [&](double t) { return state.world_T_camera.inverse() * motion.world_T_marker(t); };
   const std::vector<cv::Point2d> targets = project(points, camera_T(0), in_image);
-  ServoController controller(features_of(targets), arm.servo_type(), ServoStepOptions{});
+  ServoController controller(features_of(targets), model->servo_type(), ServoStepOptions{});
   TargetPredictor predictor(prediction);
-  const RobotLimits &limits = arm.limits();
+  const RobotLimits &limits = model->limits();
 
   SoakResult result;
   int burst = 0;
@@ -127,21 +130,23 @@ SoakResult soak(unsigned seed, Prediction prediction)
       std::vector<cv::Point2d> measured = exact;
       for (cv::Point2d &p : measured)
         p += cv::Point2d(noise(rng), noise(rng));
-      const std::vector<vpPoint> seen = world_points(features_of(measured), arm.camera_pose());
-      velocity = controller.step(arm, predictor.predict(seen), dt - tau).velocity;
+      const std::vector<vpPoint> seen = world_points(features_of(measured), state.world_T_camera);
+      velocity = controller.step(*model, state, predictor.predict(seen), dt - tau).velocity;
     }
     for (unsigned int i = 0; i < kPa10Joints; ++i)
       result.max_velocity_ratio = std::max(result.max_velocity_ratio, std::abs(velocity[i]) / limits.velocity_max[i]);
-    velocity = arm.set_velocity(velocity, dt - tau);
+    velocity = arm.setVelocity(vpRobot::JOINT_STATE, velocity, dt - tau);
+    state = model->state_at(arm.getPosition());
     for (unsigned int i = 0; i < kPa10Joints; ++i) {
-      const double q = arm.q()[i];
+      const double q = state.configuration.joints[i];
       result.finite = result.finite && std::isfinite(q);
       result.within_position_limits =
           result.within_position_limits && q >= limits.position_min[i] && q <= limits.position_max[i];
     }
     ++result.steps;
   }
-  result.final_q = arm.q();
+  for (unsigned int i = 0; i < kPa10Joints; ++i)
+    result.final_q[i] = state.configuration.joints[i];
   return result;
 }
 

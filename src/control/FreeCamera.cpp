@@ -4,20 +4,11 @@
 #include <stdexcept>
 #include <string>
 
-#include <visp3/core/vpExponentialMap.h>
+#include <vservo/control/FreeCameraModel.h>
 
 namespace vservo {
-namespace {
 
-RobotLimits unbounded()
-{
-  const double inf = std::numeric_limits<double>::infinity();
-  return {vpColVector(6, inf), vpColVector(6, -inf), vpColVector(6, inf)};
-}
-
-}  // namespace
-
-FreeCamera::FreeCamera(const vpHomogeneousMatrix &world_T_camera) : limits_(unbounded())
+FreeCamera::FreeCamera(const vpHomogeneousMatrix &world_T_camera)
 {
   // vpSimulatorCamera saturates at 1 m/s and 90 deg/s by default; this camera has no limits.
   camera_.setMaxTranslationVelocity(std::numeric_limits<double>::max());
@@ -25,19 +16,10 @@ FreeCamera::FreeCamera(const vpHomogeneousMatrix &world_T_camera) : limits_(unbo
   camera_.setPosition(world_T_camera);
 }
 
-std::unique_ptr<ServoRobot> FreeCamera::clone() const { return std::make_unique<FreeCamera>(camera_pose()); }
-
-vpHomogeneousMatrix FreeCamera::camera_pose() const { return camera_.getPosition(); }
-
-vpMatrix FreeCamera::eJe() const
+vpColVector FreeCamera::setVelocity(vpRobot::vpControlFrameType frame, const vpColVector &velocity, double duration)
 {
-  vpMatrix eJe;
-  camera_.get_eJe(eJe);
-  return eJe;
-}
-
-vpColVector FreeCamera::set_velocity(const vpColVector &velocity, double duration)
-{
+  if (frame != vpRobot::CAMERA_FRAME)
+    throw std::invalid_argument("free camera: velocities are camera twists (vpRobot::CAMERA_FRAME)");
   if (velocity.size() != 6)
     throw std::invalid_argument("free camera: a velocity twist has 6 components, got " +
                                 std::to_string(velocity.size()));
@@ -48,9 +30,6 @@ vpColVector FreeCamera::set_velocity(const vpColVector &velocity, double duratio
   return velocity;
 }
 
-vpColVector FreeCamera::velocity_to(const ServoRobot &other, double duration) const
-{
-  return vpExponentialMap::inverse(camera_pose().inverse() * other.camera_pose(), duration);
-}
+RobotConfiguration FreeCamera::getPosition() const { return free_camera_configuration(camera_.getPosition()); }
 
 }  // namespace vservo

@@ -10,7 +10,7 @@
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpMatrix.h>
 
-#include <vservo/control/ServoRobot.h>
+#include <vservo/robot/RobotLimits.h>
 
 namespace vservo {
 

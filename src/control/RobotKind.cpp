@@ -1,7 +1,11 @@
 #include <vservo/control/RobotKind.h>
 
+#include <memory>
+
 #include <vservo/control/FreeCamera.h>
-#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/FreeCameraModel.h>
+#include <vservo/control/Pa10KinematicModel.h>
+#include <vservo/control/SimulatedRobot.h>
 #include <vservo/core/NameTable.h>
 
 namespace vservo {
@@ -18,12 +22,14 @@ RobotKind parse_robot_kind(const std::string &name) { return kRobotKindNames.par
 
 std::string robot_kind_name(RobotKind kind) { return kRobotKindNames.name_of(kind); }
 
-std::unique_ptr<ServoRobot> make_robot(RobotKind kind, const JointVector &start_q)
+ServoRobot make_robot(RobotKind kind, const JointVector &start_q)
 {
-  auto arm = std::make_unique<Pa10Robot>(start_q);
+  const auto arm = std::make_shared<const Pa10KinematicModel>();
+  const RobotConfiguration arm_start = pa10_configuration(start_q);
   if (kind == RobotKind::pa10)
-    return arm;
-  return std::make_unique<FreeCamera>(arm->camera_pose());
+    return {arm, std::make_unique<SimulatedRobot>(arm, arm_start)};
+  const vpHomogeneousMatrix world_T_camera = arm->state_at(arm_start).world_T_camera;
+  return {std::make_shared<const FreeCameraModel>(), std::make_unique<FreeCamera>(world_T_camera)};
 }
 
 }  // namespace vservo

@@ -1,7 +1,6 @@
 #pragma once
 // Which robot carries the camera: `--robot pa10|camera`.
 
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +18,6 @@ RobotKind parse_robot_kind(const std::string &name);
 std::string robot_kind_name(RobotKind kind);
 
 /// The robot of `kind` with its camera where the PA10's camera is at `start_q`.
-std::unique_ptr<ServoRobot> make_robot(RobotKind kind, const JointVector &start_q);
+ServoRobot make_robot(RobotKind kind, const JointVector &start_q);
 
 }  // namespace vservo

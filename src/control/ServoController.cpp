@@ -20,16 +20,15 @@ struct Bounds {
   vpColVector lower, upper;  ///< on the step (velocity x duration) of each degree of freedom
 };
 
-// The velocity limits over `duration` and, for a robot with positions, the position range.
-Bounds step_bounds(const ServoRobot &robot, double duration)
+// The velocity limits over `duration` and, for a robot with joints, the position range.
+Bounds step_bounds(const RobotModel &model, const vpColVector &q, double duration)
 {
-  const RobotLimits &limits = robot.limits();
-  const vpColVector q = robot.positions();
-  Bounds b{vpColVector(robot.dof()), vpColVector(robot.dof())};
-  for (unsigned int i = 0; i < robot.dof(); ++i) {
+  const RobotLimits &limits = model.limits();
+  Bounds b{vpColVector(model.dof()), vpColVector(model.dof())};
+  for (unsigned int i = 0; i < model.dof(); ++i) {
     b.upper[i] = limits.velocity_max[i] * duration;
     b.lower[i] = -b.upper[i];
-    if (q.size() == robot.dof()) {
+    if (q.size() == model.dof()) {
       // A joint outside its range (never after a bounded step) is brought back no faster than allowed.
       b.lower[i] = std::min(std::max(b.lower[i], limits.position_min[i] - q[i]), b.upper[i]);
       b.upper[i] = std::max(std::min(b.upper[i], limits.position_max[i] - q[i]), b.lower[i]);
@@ -118,8 +117,8 @@ ServoController::ServoController(const std::vector<vpFeaturePoint> &desired, vpS
     throw std::invalid_argument("servo step: damping must be >= 0");
 }
 
-ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoint> &target, double duration,
-                                const std::vector<double> &interaction_depths)
+ServoStep ServoController::step(const RobotModel &model, const RobotState &now, const std::vector<vpPoint> &target,
+                                double duration, const std::vector<double> &interaction_depths)
 {
   if (!(duration > 0))
     throw std::invalid_argument("servo step: the move needs a duration > 0 s, got " + std::to_string(duration));
@@ -129,18 +128,19 @@ ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoi
   if (!interaction_depths.empty() && interaction_depths.size() != target.size())
     throw std::invalid_argument("servo step: " + std::to_string(interaction_depths.size()) + " depths for " +
                                 std::to_string(target.size()) + " points");
-  const Bounds bounds = step_bounds(robot, duration);
+  const vpColVector &q = now.configuration.joints;
+  const Bounds bounds = step_bounds(model, q, duration);
   const bool bounded = options_.limit == StepLimit::bounded;
   ServoStep out;
-  vpColVector total(robot.dof(), 0.0);  // the step planned so far (velocity x duration)
+  vpColVector total(model.dof(), 0.0);  // the step planned so far (velocity x duration)
   vpMatrix jacobian_now;
-  const std::unique_ptr<ServoRobot> moved = robot.clone();
-  // The copy keeps the robot's limits, so only a bounded step can be planned on it.
+  // Only a bounded step stays within the limits the model's motion applies, so only a
+  // bounded step is iterated on the model.
   const int evaluations = bounded ? options_.iterations : 1;
   const vpColVector weights = options_.weights.empty() ? vpColVector() : vpColVector(options_.weights);
+  RobotState at = now;
   for (int it = 0; it < evaluations; ++it) {
-    const ServoRobot &at = *moved;
-    std::vector<vpFeaturePoint> features = project_points(target, at.camera_pose());
+    std::vector<vpFeaturePoint> features = project_points(target, at.world_T_camera);
     if (!all_in_front(features)) {
       if (it == 0)
         throw std::invalid_argument("servo step: a target point is behind the camera");
@@ -148,7 +148,7 @@ ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoi
     }
     for (std::size_t i = 0; i < interaction_depths.size(); ++i)
       features[i].set_Z(interaction_depths[i]);
-    task_.update(features, at.cVe(), at.eJe());
+    task_.update(features, at.cVe, at.eJe);
     const vpColVector e = task_.error();
     const vpMatrix J = task_.task_jacobian();
     if (it == 0) {
@@ -165,15 +165,17 @@ ServoStep ServoController::step(const ServoRobot &robot, const std::vector<vpPoi
     }
     if (increment.frobeniusNorm() < 1e-12)
       break;
-    moved->set_velocity(increment / duration, duration);  // within the limits: executed as asked
-    total = robot.velocity_to(*moved, duration) * duration;
+    // Within the limits: the model's motion is the increment as asked.
+    const RobotConfiguration reached = model.moved(at.configuration, increment / duration, duration).to;
+    total = model.velocity_between(now.configuration, reached, duration) * duration;
+    if (it + 1 < evaluations)
+      at = model.state_at(reached);
   }
   out.requested = total / duration;
   if (!bounded)
     total = limited_afterwards(total, bounds, options_.limit);
-  const vpColVector q = robot.positions();
-  if (options_.joint_limit_avoidance && q.size() == robot.dof()) {
-    const vpColVector avoid = joint_limit_avoidance(jacobian_now, q, robot.limits(), options_.avoidance) * duration;
+  if (options_.joint_limit_avoidance && q.size() == model.dof()) {
+    const vpColVector avoid = joint_limit_avoidance(jacobian_now, q, model.limits(), options_.avoidance) * duration;
     total += largest_fraction(total, avoid, bounds) * avoid;
   }
   out.limited = !within(total, Bounds{0.999999 * bounds.lower, 0.999999 * bounds.upper}, 0);

@@ -2,11 +2,11 @@
 // One servo step: from where the servoed points will be (world frame) to the robot velocity
 // that brings them to their desired image positions by the end of the move.
 //
-// The step is planned on a copy of the robot: the vpServo task is evaluated at the current
-// state, the bounded least-squares step is taken on the copy, and the task is evaluated
-// again where the copy ended up (Gauss-Newton iterations of the task, "virtual visual
-// servoing"); the command is the constant velocity that takes the robot where the copy
-// ended. One iteration is one classical IBVS step; a few make it exact for the model, so a
+// The step is planned on the robot's kinematic model: the vpServo task is evaluated at the
+// current state, the bounded least-squares step is taken on the model, and the task is
+// evaluated again where the model's configuration ended up (Gauss-Newton iterations of the
+// task, "virtual visual servoing"); the command is the constant velocity that takes the robot
+// to that configuration. One iteration is one classical IBVS step; a few make it exact for the model, so a
 // step with gain 1 removes the whole error even when it is tens of pixels.
 
 #include <string>
@@ -18,7 +18,7 @@
 
 #include <vservo/control/JointLimitAvoidance.h>
 #include <vservo/control/PointServoTask.h>
-#include <vservo/control/ServoRobot.h>
+#include <vservo/control/RobotModel.h>
 
 namespace vservo {
 
@@ -69,10 +69,10 @@ public:
 
   /// The velocity that brings `target` (the servoed points in the world frame, in the order
   /// of the desired features, where they will be at the end of the move) to the desired
-  /// features when `robot` applies it for `duration` seconds. `interaction_depths` are the
+  /// features when the robot of `model`, now in state `now`, applies it for `duration` seconds. `interaction_depths` are the
   /// depths Z the interaction matrix is evaluated with, one per point (the image Jacobian's
   /// assumed depth); empty = each point's depth in the target itself.
-  ServoStep step(const ServoRobot &robot, const std::vector<vpPoint> &target, double duration,
+  ServoStep step(const RobotModel &model, const RobotState &now, const std::vector<vpPoint> &target, double duration,
                  const std::vector<double> &interaction_depths = {});
 
   const ServoStepOptions &options() const { return options_; }

@@ -152,12 +152,13 @@ double joint_margin(const vpColVector &q, const RobotLimits &limits, int &joint)
   return smallest;
 }
 
-// Joint values for the log: the robot's, or not-a-number for a robot without joints.
+// Joint values for the log: the robot's joints first, not-a-number for the joints it lacks
+// (all of them for the free camera).
 JointVector joint_cells(const vpColVector &values)
 {
   JointVector cells;
   for (unsigned int i = 0; i < kPa10Joints; ++i)
-    cells[i] = values.size() == kPa10Joints ? values[i] : std::numeric_limits<double>::quiet_NaN();
+    cells[i] = i < values.size() ? values[i] : std::numeric_limits<double>::quiet_NaN();
   return cells;
 }
 
@@ -285,11 +286,12 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   check_options(options, renderer);
   if (motion.world_T_marker.empty())
     throw std::invalid_argument("motion '" + motion.name + "' has no poses");
-  const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, options.start_q);
+  ServoRobot robot = make_robot(options.robot, options.start_q);
+  const RobotModel &model = *robot.model;
   const LoopGeometry geometry{servo_point_indices(options.points), renderer.marker_plate(),
                               servo_plate_points(artwork, renderer.marker_plate(), options.points)};
   ServoStepOptions step_options = options.step;
-  step_options.weights = joint_weights(options.joint_weights, robot->limits());
+  step_options.weights = joint_weights(options.joint_weights, model.limits());
 
   ClosedLoopRun run;
   ClosedLoopMetrics metrics(run_description(detector, motion, options, step_options), options.lost_px);
@@ -297,11 +299,12 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   std::optional<ServoController> controller;  // made once the first frame gives the desired features
   TargetPredictor predictor(options.predict);
   std::optional<vpHomogeneousMatrix> last_world_T_marker;  // the last frame's pose estimate
-  vpColVector last_velocity(robot->dof(), 0.0);
+  vpColVector last_velocity(model.dof(), 0.0);
 
   for (std::size_t k = 0; k < motion.world_T_marker.size(); ++k) {
     // 1. The image from the robot's current pose, and the detector's answer on it.
-    const vpHomogeneousMatrix world_T_camera = robot->camera_pose();
+    const RobotState now = robot.state();
+    const vpHomogeneousMatrix &world_T_camera = now.world_T_camera;
     const vpHomogeneousMatrix camera_T_marker = world_T_camera.inverse() * motion.world_T_marker[k];
     const cv::Mat image = renderer.render_bgr(world_T_camera, motion.world_T_marker[k], k);
     double detect_ms = 0;
@@ -321,7 +324,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                                  motion.name + "): no desired features");
       run.targets = pixels(seen.used);
       run.exact_targets = exact;
-      controller.emplace(seen.features, robot->servo_type(), step_options);
+      controller.emplace(seen.features, model.servo_type(), step_options);
     }
 
     // 3. What the step starts from.
@@ -331,7 +334,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     step.found = found;
     step.detect_ms = detect_ms;
     step.tau_ms = options.tau_per_frame ? detect_ms : options.tau * 1e3;
-    const vpColVector q = robot->positions();
+    const vpColVector &q = now.configuration.joints;
     step.q = joint_cells(q);
     step.unpainted_px = renderer.unpainted_pixels();
     step.err_max_px = in_front ? max_distance(exact, run.exact_targets) : std::numeric_limits<double>::infinity();
@@ -343,10 +346,10 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
     // 4. The move: a servo step on the predicted points, the decayed last velocity while the
     // marker is lost; a frame whose detection outlasts the step leaves no time to move.
     const double move_time = options.dt - step.tau_ms * 1e-3;
-    vpColVector velocity(robot->dof(), 0.0);
+    vpColVector velocity(model.dof(), 0.0);
     if (move_time > 0) {
       if (found) {
-        const ServoStep servo = controller->step(*robot, predictor.predict(seen.points), move_time,
+        const ServoStep servo = controller->step(model, now, predictor.predict(seen.points), move_time,
                                                  depths_of(seen.features));
         velocity = servo.velocity;
         step.saturated = servo.limited;
@@ -355,14 +358,14 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
         last_world_T_marker.reset();
         velocity = options.lost_decay * last_velocity;
       }
-      velocity = robot->set_velocity(velocity, move_time);
+      velocity = robot.move(velocity, move_time);
     }
     last_velocity = velocity;
 
     // 5. The record.
     step.qd = joint_cells(q.size() ? velocity : vpColVector());
-    step.velocity_ratio = velocity_limit_ratio(velocity, robot->limits());
-    step.joint_margin = joint_margin(q, robot->limits(), step.margin_joint);
+    step.velocity_ratio = velocity_limit_ratio(velocity, model.limits());
+    step.joint_margin = joint_margin(q, model.limits(), step.margin_joint);
     run.steps.push_back(step);
     metrics.add(step);
     if (observer)
@@ -387,7 +390,7 @@ double measure_detection_time(const MarkerMotion &motion, SceneRenderer &rendere
   const std::size_t poses = motion.world_T_marker.size();
   if (poses < 2 || frames < 1)
     throw std::invalid_argument("measuring the detection time needs a motion of at least two poses and one frame");
-  const vpHomogeneousMatrix start_camera = make_robot(RobotKind::pa10, pa10_start_configuration())->camera_pose();
+  const vpHomogeneousMatrix start_camera = make_robot(RobotKind::pa10, pa10_start_configuration()).state().world_T_camera;
   const vpHomogeneousMatrix marker_T_camera = motion.world_T_marker.front().inverse() * start_camera;
   // The camera that kept the first view of the marker one pose ago: the lag of a loop that
   // follows perfectly, so consecutive views move by what the loop's views move by.

@@ -157,6 +157,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                               MarkerDetector &detector, const ClosedLoopOptions &options,
                               const LoopObserver &observer = {});
 
+
 /// The `--dt auto` rule: the smallest multiple of 0.05 s (the course's dt grid) with
 /// dt >= 3 tau, so that the arm has at least two thirds of every step to move.
 double dt_for_tau(double tau);

@@ -64,11 +64,11 @@ std::vector<vpFeaturePoint> task_features(const std::vector<ProjectedPoint> &poi
   return features;
 }
 
-void record_pose(const ServoRobot &robot, TrackingStep &step)
+void record_pose(const RobotState &robot, TrackingStep &step)
 {
-  step.camera = xyz_rpy_from_pose(robot.camera_pose());
-  step.tool = xyz_rpy_from_pose(robot.end_effector_pose());
-  const vpColVector q = robot.positions();
+  step.camera = xyz_rpy_from_pose(robot.world_T_camera);
+  step.tool = xyz_rpy_from_pose(robot.world_T_end_effector);
+  const vpColVector &q = robot.configuration.joints;
   for (unsigned int i = 0; i < kPa10Joints; ++i)
     step.q[i] = i < q.size() ? q[i] : std::numeric_limits<double>::quiet_NaN();
 }
@@ -108,15 +108,16 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
   check_pinhole_camera(options.camera, "tracking experiment");
   const CameraModel &camera = options.camera;
   const std::vector<vpPoint> marker_points = tracked_marker_points(options.points);
-  const std::unique_ptr<ServoRobot> robot = make_robot(options.robot, pa10_start_configuration());
+  ServoRobot robot = make_robot(options.robot, pa10_start_configuration());
+  RobotState state = robot.state();
 
   const auto seen = [&](const vpHomogeneousMatrix &world_T_marker) {
-    return project(camera, marker_points, robot->camera_pose().inverse() * world_T_marker);
+    return project(camera, marker_points, state.world_T_camera.inverse() * world_T_marker);
   };
   const std::vector<ProjectedPoint> targets = seen(motion.world_T_marker.front());
   if (!all_of(targets, &ProjectedPoint::in_image))
     throw std::runtime_error("motion " + motion.name + ": the tracked points are not all in view at the first pose");
-  ServoController controller(task_features(targets, options), robot->servo_type(), course_step(options, camera.parameters));
+  ServoController controller(task_features(targets, options), robot.model->servo_type(), course_step(options, camera.parameters));
 
   TrackingRun run;
   for (const ProjectedPoint &t : targets)
@@ -135,7 +136,7 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
     const std::vector<ProjectedPoint> before = seen(world_T_marker);
     step.in_front = all_of(before, &ProjectedPoint::in_front);
     if (!step.in_front) {
-      record_pose(*robot, step);
+      record_pose(state, step);
       run.steps.push_back(step);
       run.summary.tracked = false;
       run.summary.lost_reason = "a tracked point is behind the camera at pose " + std::to_string(k + 1);
@@ -144,14 +145,16 @@ TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &opti
     step.err_max_px = max_error(before, targets);
 
     const std::vector<vpFeaturePoint> features = task_features(before, options);
-    const ServoStep servo = controller.step(*robot, world_points(features, robot->camera_pose()), options.dt);
-    robot->set_velocity(servo.velocity, options.dt);
-    step.vel_ratio_max = velocity_limit_ratio(servo.requested, robot->limits());
+    const ServoStep servo =
+        controller.step(*robot.model, state, world_points(features, state.world_T_camera), options.dt);
+    robot.move(servo.velocity, options.dt);
+    state = robot.state();
+    step.vel_ratio_max = velocity_limit_ratio(servo.requested, robot.model->limits());
     step.saturated = servo.limited;
 
     const std::vector<ProjectedPoint> after = seen(world_T_marker);
     step.err_after_max_px = all_of(after, &ProjectedPoint::in_front) ? max_error(after, targets) : std::nan("");
-    record_pose(*robot, step);
+    record_pose(state, step);
     if (!all_of(after, &ProjectedPoint::in_image))
       run.summary.lost_reason = "a tracked point is outside the image after the move at pose " + std::to_string(k + 1);
     else if (step.err_max_px > options.lost_px)
