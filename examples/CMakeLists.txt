@@ -12,6 +12,7 @@ vservo_add_example(ibvs_free_camera MODULES vservo::features vservo::sim)
 vservo_add_example(pa10_closed_loop MODULES vservo::features vservo::sim vservo::loop)
 # The default motion is the source tree's: the examples run in the build tree and are not installed.
 target_compile_definitions(pa10_closed_loop PRIVATE VSERVO_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+vservo_add_example(viper850_closed_loop MODULES vservo::features vservo::sim vservo::loop)
 
 if(VSERVO_TESTS)
   set(apriltag_benchmark /usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480)
@@ -33,4 +34,7 @@ if(VSERVO_TESTS)
   add_test(NAME example_pa10_closed_loop_bad_steps_message COMMAND pa10_closed_loop color ${fast_motion} 0)
   set_tests_properties(example_pa10_closed_loop_bad_steps_message PROPERTIES
                        PASS_REGULAR_EXPRESSION "STEPS must be a whole number >= 1, got '0'")
+  # ViSP's simulated Viper 850 through the generic vpRobot adapter, on the short smooth motion (4 s).
+  add_test(NAME example_viper850_closed_loop
+           COMMAND viper850_closed_loop ${PROJECT_SOURCE_DIR}/data/motions/smooth_fast.txt)
 endif()

@@ -29,7 +29,10 @@ TrackingOptions tracking_options_from(const CommandLine &cl)
   options.camera = simulated_camera_from(cl);
   options.z = cl.positive_number("z");
   options.true_depth = cl.flag_set("true-depth");
-  options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));
+  // The tracking experiment's step per pose of up to seconds would take that long on ViSP's
+  // real-time Viper simulator: its robots are the two of the course's experiment.
+  options.robot = parse_robot_kind(
+      cl.choice("robot", {robot_kind_name(RobotKind::pa10), robot_kind_name(RobotKind::camera)}));
   options.limit = parse_step_limit(cl.choice("limit", {"scale", "clamp", "bounded"}));
   options.damping = cl.number("damping");
   options.lost_px = cl.positive_number("lost-px");

@@ -67,8 +67,10 @@ void declare_servo_options(CommandLine &cl)
              "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4, 4 = p1..p4 (3 corners of the "
              "plate are near-singular for this camera, see docs/closed_loop.md)",
              "4")
-      .value("robot", "pa10|camera", "the PA10 carrying the camera, or a free-flying camera without limits "
-             "(vpSimulatorCamera)", "pa10")
+      .value("robot", join_list(robot_kind_names(), "|"),
+             "the PA10 carrying the camera, a free-flying camera without limits (vpSimulatorCamera), or ViSP's "
+             "simulated Viper 850 (vpSimulatorViper850, runs in real time)",
+             "pa10")
       .value("tau", "auto|frame|S",
              "detection delay: auto = the detector's mean time measured on this motion in tracking mode, frame = "
              "each frame's own measured detection time (the robot moves for dt - tau_k), or seconds",
@@ -206,7 +208,9 @@ void write_run(const OutputDirectory &out, const ClosedLoopRun &run, const Close
   write_csv(out.file("targets.csv"), [&](std::ostream &o) {
     write_targets(o, servo_point_names(options.points), run.targets, run.exact_targets);
   });
-  write_csv(out.file("joint_limits.csv"), [&](std::ostream &o) { write_joint_limits(o, make_pa10_model().limits); });
+  // The free camera starts where the PA10's camera is and keeps the PA10's table.
+  const RobotLimits &joints = options.robot == RobotKind::camera ? make_pa10_model().limits : run.limits;
+  write_csv(out.file("joint_limits.csv"), [&](std::ostream &o) { write_joint_limits(o, joints); });
 }
 
 void print_summary(const ClosedLoopRun &run, bool tau_per_frame)

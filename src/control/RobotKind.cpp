@@ -6,13 +6,15 @@
 #include <vservo/control/FreeCameraModel.h>
 #include <vservo/control/Pa10KinematicModel.h>
 #include <vservo/control/SimulatedRobot.h>
+#include <vservo/control/Viper850Robot.h>
 #include <vservo/core/NameTable.h>
 
 namespace vservo {
 
 namespace {
 
-constexpr NameTable<RobotKind, 2> kRobotKindNames{{{RobotKind::pa10, "pa10"}, {RobotKind::camera, "camera"}}};
+constexpr NameTable<RobotKind, 3> kRobotKindNames{
+    {{RobotKind::pa10, "pa10"}, {RobotKind::camera, "camera"}, {RobotKind::viper850, "viper850"}}};
 
 }  // namespace
 
@@ -29,6 +31,8 @@ ServoRobot make_robot(RobotKind kind, const JointVector &start_q)
   if (kind == RobotKind::pa10)
     return {arm, std::make_unique<SimulatedRobot>(arm, arm_start)};
   const vpHomogeneousMatrix world_T_camera = arm->state_at(arm_start).world_T_camera;
+  if (kind == RobotKind::viper850)
+    return make_viper850_robot(world_T_camera);
   return {std::make_shared<const FreeCameraModel>(), std::make_unique<FreeCamera>(world_T_camera)};
 }
 

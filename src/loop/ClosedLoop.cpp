@@ -284,9 +284,19 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                               const LoopObserver &observer)
 {
   check_options(options, renderer);
+  ServoRobot robot = make_robot(options.robot, options.start_q);
+  return run_closed_loop(motion, artwork, renderer, detector, robot, options, observer);
+}
+
+ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &artwork, SceneRenderer &renderer,
+                              MarkerDetector &detector, ServoRobot &robot, const ClosedLoopOptions &options,
+                              const LoopObserver &observer)
+{
+  check_options(options, renderer);
   if (motion.world_T_marker.empty())
     throw std::invalid_argument("motion '" + motion.name + "' has no poses");
-  ServoRobot robot = make_robot(options.robot, options.start_q);
+  if (!robot.model || !robot.actuator)
+    throw std::invalid_argument("closed loop: the robot needs both its kinematic model and its actuator");
   const RobotModel &model = *robot.model;
   const LoopGeometry geometry{servo_point_indices(options.points), renderer.marker_plate(),
                               servo_plate_points(artwork, renderer.marker_plate(), options.points)};
@@ -294,6 +304,7 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
   step_options.weights = joint_weights(options.joint_weights, model.limits());
 
   ClosedLoopRun run;
+  run.limits = model.limits();
   ClosedLoopMetrics metrics(run_description(detector, motion, options, step_options), options.lost_px);
   MarkerDetection previous;
   std::optional<ServoController> controller;  // made once the first frame gives the desired features

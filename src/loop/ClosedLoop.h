@@ -138,6 +138,7 @@ struct ClosedLoopRun {
   /// exact projections of the same points there (the renderer's camera), in servo_point_names order.
   std::vector<cv::Point2d> targets;
   std::vector<cv::Point2d> exact_targets;
+  RobotLimits limits;  ///< of the robot's degrees of freedom (its joints, or the free camera's unbounded twist)
 };
 
 /// What the loop saw at one step, for videos and displays (all pixel positions).
@@ -157,6 +158,12 @@ ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &a
                               MarkerDetector &detector, const ClosedLoopOptions &options,
                               const LoopObserver &observer = {});
 
+/// The same loop driving `robot` (any actuator with its kinematic model, e.g. a ViSP vpRobot
+/// through VpRobotActuator) instead of the one `options.robot` names; `options.robot` still
+/// names it in the summary and `options.start_q` is unused.
+ClosedLoopRun run_closed_loop(const MarkerMotion &motion, const MarkerArtwork &artwork, SceneRenderer &renderer,
+                              MarkerDetector &detector, ServoRobot &robot, const ClosedLoopOptions &options,
+                              const LoopObserver &observer = {});
 
 /// The `--dt auto` rule: the smallest multiple of 0.05 s (the course's dt grid) with
 /// dt >= 3 tau, so that the arm has at least two thirds of every step to move.
