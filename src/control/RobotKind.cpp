@@ -1,14 +1,20 @@
 #include <vservo/control/RobotKind.h>
 
+#include <memory>
+
 #include <vservo/control/FreeCamera.h>
-#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/FreeCameraModel.h>
+#include <vservo/control/Pa10KinematicModel.h>
+#include <vservo/control/SimulatedRobot.h>
+#include <vservo/control/Viper850Robot.h>
 #include <vservo/core/NameTable.h>
 
 namespace vservo {
 
 namespace {
 
-constexpr NameTable<RobotKind, 2> kRobotKindNames{{{RobotKind::pa10, "pa10"}, {RobotKind::camera, "camera"}}};
+constexpr NameTable<RobotKind, 3> kRobotKindNames{
+    {{RobotKind::pa10, "pa10"}, {RobotKind::camera, "camera"}, {RobotKind::viper850, "viper850"}}};
 
 }  // namespace
 
@@ -18,12 +24,16 @@ RobotKind parse_robot_kind(const std::string &name) { return kRobotKindNames.par
 
 std::string robot_kind_name(RobotKind kind) { return kRobotKindNames.name_of(kind); }
 
-std::unique_ptr<ServoRobot> make_robot(RobotKind kind, const JointVector &start_q)
+ServoRobot make_robot(RobotKind kind, const JointVector &start_q)
 {
-  auto arm = std::make_unique<Pa10Robot>(start_q);
+  const auto arm = std::make_shared<const Pa10KinematicModel>();
+  const RobotConfiguration arm_start = pa10_configuration(start_q);
   if (kind == RobotKind::pa10)
-    return arm;
-  return std::make_unique<FreeCamera>(arm->camera_pose());
+    return {arm, std::make_unique<SimulatedRobot>(arm, arm_start)};
+  const vpHomogeneousMatrix world_T_camera = arm->state_at(arm_start).world_T_camera;
+  if (kind == RobotKind::viper850)
+    return make_viper850_robot(world_T_camera);
+  return {std::make_shared<const FreeCameraModel>(), std::make_unique<FreeCamera>(world_T_camera)};
 }
 
 }  // namespace vservo

@@ -9,9 +9,10 @@
 #include <gtest/gtest.h>
 #include <visp3/core/vpExponentialMap.h>
 
+#include "support/Pa10At.h"
 #include "support/RandomMatrices.h"
 #include <vservo/control/JointLimitAvoidance.h>
-#include <vservo/control/Pa10Robot.h>
+#include <vservo/control/Pa10KinematicModel.h>
 #include <vservo/control/ServoController.h>
 #include <vservo/robot/Pa10Kinematics.h>
 
@@ -22,12 +23,12 @@ using test::random_matrix;
 
 TEST(JointLimitAvoidance, ActsOnlyInsideTheActivationZonesAndPullsOutward)
 {
-  const Pa10Robot arm;
+  const Pa10At arm;
   const RobotLimits &limits = arm.limits();
   std::mt19937 rng(5);
   const vpMatrix J = random_matrix(rng, 6, 7);
   JointLimitAvoidanceOptions options;
-  vpColVector q = arm.positions();  // every joint well inside its range at q0
+  vpColVector q = arm.state.configuration.joints;  // every joint well inside its range at q0
   EXPECT_EQ(joint_limit_avoidance(J, q, limits, options).frobeniusNorm(), 0.0) << "no pull to mid-range";
   for (unsigned int i = 0; i < kPa10Joints; ++i) {
     for (const double side : {-1.0, 1.0}) {
@@ -47,7 +48,7 @@ TEST(JointLimitAvoidance, AJointInItsZoneNeverCrossesItsLimit)
 {
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> unit(0, 1);
-  const RobotLimits limits = Pa10Robot().limits();
+  const RobotLimits limits = Pa10KinematicModel().limits();
   int in_zone = 0, pressed_toward = 0;
   for (int trial = 0; trial < 10000; ++trial) {
     JointVector q = pa10_start_configuration();
@@ -57,7 +58,7 @@ TEST(JointLimitAvoidance, AJointInItsZoneNeverCrossesItsLimit)
         q[i] = unit(rng) < 0.5 ? limits.position_max[i] - 0.1 * range * unit(rng)
                                : limits.position_min[i] + 0.1 * range * unit(rng);
     }
-    Pa10Robot arm(q);
+    const Pa10At arm(q);
     const vpHomogeneousMatrix camera = arm.camera_pose();
     std::vector<vpPoint> points;
     for (int n = 0; n < 4; ++n) {
@@ -69,7 +70,7 @@ TEST(JointLimitAvoidance, AJointInItsZoneNeverCrossesItsLimit)
     const std::vector<vpFeaturePoint> desired = project_points(points, camera * vpExponentialMap::direct(screw, 1.0));
     ServoController controller(desired, arm.servo_type(), ServoStepOptions{});
     const double duration = 0.02 + 0.2 * unit(rng);
-    const ServoStep step = controller.step(arm, points, duration);
+    const ServoStep step = controller.step(arm.model, arm.state, points, duration);
     for (unsigned int i = 0; i < kPa10Joints; ++i) {
       const double range = limits.position_max[i] - limits.position_min[i];
       const bool zone = q[i] > limits.position_max[i] - 0.1 * range || q[i] < limits.position_min[i] + 0.1 * range;
