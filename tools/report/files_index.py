@@ -53,6 +53,7 @@ FOLDERS = [
     ("examples/detect_marker", "the detection example, with the CMakeLists that builds it against an installed vservo"),
     ("examples/ibvs_free_camera", "the free-camera IBVS example, with its CMakeLists"),
     ("examples/pa10_closed_loop", "the PA10 closed-loop example, with its CMakeLists"),
+    ("examples/viper850_closed_loop", "ViSP's simulated Viper 850 through the generic vpRobot adapter, with its CMakeLists"),
     ("tools/plot", "the plot scripts the commands run, installed with them (run with /usr/bin/python3)"),
     ("tools/report", "the developer tools: table, doc and report generators (run with /usr/bin/python3)"),
     ("cmake", "the module function, package and data installation, options, dependency lookup"),
