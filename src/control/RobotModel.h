@@ -3,6 +3,8 @@
 // so a planner tries configurations on it without moving anything; the robot that moves is a
 // RobotActuator. Concrete models are plain copyable values.
 
+#include <utility>
+
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpMatrix.h>
@@ -19,6 +21,31 @@ namespace vservo {
 struct RobotConfiguration {
   vpColVector joints;                  ///< empty for a free-flying camera
   vpHomogeneousMatrix world_T_camera;  ///< a free-flying camera's pose; unused by an arm's model
+
+  RobotConfiguration() = default;
+  RobotConfiguration(vpColVector joint_positions, const vpHomogeneousMatrix &pose)
+      : joints(std::move(joint_positions)), world_T_camera(pose)
+  {
+  }
+  // ViSP 3.5 copies a vpColVector with memcpy even when it is empty, from a null pointer (UB the
+  // sanitizer build rejects); a free camera's configuration has no joints, so its copy skips them.
+  RobotConfiguration(const RobotConfiguration &other)
+      : joints(other.joints.size() == 0 ? vpColVector() : other.joints), world_T_camera(other.world_T_camera)
+  {
+  }
+  RobotConfiguration &operator=(const RobotConfiguration &other)
+  {
+    if (this != &other) {
+      if (other.joints.size() == 0)
+        joints.clear();
+      else
+        joints = other.joints;
+      world_T_camera = other.world_T_camera;
+    }
+    return *this;
+  }
+  RobotConfiguration(RobotConfiguration &&) = default;
+  RobotConfiguration &operator=(RobotConfiguration &&) = default;
 };
 
 /// The kinematic state at one configuration, computed once and read as often as needed.
