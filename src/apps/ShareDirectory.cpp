@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <vservo/core/TextList.h>
+
 namespace vservo::cli {
 namespace {
 
@@ -59,11 +61,8 @@ std::filesystem::path data_file_argument(const std::string &value, const std::st
     if (entry.path().extension() == extension)
       names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
-  std::string listed;
-  for (const std::string &name : names)
-    listed += (listed.empty() ? "" : ", ") + name;
   throw std::invalid_argument(option + " " + value + ": no such file, and not a name of vservo's shipped " + folder +
-                              " (" + listed + ", in " + directory.string() + ")");
+                              " (" + join_list(names) + ", in " + directory.string() + ")");
 }
 
 }  // namespace vservo::cli

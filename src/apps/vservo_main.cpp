@@ -2,7 +2,6 @@
 
 #include <exception>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -50,11 +49,8 @@ void print_usage(std::ostream &out)
   for (const Command &command : commands()) {
     std::string name = std::string("  ") + command.name;
     name.resize(kSummaryColumn, ' ');
-    std::istringstream summary(command.summary);
-    std::vector<std::string> words;
-    for (std::string word; summary >> word;)
-      words.push_back(word);
-    out << name << vservo::wrap_words(words, width, kSummaryColumn, kSummaryColumn) << '\n';
+    out << name << vservo::wrap_words(vservo::split_words(command.summary), width, kSummaryColumn, kSummaryColumn)
+        << '\n';
   }
 }
 

@@ -8,6 +8,15 @@
 
 namespace vservo {
 
+std::vector<std::string> split_words(const std::string &text)
+{
+  std::vector<std::string> words;
+  std::istringstream stream(text);
+  for (std::string word; stream >> word;)
+    words.push_back(word);
+  return words;
+}
+
 std::string wrap_words(const std::vector<std::string> &words, std::size_t width, std::size_t first_indent,
                        std::size_t indent)
 {
@@ -65,9 +74,8 @@ std::string wrap_text(const std::string &text, std::size_t width)
     std::vector<std::string> words;
     std::size_t j = i;
     do {
-      std::istringstream stream(lines[j]);
-      for (std::string word; stream >> word;)
-        words.push_back(word);
+      const std::vector<std::string> line_words = split_words(lines[j]);
+      words.insert(words.end(), line_words.begin(), line_words.end());
       ++j;
     } while (j < lines.size() && !lines[j - 1].empty() && !starts_block(lines[j]));
     const std::size_t hanging = lines[i].rfind("- ", indent) == indent ? indent + 2 : indent;

@@ -8,6 +8,9 @@
 
 namespace vservo {
 
+/// The words of `text`, split at any whitespace.
+std::vector<std::string> split_words(const std::string &text);
+
 /// `words` joined by single spaces into lines of at most `width` characters: the first line
 /// starts after `first_indent` characters the caller has already written (nothing is written
 /// for them), every further line with `indent` spaces; a first word that does not fit after

@@ -164,7 +164,8 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     }
     if (option.kind == Kind::value && !values_[name].empty())
       throw UsageError(command_ + ": --" + name + " given twice");
-    check_choice(name, option, *inline_value);
+    if (!option.choices.empty())
+      check_choice(name, option.choices, *inline_value);
     values_[name].push_back(*inline_value);
   }
   for (const auto &[name, option] : options_) {
@@ -214,11 +215,7 @@ std::string CommandLine::help(std::size_t width) const
       left.resize(kHelpColumn, ' ');
     else
       left += "\n" + std::string(kHelpColumn, ' ');
-    std::istringstream stream(text);
-    std::vector<std::string> words;
-    for (std::string word; stream >> word;)
-      words.push_back(word);
-    out << left << wrap_words(words, width, kHelpColumn, kHelpColumn) << '\n';
+    out << left << wrap_words(split_words(text), width, kHelpColumn, kHelpColumn) << '\n';
   };
   for (const std::string &name : order_) {
     const Option &option = options_.at(name);
@@ -275,15 +272,12 @@ std::vector<std::string> CommandLine::all(const std::string &name) const
   return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
-void CommandLine::check_choice(const std::string &name, const Option &option, const std::string &value) const
+void CommandLine::check_choice(const std::string &name, const std::vector<std::string> &choices,
+                               const std::string &value) const
 {
-  if (option.choices.empty())
-    return;
-  for (const std::string &c : option.choices)
-    if (c == value)
-      return;
-  throw UsageError(command_ + ": --" + name + " must be one of " + join_list(option.choices) + ", got " +
-                   quoted_excerpt(value));
+  if (std::find(choices.begin(), choices.end(), value) == choices.end())
+    throw UsageError(command_ + ": --" + name + " must be one of " + join_list(choices) + ", got " +
+                     quoted_excerpt(value));
 }
 
 void CommandLine::check_range(const std::string &name, double value) const
@@ -338,9 +332,8 @@ long CommandLine::integer(const std::string &name) const
 std::string CommandLine::choice(const std::string &name, const std::vector<std::string> &choices) const
 {
   const std::string raw = text(name);
-  if (std::find(choices.begin(), choices.end(), raw) != choices.end())
-    return raw;
-  throw UsageError(command_ + ": --" + name + " must be one of " + join_list(choices) + ", got " + quoted_excerpt(raw));
+  check_choice(name, choices, raw);
+  return raw;
 }
 
 }  // namespace vservo::cli

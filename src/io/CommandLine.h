@@ -89,7 +89,7 @@ private:
   void declare(const std::string &name);
   const Option &declared(const std::string &name) const;
   void check_range(const std::string &name, double value) const;
-  void check_choice(const std::string &name, const Option &option, const std::string &value) const;
+  void check_choice(const std::string &name, const std::vector<std::string> &choices, const std::string &value) const;
   bool is_required(const Option &option) const;
 
   std::string command_;

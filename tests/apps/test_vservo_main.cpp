@@ -66,6 +66,15 @@ TEST(CliContract, EveryCommandHasHelpAndRejectsUnknownOptions)
   }
 }
 
+// A frame `vservo synth` rendered into `folder` (empty when there is none).
+std::filesystem::path rendered_frame(const std::filesystem::path &folder)
+{
+  for (const auto &entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".png")
+      return entry.path();
+  return {};
+}
+
 // Help is for an 80-column terminal when it is not a terminal at all (a pipe, as here): every
 // line of every command's help, the top-level help's and the demos' fits, and the options a
 // command cannot run without say so.
@@ -105,10 +114,7 @@ TEST(CliContract, DoubleDashEndsTheOptions)
                                                      (test::source_dir() / "data/sequences/color_easy.yml").string() +
                                                      " --frames 1 --out " + (dir / "frames").string());
   ASSERT_EQ(synth.exit_code, 0) << synth.output;
-  std::filesystem::path frame;
-  for (const auto &entry : std::filesystem::directory_iterator(dir / "frames"))
-    if (entry.path().extension() == ".png")
-      frame = entry.path();
+  const std::filesystem::path frame = rendered_frame(dir / "frames");
   ASSERT_FALSE(frame.empty()) << "synth wrote no frame";
   std::filesystem::rename(frame, dir / "-odd-name.png");
 
@@ -206,10 +212,7 @@ TEST(CliContract, DetectWithoutAnyFoundFrameSaysWhy)
   EXPECT_NE(plain.output.find("detect: no frame showed the marker: the texture reference is the default picture"),
             std::string::npos)
       << plain.output;
-  std::filesystem::path frame;
-  for (const auto &entry : std::filesystem::directory_iterator(dir / "frames"))
-    if (entry.path().extension() == ".png")
-      frame = entry.path();
+  const std::filesystem::path frame = rendered_frame(dir / "frames");
   ASSERT_FALSE(frame.empty());
   const test::CommandResult with_reference = test::run_vservo(detect + " --reference " + frame.string());
   EXPECT_EQ(with_reference.exit_code, 0) << with_reference.output;
