@@ -188,10 +188,10 @@ list(LENGTH checked_files count)
 message(STATUS "no source, build or prefix path in ${count} installed files")
 
 # The installed command finds its plot scripts in <prefix>/share/vservo/plot (not in a source or
-# build tree: VSERVO_SHARE_DIR unset) and they draw: a missing or failing script is only a warning.
+# build tree: VSERVO_SHARE_DIR unset) and they draw: a missing or failing script fails the command.
 run("the installed vservo track" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR ${prefix}/bin/vservo track
     --motion ${prefix}/share/vservo/motions/fast.txt --points 1 --dt 1 --out ${WORK_DIR}/track)
-if(output MATCHES "warning: plot script")
+if(output MATCHES "plot script")
   message(FATAL_ERROR "PackageConsumer: the installed vservo track did not plot:\n${output}")
 endif()
 foreach(plot IN ITEMS joints.png tool_pose.png error.png)

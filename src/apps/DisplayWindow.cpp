@@ -9,6 +9,11 @@
 #include <visp3/gui/vpDisplayOpenCV.h>
 #include <visp3/gui/vpDisplayX.h>
 
+#if defined(VISP_HAVE_X11)
+#include <X11/Xlib.h>
+#include <unistd.h>
+#endif
+
 namespace vservo::cli {
 namespace {
 
@@ -17,6 +22,32 @@ std::string environment(const char *name)
   const char *value = std::getenv(name);
   return value ? value : "";
 }
+
+#if defined(VISP_HAVE_X11)
+void write_line(const std::string &text)
+{
+  const std::string line = text + "\n";
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, line.data(), line.size());
+}
+
+// Xlib's default handlers print several lines and exit() from inside the library (a window
+// size the server refuses ends in a crash in atexit handlers). These print vservo's one line
+// and end the process at once: nothing has been committed, so the earlier output stays.
+int on_x_error(Display *display, XErrorEvent *event)
+{
+  char text[256] = {};
+  XGetErrorText(display, event->error_code, text, sizeof text);
+  write_line("vservo: --display: the X server refused the window (" + std::string(text) + ", request " +
+             std::to_string(static_cast<int>(event->request_code)) + "); run without --display");
+  std::_Exit(1);
+}
+
+int on_x_io_error(Display *)
+{
+  write_line("vservo: --display: the connection to the X server was lost; run without --display");
+  std::_Exit(1);
+}
+#endif
 
 }  // namespace
 
@@ -30,6 +61,8 @@ std::unique_ptr<vpDisplay> open_display_window(vpImage<vpRGBa> &image, const std
   std::string tried;
 #if defined(VISP_HAVE_X11)
   if (!x11.empty()) {
+    XSetErrorHandler(on_x_error);
+    XSetIOErrorHandler(on_x_io_error);
     try {
       return std::make_unique<vpDisplayX>(image, -1, -1, title, vpDisplay::SCALE_AUTO);
     } catch (const vpException &e) {

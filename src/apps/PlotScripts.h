@@ -6,10 +6,11 @@
 
 namespace vservo::cli {
 
-/// Runs tools/<script> of the share directory (ShareDirectory.h) with the arguments. A missing
-/// or failing plot is reported on stderr but does not fail the command: the CSVs, the real
-/// results, are already written.
-/// Returns true when the script succeeded.
-bool run_plot_script(const std::string &script, const std::vector<std::string> &args);
+/// Runs plot/<script> of the share directory (ShareDirectory.h) with the arguments and waits
+/// for it. The plots are part of the command's results: a missing script, a script that fails
+/// or one ended by a signal throws std::runtime_error, so that the output directory is not
+/// committed. SIGINT is not ignored while the script runs (as std::system would): Ctrl-C ends
+/// the command with it.
+void run_plot_script(const std::string &script, const std::vector<std::string> &args);
 
 }  // namespace vservo::cli

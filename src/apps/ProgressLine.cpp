@@ -17,8 +17,12 @@ void ProgressLine::update(std::size_t done)
     return;
   last_ = now;
   printed_ = true;
-  std::fprintf(stderr, "%s: %zu / %zu %s (%.1f s)\n", label_.c_str(), done, total_, unit_.c_str(),
-               std::chrono::duration<double>(now - start_).count());
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  if (done > 0 && done < total_)
+    std::fprintf(stderr, "%s: %zu / %zu %s (%.1f s, about %.0f s to go)\n", label_.c_str(), done, total_,
+                 unit_.c_str(), elapsed, elapsed / static_cast<double>(done) * static_cast<double>(total_ - done));
+  else
+    std::fprintf(stderr, "%s: %zu / %zu %s (%.1f s)\n", label_.c_str(), done, total_, unit_.c_str(), elapsed);
 }
 
 }  // namespace vservo::cli

@@ -10,7 +10,8 @@ namespace vservo::cli {
 
 class ProgressLine {
 public:
-  /// "LABEL: DONE / TOTAL UNIT (S s)", e.g. "servo: 120 / 500 steps (2.1 s)".
+  /// "LABEL: DONE / TOTAL UNIT (S s, about R s to go)", e.g. "servo: 120 / 500 steps (2.1 s, about
+  /// 7 s to go)"; the estimate is the time so far per item times the items left.
   ProgressLine(std::string label, std::size_t total, std::string unit);
 
   /// Reports that `done` items are finished.

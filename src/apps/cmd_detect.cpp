@@ -18,7 +18,6 @@
 #include "apps/ShareDirectory.h"
 #include "apps/DetectionWindow.h"
 #include "apps/DetectorOptions.h"
-#include "apps/InterruptRequest.h"
 #include <vservo/core/TextList.h>
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/eval/DetectionEvaluation.h>
@@ -29,6 +28,7 @@
 #include <vservo/io/CameraFrameSource.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/FrameSource.h>
+#include <vservo/io/InterruptRequest.h>
 #include <vservo/io/OutputFiles.h>
 #include <vservo/io/TaggedImage.h>
 #include <vservo/sim/MarkerTextures.h>
@@ -135,7 +135,9 @@ int run_detect(const Arguments &args)
                  "'unreadable' for a frame that could not be read). INPUT: image files, directories (their\n"
                  "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
-                 "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
+                 "they come, to .FILE.live-<pid>.csv beside FILE.csv until the run ends (kept if the run is\n"
+                 "killed). Ctrl-C on INPUT files stops without writing: FILE.csv stays as it was. Try it:\n"
+                 "docs/webcam.md.");
   cl.value("marker", "NAME", "marker detector: " + join_list(marker_kind_names()))
       .value("config", "FILE", "detector parameters: a YAML file, or a shipped config's name (color, texture, ...: the config/ folder of vservo --data-dir); default: built-in", std::nullopt,
              true)
@@ -192,13 +194,14 @@ int run_detect(const Arguments &args)
   }
   const bool track = cl.flag_set("track") || live;
 
-  AtomicTextFile csv(out_path);
+  // A live run's rows are the only record of what the camera saw: kept when the run is killed.
+  AtomicTextFile csv(out_path, live ? KilledRunTemporary::kept : KilledRunTemporary::removed);
   csv.stream() << kDetectionHeader << (calibration ? std::string(",") + kUndistortedHeader : "") << '\n';
   std::size_t count = 0, found = 0, unreadable = 0;
   std::vector<double> times;
   MarkerDetection previous;
   auto last_progress = std::chrono::steady_clock::now();
-  const InterruptRequest interrupt;
+  InterruptRequest interrupt;
   std::string stopped_by;
   while (true) {
     if (interrupt.requested() || (frame_limit > 0 && static_cast<long>(count) >= frame_limit)) {
@@ -251,11 +254,18 @@ int run_detect(const Arguments &args)
       last_progress = now;
     }
   }
-  csv.commit();
-  if (annotations)
-    annotations->commit();
   if (stopped_by.empty() && interrupt.requested())
     stopped_by = "Ctrl-C";  // it ended a camera read that was waiting
+  if (interrupt.requested() && !live)
+    throw Interrupted("stopped by Ctrl-C after " + std::to_string(count) + " of " +
+                      std::to_string(files->expected_count() + count) + " frames; " + out_path.string() +
+                      (annotations ? " and " + annotations->path().string() : std::string()) + " were left as they were");
+  if (live)
+    interrupt.accept_as_end_of_input();  // a camera has no other end
+  csv.finish_writing();  // a full disk fails here, before the annotations replace theirs
+  if (annotations)
+    annotations->commit();
+  csv.commit();
   if (!stopped_by.empty())
     std::cerr << "detect: stopped by " << stopped_by << " after " << count << " frames\n";
   const RuntimeStats runtime = runtime_stats(times);

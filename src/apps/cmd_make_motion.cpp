@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -72,12 +73,18 @@ int run_make_motion(const Arguments &args)
   // swap of the whole folder would take away.
   for (const auto &[name, poses] : motions)
     check_replaceable(out_dir / name, {name, motion_file(), "a motion file"}, "vservo make-motion", "--out");
+  // All written before any is renamed: a full disk leaves every earlier motion as it was.
+  std::vector<std::unique_ptr<AtomicTextFile>> files;
   for (const auto &[name, poses] : motions) {
-    AtomicTextFile file(out_dir / name);
-    write_motion(file.stream(), poses);
-    file.commit();
-    std::cout << "wrote " << file.path().string() << " (" << poses.size() << " poses)\n";
+    files.push_back(std::make_unique<AtomicTextFile>(out_dir / name));
+    write_motion(files.back()->stream(), poses);
   }
+  std::vector<AtomicFile *> set;
+  for (const std::unique_ptr<AtomicTextFile> &file : files)
+    set.push_back(file.get());
+  commit_all(set);
+  for (std::size_t k = 0; k < motions.size(); ++k)
+    std::cout << "wrote " << files[k]->path().string() << " (" << motions[k].second.size() << " poses)\n";
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include "apps/Commands.h"
 #include "apps/ShareDirectory.h"
 #include "apps/PlotScripts.h"
+#include "apps/ProgressLine.h"
 #include "apps/TrackingArguments.h"
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
@@ -90,22 +91,41 @@ int run_sweep(const Arguments &args)
 
   std::vector<TrackingSummary> rows;
   const std::vector<double> dts = coarse_dts(schedule, motions.size() * point_counts.size());
+  // Below dt-step the sweep goes on in steps of dt-step/10 while tracking holds: at most 9 more.
+  const std::size_t runs_per_motion = point_counts.size() * (dts.size() + 9);
+  double total_steps = 0;
+  for (const MarkerMotion &motion : motions)
+    total_steps += static_cast<double>(runs_per_motion) * static_cast<double>(motion.world_T_marker.size());
+  if (total_steps > static_cast<double>(kMaxTotalSteps))
+    throw UsageError("sweep: up to " + std::to_string(runs_per_motion * motions.size()) + " runs of " +
+                     std::to_string(static_cast<long long>(total_steps)) + " time steps in all (" +
+                     std::to_string(dts.size()) + " values of dt, the motions' poses and point counts), more than " +
+                     std::to_string(kMaxTotalSteps) + ": choose a larger --dt-step, shorter motions or fewer of them");
+  if (total_steps > static_cast<double>(kMaxWorkItems))
+    std::cerr << "sweep: up to " << runs_per_motion * motions.size() << " runs, "
+            << static_cast<long long>(total_steps) << " time steps in all\n";
+  ProgressLine progress("sweep", static_cast<std::size_t>(total_steps), "time steps at most");
+  std::size_t steps_done = 0;
+  const auto run_one = [&](const MarkerMotion &motion, const TrackingOptions &options) {
+    rows.push_back(run_tracking(motion, options).summary);
+    report(rows.back());
+    steps_done += motion.world_T_marker.size();
+    progress.update(steps_done);
+  };
   for (const MarkerMotion &motion : motions) {
     for (const int points : point_counts) {
       TrackingOptions options = base;
       options.points = points;
       for (const double dt : dts) {
         options.dt = dt;
-        rows.push_back(run_tracking(motion, options).summary);
-        report(rows.back());
+        run_one(motion, options);
       }
       const double fine_step = schedule.step / 10;
       for (int k = 1; rows.back().tracked; ++k) {
         options.dt = std::round((schedule.step - k * fine_step) * 1e9) / 1e9;
         if (options.dt < schedule.min - 1e-12)
           break;
-        rows.push_back(run_tracking(motion, options).summary);
-        report(rows.back());
+        run_one(motion, options);
       }
     }
   }

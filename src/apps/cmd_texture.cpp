@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iterator>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include <visp3/core/vpImageConvert.h>
 
@@ -32,17 +34,13 @@ FileTell vservo_pdf()
   };
 }
 
-void write_print(const std::filesystem::path &path, const vpImage<vpRGBa> &artwork, const std::string &marker)
+/// The PDF page of `artwork`, written (not yet committed) to `pdf`.
+void write_print(AtomicTextFile &pdf, const vpImage<vpRGBa> &artwork, const std::string &marker)
 {
-  if (path.extension() != ".pdf")
-    throw UsageError("texture: --print writes a PDF; FILE must end in .pdf, got '" + path.string() + "'");
-  const double side_mm = kMarkerPlateSizeM * 1000.0;
-  const std::string caption = kCaptionStart + marker + " marker on its " + std::to_string(static_cast<int>(side_mm)) +
+  const std::string caption = kCaptionStart + marker + " marker on its " +
+                              std::to_string(static_cast<int>(kMarkerPlateSizeM * 1000.0)) +
                               " mm plate: print at actual size (100 %), no fit-to-page; cut along the grey frame.";
-  AtomicTextFile pdf(path);
-  pdf.stream() << printable_marker_pdf(artwork, side_mm, caption);
-  pdf.commit();
-  std::cout << "wrote " << path.string() << " (" << side_mm << " x " << side_mm << " mm on A3 at 100 %)\n";
+  pdf.stream() << printable_marker_pdf(artwork, kMarkerPlateSizeM * 1000.0, caption);
 }
 
 }  // namespace
@@ -69,6 +67,8 @@ int run_texture(const Arguments &args)
   const std::string what = cl.choice("marker", choices);
   if (!cl.has("out") && !cl.has("print"))
     throw UsageError("texture: give --out FILE, --print FILE.pdf or both");
+  if (cl.has("texture") && what != "texture")
+    throw UsageError("texture: --texture is for --marker texture (the picture its plate shows), not '" + what + "'");
   if (cl.has("print") && what == "background")
     throw UsageError("texture: --print is for markers; 'background' is the simulator's wall");
   if (cl.has("out")) {
@@ -87,15 +87,29 @@ int run_texture(const Arguments &args)
 
   const vpImage<vpRGBa> image =
       what == "background" ? draw_default_background() : make_marker_artwork(parse_marker_kind(what), cl.has("texture") ? cl.text("texture") : "").image;
-  if (cl.has("print"))
-    write_print(cl.text("print"), image, what);
-  if (!cl.has("out"))
-    return 0;
-  const std::filesystem::path out = cl.text("out");
-  cv::Mat bgr;
-  vpImageConvert::convert(image, bgr);
-  write_tagged_image(out, bgr);
-  std::cout << "wrote " << out.string() << " (" << image.getWidth() << " x " << image.getHeight() << ")\n";
+  // The page and the image are one set: both written before either replaces an earlier one.
+  std::optional<AtomicTextFile> pdf;
+  std::optional<AtomicFile> picture;
+  std::vector<AtomicFile *> set;
+  if (cl.has("print")) {
+    write_print(pdf.emplace(cl.text("print")), image, what);
+    set.push_back(&*pdf);
+  }
+  if (cl.has("out")) {
+    cv::Mat bgr;
+    vpImageConvert::convert(image, bgr);
+    const std::vector<unsigned char> bytes = encode_tagged_image(bgr, std::filesystem::path(cl.text("out")).extension().string());
+    picture.emplace(cl.text("out"));
+    picture->stream().write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    set.push_back(&*picture);
+  }
+  commit_all(set);
+  if (pdf) {
+    const double side_mm = kMarkerPlateSizeM * 1000.0;
+    std::cout << "wrote " << pdf->path().string() << " (" << side_mm << " x " << side_mm << " mm on A3 at 100 %)\n";
+  }
+  if (picture)
+    std::cout << "wrote " << picture->path().string() << " (" << image.getWidth() << " x " << image.getHeight() << ")\n";
   return 0;
 }
 

@@ -52,7 +52,7 @@ int run_track(const Arguments &args)
   std::cout << "motion " << s.motion << ", " << s.points << " point(s), dt " << s.dt << " s: max error "
             << s.max_err_px << " px, rms " << s.rms_err_px << " px, after the move max " << s.max_err_after_px
             << " px, saturated steps " << s.saturated_steps << "/" << run.steps.size() << ", "
-            << (s.tracked ? "tracked" : "LOST (a point left the image)") << '\n';
+            << (s.tracked ? "tracked" : "LOST (" + s.lost_reason + ")") << '\n';
   run_plot_script("plot_tracking.py", {out.file("steps.csv").string(), out.staging().string()});
   out.commit();
   std::cout << "wrote " << (out_dir / "steps.csv").string() << ", " << (out_dir / "summary.csv").string()

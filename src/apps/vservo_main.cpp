@@ -1,5 +1,6 @@
 // vservo: the command line of the visual-servoing toolkit. One subcommand per job.
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vservo/Version.h>
 #include <vservo/core/TextWrap.h>
 #include <vservo/io/CommandLine.h>
+#include <vservo/io/InterruptRequest.h>
 
 namespace {
 
@@ -89,6 +91,9 @@ int main(int argc, char **argv)
     } catch (const vservo::cli::UsageError &e) {
       std::cerr << "vservo " << e.what() << '\n';
       return 2;
+    } catch (const vservo::Interrupted &e) {
+      std::cerr << "vservo " << name << ": " << e.what() << '\n';
+      return 128 + SIGINT;  // as a shell reports a command ended by Ctrl-C
     } catch (const std::exception &e) {
       std::cerr << "vservo " << name << ": error: " << e.what() << '\n';
       return 1;

@@ -1,11 +1,16 @@
 #include <vservo/camera/CameraParameterFile.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <visp3/core/vpXmlParserCamera.h>
+
+#include <vservo/camera/CameraXmlCheck.h>
+#include <vservo/core/InputPath.h>
 
 namespace vservo {
 namespace {
@@ -36,11 +41,31 @@ bool parse_model(vpXmlParserCamera &parser, vpCameraParameters &camera, const st
   return parser.parse(camera, path.string(), camera_name, model) == vpXmlParserCamera::SEQUENCE_OK;
 }
 
-void require_file(const std::filesystem::path &path)
+/// The file checked whole (CameraXmlCheck.h), and the camera `camera_name` of it, with a model
+/// of one of `types`; else an error listing what the file has.
+void require_camera(const std::filesystem::path &path, const std::string &camera_name,
+                    const std::vector<std::string> &types)
 {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-    throw std::runtime_error("camera parameters " + path.string() + ": no such file");
+  if (const std::string problem = regular_file_problem(path); !problem.empty())
+    throw std::runtime_error("camera parameters " + path.string() + ": " + problem);
+  const CameraFileContents contents = check_camera_file(path);
+  std::string names;
+  for (const CameraFileContents::Camera &camera : contents.cameras) {
+    names += (names.empty() ? "'" : ", '") + camera.name + "'";
+    if (camera.name != camera_name)
+      continue;
+    for (const std::string &type : camera.models)
+      if (std::find(types.begin(), types.end(), type) != types.end())
+        return;
+    std::string models;
+    for (const std::string &type : camera.models)
+      models += (models.empty() ? "" : ", ") + type;
+    throw std::runtime_error("camera parameters " + path.string() + ": camera '" + camera_name + "' has no " +
+                             types.front() + (types.size() > 1 ? " or " + types.back() : std::string()) +
+                             " model (it has: " + models + ")");
+  }
+  throw std::runtime_error("camera parameters " + path.string() + ": no camera named '" + camera_name +
+                           "' (the file has " + names + "); give its <name> with --camera-name");
 }
 
 CameraCalibration calibration_of(const vpXmlParserCamera &parser, const vpCameraParameters &camera)
@@ -52,7 +77,7 @@ CameraCalibration calibration_of(const vpXmlParserCamera &parser, const vpCamera
 
 CameraCalibration load_camera_parameters(const std::filesystem::path &path, const std::string &camera_name)
 {
-  require_file(path);
+  require_camera(path, camera_name, {"perspectiveProjWithDistortion", "perspectiveProjWithoutDistortion"});
   vpCameraParameters camera;
   vpXmlParserCamera parser;
   // Width and height 0: any image size; check_calibrated_size compares it with the frames.
@@ -67,7 +92,7 @@ CameraCalibration load_camera_parameters(const std::filesystem::path &path, cons
 
 CameraCalibration load_pinhole_camera_parameters(const std::filesystem::path &path, const std::string &camera_name)
 {
-  require_file(path);
+  require_camera(path, camera_name, {"perspectiveProjWithoutDistortion"});
   vpCameraParameters camera;
   vpXmlParserCamera parser;
   if (!parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithoutDistortion))

@@ -26,7 +26,8 @@ struct CameraCalibration {
 /// The name ViSP's calibration example gives the camera it writes (its --camera-name default).
 inline const char *const kDefaultCameraName = "Camera";
 
-/// Reads the camera `camera_name` of the XML file `path` (any image size). Throws
+/// Reads the camera `camera_name` of the XML file `path` (any image size), checked whole first
+/// (check_camera_file, CameraXmlCheck.h: one line naming FILE:LINE and the element). Throws
 /// std::runtime_error naming the file and the camera when the file is missing, is not a ViSP
 /// camera file, or holds no perspective model for a camera of that name.
 CameraCalibration load_camera_parameters(const std::filesystem::path &path,

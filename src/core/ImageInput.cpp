@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdint>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <vservo/core/InputPath.h>
 #include <vservo/core/SilencedStderr.h>
 
 namespace vservo {
@@ -49,20 +53,48 @@ std::string signature_error(const std::filesystem::path &path)
   return "";
 }
 
-/// The last bytes of a file, to recognise truncation: OpenCV decodes a cut-off JPEG with a
-/// warning only, filling the missing rows with grey.
+/// "truncated PNG/JPEG (...)" for a file cut before its end marker, else "": OpenCV decodes a
+/// cut-off JPEG with a warning only, filling the missing rows with grey. Data after the end
+/// marker (a trailer some cameras and editors append) is no truncation: the libraries ignore it.
 std::string truncation_error(const std::filesystem::path &path)
 {
   const std::string ext = lower_extension(path);
   if (ext == ".png") {
-    // A PNG ends with the 12-byte IEND chunk.
-    const std::string tail = file_bytes(path, -12, 12);
-    if (tail.size() < 12 || tail.compare(4, 4, "IEND") != 0)
-      return "truncated PNG (no IEND chunk at the end)";
-  } else if (ext == ".jpg" || ext == ".jpeg") {
-    const std::string tail = file_bytes(path, -2, 2);
-    if (tail.size() < 2 || static_cast<unsigned char>(tail[0]) != 0xFF || static_cast<unsigned char>(tail[1]) != 0xD9)
+    // The chunks from the 8-byte signature on: length, type, data, CRC, until IEND.
+    std::ifstream in(path, std::ios::binary);
+    std::streamoff position = 8;
+    for (int chunk = 0; chunk < 1000000; ++chunk) {
+      in.seekg(position);
+      unsigned char head[8];
+      if (!in.read(reinterpret_cast<char *>(head), sizeof head))
+        return "truncated PNG (no IEND chunk: the file ends inside chunk " + std::to_string(chunk + 1) + ")";
+      const std::uint32_t length = (std::uint32_t{head[0]} << 24) | (std::uint32_t{head[1]} << 16) |
+                                   (std::uint32_t{head[2]} << 8) | std::uint32_t{head[3]};
+      if (std::string(reinterpret_cast<const char *>(head + 4), 4) == "IEND")
+        return "";
+      position += 12 + static_cast<std::streamoff>(length);
+    }
+    return "not a PNG file (more than a million chunks)";
+  }
+  if (ext == ".jpg" || ext == ".jpeg") {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.find("\xFF\xD9", 2) == std::string::npos)
       return "truncated JPEG (no end-of-image marker)";
+  }
+  return "";
+}
+
+/// The decoder's own reason in what it printed ("libpng error: IDAT: CRC error", libjpeg's
+/// "Premature end of JPEG file"), without OpenCV's log lines; "" when it printed none.
+std::string library_reason(const std::string &printed)
+{
+  std::istringstream lines(printed);
+  for (std::string line; std::getline(lines, line);) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+      line.pop_back();
+    if (!line.empty() && line.front() != '[')
+      return line;
   }
   return "";
 }
@@ -79,13 +111,9 @@ bool is_image_file_name(const std::filesystem::path &path)
 cv::Mat decode_image_file(const std::filesystem::path &path, std::string &error)
 {
   std::error_code status_error;
-  const std::filesystem::file_status status = std::filesystem::status(path, status_error);
-  if (!std::filesystem::exists(status)) {
-    error = "no such file";
-    return {};
-  }
-  if (std::filesystem::is_directory(status)) {
-    error = "is a directory, expected an image file";
+  const std::string problem = regular_file_problem(path);
+  if (!problem.empty()) {
+    error = problem == "a directory" ? "is a directory, expected an image file" : problem;
     return {};
   }
   const auto size = std::filesystem::file_size(path, status_error);
@@ -106,8 +134,13 @@ cv::Mat decode_image_file(const std::filesystem::path &path, std::string &error)
   try {
     const SilencedStderr quiet;
     image = cv::imread(path.string(), cv::IMREAD_COLOR);
-    if (image.empty())
-      error = "not a readable image";
+    const std::string reason = library_reason(quiet.captured());
+    if (image.empty()) {
+      error = "not a readable image" + (reason.empty() ? std::string() : " (" + reason + ")");
+    } else if (reason.find("Premature end of JPEG file") != std::string::npos) {
+      error = "truncated JPEG (libjpeg: " + reason + ")";
+      image.release();
+    }
   } catch (const cv::Exception &e) {
     error = "cannot decode the image (" + e.err + ")";
   } catch (const std::bad_alloc &) {

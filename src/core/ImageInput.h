@@ -15,7 +15,9 @@ namespace vservo {
 bool is_image_file_name(const std::filesystem::path &path);
 
 /// The image at `path` as 8-bit BGR; empty with `error` set ("is a directory", "empty file
-/// (0 bytes)", "not a PNG file (...)", "truncated PNG (...)", ...) when it cannot be read.
+/// (0 bytes)", "a FIFO (named pipe), not a regular file", "not a PNG file (...)", "truncated PNG
+/// (...)", "not a readable image (libpng error: ...)", ...) when it cannot be read. Data after the
+/// end marker is accepted, as the image libraries accept it.
 cv::Mat decode_image_file(const std::filesystem::path &path, std::string &error);
 
 /// The same, throwing std::runtime_error "WHAT PATH: error"; also refuses images smaller than

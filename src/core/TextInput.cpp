@@ -1,5 +1,7 @@
 #include <vservo/core/TextInput.h>
 
+#include <vservo/core/InputPath.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,13 +16,11 @@ std::string read_text_input(const std::filesystem::path &path, const std::string
 {
   const std::string name = what + " " + path.string();
   std::error_code error;
-  const std::filesystem::file_status status = std::filesystem::status(path, error);
-  if (!std::filesystem::exists(status))
-    throw std::runtime_error(name + ": no such file");
-  if (std::filesystem::is_directory(status))
+  const std::string problem = regular_file_problem(path);
+  if (problem == "a directory")
     throw std::runtime_error(name + ": is a directory, expected a file");
-  if (!std::filesystem::is_regular_file(status))
-    throw std::runtime_error(name + ": not a regular file");
+  if (!problem.empty())
+    throw std::runtime_error(name + ": " + problem);
   const std::uintmax_t size = std::filesystem::file_size(path, error);
   if (!error && size > kMaxTextInputBytes)
     throw std::runtime_error(name + ": " + std::to_string(size) + " bytes, more than the " +

@@ -57,6 +57,11 @@ inline constexpr ValidRange homography_entry{-1e9, 1e9, ""};
 inline constexpr ValidRange alignment_ecc{-1.0, 1.0, ""};
 inline constexpr ValidRange tolerance_px{0.001, 1000.0, "px"};
 
+// A calibrated camera (ViSP's camera XML).
+inline constexpr ValidRange focal_length_px{1.0, 1e6, "px"};
+inline constexpr ValidRange camera_image_side_px{1.0, 100000.0, "px"};
+inline constexpr ValidRange radial_distortion{-10.0, 10.0, ""};  ///< ViSP's kud, kdu
+
 // Counts and seeds.
 inline constexpr ValidRange seed{0.0, 2147483647.0, ""};
 
@@ -65,5 +70,9 @@ inline constexpr ValidRange seed{0.0, 2147483647.0, ""};
 /// The most time steps one run takes (poses of a motion file, runs of a sweep, views rendered
 /// by a sensitivity study): beyond it a request is refused before any work.
 constexpr long kMaxWorkItems = 100000;
+
+/// The most time steps of all the runs of one request together (a sweep's runs times the poses
+/// of its motions): each part within kMaxWorkItems can still multiply to days of work.
+constexpr long kMaxTotalSteps = 10000000;
 
 }  // namespace vservo

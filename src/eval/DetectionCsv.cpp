@@ -2,8 +2,8 @@
 #include <cctype>
 #include <vservo/eval/DetectionCsv.h>
 
-#include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include <vservo/core/TextInput.h>
@@ -95,7 +95,8 @@ void write_frame_cells(std::ostream &out, const DetectionRecord &r)
 std::string header_of(const std::filesystem::path &path)
 {
   const std::string extended = std::string(kDetectionHeader) + "," + kUndistortedHeader;
-  std::ifstream in(path);
+  // Read through read_text_input: a FIFO or a device is refused before anything opens it.
+  std::istringstream in(read_text_input(path, "detections"));
   std::string line;
   // Plain text comparison: a malformed first line is left to csv::read_table, which names the
   // file and line.

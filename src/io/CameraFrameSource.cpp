@@ -8,6 +8,7 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <vservo/core/InputPath.h>
 #include <vservo/io/FrameSource.h>
 
 namespace vservo {
@@ -49,8 +50,13 @@ CameraFrameSource::CameraFrameSource(const std::string &camera)
   }
   const std::filesystem::path path(camera);
   name_ = path.filename().string();
-  if (!std::filesystem::exists(path))
+  const std::string problem = regular_file_problem(path);
+  if (problem == "no such file")
     throw std::runtime_error("camera " + camera + ": no such device or file");
+  // A camera is a character device; anything else but a video file (a FIFO would block the open).
+  if (!problem.empty() && !is_character_device(path))
+    throw std::runtime_error("camera " + camera + ": " + problem + "; expected a camera device (/dev/videoN) or a "
+                             "video file");
   if (camera.rfind("/dev/", 0) == 0)
     capture_.open(camera, cv::CAP_V4L2);
   else

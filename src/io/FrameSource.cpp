@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <vservo/core/InputPath.h>
 #include <vservo/core/SilencedStderr.h>
 
 namespace vservo {
@@ -31,12 +32,16 @@ FrameSource::FrameSource(const std::vector<std::string> &inputs)
 {
   for (const std::string &text : inputs) {
     const std::filesystem::path path(text);
-    if (!std::filesystem::exists(path))
+    const std::string problem = regular_file_problem(path);
+    if (problem == "no such file")
       throw std::runtime_error("input " + text + ": no such file or directory");
-    if (std::filesystem::is_directory(path)) {
+    if (!problem.empty() && problem != "a directory")
+      throw std::runtime_error("input " + text + ": " + problem + "; expected image files, directories of images or "
+                               "video files");
+    if (problem == "a directory") {
       std::vector<std::filesystem::path> images;
       for (const auto &entry : std::filesystem::directory_iterator(path))
-        if (entry.is_regular_file() && is_image_file_name(entry.path()))
+        if (std::error_code ignored; entry.is_regular_file(ignored) && is_image_file_name(entry.path()))
           images.push_back(entry.path());
       if (images.empty())
         throw std::runtime_error("input directory " + text + " holds no image files (png, jpg, ppm, pgm, bmp, tif)");

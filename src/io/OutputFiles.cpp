@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <locale>
@@ -16,6 +17,7 @@
 #include <unistd.h>
 
 #include <vservo/core/TextInput.h>
+#include <vservo/io/InterruptRequest.h>
 #include <vservo/io/TaggedImage.h>
 
 namespace vservo {
@@ -130,6 +132,34 @@ fs::path temporary_path(const fs::path &path)
                                 path.extension().string());
 }
 
+fs::path kept_temporary_path(const fs::path &path)
+{
+  return parent_or_dot(path) / ("." + path.stem().string() + ".live-" + std::to_string(::getpid()) +
+                                path.extension().string());
+}
+
+void check_not_interrupted(const fs::path &output)
+{
+  if (interrupt_pending())
+    throw Interrupted("interrupted (Ctrl-C) before the results were complete; " + output.string() +
+                      " was left as it was");
+}
+
+bool is_complete_avi(const fs::path &path)
+{
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[12] = {};
+  in.read(reinterpret_cast<char *>(head), sizeof head);
+  if (in.gcount() != 12 || std::memcmp(head, "RIFF", 4) != 0 || std::memcmp(head + 8, "AVI ", 4) != 0)
+    return false;
+  std::uintmax_t riff_size = 0;
+  for (int k = 7; k >= 4; --k)
+    riff_size = (riff_size << 8) | head[k];
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(path, error);
+  return !error && riff_size + 8 == size;
+}
+
 void check_replaceable(const fs::path &file, const OutputKind &kind, const std::string &command,
                        const std::string &option)
 {
@@ -147,7 +177,9 @@ void check_replaceable(const fs::path &file, const OutputKind &kind, const std::
     remove_stale(parent_or_dot(file), "." + file.stem().string() + ".partial-", file.extension().string());
 }
 
-AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), temporary_(temporary_path(path_))
+AtomicFile::AtomicFile(fs::path path, KilledRunTemporary killed)
+    : path_(std::move(path)),
+      temporary_(killed == KilledRunTemporary::kept ? kept_temporary_path(path_) : temporary_path(path_))
 {
   std::error_code error;
   fs::create_directories(parent_or_dot(path_), error);
@@ -167,14 +199,34 @@ AtomicFile::~AtomicFile()
   }
 }
 
-void AtomicFile::commit()
+void AtomicFile::finish_writing()
 {
+  if (finished_)
+    return;
   if (non_finite_ && !non_finite_->empty())
     throw std::runtime_error(*non_finite_ + "; nothing was written");
+  const auto write_error = [this] {
+    return std::runtime_error("cannot write " + path_.string() + " (disk full or file too large?); nothing was "
+                              "replaced");
+  };
   out_.flush();
   if (!out_)
-    throw std::runtime_error("write error on " + temporary_.string() + " (disk full?)");
-  out_.close();
+    throw write_error();
+  out_.close();  // a close that fails (a delayed write error) sets failbit
+  if (!out_)
+    throw write_error();
+  finished_ = true;
+}
+
+void AtomicFile::commit()
+{
+  finish_writing();
+  check_not_interrupted(path_);
+  rename_into_place();
+}
+
+void AtomicFile::rename_into_place()
+{
   std::error_code error;
   fs::rename(temporary_, path_, error);
   if (error)
@@ -183,7 +235,17 @@ void AtomicFile::commit()
   committed_ = true;
 }
 
-AtomicTextFile::AtomicTextFile(fs::path path) : AtomicFile(std::move(path))
+void commit_all(const std::vector<AtomicFile *> &files)
+{
+  for (AtomicFile *file : files)
+    file->finish_writing();
+  for (AtomicFile *file : files)
+    check_not_interrupted(file->path());
+  for (AtomicFile *file : files)
+    file->rename_into_place();
+}
+
+AtomicTextFile::AtomicTextFile(fs::path path, KilledRunTemporary killed) : AtomicFile(std::move(path), killed)
 {
   non_finite_ = std::make_shared<std::string>();
   out_.imbue(std::locale(out_.getloc(), new FiniteNumbersOnly(this->path().string(), non_finite_)));
@@ -201,7 +263,11 @@ OutputDirectory::OutputDirectory(const fs::path &dir, std::string command, std::
     throw std::runtime_error(option + " is empty; expected a directory");
   const std::string named = option + " " + dir.string();
   std::error_code error;
-  target_ = fs::weakly_canonical(fs::absolute(dir), error);
+  // "DIR/" (as tab completion writes it) names DIR: without the separator its last part is DIR.
+  fs::path absolute = fs::absolute(dir).lexically_normal();
+  while (absolute.filename().empty() && absolute.has_relative_path())
+    absolute = absolute.parent_path();
+  target_ = fs::weakly_canonical(absolute, error);
   if (error || target_.filename().empty())
     throw std::runtime_error(named + ": not usable as an output directory");
   const fs::path cwd = fs::current_path();
@@ -301,6 +367,7 @@ fs::path OutputDirectory::place(const fs::path &file, const OutputKind &kind, co
 
 void OutputDirectory::commit()
 {
+  check_not_interrupted(dir_);
   std::error_code error;
   for (fs::recursive_directory_iterator it(staging_, error), end; !error && it != end; it.increment(error))
     if (!it->is_directory() && !kind_of(fs::relative(it->path(), staging_).string()))

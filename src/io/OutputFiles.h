@@ -11,6 +11,10 @@
 // - Before any work, an existing output is checked to be a previous output of the same
 //   command (its "tell": a CSV header, the vservo image tag, a Motion-JPEG AVI, ...) and
 //   refused otherwise with one line naming it.
+// - Every commit is refused (std::runtime_error naming the file, the previous output left as it
+//   was) when a write failed (a full disk, a file-size limit: short writes are caught at the
+//   flush and the close) or an interrupt is pending (io/InterruptRequest.h: Interrupted): the
+//   one place where "complete" is decided for every command.
 
 #include <filesystem>
 #include <fstream>
@@ -57,18 +61,38 @@ void check_replaceable(const std::filesystem::path &file, const OutputKind &kind
 /// (the extension kept: it selects the format of OpenCV's writers).
 std::filesystem::path temporary_path(const std::filesystem::path &path);
 
+/// What becomes of a temporary when its run is killed (SIGKILL) before its commit.
+enum class KilledRunTemporary {
+  removed,  ///< a later run removes it: nothing in it was the user's
+  kept,     ///< ".NAME.live-PID.EXT", never removed: rows of a live run that a user may want back
+};
+
+/// The temporary name of a KilledRunTemporary::kept file: ".NAME.live-PID.EXT" beside it.
+std::filesystem::path kept_temporary_path(const std::filesystem::path &path);
+
+/// Throws Interrupted (io/InterruptRequest.h) when an interrupt is pending: "`what` was
+/// interrupted; `output` was left as it was". Every commit calls it first.
+void check_not_interrupted(const std::filesystem::path &output);
+
+/// True when `path` is an AVI whose RIFF size, written when the video is closed, matches the
+/// file's size: a video an encoder finished (a short write leaves them apart).
+bool is_complete_avi(const std::filesystem::path &path);
+
 /// A file written under temporary_path() and renamed into place by commit() (its directory is
 /// created when missing). Destroyed without commit(), it removes the temporary and leaves
 /// `path` untouched.
 class AtomicFile {
 public:
-  explicit AtomicFile(std::filesystem::path path);
+  explicit AtomicFile(std::filesystem::path path, KilledRunTemporary killed = KilledRunTemporary::removed);
   virtual ~AtomicFile();
   AtomicFile(const AtomicFile &) = delete;
   AtomicFile &operator=(const AtomicFile &) = delete;
 
   std::ostream &stream() { return out_; }
-  /// Flushes, checks for write errors and renames the temporary to the final path.
+  /// Flushes and closes the temporary; throws naming the file on a write error (disk full) or
+  /// a non-finite number. Idempotent; commit() calls it.
+  void finish_writing();
+  /// finish_writing(), check_not_interrupted(), then renames the temporary to the final path.
   void commit();
 
   const std::filesystem::path &path() const { return path_; }
@@ -79,17 +103,25 @@ protected:
   std::shared_ptr<std::string> non_finite_;
 
 private:
+  friend void commit_all(const std::vector<AtomicFile *> &files);
+  void rename_into_place();
+
   std::filesystem::path path_;
   std::filesystem::path temporary_;
+  bool finished_ = false;
   bool committed_ = false;
 };
+
+/// Commits several files as one set: every file is finished (a write error in any of them
+/// throws before a single rename), then each is renamed into place.
+void commit_all(const std::vector<AtomicFile *> &files);
 
 /// An AtomicFile for text results. A non-finite number (NaN, inf) written into it makes
 /// commit() throw std::runtime_error naming the file, and nothing is written: a computed
 /// result that is not finite is an error, never a cell of a results file.
 class AtomicTextFile : public AtomicFile {
 public:
-  explicit AtomicTextFile(std::filesystem::path path);
+  explicit AtomicTextFile(std::filesystem::path path, KilledRunTemporary killed = KilledRunTemporary::removed);
 };
 
 /// The output directory of a command, filled in a staging directory and put in place whole.
@@ -123,7 +155,8 @@ public:
   std::filesystem::path place(const std::filesystem::path &file, const OutputKind &kind, const std::string &option) const;
 
   /// Puts the staged files in place of the directory's contents in one rename and removes the
-  /// previous run's files. Throws std::logic_error when a staged file matches no kind.
+  /// previous run's files. Throws std::logic_error when a staged file matches no kind, and
+  /// Interrupted when an interrupt is pending (the directory left as it was).
   void commit();
 
 private:

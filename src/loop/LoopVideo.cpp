@@ -54,6 +54,12 @@ void LoopVideoWriter::write(const LoopFrame &frame) { writer_.write(annotate_loo
 void LoopVideoWriter::finish()
 {
   writer_.release();
+  // cv::VideoWriter reports no write error: a short write (a full disk) shows as a RIFF size
+  // that the file does not reach.
+  if (!is_complete_avi(temporary_))
+    throw std::runtime_error("cannot write the video " + path_.string() + " (disk full or file too large?); nothing "
+                             "was replaced");
+  check_not_interrupted(path_);
   std::error_code error;
   std::filesystem::rename(temporary_, path_, error);
   if (error)

@@ -28,7 +28,8 @@ public:
   LoopVideoWriter &operator=(const LoopVideoWriter &) = delete;
 
   void write(const LoopFrame &frame);
-  /// Closes the video and renames it to its final name.
+  /// Closes the video and renames it to its final name; throws, leaving the earlier video, when
+  /// the file is not a complete AVI (a write failed) or an interrupt is pending.
   void finish();
 
 private:

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <stdexcept>
+#include <vector>
 
 namespace vservo {
 
@@ -47,25 +49,25 @@ StopsWorkingAt stops_working_at(const SensitivityFactor &factor, const std::vect
     return it != by_value.end() && it->second->samples > 0 && it->second->success_rate < threshold;
   };
   StopsWorkingAt result;
-  const auto nominal = std::find(factor.values.begin(), factor.values.end(), factor.nominal);
-  if (nominal == factor.values.end())
+  if (std::find(factor.values.begin(), factor.values.end(), factor.nominal) == factor.values.end())
     throw std::logic_error("sensitivity factor " + factor.name + " does not sweep its nominal value");
   result.fails_at_nominal = fails(factor.nominal);
-  // The sweep order may run either way (jpeg_quality runs down): sides are by value.
-  for (auto it = nominal; it != factor.values.end(); ++it) {
-    if (*it == factor.nominal)
-      continue;
-    std::optional<double> &side = *it < factor.nominal ? result.below : result.above;
-    (*it < factor.nominal ? result.has_below : result.has_above) = true;
-    if (!side && fails(*it))
-      side = *it;
-  }
-  for (auto it = std::make_reverse_iterator(nominal); it != factor.values.rend(); ++it) {
-    std::optional<double> &side = *it < factor.nominal ? result.below : result.above;
-    (*it < factor.nominal ? result.has_below : result.has_above) = true;
-    if (!side && fails(*it))
-      side = *it;
-  }
+  // Each side walked outward from the nominal by value, whatever order the values were given
+  // in (jpeg_quality's sweep runs down; --values may come in any order).
+  std::vector<double> below, above;
+  for (const double value : factor.values)
+    (value < factor.nominal ? below : above).push_back(value);
+  above.erase(std::remove(above.begin(), above.end(), factor.nominal), above.end());
+  std::sort(below.begin(), below.end(), std::greater<double>());
+  std::sort(above.begin(), above.end());
+  result.has_below = !below.empty();
+  result.has_above = !above.empty();
+  for (const std::vector<double> *side : {&below, &above})
+    for (const double value : *side)
+      if (fails(value)) {
+        (side == &below ? result.below : result.above) = value;
+        break;
+      }
   return result;
 }
 

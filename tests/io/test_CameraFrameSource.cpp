@@ -104,7 +104,7 @@ TEST(CameraInput, CtrlCEndsTheRunWithACompleteCsv)
                              dir / "log.txt");
   ASSERT_GT(run.pid(), 0);
   // Rows are flushed as they come into the temporary file; SIGINT once a few are there.
-  const fs::path partial = dir / (".c.partial-" + std::to_string(run.pid()) + ".csv");
+  const fs::path partial = dir / (".c.live-" + std::to_string(run.pid()) + ".csv");
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (run.running() && test::read_lines(partial).size() < 4 && std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -50,8 +50,11 @@ void validate(const TextureMarkerParams &p)
   require(p.detection_scale > 0.1 && p.detection_scale <= 1.0, "detection_scale must lie in (0.1, 1]");
   require(p.retry_scale == 0.0 || (p.retry_scale > 0.1 && p.retry_scale <= 1.0),
           "retry_scale must be 0 (no retry) or lie in (0.1, 1]");
-  require(p.frame_keypoints >= 50 && p.retry_keypoints >= 50 && p.reference_keypoints >= 50,
-          "frame_keypoints, retry_keypoints and reference_keypoints must be >= 50");
+  // More keypoints than pixels of a large frame only exhausts memory (std::bad_alloc in OpenCV).
+  const auto keypoints_valid = [](int n) { return n >= 50 && n <= 100000; };
+  require(keypoints_valid(p.frame_keypoints) && keypoints_valid(p.retry_keypoints) &&
+              keypoints_valid(p.reference_keypoints),
+          "frame_keypoints, retry_keypoints and reference_keypoints must lie in 50..100000");
   require(p.retry_tilt_directions >= 0 && p.retry_tilt_directions <= 16, "retry_tilt_directions must be 0..16");
   require(p.reference_side_px >= 64.0 && p.reference_side_px <= 2000.0, "reference_side_px must lie in [64, 2000]");
   require(p.ratio > 0.0 && p.ratio < 1.0, "ratio must lie in (0, 1)");

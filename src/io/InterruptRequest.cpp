@@ -1,18 +1,22 @@
-#include "apps/InterruptRequest.h"
+#include <vservo/io/InterruptRequest.h>
 
-namespace vservo::cli {
+namespace vservo {
 namespace {
 
-// A signal handler can reach no object: the flag it sets has to live at namespace scope.
+// A signal handler can reach no object: the flags it sets have to live at namespace scope.
 volatile std::sig_atomic_t interrupt_received = 0;
+volatile std::sig_atomic_t interrupt_accepted = 0;
 
 void on_interrupt(int) { interrupt_received = 1; }
 
 }  // namespace
 
+bool interrupt_pending() { return interrupt_received != 0 && interrupt_accepted == 0; }
+
 InterruptRequest::InterruptRequest()
 {
   interrupt_received = 0;
+  interrupt_accepted = 0;
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
@@ -23,4 +27,6 @@ InterruptRequest::~InterruptRequest() { sigaction(SIGINT, &previous_, nullptr); 
 
 bool InterruptRequest::requested() const { return interrupt_received != 0; }
 
-}  // namespace vservo::cli
+void InterruptRequest::accept_as_end_of_input() { interrupt_accepted = 1; }
+
+}  // namespace vservo
