@@ -54,7 +54,10 @@ gtest_discover_tests(vservo_tests TEST_LIST vservo_tests_cases DISCOVERY_TIMEOUT
 #                  closed-loop steps; over 5 minutes under the sanitizers, and no code the other
 #                  closed-loop tests do not reach) and the table of bad values for every numeric
 #                  option (some 250 runs of the commands; the parsers it reaches are run in-process
-#                  by ReliabilityNumbers); package_consumer, _headers and _shared, because a
+#                  by ReliabilityNumbers); the table of faults for every writing command (some 40
+#                  runs; the commits it reaches run under the sanitizers in ReliabilityFaults' other
+#                  cases) and servo's options against library loops (the loop runs in ClosedLoop's
+#                  tests); package_consumer, _headers and _shared, because a
 #                  program linking the sanitized static libraries would need the sanitizer's
 #                  link flags, which the installed package does not carry; report_smoke and
 #                  compare_builds, which test the report tools on runs of commands the rest of
@@ -69,6 +72,8 @@ gtest_discover_tests(vservo_tests TEST_LIST vservo_tests_cases DISCOVERY_TIMEOUT
 set(VSERVO_TEST_LABEL_RULES
   [[slow,sanitize-skip,reliability ^Soak\.]]
   [[slow,sanitize-skip,reliability ^ReliabilityCli\.EveryNumericOption]]
+  [[slow,sanitize-skip,reliability ^ReliabilityFaults\.AnIncompleteRunLeavesThePreviousOutputAndFails$]]
+  [[slow,sanitize-skip,reliability ^ReliabilityOptions\.ServoOptionsTakeEffect$]]
   [[reliability ^Reliability]]
   [[reliability ^DetectorRobustness\.]]
   [[reliability VelocityLimitProperty\.]]

@@ -53,22 +53,15 @@ struct Outcome {
 /// through a pipe (a file-size limit does not apply to it).
 Outcome run_with_fault(const std::vector<std::string> &args, const Fault &fault)
 {
-  std::vector<std::string> argv_text{VSERVO_VSERVO_BINARY};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char *> argv;
-  for (std::string &a : argv_text)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> argv_text = test::vservo_argv(args);
+  const std::vector<char *> argv = test::c_strings(argv_text);
   std::vector<std::string> env_text;
   for (char **e = environ; *e; ++e)
     if (std::string(*e).rfind("VSERVO_SHARE_DIR=", 0) != 0)
       env_text.emplace_back(*e);
   if (fault.share_dir)
     env_text.push_back("VSERVO_SHARE_DIR=" + fault.share_dir->string());
-  std::vector<char *> envp;
-  for (std::string &e : env_text)
-    envp.push_back(e.data());
-  envp.push_back(nullptr);
+  const std::vector<char *> envp = test::c_strings(env_text);
 
   int pipe_fds[2];
   if (::pipe(pipe_fds) != 0)

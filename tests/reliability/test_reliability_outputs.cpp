@@ -209,12 +209,8 @@ TEST(ReliabilityOutputs, RerunReplacesItsOwnOutputAndLeavesNoStaleFile)
 bool run_and_kill(const std::vector<std::string> &args, const std::function<bool()> &ready,
                   std::chrono::seconds timeout = std::chrono::seconds(540))
 {
-  std::vector<std::string> argv_text{VSERVO_VSERVO_BINARY};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char *> argv;
-  for (std::string &a : argv_text)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> argv_text = test::vservo_argv(args);
+  const std::vector<char *> argv = test::c_strings(argv_text);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);

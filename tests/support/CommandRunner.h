@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -12,6 +13,25 @@ struct CommandResult {
   int exit_code;
   std::string output;  ///< stdout and stderr together
 };
+
+/// `words` as the null-terminated array of C strings that execve and posix_spawn take; the
+/// strings must outlive it.
+inline std::vector<char *> c_strings(std::vector<std::string> &words)
+{
+  std::vector<char *> pointers;
+  for (std::string &word : words)
+    pointers.push_back(word.data());
+  pointers.push_back(nullptr);
+  return pointers;
+}
+
+/// The vservo binary followed by `args`: its argv.
+inline std::vector<std::string> vservo_argv(const std::vector<std::string> &args)
+{
+  std::vector<std::string> words{VSERVO_VSERVO_BINARY};
+  words.insert(words.end(), args.begin(), args.end());
+  return words;
+}
 
 /// Runs a shell command line; stdin is /dev/null.
 inline CommandResult run_command(const std::string &command_line)

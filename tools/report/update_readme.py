@@ -6,11 +6,13 @@ A block is
     ...anything...
     <!-- end generated -->
 and its content is replaced by COMMAND's standard output (run with /bin/sh from the
-repository root). A command that fails leaves its block as it was and is reported; the
-exit status is then 1, so a stale table never passes silently.
+repository root). A command that fails is reported and the file is left as it was (exit
+status 1, so a stale table never passes silently); the refreshed file replaces the old one
+whole (written beside it, then renamed), so an interrupt or a full disk never leaves half a page.
 """
 
 import argparse
+import os
 import re
 import subprocess
 import sys
@@ -35,11 +37,19 @@ def main():
         return match.group(1) + result.stdout + match.group(4)
 
     updated = BLOCK.sub(refresh, text)
-    with open(path, "w") as f:
-        f.write(updated)
     for failure in failures:
         print(f"update_readme: block not refreshed: {failure}", file=sys.stderr)
-    sys.exit(1 if failures else 0)
+    if failures:
+        print(f"update_readme: {path} left as it was", file=sys.stderr)
+        sys.exit(1)
+    temporary = os.path.join(os.path.dirname(path) or ".", f".{os.path.basename(path)}.partial-{os.getpid()}")
+    try:
+        with open(temporary, "w") as f:
+            f.write(updated)
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
 
 
 if __name__ == "__main__":
