@@ -118,12 +118,15 @@ SERVO_RUN = servo_run() { dir=$$1; shift; log=$(OUT_DIR)/logs/$${dir\#$(OUT_DIR)
 LIST_MARKERS = $(VSERVO) sensitivity --list-markers
 
 # Closed loop (docs/closed_loop.md): every marker on every motion with both robots, with the
-# defaults (`vservo servo --marker M --motion F --dt auto --robot R`) and with --predict none
+# defaults (`vservo servo --marker M --motion F --dt auto --robot R`) and with --predict none; the
+# colour marker on the smooth motion on ViSP's simulated arms at dt 0.05 s, tau 3 ms
 # (out/servo, tabled against the ideal loops by tools/report/servo_table.py); the colour marker with
 # each compensation at the same dt and tau, and with 3 and 4 points at several dampings
 # (out/servo-compare); the ideal loops for its points (out/servo-bound.csv).
 SERVO_MOTIONS := $(MOTIONS) data/motions/smooth.txt data/motions/smooth_fast.txt
 SERVO_ROBOTS  := pa10 camera
+# ViSP's simulated arms step in real time: the colour marker on the smooth motion only.
+SERVO_VISP_ARMS := viper850 afma6
 servo-matrix: build
 	rm -rf $(OUT_DIR)/servo $(OUT_DIR)/servo-compare $(OUT_DIR)/logs/servo $(OUT_DIR)/logs/servo-compare
 	mkdir -p $(OUT_DIR)/servo $(OUT_DIR)/servo-compare
@@ -133,6 +136,11 @@ servo-matrix: build
 	  n=$$((n + 1)); progress=$$n/$$total; predict=; [ $$p = none ] && predict="--predict none"; \
 	  servo_run $(OUT_DIR)/servo/$$m-$$(basename $$f .txt)-$$r-$$p --marker $$m --motion $$f --dt auto --robot $$r $$predict; \
 	done; done; done; done
+	@set -e; $(SERVO_RUN); for r in $(SERVO_VISP_ARMS); do for p in default none; do \
+	  predict=; [ $$p = none ] && predict="--predict none"; \
+	  servo_run $(OUT_DIR)/servo/color-smooth-$$r-$$p --marker color --motion data/motions/smooth.txt \
+	    --dt 0.05 --tau 0.003 --robot $$r $$predict; \
+	done; done
 	@set -e; $(SERVO_RUN); for f in $(SERVO_MOTIONS); do compare_runs $(OUT_DIR)/servo-compare $$f; done
 	@set -e; $(SERVO_RUN); for n in 3 4; do for d in 0.5 1 3 10; do for f in data/motions/slow.txt data/motions/fast.txt; do \
 	  servo_run $(OUT_DIR)/servo-compare/points$$n-damping$$d-$$(basename $$f .txt) \

@@ -95,12 +95,15 @@ add_test(NAME fake_shared_data
 set_tests_properties(fake_shared_data PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}" SKIP_RETURN_CODE 77
                      TIMEOUT 600)
 
-# `vservo servo --robot viper850` (ViSP's simulated Viper 850, in real time) on the short smooth motion:
-# it must track (0 lost frames) within the Viper's velocity limit.
-add_test(NAME servo_viper850
-  COMMAND vservo servo --marker color --robot viper850 --motion ${PROJECT_SOURCE_DIR}/data/motions/smooth_fast.txt
-          --dt 0.05 --tau 0.003 --out ${VSERVO_TEST_TMPDIR}/servo_viper850)
-set_tests_properties(servo_viper850 PROPERTIES PASS_REGULAR_EXPRESSION "lost frames 0/80, tracked\n  max \\|qd\\|/limit (0\\.[0-9]+|1)," TIMEOUT 300)
+# `vservo servo --robot viper850|afma6` (ViSP's simulated Viper 850 and Afma6, stepped in real time)
+# on the short smooth motion: each must track (0 lost frames) within its velocity limits.
+foreach(arm viper850 afma6)
+  add_test(NAME servo_${arm}
+    COMMAND vservo servo --marker color --robot ${arm} --motion ${PROJECT_SOURCE_DIR}/data/motions/smooth_fast.txt
+            --dt 0.05 --tau 0.003 --out ${VSERVO_TEST_TMPDIR}/servo_${arm})
+  set_tests_properties(servo_${arm} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "lost frames 0/80, tracked\n  max \\|qd\\|/limit (0\\.[0-9]+|1)," TIMEOUT 300)
+endforeach()
 
 # The report generator and checker (Python, Debian's interpreter).
 add_test(NAME report_tools

@@ -77,7 +77,7 @@ void declare_servo_options(CommandLine &cl)
              "4")
       .value("robot", join_list(robot_kind_names(), "|"),
              "the PA10 carrying the camera, a free-flying camera without limits (vpSimulatorCamera), or ViSP's "
-             "simulated Viper 850 (vpSimulatorViper850, runs in real time)",
+             "simulated Viper 850 arm or Afma6 gantry (vpSimulatorViper850, vpSimulatorAfma6: they run in real time)",
              "pa10")
       .value("tau", "auto|frame|S",
              "detection delay: auto = the detector's mean time measured on this motion in tracking mode, frame = "

@@ -1,7 +1,7 @@
 #pragma once
 // A ViSP robot's own kinematic model as a RobotModel: vpViper850, vpViper650 or vpAfma6 (any
 // class with their get_fMc, get_fMe, get_cVe, get_eJe and getJointMin/Max), placed in the
-// world by the pose of its reference frame, with one joint velocity limit as vpRobot has it.
+// world by the pose of its reference frame, with the joint velocity limits vpRobot saturates at.
 
 #include <algorithm>
 #include <cmath>
@@ -15,20 +15,37 @@ namespace vservo {
 template <class Kinematics>
 class ViSPArmModel final : public RobotModel {
 public:
-  /// `max_joint_velocity`: rad/s, the vpRobot's getMaxRotationVelocity() (vpRobot scales a
-  /// joint velocity above it down as a whole). `position_margin` (rad) is kept free at both ends
-  /// of each joint's range: ViSP's simulators stop the whole arm when a joint reaches its
-  /// limit, even exactly.
+  /// `max_joint_velocity`: rad/s, the vpRobot's getMaxRotationVelocity() for an arm whose joints
+  /// all turn (vpRobot scales a joint velocity above it down as a whole). `position_margin` (rad)
+  /// is kept free at both ends of each joint's range: ViSP's simulators stop the whole arm when a
+  /// joint reaches its limit, even exactly.
   ViSPArmModel(const Kinematics &kinematics, const vpHomogeneousMatrix &world_T_reference, double max_joint_velocity,
                double position_margin = 0)
+      : ViSPArmModel(kinematics, world_T_reference,
+                     vpColVector(kinematics.getJointMin().size(), max_joint_velocity), position_margin)
+  {
+  }
+
+  /// One velocity limit per joint, in the joint's unit per second: a gantry such as the Afma6 has
+  /// getMaxTranslationVelocity() (m/s) on its prismatic joints and getMaxRotationVelocity() on
+  /// the others. `position_margin` is in each joint's unit.
+  ViSPArmModel(const Kinematics &kinematics, const vpHomogeneousMatrix &world_T_reference,
+               const vpColVector &max_joint_velocities, double position_margin = 0)
       : kinematics_(kinematics), world_T_reference_(world_T_reference)
   {
-    if (!(max_joint_velocity > 0) || !(position_margin >= 0))
-      throw std::invalid_argument("ViSP arm: the joint velocity limit must be > 0 rad/s and the margin >= 0 rad");
+    const unsigned int joints = kinematics_.getJointMin().size();
+    if (max_joint_velocities.size() != joints)
+      throw std::invalid_argument("ViSP arm: " + std::to_string(max_joint_velocities.size()) +
+                                  " joint velocity limits for " + std::to_string(joints) + " joints");
+    for (unsigned int i = 0; i < joints; ++i)
+      if (!(max_joint_velocities[i] > 0))
+        throw std::invalid_argument("ViSP arm: every joint velocity limit must be > 0");
+    if (!(position_margin >= 0))
+      throw std::invalid_argument("ViSP arm: the position margin must be >= 0");
     kinematics_.get_cVe(cVe_);
-    limits_.position_min = kinematics_.getJointMin() + vpColVector(kinematics_.getJointMin().size(), position_margin);
-    limits_.position_max = kinematics_.getJointMax() - vpColVector(kinematics_.getJointMax().size(), position_margin);
-    limits_.velocity_max = vpColVector(limits_.position_min.size(), max_joint_velocity);
+    limits_.position_min = kinematics_.getJointMin() + vpColVector(joints, position_margin);
+    limits_.position_max = kinematics_.getJointMax() - vpColVector(joints, position_margin);
+    limits_.velocity_max = max_joint_velocities;
   }
 
   vpServo::vpServoType servo_type() const override { return vpServo::EYEINHAND_L_cVe_eJe; }

@@ -1,11 +1,13 @@
-// The generic vpRobot adapter on ViSP's simulated Viper 850: each command moves the joints by
-// exactly velocity x duration (ViSP's integration, vpRobot's saturation), as the Viper's own
-// vpViper850 model predicts, and the closed loop tracks with it as the PA10 does.
+// The generic vpRobot adapter on ViSP's simulated Viper 850 and Afma6: each command moves the
+// joints by exactly velocity x duration (ViSP's integration, vpRobot's saturation), as the
+// robot's own ViSP model predicts, and the closed loop tracks with it as the PA10 does.
 
 #include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
+#include <visp3/robot/vpAfma6.h>
+#include <visp3/robot/vpSimulatorAfma6.h>
 #include <visp3/robot/vpSimulatorViper850.h>
 #include <visp3/robot/vpViper850.h>
 
@@ -54,9 +56,48 @@ TEST(VpRobotAdapter, EachCommandMovesTheSimulatedViperByExactlyItsDuration)
   EXPECT_THROW(actuator.setVelocity(vpRobot::CAMERA_FRAME, slow, 0.047), std::invalid_argument);
 }
 
-// `vservo servo --robot viper850` on the smooth motion's first 1.5 s: no frame lost, within the
-// Viper's velocity limit, and as close to the marker as the PA10 keeps it.
-TEST(VpRobotAdapter, TheClosedLoopTracksOnTheSimulatedViperAsOnThePa10)
+// The Afma6's model has one limit per joint: the translation limit on the prismatic joints, the
+// rotation limit on the revolute ones. Within them, and above the rotation limit (which
+// vpSimulatorAfma6 applies in joint space to every joint alike), it predicts the simulator
+// exactly; a prismatic joint above its translation limit is scaled down by the model, which
+// the loop plans with, so the simulator is never asked for more.
+TEST(VpRobotAdapter, EachCommandMovesTheSimulatedAfma6ByExactlyItsDuration)
+{
+  SynchronousSimulator<vpSimulatorAfma6> afma6;
+  VpRobotActuator actuator(afma6, afma6.timing());
+  vpColVector limits(6);
+  for (unsigned int i = 0; i < 6; ++i)
+    limits[i] = i < 3 ? afma6.getMaxTranslationVelocity() : afma6.getMaxRotationVelocity();
+  const ViSPArmModel<vpAfma6> model(afma6, vpHomogeneousMatrix(), limits);
+  afma6.setRobotState(vpRobot::STATE_VELOCITY_CONTROL);
+  // Away from joint 5's lower end (0.1 rad below the rest position).
+  actuator.setVelocity(vpRobot::JOINT_STATE, vpColVector({0, 0, 0, 0, 0.5, 0}), 0.5);
+  const vpColVector slow({0.02, -0.01, 0.015, 0.2, -0.1, 0.3});
+  const vpColVector fast_rotation({0.01, 0, 0, 0, 0, 2 * limits[5]});
+  for (const vpColVector &velocity : {slow, fast_rotation, vpColVector(6, 0.0)}) {
+    const RobotConfiguration before = actuator.getPosition();
+    const RobotMotion predicted = model.moved(before, velocity, 0.047);
+    const vpColVector executed = actuator.setVelocity(vpRobot::JOINT_STATE, velocity, 0.047);
+    const RobotConfiguration after = actuator.getPosition();
+    for (unsigned int i = 0; i < 6; ++i) {
+      EXPECT_NEAR(after.joints[i], predicted.to.joints[i], 1e-15) << "joint " << i + 1;
+      EXPECT_NEAR(executed[i], predicted.executed[i], 1e-12) << "joint " << i + 1;
+    }
+  }
+  const RobotMotion rotation = model.moved(actuator.getPosition(), fast_rotation, 0.047);
+  EXPECT_NEAR(rotation.executed[5], limits[5], 1e-15) << "scaled to the rotation limit";
+  EXPECT_NEAR(rotation.executed[0], 0.005, 1e-15) << "the whole command scaled, not one joint";
+  const RobotMotion translation = model.moved(actuator.getPosition(), vpColVector({0, 3 * limits[1], 0, 0.1, 0, 0}), 0.047);
+  EXPECT_NEAR(translation.executed[1], limits[1], 1e-15) << "scaled to the translation limit";
+  EXPECT_NEAR(translation.executed[3], 0.1 / 3, 1e-15);
+  EXPECT_THROW(ViSPArmModel<vpAfma6>(afma6, vpHomogeneousMatrix(), vpColVector(5, 1.0)), std::invalid_argument);
+}
+
+// `vservo servo --robot viper850|afma6` on the smooth motion's first 1.5 s: no frame lost,
+// within the robot's velocity limits, and as close to the marker as the PA10 keeps it.
+class SimulatedViSPRobot : public testing::TestWithParam<RobotKind> {};
+
+TEST_P(SimulatedViSPRobot, TheClosedLoopTracksAsOnThePa10)
 {
   MarkerMotion motion = load_motion_file(std::string(VSERVO_SOURCE_DIR) + "/data/motions/smooth.txt");
   motion.poses.resize(30);
@@ -69,22 +110,25 @@ TEST(VpRobotAdapter, TheClosedLoopTracksOnTheSimulatedViperAsOnThePa10)
   options.tau = 0.003;
   options.robot = RobotKind::pa10;
   const ClosedLoopRun pa10 = run_closed_loop(motion, artwork, renderer, *detector, options);
-  options.robot = RobotKind::viper850;
-  const ClosedLoopRun viper = run_closed_loop(motion, artwork, renderer, *detector, options);
-  EXPECT_EQ(viper.summary.robot, "viper850");
-  EXPECT_EQ(viper.summary.lost_frames, 0);
-  EXPECT_TRUE(viper.summary.tracked);
-  EXPECT_LE(viper.summary.max_velocity_ratio, 1 + 1e-9);
-  EXPECT_EQ(viper.steps[0].err_max_px, 0) << "the first frame's view is the PA10's";
+  options.robot = GetParam();
+  const ClosedLoopRun arm = run_closed_loop(motion, artwork, renderer, *detector, options);
+  EXPECT_EQ(arm.summary.robot, robot_kind_name(GetParam()));
+  EXPECT_EQ(arm.summary.lost_frames, 0);
+  EXPECT_TRUE(arm.summary.tracked);
+  EXPECT_LE(arm.summary.max_velocity_ratio, 1 + 1e-9);
+  EXPECT_EQ(arm.steps[0].err_max_px, 0) << "the first frame's view is the PA10's";
   for (std::size_t i = 0; i < pa10.exact_targets.size(); ++i)
-    EXPECT_LT(cv::norm(viper.exact_targets[i] - pa10.exact_targets[i]), 1e-9) << "the Viper's camera starts where the PA10's is";
-  EXPECT_LE(viper.summary.rms_err_px, 1.25 * pa10.summary.rms_err_px + 0.5)
+    EXPECT_LT(cv::norm(arm.exact_targets[i] - pa10.exact_targets[i]), 1e-9) << "the camera starts where the PA10's is";
+  EXPECT_LE(arm.summary.rms_err_px, 1.25 * pa10.summary.rms_err_px + 0.5)
       << "PA10 " << pa10.summary.rms_err_px << " px";
-  EXPECT_TRUE(std::isnan(viper.steps[3].q[6])) << "six joints: q7 is empty";
-  EXPECT_FALSE(std::isnan(viper.steps[3].q[5]));
-  std::cout << "smooth motion, first " << motion.world_T_marker.size() << " poses: rms " << viper.summary.rms_err_px
-            << " px on the Viper 850, " << pa10.summary.rms_err_px << " px on the PA10\n";
+  EXPECT_TRUE(std::isnan(arm.steps[3].q[6])) << "six joints: q7 is empty";
+  EXPECT_FALSE(std::isnan(arm.steps[3].q[5]));
+  std::cout << "smooth motion, first " << motion.world_T_marker.size() << " poses: rms " << arm.summary.rms_err_px
+            << " px on the " << arm.summary.robot << ", " << pa10.summary.rms_err_px << " px on the PA10\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(VpRobotAdapter, SimulatedViSPRobot, testing::Values(RobotKind::viper850, RobotKind::afma6),
+                         [](const testing::TestParamInfo<RobotKind> &info) { return robot_kind_name(info.param); });
 
 }  // namespace
 }  // namespace vservo
