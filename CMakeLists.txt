@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.22)
-project(vservo VERSION 0.2.0 LANGUAGES CXX)
+project(vservo VERSION 0.2.0 LANGUAGES CXX
+        DESCRIPTION "Eye-in-hand image-based visual servoing on ViSP and OpenCV")
+# The licence of every file (LICENSE; each file's SPDX line), named by the package files too.
+set(VSERVO_LICENSE GPL-2.0-or-later)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

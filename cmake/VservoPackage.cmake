@@ -1,6 +1,6 @@
 # vservo as an installed package: the version header, the exported module targets (vservo::<module>,
 # each a component of find_package) and the umbrella vservo::vservo, vservoConfig.cmake and its
-# version file under <libdir>/cmake/vservo, vservo.pc for pkg-config, the examples' sources.
+# version file under <libdir>/cmake/vservo, vservo.pc for pkg-config, the examples' sources, LICENSE.
 include(CMakePackageConfigHelpers)
 
 configure_file(${CMAKE_CURRENT_LIST_DIR}/Version.h.in ${PROJECT_BINARY_DIR}/include/vservo/Version.h @ONLY)
@@ -40,6 +40,7 @@ file(WRITE ${VSERVO_IN_TREE_PACKAGE_DIR}/vservoConfig.cmake
      "set(vservo_SHARE_DIR \"${VSERVO_BUILD_SHARE_DIR}\")\n")
 
 include(${CMAKE_CURRENT_LIST_DIR}/VservoPkgConfig.cmake)
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # Each example folder builds against the installed package (examples/<name>/CMakeLists.txt); the
 # in-tree list and tests (examples/CMakeLists.txt) stay behind.

@@ -60,8 +60,9 @@ libdir=\${prefix}/${CMAKE_INSTALL_LIBDIR}
 includedir=\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}
 
 Name: vservo
-Description: Eye-in-hand image-based visual servoing on ViSP and OpenCV
+Description: ${PROJECT_DESCRIPTION}
 Version: ${PROJECT_VERSION}
+License: ${VSERVO_LICENSE}
 Requires: ${pc_requires}
 Requires.private: ${pc_requires_private}
 Libs: -L\${libdir} ${pc_vservo_libs} -L${visp_libdir} ${pc_visp_libs}${pc_extra_libs}

@@ -107,6 +107,10 @@ add_test(NAME report_tools
   COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
 set_tests_properties(report_tools PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
+# Every source file carries the licence line (tools/report/spdx_headers.py --apply adds it).
+add_test(NAME spdx_headers COMMAND ${VSERVO_PYTHON} ${PROJECT_SOURCE_DIR}/tools/report/spdx_headers.py --check ${PROJECT_SOURCE_DIR})
+set_tests_properties(spdx_headers PROPERTIES LABELS report)
+
 # make report on a small run: its experiments, templates, generator and checker fit together.
 find_program(VSERVO_GNU_MAKE NAMES make gmake REQUIRED)
 add_test(NAME report_smoke

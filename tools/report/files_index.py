@@ -66,7 +66,8 @@ SOURCE_EXTENSIONS = (".h", ".cpp", ".py", ".cmake")
 def description(path):
     try:
         with open(path, encoding="utf-8") as f:
-            lines = [l.strip() for l in f.readlines()[:30]]
+            # The licence line (tools/report/spdx_headers.py) says nothing about the file.
+            lines = [l.strip() for l in f.readlines()[:30] if "SPDX-License-Identifier:" not in l]
     except (OSError, UnicodeDecodeError):
         return ""
     if path.endswith(".py"):
