@@ -102,10 +102,11 @@ add_test(NAME servo_viper850
           --dt 0.05 --tau 0.003 --out ${VSERVO_TEST_TMPDIR}/servo_viper850)
 set_tests_properties(servo_viper850 PROPERTIES PASS_REGULAR_EXPRESSION "lost frames 0/80, tracked\n  max \\|qd\\|/limit (0\\.[0-9]+|1)," TIMEOUT 300)
 
-# The report generator and checker (Python, Debian's interpreter).
+# The Python tests of tests/report (Debian's interpreter): the report generator and checker, the
+# developer tools, the docs.
 add_test(NAME report_tools
   COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
-set_tests_properties(report_tools PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
+set_tests_properties(report_tools PROPERTIES LABELS report ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
 # Every source file carries the licence line (tools/report/spdx_headers.py --apply adds it).
 add_test(NAME spdx_headers COMMAND ${VSERVO_PYTHON} ${PROJECT_SOURCE_DIR}/tools/report/spdx_headers.py --check ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,8 @@
 #   consumer installs the built vservo into WORK_DIR/prefix (nothing is rebuilt), checks that no
 #            installed CMake or pkg-config file (and, without debug information, no installed
 #            binary) names the source or build tree or the prefix, that the installed vservo
-#            runs its installed plot scripts; then, against that prefix: tests/consumer (find_package with COMPONENTS, vservo::features, vservo::vservo), a
+#            runs its installed plot scripts and `vservo servo --marker color --motion fast --out D`
+#            from a folder outside the source tree; then, against that prefix: tests/consumer (find_package with COMPONENTS, vservo::features, vservo::vservo), a
 #            project asking for an unknown component (must fail naming it and the valid ones), a
 #            plain compiler command line with `pkg-config --cflags --libs vservo`, and every
 #            installed example (its own CMakeLists.txt) configured, built and run.
@@ -200,6 +201,36 @@ foreach(plot IN ITEMS joints.png tool_pose.png error.png)
   endif()
 endforeach()
 message(STATUS "the installed vservo track drew joints.png, tool_pose.png and error.png")
+
+# As a user would run it: from a folder of one's own outside the source tree, the shipped motion
+# by its name, which the installed vservo resolves in its own <prefix>/share/vservo.
+run("the installed vservo --data-dir" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR ${prefix}/bin/vservo --data-dir)
+string(STRIP "${output}" data_dir)
+if(NOT data_dir STREQUAL "${prefix}/share/vservo")
+  message(FATAL_ERROR "PackageConsumer: the installed vservo --data-dir is '${data_dir}', not ${prefix}/share/vservo")
+endif()
+set(user_dir ${WORK_DIR}/user)
+string(FIND "${user_dir}/" "${SOURCE_DIR}/" inside)
+if(inside EQUAL 0)
+  string(RANDOM LENGTH 10 suffix)
+  set(user_dir /tmp/vservo-package-user-${suffix})
+endif()
+file(REMOVE_RECURSE ${user_dir})
+file(MAKE_DIRECTORY ${user_dir})
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR ${prefix}/bin/vservo servo --marker color
+                        --motion fast --out D
+                WORKING_DIRECTORY ${user_dir} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+foreach(file IN ITEMS steps.csv summary.csv limits.csv targets.csv error.png)
+  if(NOT EXISTS ${user_dir}/D/${file})
+    set(status "no D/${file}")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${user_dir})
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "PackageConsumer: `vservo servo --marker color --motion fast --out D` from the prefix, in "
+                      "${user_dir}: ${status}\n${out}")
+endif()
+message(STATUS "the installed vservo servo --marker color --motion fast --out D ran outside the source tree")
 
 build_and_run_consumer()
 

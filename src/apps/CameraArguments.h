@@ -1,6 +1,7 @@
 #pragma once
-// --camera-params FILE.xml and --camera-name NAME, the camera options `vservo detect`,
-// `servo`, `track` and `sweep` share (ViSP's camera XML, camera/CameraParameterFile.h).
+// --calibration FILE.xml and --calibration-name NAME (older names --camera-params and
+// --camera-name), the camera options `vservo detect`, `servo`, `track` and `sweep` share
+// (ViSP's camera XML, camera/CameraParameterFile.h).
 
 #include <optional>
 #include <string>
@@ -14,13 +15,13 @@ namespace vservo::cli {
 /// Declares both options; `params_help` says what the file does for this command.
 void declare_camera_options(CommandLine &cl, const std::string &params_help);
 
-/// The file's camera (its model with distortion when it has one) when --camera-params was given.
+/// The file's camera (its model with distortion when it has one) when --calibration was given.
 std::optional<CameraCalibration> camera_calibration_from(const CommandLine &cl);
 
-/// The simulated camera: load_simulated_camera of --camera-params, or course_camera() without it.
+/// The simulated camera: load_simulated_camera of --calibration, or course_camera() without it.
 CameraModel simulated_camera_from(const CommandLine &cl);
 
-/// The help of --camera-params for a simulating command.
+/// The help of --calibration for a simulating command.
 std::string simulated_camera_help();
 
 }  // namespace vservo::cli

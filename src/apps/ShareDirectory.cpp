@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <vservo/core/TextInput.h>
 #include <vservo/core/TextList.h>
 
 namespace vservo::cli {
@@ -49,7 +50,7 @@ std::filesystem::path share_directory() { return share_file("config").parent_pat
 std::filesystem::path data_file_argument(const std::string &value, const std::string &folder,
                                          const std::string &extension, const std::string &option)
 {
-  const bool bare_name = !value.empty() && value.find_first_of("/.") == std::string::npos;
+  const bool bare_name = !value.empty() && value.find_first_of("/.") == std::string::npos && !is_standard_stream(value);
   if (!bare_name || std::filesystem::exists(value))
     return value;
   const std::filesystem::path directory = share_file(folder);

@@ -20,8 +20,8 @@ std::filesystem::path share_directory();
 
 /// The file an option that reads shipped data means by `value`: a bare name (no '/', no '.')
 /// that is no file of the current directory, such as "fast" for --motion or "color" for
-/// --config, names `<share>/<folder>/<value><extension>`; anything else is a path, used as
-/// given. A bare name that vservo does not ship throws std::invalid_argument naming `option`
+/// --config, names `<share>/<folder>/<value><extension>`; anything else (and "-", standard
+/// input) is a path, used as given. A bare name that vservo does not ship throws std::invalid_argument naming `option`
 /// and listing the names it ships.
 std::filesystem::path data_file_argument(const std::string &value, const std::string &folder,
                                          const std::string &extension, const std::string &option);

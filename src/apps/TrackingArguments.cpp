@@ -2,6 +2,8 @@
 
 #include "apps/CameraArguments.h"
 
+#include <algorithm>
+
 namespace vservo::cli {
 
 void declare_tracking_options(CommandLine &cl)
@@ -9,7 +11,9 @@ void declare_tracking_options(CommandLine &cl)
   cl.value("z", "METRES", "depth assumed by the image Jacobian", "0.5")
       .within(valid::jacobian_depth_m)
       .flag("true-depth", "use each point's true depth instead of --z")
-      .value("robot", "pa10|camera", "the PA10 carrying the camera, or a free-flying camera without limits", "pa10")
+      .value("robot", "pa10|free-camera", "the PA10 carrying the camera, or a free-flying camera without limits",
+             "pa10")
+      .value_alias("camera", kFreeCameraOption)
       .value("limit", "scale|clamp|bounded",
              "velocity limiting: scale the whole step (direction kept), clamp joints one by one, or the "
              "least-squares step within the limits; the course's one-step law scales, so this default differs "
@@ -32,12 +36,31 @@ TrackingOptions tracking_options_from(const CommandLine &cl)
   options.true_depth = cl.flag_set("true-depth");
   // The tracking experiment's step per pose of up to seconds would take that long on ViSP's
   // real-time Viper simulator: its robots are the two of the course's experiment.
-  options.robot = parse_robot_kind(
-      cl.choice("robot", {robot_kind_name(RobotKind::pa10), robot_kind_name(RobotKind::camera)}));
+  options.robot = robot_from(cl, {RobotKind::pa10, RobotKind::camera});
   options.limit = parse_step_limit(cl.choice("limit", {"scale", "clamp", "bounded"}));
   options.damping = cl.number("damping");
   options.lost_px = cl.positive_number("lost-px");
   return options;
+}
+
+std::string robot_option_name(RobotKind kind)
+{
+  return kind == RobotKind::camera ? kFreeCameraOption : robot_kind_name(kind);
+}
+
+std::vector<std::string> robot_option_names(const std::vector<RobotKind> &robots)
+{
+  std::vector<std::string> names;
+  for (const RobotKind robot : robots)
+    names.push_back(robot_option_name(robot));
+  return names;
+}
+
+RobotKind robot_from(const CommandLine &cl, const std::vector<RobotKind> &robots)
+{
+  const std::vector<std::string> names = robot_option_names(robots);
+  const std::string name = cl.choice("robot", names);
+  return robots[static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin())];
 }
 
 int parse_point_count(const std::string &command, const std::string &text)

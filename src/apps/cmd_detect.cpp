@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "apps/DetectionWindow.h"
 #include "apps/DetectorOptions.h"
 #include "apps/InterruptRequest.h"
+#include <vservo/core/TextInput.h>
 #include <vservo/core/TextList.h>
 #include <vservo/eval/DetectionCsv.h>
 #include <vservo/eval/DetectionEvaluation.h>
@@ -95,6 +97,30 @@ void check_annotation_directory(const std::filesystem::path &dir, const std::vec
   }
 }
 
+/// INPUT as given, with "-" replaced by the names standard input lists (one a line; blank lines
+/// and a CR before the newline ignored).
+std::vector<std::string> input_names(const std::vector<std::string> &given)
+{
+  std::vector<std::string> names;
+  for (const std::string &input : given) {
+    if (!is_standard_stream(input)) {
+      names.push_back(input);
+      continue;
+    }
+    std::istringstream lines(read_text_input(input, "detect: the INPUT list"));
+    const std::size_t before = names.size();
+    for (std::string line; std::getline(lines, line);) {
+      if (!line.empty() && line.back() == '\r')
+        line.pop_back();
+      if (!line.empty())
+        names.push_back(line);
+    }
+    if (names.size() == before)
+      throw UsageError("detect: INPUT - (standard input) listed no file; expected one file or directory name a line");
+  }
+  return names;
+}
+
 /// The marker printed by `vservo texture --print` (its artwork on the 250 mm plate): where the
 /// window's pose of the marker comes from.
 struct PrintedMarker {
@@ -135,10 +161,12 @@ int run_detect(const Arguments &args)
                  "'unreadable' for a frame that could not be read). INPUT: image files, directories (their\n"
                  "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
-                 "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
+                 "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends (to standard output\n"
+                 "with --out -). Try it: docs/webcam.md.");
   cl.value("marker", "NAME", "marker detector: " + join_list(marker_kind_names()))
       .value("config", "FILE", "detector parameters: a YAML file, or a shipped config's name (color, texture, ...: the config/ folder of vservo --data-dir); default: built-in", std::nullopt,
              true)
+      .standard_input()
       .flag("track", "tracking mode: search around the previous frame's result first")
       .value("camera", "N|/dev/videoN",
              "read a camera (an index or a device; a video file is read the same way) instead of INPUT, in "
@@ -148,11 +176,14 @@ int run_detect(const Arguments &args)
       .flag("display", "show each frame with the detected points, their order, the centre and the detection time "
                        "in a ViSP window (vpDisplayX, else vpDisplayOpenCV); a click or q stops");
   declare_camera_options(cl, "calibrated camera (ViSP's camera XML, its model with distortion when given): adds the "
-                             "undistorted points ud_cx,ud_cy,ud_p1x..ud_p4y after p4y; default: the course camera (f "
-                             "= 823 px, principal point (512, 384), no distortion), no extra columns");
+                             "undistorted points ud_cx,ud_cy,ud_p1x..ud_p4y after p4y; without it, the default camera "
+                             "(1024 x 768, f = 823 px, principal point (512, 384), no distortion), no extra columns");
   cl.value("annotate", "DIR", "also write each frame with the detected points drawn to DIR", std::nullopt, true)
       .value("out", "FILE.csv", "the detections CSV")
-      .positionals("INPUT", "image files, directories of images, video files (none with --camera)", 0);
+      .standard_output()
+      .positionals("INPUT", "image files, directories of images, video files (none with --camera); - reads their "
+                   "names from standard input, one a line", 0)
+      .standard_input();
   declare_detector_parameter_options(cl);
   if (!cl.parse(args))
     return 0;
@@ -175,7 +206,7 @@ int run_detect(const Arguments &args)
   if (live)
     camera_frames.emplace(cl.text("camera"));
   else
-    files.emplace(cl.positional_values());
+    files.emplace(input_names(cl.positional_values()));
   std::optional<DetectionWindow> window;
   std::optional<PrintedMarker> printed;
   if (cl.flag_set("display")) {
@@ -183,7 +214,9 @@ int run_detect(const Arguments &args)
     printed = printed_marker(marker, marker == "texture" && cl.has("reference") ? cl.text("reference") : "");
   }
   const std::filesystem::path out_path = cl.text("out");
-  check_replaceable(out_path, detections_output_kind(), "vservo detect", "--out");
+  const bool to_standard_output = is_standard_stream(out_path);
+  if (!to_standard_output)
+    check_replaceable(out_path, detections_output_kind(), "vservo detect", "--out");
   std::optional<OutputDirectory> annotations;
   std::set<std::string> annotation_names;
   if (cl.has("annotate")) {
@@ -192,8 +225,11 @@ int run_detect(const Arguments &args)
   }
   const bool track = cl.flag_set("track") || live;
 
-  AtomicTextFile csv(out_path);
-  csv.stream() << kDetectionHeader << (calibration ? std::string(",") + kUndistortedHeader : "") << '\n';
+  std::optional<AtomicTextFile> csv_file;
+  if (!to_standard_output)
+    csv_file.emplace(out_path);
+  std::ostream &csv = to_standard_output ? std::cout : csv_file->stream();
+  csv << detection_header() << (calibration ? std::string(",") + undistorted_header() : "") << '\n';
   std::size_t count = 0, found = 0, unreadable = 0;
   std::vector<double> times;
   MarkerDetection previous;
@@ -238,10 +274,10 @@ int run_detect(const Arguments &args)
         stopped_by = "the window";
     }
     if (calibration)
-      write_detection_row(csv.stream(), record, undistorted_record(record, camera));
+      write_detection_row(csv, record, undistorted_record(record, camera));
     else
-      write_detection_row(csv.stream(), record);
-    csv.stream().flush();
+      write_detection_row(csv, record);
+    csv.flush();
     if (!stopped_by.empty())
       break;
     const auto now = std::chrono::steady_clock::now();
@@ -251,7 +287,10 @@ int run_detect(const Arguments &args)
       last_progress = now;
     }
   }
-  csv.commit();
+  if (csv_file)
+    csv_file->commit();
+  else if (!std::cout)
+    throw std::runtime_error("detect: write error on standard output (--out -)");
   if (annotations)
     annotations->commit();
   if (stopped_by.empty() && interrupt.requested())
@@ -261,7 +300,7 @@ int run_detect(const Arguments &args)
   const RuntimeStats runtime = runtime_stats(times);
   std::cerr << "detect: " << count << " frames, " << found << " found, " << (count - found - unreadable)
             << " not found, " << unreadable << " unreadable; median " << runtime.median << " ms per frame; wrote "
-            << out_path.string() << '\n';
+            << (to_standard_output ? std::string("standard output") : out_path.string()) << '\n';
   if (found == 0 && count > unreadable)
     std::cerr << "detect: no frame showed the marker: " << not_found_hint(marker, cl) << '\n';
   return 0;

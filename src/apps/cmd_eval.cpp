@@ -63,7 +63,9 @@ int run_eval(const Arguments &args)
                  "visible=0 are reported apart. Writes DIR/summary.txt, DIR/summary.csv, DIR/per_frame.csv and\n"
                  "plots of the error and runtime per frame (DIR/errors.png, DIR/runtime.png).");
   cl.value("detections", "FILE.csv", "detections CSV written by vservo detect")
-      .value("gt", "GT.csv", "ground-truth CSV (format: ../shared/data/real/ground_truth/README.md)")
+      .standard_input()
+      .value("gt", "GT.csv", "ground-truth CSV (its format: docs/ground_truth.md)")
+      .standard_input()
       .value("tolerance", "PX", "largest point error of a success, pixels", "5")
       .within(valid::tolerance_px)
       .value("out", "DIR", "output directory", "out/eval");

@@ -8,6 +8,7 @@
 #include "apps/Commands.h"
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
+#include <vservo/core/TextInput.h>
 #include <vservo/core/ValidRange.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/sim/MotionFile.h>
@@ -50,6 +51,9 @@ int run_make_motion(const Arguments &args)
   if (!cl.parse(args))
     return 0;
   const std::filesystem::path out_dir = cl.text("out");
+  if (is_standard_stream(out_dir))
+    throw UsageError("make-motion: --out -: the motions are files of a directory, which standard output cannot "
+                     "hold; give a directory (./- for one named -)");
   if (!cl.given("out"))
     std::cerr << "make-motion: no --out given: writing to " << (std::filesystem::current_path() / out_dir).string()
               << '\n';

@@ -14,6 +14,7 @@
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
 #include "apps/ShareDirectory.h"
+#include "apps/TrackingArguments.h"
 #include <vservo/core/TextList.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CommandLine.h>
@@ -64,21 +65,25 @@ private:
   std::unique_ptr<vpDisplay> display_;
 };
 
+std::vector<RobotKind> servo_robots() { return {RobotKind::pa10, RobotKind::camera, RobotKind::viper850}; }
+
 void declare_servo_options(CommandLine &cl)
 {
   cl.value("marker", join_list(marker_kind_names(), "|"), "marker to servo on (its detector and its artwork)")
       .value("motion", "FILE", "marker motion file, one 'X Y Z Roll Pitch Yaw' per line, or a shipped motion's name "
                        "(fast, slow, ...: the motions/ folder of vservo --data-dir)")
+      .standard_input()
       .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau", "auto")
       .within(valid::time_step_s)
       .value("points", "1|2|3|4",
              "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4, 4 = p1..p4 (3 corners of the "
              "plate are near-singular for this camera, see docs/closed_loop.md)",
              "4")
-      .value("robot", join_list(robot_kind_names(), "|"),
+      .value("robot", join_list(robot_option_names(servo_robots()), "|"),
              "the PA10 carrying the camera, a free-flying camera without limits (vpSimulatorCamera), or ViSP's "
              "simulated Viper 850 (vpSimulatorViper850, runs in real time)",
              "pa10")
+      .value_alias("camera", kFreeCameraOption)
       .value("tau", "auto|frame|S",
              "detection delay: auto = the detector's mean time measured on this motion in tracking mode, frame = "
              "each frame's own measured detection time (the robot moves for dt - tau_k), or seconds",
@@ -122,6 +127,7 @@ void declare_servo_options(CommandLine &cl)
       .value("texture", "IMG", "marker artwork instead of the project's own (e.g. ../shared/data/markers/Marker1.ppm)", std::nullopt, true)
       .value("background", "IMG", "background texture (default: the project's own)", std::nullopt, true)
       .value("config", "YAML", "detector parameters: a YAML file, or a shipped config's name (color, texture, ...: the config/ folder of vservo --data-dir); default: compiled-in defaults", std::nullopt, true)
+      .standard_input()
       .value("light-gain", "G", "illumination gain applied to every frame", "1")
       .alias("gain")
       .within(valid::illumination_gain)
@@ -141,7 +147,7 @@ ClosedLoopOptions loop_options_from(const CommandLine &cl)
   ClosedLoopOptions options;
   options.camera = simulated_camera_from(cl);
   options.points = std::stoi(cl.choice("points", {"1", "2", "3", "4"}));
-  options.robot = parse_robot_kind(cl.choice("robot", robot_kind_names()));
+  options.robot = robot_from(cl, servo_robots());
   options.predict = parse_prediction(cl.choice("predict", prediction_names()));
   options.depth = parse_depth_source(cl.choice("depth", depth_source_names()));
   options.model = parse_point_model(cl.choice("model", point_model_names()));

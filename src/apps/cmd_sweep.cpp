@@ -67,6 +67,7 @@ int run_sweep(const Arguments &args)
                  "is reached, for every motion and point count. Writes DIR/sweep.csv and DIR/sweep.png\n"
                  "(maximum tracking error against dt per motion and point count).");
   cl.repeated("motion", "FILE", "marker motion file, or a shipped motion's name (fast, slow, ...: the motions/ folder of vservo --data-dir); repeat for several")
+      .standard_input()
       .value("points", "LIST", "point counts to run, comma-separated", "1,3")
       .value("dt-from", "S", "largest time step", "1.0").within(valid::time_step_s)
       .value("dt-step", "S", "decrement of the time step", "0.05").within(valid::time_step_s)

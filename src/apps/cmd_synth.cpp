@@ -35,6 +35,7 @@ int run_synth(const Arguments &args)
                  "The same spec always gives the same frames, byte for byte.");
   cl.value("marker", markers, "marker artwork (the project's own; its reference points define the ground truth)")
       .value("spec", "FILE.yml", "sequence spec: a YAML file, or a shipped spec's name (color_easy, texture_hard, ...: the sequences/ folder of vservo --data-dir)")
+      .standard_input()
       .value("texture", "IMG", "marker artwork instead of the project's own (reference points scaled to its size)", "",
              true)
       .value("background", "IMG", "background texture instead of the spec's", "", true)
@@ -60,7 +61,7 @@ int run_synth(const Arguments &args)
 
   std::vector<GroundTruthFrame> truth;
   AtomicTextFile conditions(out.file("conditions.csv"));
-  conditions.stream() << kSequenceConditionsHeader << '\n';
+  conditions.stream() << conditions_header() << '\n';
   std::size_t visible = 0, occluded = 0, out_of_view = 0;
   auto last_progress = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < plan.size(); ++k) {

@@ -22,6 +22,7 @@ int run_track(const Arguments &args)
                           "plots of the joints, the tool pose and the tracking error against time.");
   cl.value("motion", "FILE", "marker motion file, one 'X Y Z Roll Pitch Yaw' per line, or a shipped motion's name "
                        "(fast, slow, ...: the motions/ folder of vservo --data-dir)")
+      .standard_input()
       .value("points", "1|2|3", "tracked points: 1 = marker origin, 3 = three plate corners, 2 = two of them")
       .one_of({"1", "2", "3"})
       .value("dt", "S", "time step per pose, seconds").within(valid::time_step_s)

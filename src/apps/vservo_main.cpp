@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apps/Commands.h"
+#include "apps/CsvReference.h"
 #include "apps/ShareDirectory.h"
 #include <vservo/Version.h>
 #include <vservo/core/TextWrap.h>
@@ -43,7 +44,8 @@ void print_usage(std::ostream &out)
 {
   out << "usage: vservo COMMAND [OPTIONS]   (vservo COMMAND --help for its options)\n"
       << "       vservo --version   print vservo's version\n"
-      << "       vservo --data-dir  print where the shipped configs, motions and specs are\n\ncommands:\n";
+      << "       vservo --data-dir  print where the shipped configs, motions and specs are\n"
+      << "       vservo --csv-columns  print every column of every CSV the commands write\n\ncommands:\n";
   constexpr std::size_t kSummaryColumn = 16;
   const std::size_t width = vservo::help_width();
   for (const Command &command : commands()) {
@@ -75,6 +77,10 @@ int main(int argc, char **argv)
       std::cerr << "vservo: error: " << e.what() << '\n';
       return 1;
     }
+  }
+  if (name == "--csv-columns") {
+    vservo::cli::write_csv_reference(std::cout);
+    return 0;
   }
   if (name == "--version") {
     std::cout << "vservo " << VSERVO_VERSION_STRING << '\n';

@@ -17,7 +17,7 @@ struct CameraModel {
 };
 
 /// The course camera: pinhole without distortion, f = 823 px, principal point (512, 384),
-/// 1024 x 768 images. The default of the commands' --camera-params.
+/// 1024 x 768 images. The default of the commands' --calibration.
 CameraModel course_camera();
 
 /// Inside the image's pixel area: -0.5 <= u <= width - 0.5 and -0.5 <= v <= height - 0.5.

@@ -61,7 +61,7 @@ CameraCalibration load_camera_parameters(const std::filesystem::path &path, cons
     throw std::runtime_error("camera parameters " + path.string() + ": no camera named '" + camera_name +
                              "' with a perspectiveProjWithDistortion or perspectiveProjWithoutDistortion model "
                              "(ViSP's camera XML: <root><camera><name>...</name><model>...); give its <name> with "
-                             "--camera-name");
+                             "--calibration-name");
   return calibration_of(parser, camera);
 }
 
@@ -73,7 +73,7 @@ CameraCalibration load_pinhole_camera_parameters(const std::filesystem::path &pa
   if (!parse_model(parser, camera, path, camera_name, vpCameraParameters::perspectiveProjWithoutDistortion))
     throw std::runtime_error("camera parameters " + path.string() + ": no camera named '" + camera_name +
                              "' with a perspectiveProjWithoutDistortion model (the simulation renders a "
-                             "distortion-free camera); give its <name> with --camera-name");
+                             "distortion-free camera); give its <name> with --calibration-name");
   return calibration_of(parser, camera);
 }
 

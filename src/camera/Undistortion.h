@@ -1,7 +1,7 @@
 #pragma once
 // A pixel with the lens distortion removed: where the distortion-free camera with the same px,
 // py, u0, v0 would see it. The pose code and the undistorted columns of
-// `vservo detect --camera-params` work on these.
+// `vservo detect --calibration` work on these.
 
 #include <opencv2/core.hpp>
 #include <visp3/core/vpCameraParameters.h>

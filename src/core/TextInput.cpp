@@ -4,14 +4,40 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <stdexcept>
 #include <system_error>
 
 namespace vservo {
 
+namespace {
+
+std::string read_standard_input(const std::string &what)
+{
+  const std::string name = what + " - (standard input)";
+  std::string text;
+  char buffer[65536];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+    if (text.size() > kMaxTextInputBytes)
+      throw std::runtime_error(name + ": more than the " + std::to_string(kMaxTextInputBytes >> 20) +
+                               " MiB a text input may have");
+  }
+  if (std::cin.bad())
+    throw std::runtime_error(name + ": read error: " + std::strerror(errno));
+  strip_utf8_bom(text);
+  return text;
+}
+
+}  // namespace
+
+bool is_standard_stream(const std::filesystem::path &path) { return path == kStandardStream; }
+
 std::string read_text_input(const std::filesystem::path &path, const std::string &what)
 {
+  if (is_standard_stream(path))
+    return read_standard_input(what);
   const std::string name = what + " " + path.string();
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(path, error);

@@ -12,8 +12,16 @@ namespace vservo {
 /// Text inputs are read whole; beyond this size a file is not one of ours.
 constexpr std::uintmax_t kMaxTextInputBytes = 256u << 20;
 
-/// The contents of `path` without a leading UTF-8 BOM. `what` names the file's role in the
-/// messages ("motion file"). Throws std::runtime_error "WHAT PATH: is a directory, ..." etc.
+/// The name that means standard input (where a file is read) or standard output (where one is
+/// written) on the command line.
+inline constexpr const char *kStandardStream = "-";
+
+/// True when `path` is kStandardStream.
+bool is_standard_stream(const std::filesystem::path &path);
+
+/// The contents of `path` without a leading UTF-8 BOM; "-" (kStandardStream) reads standard
+/// input to its end. `what` names the file's role in the messages ("motion file"). Throws
+/// std::runtime_error "WHAT PATH: is a directory, ..." etc.
 std::string read_text_input(const std::filesystem::path &path, const std::string &what);
 
 /// Removes a leading UTF-8 byte-order mark (EF BB BF) from `text`.

@@ -11,12 +11,76 @@
 
 namespace vservo {
 
-const char *const kDetectionHeader = "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y";
-const char *const kUndistortedHeader = "ud_cx,ud_cy,ud_p1x,ud_p1y,ud_p2x,ud_p2y,ud_p3x,ud_p3y,ud_p4x,ud_p4y";
+namespace {
+
+// The centre and the four points, in the ground-truth order (docs/ground_truth.md).
+void add_marker_point_columns(CsvColumns &columns, const std::string &prefix, const std::string &how)
+{
+  add_pixel_columns(columns, prefix + "c", "the marker's centre" + how);
+  for (int k = 1; k <= 4; ++k)
+    add_pixel_columns(columns, prefix + "p" + std::to_string(k), "reference point " + std::to_string(k) + how);
+}
+
+}  // namespace
+
+CsvColumns detection_columns()
+{
+  CsvColumns columns{{"frame", "", "the frame: its file name, `<video>#<index>` for a video's, `camera<N>#<index>` for "
+                                   "a camera's"},
+                     {"found", "", "1 found, 0 not found, unreadable when the frame could not be read"},
+                     {"ms", "ms", "the detector's wall time on the frame (empty when unreadable)"}};
+  add_marker_point_columns(columns, "", " (empty when not found)");
+  return columns;
+}
+
+CsvColumns undistorted_columns()
+{
+  CsvColumns columns;
+  add_marker_point_columns(columns, "ud_", ", lens distortion removed (--calibration)");
+  return columns;
+}
+
+std::string detection_header() { return csv_header(detection_columns()); }
+
+std::string undistorted_header() { return csv_header(undistorted_columns()); }
+
+CsvColumns per_frame_columns()
+{
+  CsvColumns columns{{"frame", "", "the frame, as in both files"},
+                     {"visible", "", "the ground truth's visible (1 or 0)"},
+                     {"trusted", "", "the ground truth's trusted (1 or 0)"},
+                     {"found", "", "the detections' found (1, 0 or unreadable)"}};
+  add_numbered_columns(columns, "e", 4, "px", "distance of detected point",
+                       " to its ground-truth point (found frames with geometry)");
+  columns.insert(columns.end(),
+                 {{"max_error", "px", "the largest of e1..e4"},
+                  {"success", "", "1 when trusted, found and every point within --tolerance, else 0"},
+                  {"ms", "ms", "the detector's wall time on the frame"}});
+  return columns;
+}
+
+CsvColumns evaluation_summary_columns()
+{
+  return {{"frames", "", "frames in both files"},
+          {"visible", "", "of them, frames with visible = 1"},
+          {"trusted", "", "frames with trusted = 1"},
+          {"success", "", "trusted frames found with every point within --tolerance"},
+          {"success_rate", "fraction", "success / trusted"},
+          {"trusted_found", "", "trusted frames the detector found"},
+          {"visible0_found", "", "visible = 0 frames the detector found (no success, no false positive)"},
+          {"visible0_not_found", "", "visible = 0 frames the detector did not find"},
+          {"unreadable", "", "frames the detector could not read"},
+          {"median_err_px", "px", "median point error over every point of the trusted frames found (empty when none)"},
+          {"p95_err_px", "px", "95th percentile of the same"},
+          {"max_err_px", "px", "largest of the same"},
+          {"mean_ms", "ms", "mean detector time per frame (empty when no time)"},
+          {"std_ms", "ms", "standard deviation of the same"},
+          {"median_ms", "ms", "median of the same"}};
+}
 
 namespace {
 
-constexpr std::size_t kColumns = 13;
+constexpr std::size_t kColumns = 13;  // detection_columns()
 
 const char *status_cell(DetectionStatus status)
 {
@@ -91,10 +155,10 @@ void write_frame_cells(std::ostream &out, const DetectionRecord &r)
     out << std::fixed << std::setprecision(4) << *r.ms;
 }
 
-/// kDetectionHeader followed by kUndistortedHeader when the file's first non-blank line is that.
+/// detection_header() followed by undistorted_header() when the file's first non-blank line is that.
 std::string header_of(const std::filesystem::path &path)
 {
-  const std::string extended = std::string(kDetectionHeader) + "," + kUndistortedHeader;
+  const std::string extended = std::string(detection_header()) + "," + undistorted_header();
   std::ifstream in(path);
   std::string line;
   // Plain text comparison: a malformed first line is left to csv::read_table, which names the
@@ -104,9 +168,9 @@ std::string header_of(const std::filesystem::path &path)
       line.erase(0, 3);
     line.erase(std::remove_if(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c); }), line.end());
     if (!line.empty())
-      return line == extended ? extended : kDetectionHeader;
+      return line == extended ? extended : detection_header();
   }
-  return kDetectionHeader;
+  return detection_header();
 }
 
 }  // namespace
@@ -140,7 +204,7 @@ std::vector<DetectionRecord> load_detections(const std::filesystem::path &path)
 
 void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &frames)
 {
-  out << "frame,visible,trusted,found,e1,e2,e3,e4,max_error,success,ms\n";
+  out << csv_header(per_frame_columns()) << '\n';
   for (const FrameEvaluation &f : frames) {
     out << csv::cell(f.frame) << ',' << (f.visible ? 1 : 0) << ',' << (f.trusted ? 1 : 0) << ',' << status_cell(f.status);
     out << std::fixed << std::setprecision(4);
@@ -164,8 +228,7 @@ void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &
 
 void write_summary_csv(std::ostream &out, const EvaluationSummary &s)
 {
-  out << "frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,"
-         "median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms\n";
+  out << csv_header(evaluation_summary_columns()) << '\n';
   out << s.frames << ',' << s.visible << ',' << s.trusted << ',' << s.successes << ',';
   out << std::fixed << std::setprecision(4) << s.success_rate() << ',';
   out << s.trusted_found << ',' << s.invisible_found << ',' << s.invisible_not_found << ',' << s.unreadable;

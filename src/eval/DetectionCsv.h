@@ -1,27 +1,35 @@
 #pragma once
 // The detections CSV: frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y. `found` is 1, 0 or
 // `unreadable`; the other cells are empty when nothing was found. With a calibrated camera
-// (`vservo detect --camera-params`) the same points undistorted follow: ud_cx,ud_cy,ud_p1x..ud_p4y.
+// (`vservo detect --calibration`) the same points undistorted follow: ud_cx,ud_cy,ud_p1x..ud_p4y.
 
 #include <filesystem>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include <vservo/eval/DetectionEvaluation.h>
 #include <vservo/eval/DetectionRecord.h>
+#include <vservo/io/CsvColumns.h>
 #include <vservo/io/OutputFiles.h>
 
 namespace vservo {
 
-extern const char *const kDetectionHeader;
+CsvColumns detection_columns();
 /// The columns after p4y when the points are also given undistorted.
-extern const char *const kUndistortedHeader;
+CsvColumns undistorted_columns();
+/// The header lines of the two (csv_header).
+std::string detection_header();
+std::string undistorted_header();
+/// The columns of eval's per_frame.csv and summary.csv.
+CsvColumns per_frame_columns();
+CsvColumns evaluation_summary_columns();
 
 void write_detection_row(std::ostream &out, const DetectionRecord &record);
 /// The row followed by the centre and points of `undistorted` (the same frame's record).
 void write_detection_row(std::ostream &out, const DetectionRecord &record, const DetectionRecord &undistorted);
 
-/// Strict reader: exact header (kDetectionHeader, or it followed by kUndistortedHeader, whose
+/// Strict reader: exact header (detection_header(), or it followed by undistorted_header(), whose
 /// cells are checked like the others and not returned), 13 (or 23) cells per row, found in
 /// {1, 0, unreadable}, numbers where the row says found. Accepts CRLF and blanks. Throws
 /// std::runtime_error "file:line: expected ...".

@@ -1,6 +1,6 @@
 #pragma once
 // A detection record with the lens distortion removed from its points (camera/Undistortion.h),
-// for the undistorted columns of `vservo detect --camera-params`.
+// for the undistorted columns of `vservo detect --calibration`.
 
 #include <visp3/core/vpCameraParameters.h>
 

@@ -46,13 +46,15 @@ void CommandLine::declare(const std::string &name)
   if (options_.count(name) != 0 || aliases_.count(name) != 0)
     throw std::logic_error(command_ + ": option --" + name + " declared twice");
   order_.push_back(name);
+  positionals_last_ = false;
 }
 
 CommandLine &CommandLine::value(const std::string &name, const std::string &value_name, const std::string &help,
                                 std::optional<std::string> default_value, bool optional)
 {
   declare(name);
-  options_[name] = Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt, {}, {}};
+  options_[name] =
+      Option{Kind::value, value_name, help, std::move(default_value), optional, std::nullopt, {}, {}, {}, {}};
   return *this;
 }
 
@@ -60,41 +62,64 @@ CommandLine &CommandLine::repeated(const std::string &name, const std::string &v
                                    bool optional)
 {
   declare(name);
-  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt, {}, {}};
+  options_[name] = Option{Kind::repeated, value_name, help, std::nullopt, optional, std::nullopt, {}, {}, {}, {}};
   return *this;
 }
 
 CommandLine &CommandLine::flag(const std::string &name, const std::string &help)
 {
   declare(name);
-  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt, {}, {}};
+  options_[name] = Option{Kind::flag, "", help, std::nullopt, true, std::nullopt, {}, {}, {}, {}};
   return *this;
 }
 
 CommandLine &CommandLine::within(const ValidRange &range)
 {
-  if (order_.empty())
-    throw std::logic_error("within() before any option of " + command_);
-  options_.at(order_.back()).range = range;
+  declared_last("within").range = range;
   return *this;
 }
 
 CommandLine &CommandLine::one_of(const std::vector<std::string> &choices)
 {
+  declared_last("one_of").choices = choices;
+  return *this;
+}
+
+CommandLine &CommandLine::value_alias(const std::string &old_value, const std::string &value)
+{
+  declared_last("value_alias").value_aliases.emplace_back(old_value, value);
+  return *this;
+}
+
+CommandLine::Option &CommandLine::declared_last(const std::string &what)
+{
   if (order_.empty())
-    throw std::logic_error("one_of() before any option of " + command_);
-  options_.at(order_.back()).choices = choices;
+    throw std::logic_error(what + "() before any option of " + command_);
+  return options_.at(order_.back());
+}
+
+CommandLine &CommandLine::standard_input()
+{
+  if (positionals_last_)
+    positionals_standard_input_ = true;
+  else
+    declared_last("standard_input").standard_stream = "standard input";
+  return *this;
+}
+
+CommandLine &CommandLine::standard_output()
+{
+  declared_last("standard_output").standard_stream = "standard output";
   return *this;
 }
 
 CommandLine &CommandLine::alias(const std::string &old_name)
 {
-  if (order_.empty())
-    throw std::logic_error("alias() before any option of " + command_);
+  Option &option = declared_last("alias");
   if (options_.count(old_name) != 0 || aliases_.count(old_name) != 0)
     throw std::logic_error(command_ + ": alias --" + old_name + " is already a name");
   aliases_[old_name] = order_.back();
-  options_.at(order_.back()).aliases.push_back(old_name);
+  option.aliases.push_back(old_name);
   return *this;
 }
 
@@ -104,6 +129,7 @@ CommandLine &CommandLine::positionals(const std::string &value_name, const std::
   positional_name_ = value_name;
   positional_help_ = help;
   positional_min_ = min_count;
+  positionals_last_ = true;
   return *this;
 }
 
@@ -164,6 +190,9 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     }
     if (option.kind == Kind::value && !values_[name].empty())
       throw UsageError(command_ + ": --" + name + " given twice");
+    for (const auto &[old_value, value] : option.value_aliases)
+      if (*inline_value == old_value)
+        inline_value = value;
     if (!option.choices.empty())
       check_choice(name, option.choices, *inline_value);
     values_[name].push_back(*inline_value);
@@ -175,10 +204,29 @@ bool CommandLine::parse(const std::vector<std::string> &args)
     if (option.kind == Kind::repeated && !given && !option.optional)
       throw UsageError(command_ + ": missing --" + name + " " + option.value_name + " (" + option.help + ")");
   }
+  check_standard_input_once();
   if (positional_values_.size() < positional_min_)
     throw UsageError(command_ + ": expected at least " + std::to_string(positional_min_) + " " + positional_name_ +
                      " argument(s), got " + std::to_string(positional_values_.size()));
   return true;
+}
+
+// Standard input can be read once: a second "-" would read nothing.
+void CommandLine::check_standard_input_once() const
+{
+  std::vector<std::string> readers;
+  for (const auto &[name, values] : values_)
+    if (options_.at(name).standard_stream == "standard input")
+      for (const std::string &value : values)
+        if (value == "-")
+          readers.push_back("--" + name);
+  if (positionals_standard_input_)
+    for (const std::string &value : positional_values_)
+      if (value == "-")
+        readers.push_back(positional_name_);
+  if (readers.size() > 1)
+    throw UsageError(command_ + ": " + join_list(readers) +
+                     " name standard input (-), which only one of them can read");
 }
 
 bool CommandLine::is_required(const Option &option) const
@@ -226,8 +274,12 @@ std::string CommandLine::help(std::size_t width) const
       notes.push_back("one of " + join_list(option.choices));
     for (const std::string &old_name : option.aliases)
       notes.push_back("--" + old_name + ": its older name, still accepted");
+    for (const auto &[old_value, value] : option.value_aliases)
+      notes.push_back(old_value + ": the older name of " + value + ", still accepted");
     if (option.range)
       notes.push_back(option.range->text());
+    if (!option.standard_stream.empty())
+      notes.push_back("- = " + option.standard_stream);
     if (option.default_value && !option.default_value->empty())
       notes.push_back("default: " + *option.default_value);
     const std::string text = option.help + (notes.empty() ? "" : " (" + join_list(notes, "; ") + ")");

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vservo/core/ValidRange.h>
@@ -42,6 +43,15 @@ public:
   /// The words the option declared last accepts: parse() refuses any other value, naming the
   /// option and listing them, and the help text lists them.
   CommandLine &one_of(const std::vector<std::string> &choices);
+  /// An older spelling of the option declared last's value `value`, still accepted: parse()
+  /// reads `old_value` as `value`, and the help lists it as an alias.
+  CommandLine &value_alias(const std::string &old_value, const std::string &value);
+  /// The option declared last (or the positionals, when declared last) reads a file that "-"
+  /// may replace by standard input: parse() refuses "-" for two of them, and an option's help
+  /// says so (the positionals' help says what they read there).
+  CommandLine &standard_input();
+  /// The option declared last writes a file that "-" may replace by standard output.
+  CommandLine &standard_output();
   /// An older name of the option declared last, still accepted (`--old VALUE` is `--name
   /// VALUE`) and listed in its help as an alias.
   CommandLine &alias(const std::string &old_name);
@@ -84,6 +94,8 @@ private:
     std::optional<ValidRange> range;
     std::vector<std::string> choices;
     std::vector<std::string> aliases;
+    std::vector<std::pair<std::string, std::string>> value_aliases;  ///< old value, value
+    std::string standard_stream;  ///< "standard input" or "standard output" when "-" names one
   };
 
   void declare(const std::string &name);
@@ -91,6 +103,8 @@ private:
   void check_range(const std::string &name, double value) const;
   void check_choice(const std::string &name, const std::vector<std::string> &choices, const std::string &value) const;
   bool is_required(const Option &option) const;
+  Option &declared_last(const std::string &what);
+  void check_standard_input_once() const;
 
   std::string command_;
   std::string invocation_;  ///< how a user runs it: "vservo detect", "vservo_bench"
@@ -103,6 +117,8 @@ private:
   std::string positional_help_;
   std::size_t positional_min_ = 0;
   bool takes_positionals_ = false;
+  bool positionals_last_ = false;       ///< positionals() was the last declaration
+  bool positionals_standard_input_ = false;
   std::vector<std::string> positional_values_;
 };
 

@@ -8,15 +8,32 @@
 
 namespace vservo {
 
-const char *const kGroundTruthHeader =
-    "frame,visible,trusted,ecc,h11,h12,h13,h21,h22,h23,h31,h32,h33,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y";
+CsvColumns ground_truth_columns()
+{
+  CsvColumns columns{{"frame", "", "the image's file name without its folder (`<video>#<index>` for a video's frames)"},
+                     {"visible", "", "1 when every reference point lies inside the image, else 0"},
+                     {"trusted", "", "1 when the geometry is reliable enough to score point errors against"},
+                     {"ecc", "", "how well the ground truth was established (e.g. an alignment's correlation); may "
+                                 "be empty; not used for scoring"}};
+  for (int row = 1; row <= 3; ++row)
+    for (int column = 1; column <= 3; ++column)
+      columns.push_back({"h" + std::to_string(row) + std::to_string(column), "",
+                         "entry (" + std::to_string(row) + ", " + std::to_string(column) +
+                             ") of the homography from artwork coordinates to image pixels (h33 = 1)"});
+  add_pixel_columns(columns, "c", "the marker's centre (the homography applied to the artwork centre)");
+  for (int k = 1; k <= 4; ++k)
+    add_pixel_columns(columns, "p" + std::to_string(k), "reference point " + std::to_string(k));
+  return columns;
+}
+
+std::string ground_truth_header() { return csv_header(ground_truth_columns()); }
 
 namespace {
 
 constexpr std::size_t kColumns = 23;
 constexpr std::size_t kFirstGeometryColumn = 4;
 
-std::vector<std::string> header_names() { return csv::split_cells(kGroundTruthHeader); }
+std::vector<std::string> header_names() { return csv::split_cells(ground_truth_header()); }
 
 class RowParser {
 public:
@@ -45,7 +62,7 @@ GroundTruthFrame parse_row(const std::vector<std::string> &cells, const RowParse
 {
   const std::vector<std::string> names = header_names();
   if (cells.size() != kColumns)
-    parser.fail("expected " + std::to_string(kColumns) + " comma-separated cells (" + kGroundTruthHeader + "), got " +
+    parser.fail("expected " + std::to_string(kColumns) + " comma-separated cells (" + ground_truth_header() + "), got " +
                 std::to_string(cells.size()));
   GroundTruthFrame row;
   row.frame = cells[0];
@@ -84,7 +101,7 @@ GroundTruthFrame parse_row(const std::vector<std::string> &cells, const RowParse
 std::vector<GroundTruthFrame> load_ground_truth(const std::filesystem::path &path)
 {
   std::vector<GroundTruthFrame> frames;
-  csv::read_table(path, "ground truth", kGroundTruthHeader, [&](const std::vector<std::string> &cells, std::size_t line) {
+  csv::read_table(path, "ground truth", ground_truth_header(), [&](const std::vector<std::string> &cells, std::size_t line) {
     frames.push_back(parse_row(cells, RowParser(path, line)));
   });
   return frames;
@@ -92,7 +109,7 @@ std::vector<GroundTruthFrame> load_ground_truth(const std::filesystem::path &pat
 
 void write_ground_truth(std::ostream &out, const std::vector<GroundTruthFrame> &frames)
 {
-  out << kGroundTruthHeader << '\n';
+  out << ground_truth_header() << '\n';
   for (const GroundTruthFrame &f : frames) {
     out << csv::cell(f.frame) << ',' << (f.visible ? 1 : 0) << ',' << (f.trusted ? 1 : 0) << ',';
     if (f.ecc)

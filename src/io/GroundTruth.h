@@ -12,10 +12,13 @@
 
 #include <opencv2/core.hpp>
 
+#include <vservo/io/CsvColumns.h>
+
 namespace vservo {
 
-/// The exact header line.
-extern const char *const kGroundTruthHeader;
+/// The columns (docs/ground_truth.md), and the exact header line they make.
+CsvColumns ground_truth_columns();
+std::string ground_truth_header();
 
 struct GroundTruthGeometry {
   cv::Matx33d artwork_to_image;

@@ -135,6 +135,9 @@ void check_replaceable(const fs::path &file, const OutputKind &kind, const std::
 {
   if (file.empty())
     throw std::runtime_error(option + " is empty; expected a file name");
+  if (is_standard_stream(file))
+    throw std::runtime_error(option + " -: " + command + " writes this file by name, not to standard output; give "
+                             "a file name (./- for a file named -)");
   std::error_code error;
   const fs::file_status status = fs::status(file, error);
   if (fs::is_directory(status))
@@ -199,6 +202,9 @@ OutputDirectory::OutputDirectory(const fs::path &dir, std::string command, std::
 {
   if (dir.empty())
     throw std::runtime_error(option + " is empty; expected a directory");
+  if (is_standard_stream(dir))
+    throw std::runtime_error(option + " -: " + command_ + " writes a directory of files, which standard output "
+                             "cannot hold; give a directory (./- for one named -)");
   const std::string named = option + " " + dir.string();
   std::error_code error;
   target_ = fs::weakly_canonical(fs::absolute(dir), error);

@@ -49,7 +49,8 @@ OutputKind image_kind(const std::string &pattern);
 /// Refuses to replace `file` unless it is missing or `kind` recognises it: throws
 /// std::runtime_error "OPTION FILE exists and is not an output of COMMAND (expected ...)";
 /// `command` is the program as a user runs it ("vservo detect").
-/// `file` must not be a directory either. Removes temporaries left by a killed earlier run.
+/// `file` must not be a directory, nor "-" (standard output: a caller that can write there
+/// handles it first). Removes temporaries left by a killed earlier run.
 void check_replaceable(const std::filesystem::path &file, const OutputKind &kind, const std::string &command,
                        const std::string &option);
 
@@ -97,7 +98,8 @@ class OutputDirectory {
 public:
   /// Checks `dir` (before any work): missing, empty, or holding only files that `kinds`
   /// recognise (a previous output of `command`, e.g. "vservo track"); else throws
-  /// std::runtime_error naming the first foreign entry and `option`. Refuses the current directory and its ancestors.
+  /// std::runtime_error naming the first foreign entry and `option`. Refuses the current directory and its ancestors,
+  /// and "-" (standard output cannot hold a directory).
   /// Creates the staging directory beside `dir` (so an unwritable place fails here).
   OutputDirectory(const std::filesystem::path &dir, std::string command, std::vector<OutputKind> kinds,
                   std::string option = "--out");

@@ -3,6 +3,7 @@
 #include <iomanip>
 
 #include <vservo/io/CsvCells.h>
+#include <vservo/loop/LogColumns.h>
 #include <vservo/loop/TargetLog.h>
 
 namespace vservo {
@@ -18,8 +19,7 @@ void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 
 void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps)
 {
-  out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7,"
-         "tau_ms,unpainted_px\n";
+  out << csv_header(servo_step_columns()) << '\n';
   out << std::setprecision(10);
   for (const ClosedLoopStep &s : steps) {
     out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
@@ -40,7 +40,7 @@ void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &ste
 
 void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
 {
-  out << "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot\n";
+  out << csv_header(servo_summary_columns()) << '\n';
   out << std::setprecision(10);
   for (const ClosedLoopSummary &s : summaries) {
     write_run_key(out, s);
@@ -54,8 +54,7 @@ void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary>
 
 void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
 {
-  out << "marker,motion,dt,tau,predict,points,joint_limit_avoidance,min_joint_margin,min_margin_joint,"
-         "max_velocity_ratio,mean_detect_ms\n";
+  out << csv_header(servo_limits_columns()) << '\n';
   out << std::setprecision(10);
   for (const ClosedLoopSummary &s : summaries) {
     write_run_key(out, s);
@@ -66,7 +65,7 @@ void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> 
 
 void write_servo_points(std::ostream &out, const std::vector<std::string> &names, const std::vector<vpColVector> &points)
 {
-  out << "point,x_m,y_m,z_m\n";
+  out << csv_header(servo_point_columns()) << '\n';
   out << std::setprecision(10);
   for (std::size_t i = 0; i < points.size(); ++i)
     out << names.at(i) << ',' << points[i][0] << ',' << points[i][1] << ',' << points[i][2] << '\n';
@@ -74,7 +73,7 @@ void write_servo_points(std::ostream &out, const std::vector<std::string> &names
 
 void write_joint_limits(std::ostream &out, const RobotLimits &limits)
 {
-  out << "joint,q_min,q_max,qd_max\n";
+  out << csv_header(joint_limit_columns()) << '\n';
   out << std::setprecision(10);
   for (unsigned int i = 0; i < limits.position_min.size(); ++i)
     out << i + 1 << ',' << limits.position_min[i] << ',' << limits.position_max[i] << ',' << limits.velocity_max[i]

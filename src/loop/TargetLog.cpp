@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include <vservo/loop/LogColumns.h>
+
 namespace vservo {
 
 void write_targets(std::ostream &out, const std::vector<std::string> &names, const std::vector<cv::Point2d> &desired,
@@ -12,7 +14,7 @@ void write_targets(std::ostream &out, const std::vector<std::string> &names, con
     throw std::invalid_argument("targets: " + std::to_string(names.size()) + " names, " +
                                 std::to_string(desired.size()) + " desired and " + std::to_string(exact.size()) +
                                 " exact points");
-  out << "point,u_px,v_px,exact_u_px,exact_v_px\n";
+  out << csv_header(target_columns()) << '\n';
   out << std::setprecision(10);
   for (std::size_t i = 0; i < names.size(); ++i)
     out << names[i] << ',' << desired[i].x << ',' << desired[i].y << ',' << exact[i].x << ',' << exact[i].y << '\n';

@@ -4,13 +4,13 @@
 #include <iomanip>
 
 #include <vservo/io/CsvCells.h>
+#include <vservo/loop/LogColumns.h>
 #include <vservo/loop/TargetLog.h>
 
 namespace vservo {
 void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &steps)
 {
-  out << "step,t,q1,q2,q3,q4,q5,q6,q7,tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,"
-         "cam_x,cam_y,cam_z,cam_roll,cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated\n";
+  out << csv_header(tracking_step_columns()) << '\n';
   out << std::setprecision(10);
   for (const TrackingStep &s : steps) {
     out << s.step << ',' << s.t;
@@ -32,7 +32,7 @@ void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &st
 
 void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary> &summaries)
 {
-  out << "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot\n";
+  out << csv_header(tracking_summary_columns()) << '\n';
   out << std::setprecision(10);
   for (const TrackingSummary &s : summaries)
     out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
@@ -41,7 +41,7 @@ void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary
 
 void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summaries)
 {
-  out << "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot\n";
+  out << csv_header(sweep_columns()) << '\n';
   out << std::setprecision(10);
   for (const TrackingSummary &s : summaries)
     out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','

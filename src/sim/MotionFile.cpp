@@ -1,11 +1,11 @@
 #include <vservo/sim/MotionFile.h>
 
 #include <algorithm>
-#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
 #include <vservo/core/DecimalNumber.h>
+#include <vservo/core/NumberFormat.h>
 #include <vservo/core/TextInput.h>
 #include <vservo/core/ValidRange.h>
 
@@ -76,14 +76,14 @@ MarkerMotion parse_motion(std::istream &in, const std::string &source)
 MarkerMotion load_motion_file(const std::filesystem::path &path)
 {
   std::istringstream in(read_text_input(path, "motion file"));
-  return parse_motion(in, path.string());
+  return parse_motion(in, is_standard_stream(path) ? "standard input" : path.string());
 }
 
 void write_motion(std::ostream &out, const std::vector<XyzRpy> &poses)
 {
-  out << std::setprecision(17);
   for (const XyzRpy &pose : poses)
-    out << pose[0] << ' ' << pose[1] << ' ' << pose[2] << ' ' << pose[3] << ' ' << pose[4] << ' ' << pose[5] << '\n';
+    for (std::size_t i = 0; i < pose.size(); ++i)
+      out << shortest_number(pose[i]) << (i + 1 < pose.size() ? ' ' : '\n');
 }
 
 }  // namespace vservo

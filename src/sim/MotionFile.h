@@ -23,13 +23,14 @@ struct MarkerMotion {
 /// accepted; a line with another column count, anything but a decimal number (hexadecimal,
 /// NaN, inf), a position outside valid::motion_position_m or an angle outside
 /// valid::motion_angle_rad is an error "file:line: ...", and so are an empty file and more
-/// than kMaxWorkItems poses.
+/// than kMaxWorkItems poses. "-" reads standard input (named "standard input", its motion too).
 MarkerMotion load_motion_file(const std::filesystem::path &path);
 
 /// The same from a stream; `source` names it in error messages.
 MarkerMotion parse_motion(std::istream &in, const std::string &source);
 
-/// Writes poses in the format load_motion_file reads (full double precision).
+/// Writes poses in the format load_motion_file reads, each number by shortest_number
+/// (core/NumberFormat.h): exactly the value, but noise below 1e-12 written as 0.
 void write_motion(std::ostream &out, const std::vector<XyzRpy> &poses);
 
 }  // namespace vservo

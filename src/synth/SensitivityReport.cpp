@@ -8,8 +8,19 @@
 
 namespace vservo {
 
-const char *const kSensitivityHeader =
-    "marker,factor,value,samples,success_rate,median_err_px,p95_err_px,median_ms";
+CsvColumns sensitivity_columns()
+{
+  return {{"marker", "", "the marker"},
+          {"factor", "", "the factor varied, its name carrying its unit (distance_m, tilt_x_deg, gain, ...)"},
+          {"value", "factor's", "the factor's value, in the unit its name gives"},
+          {"samples", "", "jittered samples rendered at this value"},
+          {"success_rate", "fraction", "samples found with every point within --tolerance, over samples"},
+          {"median_err_px", "px", "median point error over the points of the samples found (empty when none)"},
+          {"p95_err_px", "px", "95th percentile of the same"},
+          {"median_ms", "ms", "median detection time (full-frame mode)"}};
+}
+
+std::string sensitivity_header() { return csv_header(sensitivity_columns()); }
 
 namespace {
 
@@ -28,7 +39,7 @@ std::string cell(const std::optional<double> &v) { return v ? number(*v, "%.4g")
 
 void write_sensitivity_csv(std::ostream &out, const std::vector<SensitivityRow> &rows)
 {
-  out << kSensitivityHeader << '\n';
+  out << sensitivity_header() << '\n';
   for (const SensitivityRow &r : rows)
     out << r.marker << ',' << r.factor << ',' << number(r.value) << ',' << r.samples << ','
         << (r.samples ? number(r.success_rate, "%.4g") : "") << ',' << cell(r.median_err_px) << ','

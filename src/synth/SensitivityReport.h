@@ -7,12 +7,15 @@
 #include <vector>
 
 #include <vservo/synth/SensitivitySweep.h>
+#include <vservo/io/CsvColumns.h>
 #include <vservo/io/OutputFiles.h>
 
 namespace vservo {
 
-/// marker,factor,value,samples,success_rate,median_err_px,p95_err_px,median_ms
-extern const char *const kSensitivityHeader;
+/// marker,factor,value,samples,success_rate,median_err_px,p95_err_px,median_ms: the columns
+/// of sensitivity.csv, and its header line.
+CsvColumns sensitivity_columns();
+std::string sensitivity_header();
 
 /// The header and one line per row; undefined figures (nothing found, nothing in view) are empty cells.
 void write_sensitivity_csv(std::ostream &out, const std::vector<SensitivityRow> &rows);

@@ -4,9 +4,28 @@
 
 namespace vservo {
 
-const char *const kSequenceConditionsHeader =
-    "frame,visible,u_px,v_px,distance_m,roll_deg,tilt_x_deg,tilt_y_deg,gain,gradient,gamma,blur_sigma_px,"
-    "motion_blur_px,noise_sigma,jpeg_quality,occluded,out_of_view";
+CsvColumns conditions_columns()
+{
+  return {{"frame", "", "the frame's file name, as in ground_truth.csv"},
+          {"visible", "", "1 when every reference point lies inside the image, else 0"},
+          {"u_px", "px", "u of where the plate's centre projects"},
+          {"v_px", "px", "v of the same"},
+          {"distance_m", "m", "depth of the plate's centre along the optical axis"},
+          {"roll_deg", "deg", "in-plane rotation, clockwise as seen in the image"},
+          {"tilt_x_deg", "deg", "out-of-plane rotation about the camera's x axis"},
+          {"tilt_y_deg", "deg", "out-of-plane rotation about the camera's y axis"},
+          {"gain", "", "illumination gain, multiplying every channel"},
+          {"gradient", "", "illumination gradient g: one edge of the marker lit 1 + g, the opposite 1 - g times"},
+          {"gamma", "", "camera response: out = 255 (in / 255)^gamma"},
+          {"blur_sigma_px", "px", "Gaussian blur sigma (0 = none)"},
+          {"motion_blur_px", "px", "length of the linear motion-blur path (0 = none)"},
+          {"noise_sigma", "grey levels", "additive Gaussian sensor noise (0 = none)"},
+          {"jpeg_quality", "", "quality 1..100 of a JPEG round trip (0 = none)"},
+          {"occluded", "", "1 when an occluder lies over the marker, else 0"},
+          {"out_of_view", "", "1 when the centre was moved onto an image border, else 0"}};
+}
+
+std::string conditions_header() { return csv_header(conditions_columns()); }
 
 void write_conditions_row(std::ostream &out, const PlannedFrame &f, const GroundTruthFrame &truth)
 {

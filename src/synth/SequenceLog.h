@@ -5,13 +5,18 @@
 
 #include <ostream>
 
+#include <string>
+
+#include <vservo/io/CsvColumns.h>
 #include <vservo/io/GroundTruth.h>
 #include <vservo/io/OutputFiles.h>
 #include <vservo/synth/SequencePlan.h>
 
 namespace vservo {
 
-extern const char *const kSequenceConditionsHeader;
+/// The columns of conditions.csv, and its header line.
+CsvColumns conditions_columns();
+std::string conditions_header();
 
 void write_conditions_row(std::ostream &out, const PlannedFrame &frame, const GroundTruthFrame &truth);
 

@@ -45,6 +45,33 @@ TEST(DetectCommand, RecordsUnreadableFramesAndNamesThem)
   EXPECT_NE(log.find("6 frames, 0 found, 2 not found, 4 unreadable"), std::string::npos) << log;
 }
 
+// "-": INPUT names read from standard input, the CSV written to standard output, the same rows
+// (but the times) as the files read and written by name.
+TEST(DetectCommand, ReadsItsInputListFromStandardInputAndWritesTheCsvToStandardOutput)
+{
+  const test::ScratchDirectory frames("frames"), out("out");
+  const fs::path dir = mixed_directory(frames);
+  ASSERT_EQ(run("detect --marker color --out " + (out / "named.csv").string() + " " + dir.string(), out / "log.txt"), 0)
+      << test::read_file(out / "log.txt");
+  const auto named = load_detections(out / "named.csv");
+  std::string list;
+  for (const DetectionRecord &record : named)
+    list += (dir / record.frame).string() + "\n";
+  test::write_file(out / "list.txt", list);
+  const std::string command = std::string(VSERVO_VSERVO_BINARY) + " detect --marker color --out - - < " +
+                              (out / "list.txt").string() + " > " + (out / "stdout.csv").string() + " 2> " +
+                              (out / "stderr.txt").string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << test::read_file(out / "stderr.txt");
+  EXPECT_NE(test::read_file(out / "stderr.txt").find("wrote standard output"), std::string::npos);
+  const auto piped = load_detections(out / "stdout.csv");
+  ASSERT_EQ(piped.size(), named.size());
+  for (std::size_t k = 0; k < named.size(); ++k) {
+    EXPECT_EQ(piped[k].frame, named[k].frame);
+    EXPECT_EQ(piped[k].status, named[k].status) << named[k].frame;
+  }
+  EXPECT_FALSE(fs::exists("-"));
+}
+
 TEST(DetectCommand, RealFramesWithTrackingAndAnnotation)
 {
   VSERVO_REQUIRE_SHARED("real/marker_color");

@@ -62,5 +62,36 @@ TEST(VservoCommand, TrackWritesTheContractedCsvFilesAndPlots)
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << "left behind: " << entry.path();
 }
 
+// --motion - reads the motion from standard input: the same steps as from the file; --out -
+// is refused (a directory cannot go to standard output); the free camera under its new and old names.
+TEST(VservoCommand, TrackReadsTheMotionFromStandardInputAndNamesTheFreeCamera)
+{
+  const test::ScratchDirectory scratch;
+  const std::filesystem::path motion = test::source_dir() / "data" / "motions" / "fast.txt";
+  const std::string common = "track --points 1 --dt 0.2 --robot free-camera ";
+  const CommandResult named =
+      run_vservo(common + "--motion " + motion.string() + " --out " + (scratch / "named").string());
+  ASSERT_EQ(named.exit_code, 0) << named.output;
+  const CommandResult piped = test::run_command("(" + std::string(VSERVO_VSERVO_BINARY) + " " + common +
+                                                "--motion - --out " + (scratch / "piped").string() + " < " +
+                                                motion.string() + ")");
+  ASSERT_EQ(piped.exit_code, 0) << piped.output;
+  EXPECT_EQ(test::read_file(scratch / "piped" / "steps.csv"), test::read_file(scratch / "named" / "steps.csv"));
+  const CommandResult old_name = run_vservo("track --points 1 --dt 0.2 --robot camera --motion " + motion.string() +
+                                            " --out " + (scratch / "old").string());
+  ASSERT_EQ(old_name.exit_code, 0) << old_name.output;
+  EXPECT_EQ(test::read_file(scratch / "old" / "steps.csv"), test::read_file(scratch / "named" / "steps.csv"));
+  const CommandResult to_stdout = run_vservo(common + "--motion " + motion.string() + " --out -");
+  EXPECT_NE(to_stdout.exit_code, 0);
+  EXPECT_NE(to_stdout.output.find("--out -: vservo track writes a directory of files"), std::string::npos)
+      << to_stdout.output;
+  // The help wrapped, read as one line.
+  std::string help = run_vservo("track --help").output;
+  for (std::size_t at; (at = help.find("\n ")) != std::string::npos || (at = help.find("  ")) != std::string::npos;)
+    help.replace(at, 2, " ");
+  EXPECT_NE(help.find("camera: the older name of free-camera, still accepted"), std::string::npos) << help;
+  EXPECT_NE(help.find("--camera-params: its older name, still accepted"), std::string::npos) << help;
+}
+
 }  // namespace
 }  // namespace vservo

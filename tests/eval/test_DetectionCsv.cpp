@@ -25,7 +25,7 @@ TEST(DetectionCsv, WrittenRowsReadBack)
   const DetectionRecord missing{"g.png", DetectionStatus::not_found, 0.5, {}, {}};
   const DetectionRecord unreadable{"h.png", DetectionStatus::unreadable, std::nullopt, {}, {}};
   std::ostringstream out;
-  out << kDetectionHeader << '\n';
+  out << detection_header() << '\n';
   for (const auto &r : {found, missing, unreadable})
     write_detection_row(out, r);
   EXPECT_NE(out.str().find("g.png,0,0.5000,,,,,,,,,,\n"), std::string::npos) << out.str();
@@ -44,7 +44,7 @@ TEST(DetectionCsv, ErrorsNameFileAndLine)
 {
   const test::ScratchDirectory dir;
   const fs::path path = dir / "bad.csv";
-  const std::string header = std::string(kDetectionHeader) + "\n";
+  const std::string header = detection_header() + "\n";
   const std::pair<std::string, std::string> cases[] = {
       {header + "a.png,yes,1,,,,,,,,,,\n", ":2: column 'found' must be 1, 0 or unreadable"},
       {header + "a.png,1,1,1,2,3\n", ":2: expected 13"},

@@ -38,7 +38,7 @@ TEST(UndistortedPoints, DetectWritesThemAfterTheRawColumnsAndEvalReadsTheFile)
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, std::string(kDetectionHeader) + "," + kUndistortedHeader);
+  EXPECT_EQ(header, detection_header() + "," + undistorted_header());
   int rows = 0;
   for (std::string line; std::getline(in, line); ++rows) {
     const std::vector<std::string> cells = csv::split_cells(line);

@@ -120,5 +120,39 @@ TEST(CommandLine, AnAliasIsTheOptionUnderItsOlderName)
   EXPECT_THROW(both.value("gain", "G", "a second gain"), std::logic_error);
 }
 
+TEST(CommandLine, AValueAliasIsReadAsItsNewNameAndListedInTheHelp)
+{
+  CommandLine cl("servo", "value aliases");
+  cl.value("robot", "pa10|free-camera", "the robot", "pa10").value_alias("camera", "free-camera");
+  ASSERT_TRUE(cl.parse({"--robot", "camera"}));
+  EXPECT_EQ(cl.text("robot"), "free-camera");
+  EXPECT_EQ(cl.choice("robot", {"pa10", "free-camera"}), "free-camera");
+  EXPECT_NE(cl.help(200).find("camera: the older name of free-camera, still accepted"), std::string::npos)
+      << cl.help(200);
+}
+
+TEST(CommandLine, StandardInputIsReadByOneOptionAtMost)
+{
+  const auto command = [] {
+    CommandLine cl("eval", "two inputs");
+    cl.value("detections", "FILE", "detections").standard_input().value("gt", "FILE", "truth").standard_input();
+    cl.value("out", "FILE", "output", "o.csv").standard_output();
+    return cl;
+  };
+  CommandLine one = command();
+  ASSERT_TRUE(one.parse({"--detections", "-", "--gt", "gt.csv", "--out", "-"}));
+  EXPECT_EQ(one.text("detections"), "-");
+  const std::string help = one.help(200);
+  EXPECT_NE(help.find("detections (required; - = standard input)"), std::string::npos) << help;
+  EXPECT_NE(help.find("output (- = standard output; default: o.csv)"), std::string::npos) << help;
+  CommandLine two = command();
+  try {
+    two.parse({"--detections", "-", "--gt", "-"});
+    ADD_FAILURE() << "two options read standard input";
+  } catch (const UsageError &e) {
+    EXPECT_STREQ(e.what(), "eval: --detections, --gt name standard input (-), which only one of them can read");
+  }
+}
+
 }  // namespace
 

@@ -35,7 +35,7 @@ std::string error_for(const std::filesystem::path &path, const std::string &text
 
 TEST(GroundTruth, ReadsRowsWithCrlfBlanksAndEmptyGeometry)
 {
-  const std::string text = std::string(kGroundTruthHeader) + "\r\n" + kRow + "  \r\n" +
+  const std::string text = ground_truth_header() + "\r\n" + kRow + "  \r\n" +
                            "f02.png,0,0,,,,,,,,,,,,,,,,,,,,\r\n\r\n";
   const test::ScratchDirectory dir;
   const auto frames = load_ground_truth(test::write_file(dir / "ok.csv", text));
@@ -56,7 +56,7 @@ TEST(GroundTruth, ReadsRowsWithCrlfBlanksAndEmptyGeometry)
 TEST(GroundTruth, WriteThenReadGivesTheSameRows)
 {
   // Rows with ecc and geometry, neither, and ecc alone.
-  const std::string text = std::string(kGroundTruthHeader) + "\n" + kRow + "\nf02.png,1,0,,,,,,,,,,,,,,,,,,,,\n" +
+  const std::string text = ground_truth_header() + "\n" + kRow + "\nf02.png,1,0,,,,,,,,,,,,,,,,,,,,\n" +
                            "f03.png,0,0,0.875" + std::string(19, ',') + "\n";
   const test::ScratchDirectory dir;
   const auto frames = load_ground_truth(test::write_file(dir / "in.csv", text));
@@ -87,7 +87,7 @@ TEST(GroundTruth, WriteThenReadGivesTheSameRows)
 
 TEST(GroundTruth, ErrorsNameFileLineAndWhatWasExpected)
 {
-  const std::string header = std::string(kGroundTruthHeader) + "\n";
+  const std::string header = ground_truth_header() + "\n";
   const test::ScratchDirectory dir;
   const std::string file = (dir / "error.csv").string();
   struct Case {

@@ -45,8 +45,8 @@ const std::string kGtRow = "f.png,1,1,0.9,1,0,0,0,1,0,0,0,1,5,5,1,1,9,1,9,9,1,9"
 
 std::vector<TextReader> text_readers()
 {
-  const std::string gt = std::string(kGroundTruthHeader) + "\n";
-  const std::string det = std::string(kDetectionHeader) + "\n";
+  const std::string gt = ground_truth_header() + "\n";
+  const std::string det = detection_header() + "\n";
   return {
       {"motion file", "m.txt", [](const fs::path &p) { load_motion_file(p); }, "0 0 0 0 0 0\n0 0 0.1 0 0 0\n",
        "0 0 0 0 0 0\n0 0 0x10 0 0 0\n", "0 0 0 0 0 0\n0 0 1000 0 0 0\n", 2},

@@ -1,5 +1,6 @@
 // Motion files: parsing, precise errors, and a written motion read back exactly.
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <vservo/core/NumberFormat.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/MotionGenerator.h>
 
@@ -68,7 +70,7 @@ TEST(MotionFile, WriteThenReadIsExact)
   ASSERT_EQ(back.poses.size(), poses.size());
   for (std::size_t k = 0; k < poses.size(); ++k)
     for (int i = 0; i < 6; ++i)
-      EXPECT_EQ(back.poses[k][i], poses[k][i]);
+      EXPECT_EQ(back.poses[k][i], std::abs(poses[k][i]) < kWrittenAsZero ? 0.0 : poses[k][i]);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "support/SharedData.h"
+#include <vservo/core/NumberFormat.h>
 #include <vservo/sim/MotionFile.h>
 #include <vservo/sim/MotionGenerator.h>
 #include <vservo/sim/Scene.h>
@@ -44,7 +45,8 @@ TEST(MotionGenerator, CommittedMotionFilesAreTheGeneratorsOutput)
     ASSERT_EQ(committed.poses.size(), count) << name;
     for (std::size_t k = 0; k < count; ++k)
       for (int i = 0; i < 6; ++i)
-        ASSERT_EQ(committed.poses[k][i], generated[k][i]) << name << " pose " << k;
+        ASSERT_EQ(committed.poses[k][i], std::abs(generated[k][i]) < kWrittenAsZero ? 0.0 : generated[k][i])
+            << name << " pose " << k;
   }
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The colours of the colour marker as the course camera measures them, for the tests that paint
+// The colours of the colour marker as the RoVi1 course's camera measures them, for the tests that paint
 // its plate and discs.
 
 #include <opencv2/core.hpp>

@@ -14,7 +14,7 @@ namespace vservo::test {
 inline std::string ground_truth_text()
 {
   const std::string geometry = "1,0,0,0,1,0,0,0,1,150,150,100,100,200,100,200,200,100,200";
-  return std::string(kGroundTruthHeader) + "\n" + "a.png,1,1,0.99," + geometry + "\n" + "b.png,1,1,0.99," +
+  return ground_truth_header() + "\n" + "a.png,1,1,0.99," + geometry + "\n" + "b.png,1,1,0.99," +
          geometry + "\n" + "c.png,1,0,0.90," + geometry + "\n" + "d.png,0,0,0.80," + geometry + "\n" +
          "e.png,1,1,0.99," + geometry + "\n";
 }
@@ -23,7 +23,7 @@ inline std::string ground_truth_text()
 // c found; d found (visible=0: reported apart); e unreadable; x not in the ground truth.
 inline std::string detections_text()
 {
-  return std::string(kDetectionHeader) + "\n" +
+  return detection_header() + "\n" +
          "a.png,1,1.0,150.3,150.4,100.3,100.4,200.3,100.4,200.3,200.4,100.3,200.4\n"
          "b.png,1,3.0,150,150,100,100,200,100,206,200,100,200\n"
          "c.png,1,2.0,150,150,100,100,200,100,200,200,100,200\n"

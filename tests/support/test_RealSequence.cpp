@@ -37,7 +37,7 @@ fs::path fake_sequence(const test::ScratchDirectory &data)
   fs::create_directories(data / "real" / "ground_truth");
   fs::create_directories(data / "real" / "seq");
   std::ofstream csv(data / "real" / "ground_truth" / "seq.csv");
-  csv << kGroundTruthHeader << '\n';
+  csv << ground_truth_header() << '\n';
   for (const char *frame : {"seq_01.png", "seq_02.png"}) {
     csv << frame << ",0,0" << std::string(20, ',') << '\n';
     cv::imwrite((data / "real" / "seq" / frame).string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(90)));
@@ -65,7 +65,7 @@ TEST(RealSequence, GroundTruthAndFolderMustListTheSameFrames)
   EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("1 frames of "), std::string::npos);
   EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find(": seq_01.png"), std::string::npos);
 
-  std::ofstream(data / "real" / "ground_truth" / "seq.csv") << kGroundTruthHeader << '\n';
+  std::ofstream(data / "real" / "ground_truth" / "seq.csv") << ground_truth_header() << '\n';
   EXPECT_NE(message_of([] { test::real_ground_truth("seq"); }).find("seq.csv has no rows"), std::string::npos);
   EXPECT_NE(message_of([] { test::real_ground_truth("other"); }).find("other.csv is missing"), std::string::npos);
 }

@@ -72,7 +72,7 @@ TEST(SensitivityCsv, EmptyCellsForUndefinedFigures)
   found.p95_err_px = 0.125;
   found.median_ms = 1.25;
   write_sensitivity_csv(out, {found, row("color", "distance_m", 0.15, 0.0, 0)});
-  EXPECT_EQ(out.str(), std::string(kSensitivityHeader) + "\ncolor,gain,0.5,5,0.8,0.05,0.125,1.25\n"
+  EXPECT_EQ(out.str(), sensitivity_header() + "\ncolor,gain,0.5,5,0.8,0.05,0.125,1.25\n"
                                                          "color,distance_m,0.15,0,,,,\n");
 }
 

@@ -3,7 +3,7 @@
 velocities scaled to their limits, against time.
 
 writes OUT_DIR/error.png, OUT_DIR/joints.png, OUT_DIR/velocities.png; a run of the free camera
-(`--robot camera`, empty joint columns) has no joints: then only error.png
+(`--robot free-camera`, empty joint columns) has no joints: then only error.png
 """
 
 import argparse

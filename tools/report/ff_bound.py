@@ -126,7 +126,7 @@ def camera_pose(vservo, q):
 
 
 def start_configuration(run_dir):
-    """q1..q7 of the first row of the run's steps.csv (empty for a --robot camera run)."""
+    """q1..q7 of the first row of the run's steps.csv (empty for a --robot free-camera run)."""
     path = os.path.join(run_dir, "steps.csv")
     try:
         with open(path, newline="") as f:
@@ -137,7 +137,7 @@ def start_configuration(run_dir):
         sys.exit(f"{path}: no rows (a header only)")
     cells = [first.get(f"q{j}") for j in range(1, 8)]
     if any(c in (None, "") for c in cells):
-        sys.exit(f"{path}:2: no joint angles q1..q7 (a --robot camera run?): give a --robot pa10 run, "
+        sys.exit(f"{path}:2: no joint angles q1..q7 (a --robot free-camera run?): give a --robot pa10 run, "
                  f"whose start configuration fixes the camera's start pose")
     try:
         return [float(c) for c in cells]

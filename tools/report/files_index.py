@@ -8,6 +8,7 @@ usage: files_index.py [ROOT]    (prints to stdout; ROOT defaults to the current 
 
 import argparse
 import os
+import re
 import subprocess
 import sys
 
@@ -59,6 +60,8 @@ FOLDERS = [
     ("cmake", "the module function, package and data installation, options, dependency lookup"),
 ]
 
+LICENCE_LINE = re.compile(r"\s*(#|//|/\*)\s*SPDX-License-Identifier:")
+
 # A tracked folder holding one of these (or a CMakeLists.txt) is source and must be in FOLDERS.
 SOURCE_EXTENSIONS = (".h", ".cpp", ".py", ".cmake")
 
@@ -66,8 +69,8 @@ SOURCE_EXTENSIONS = (".h", ".cpp", ".py", ".cmake")
 def description(path):
     try:
         with open(path, encoding="utf-8") as f:
-            # The licence line (tools/report/spdx_headers.py) says nothing about the file.
-            lines = [l.strip() for l in f.readlines()[:30] if "SPDX-License-Identifier:" not in l]
+            # The licence comment (tools/report/spdx_headers.py) says nothing about the file.
+            lines = [l.strip() for l in f.readlines()[:30] if not LICENCE_LINE.match(l)]
     except (OSError, UnicodeDecodeError):
         return ""
     if path.endswith(".py"):
