@@ -3,4 +3,4 @@
 vservo_add_module(control LAYER 2 DEPENDS core robot
                   PUBLIC_HEADERS ServoRobot.h RobotModel.h RobotActuator.h Pa10KinematicModel.h SimulatedRobot.h FreeCameraModel.h
                   FreeCamera.h ViSPArmModel.h VpRobotActuator.h SynchronousSimulator.h Viper850Robot.h RobotKind.h
-                  ServoController.h JointLimitAvoidance.h PointServoTask.h TargetPrediction.h)
+                  ServoController.h JointLimitAvoidance.h PointServoTask.h TargetPrediction.h AdaptivePrediction.h)

@@ -1,14 +1,19 @@
 #include <vservo/control/TargetPrediction.h>
 
-#include <opencv2/calib3d.hpp>
+#include <optional>
 
+#include <opencv2/core.hpp>
+
+#include <vservo/control/RigidMotion.h>
 #include <vservo/core/NameTable.h>
 
 namespace vservo {
 namespace {
 
-constexpr NameTable<Prediction, 3> kPredictionNames{
-    {{Prediction::none, "none"}, {Prediction::feed_forward, "ff"}, {Prediction::pose, "pose"}}};
+constexpr NameTable<Prediction, 4> kPredictionNames{{{Prediction::none, "none"},
+                                                     {Prediction::feed_forward, "ff"},
+                                                     {Prediction::pose, "pose"},
+                                                     {Prediction::adaptive, "adaptive"}}};
 
 cv::Point3d world(const vpPoint &p) { return {p.get_oX(), p.get_oY(), p.get_oZ()}; }
 
@@ -22,25 +27,13 @@ std::vector<vpPoint> moved_on(const std::vector<vpPoint> &previous, const std::v
   return next;
 }
 
-// The rigid motion previous -> seen (Umeyama, scale 1) applied once more to `seen`. Fewer than
-// three points do not fix a rotation: then each point moves on by its own displacement.
+// The rigid motion previous -> seen applied once more to `seen`. Fewer than three points, or
+// collinear ones, do not fix a rotation: then each point moves on by its own displacement.
 std::vector<vpPoint> moved_on_rigidly(const std::vector<vpPoint> &previous, const std::vector<vpPoint> &seen)
 {
-  if (seen.size() < 3)
-    return moved_on(previous, seen);
-  std::vector<cv::Point3d> from, to;
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    from.push_back(world(previous[i]));
-    to.push_back(world(seen[i]));
-  }
-  const cv::Mat motion = cv::estimateAffine3D(from, to, nullptr, true);
-  if (motion.empty())
-    return moved_on(previous, seen);  // collinear points: no rotation to estimate
-  const cv::Matx34d M(motion);
-  std::vector<vpPoint> next;
-  for (const cv::Point3d &p : to)
-    next.push_back(point(cv::Point3d(M * cv::Vec4d(p.x, p.y, p.z, 1))));
-  return next;
+  if (const std::optional<vpHomogeneousMatrix> motion = rigid_motion(previous, seen))
+    return moved_by(*motion, seen);
+  return moved_on(previous, seen);
 }
 
 }  // namespace
@@ -64,6 +57,8 @@ std::vector<vpPoint> world_points(const std::vector<vpFeaturePoint> &features, c
 
 std::vector<vpPoint> TargetPredictor::predict(const std::vector<vpPoint> &seen)
 {
+  if (prediction_ == Prediction::adaptive)
+    return adaptive_.predict(seen);
   const bool history = previous_.size() == seen.size();
   std::vector<vpPoint> next = seen;
   if (history && prediction_ == Prediction::feed_forward)

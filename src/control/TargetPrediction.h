@@ -10,15 +10,19 @@
 #include <visp3/core/vpPoint.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
 
+#include <vservo/control/AdaptivePrediction.h>
+
 namespace vservo {
 
 /// none: the points stay where this image saw them. ff (feed-forward): each point moves on by
 /// its displacement since the previous image. pose: the point set moves on rigidly by the
 /// motion it made since the previous image (a constant-velocity extrapolation of the marker's
-/// pose: R_next = R R_prev^T R, as for a constant rotation rate about a fixed axis).
-enum class Prediction { none, feed_forward, pose };
+/// pose: R_next = R R_prev^T R, as for a constant rotation rate about a fixed axis). adaptive:
+/// the constant-velocity or the constant-acceleration extrapolation of the point set's rigid
+/// motion, whichever has predicted the recent images better (AdaptivePrediction.h).
+enum class Prediction { none, feed_forward, pose, adaptive };
 
-std::vector<std::string> prediction_names();  ///< "none", "ff", "pose"
+std::vector<std::string> prediction_names();  ///< "none", "ff", "pose", "adaptive"
 Prediction parse_prediction(const std::string &name);
 std::string prediction_name(Prediction prediction);
 
@@ -35,11 +39,16 @@ public:
   std::vector<vpPoint> predict(const std::vector<vpPoint> &seen);
 
   /// Drops the history (the marker was lost: its last motion says nothing of the next).
-  void forget() { previous_.clear(); }
+  void forget()
+  {
+    previous_.clear();
+    adaptive_.forget();
+  }
 
 private:
   Prediction prediction_;
   std::vector<vpPoint> previous_;
+  AdaptivePrediction adaptive_;
 };
 
 }  // namespace vservo

@@ -84,9 +84,10 @@ TEST(NameTable, RobotKind)
 
 TEST(NameTable, Prediction)
 {
-  const std::vector<Prediction> all{Prediction::none, Prediction::feed_forward, Prediction::pose};
-  expect_table(prediction_names(), {"none", "ff", "pose"}, parse_prediction, all, "feed-forward",
-               "unknown prediction 'feed-forward'; valid: none, ff, pose");
+  const std::vector<Prediction> all{Prediction::none, Prediction::feed_forward, Prediction::pose,
+                                    Prediction::adaptive};
+  expect_table(prediction_names(), {"none", "ff", "pose", "adaptive"}, parse_prediction, all, "feed-forward",
+               "unknown prediction 'feed-forward'; valid: none, ff, pose, adaptive");
   for (const Prediction p : all)
     EXPECT_EQ(parse_prediction(prediction_name(p)), p);
   EXPECT_EQ(prediction_name(Prediction::feed_forward), "ff");

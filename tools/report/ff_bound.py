@@ -9,6 +9,11 @@ ideal_cv: the camera sits where the constant-velocity extrapolation of poses k-2
           needed it (position t_{k-1} + (t_{k-1} - t_{k-2}), rotation R_{k-1} R_{k-2}^T R_{k-1},
           as `--predict pose` extrapolates): about the best a causal predictor can do on
           piecewise constant-velocity motions, which jump to a new velocity every few poses.
+ideal_ca: the constant-acceleration extrapolation of poses k-3..k-1, as `--predict adaptive`'s
+          second model makes it (the marker's motion M_j = P_j P_{j-1}^-1, and
+          M_k = exp(2 log M_{k-1} - log M_{k-2})): far closer on smooth motions, worse after a jump.
+ideal_best: the better of the two at each step, chosen with hindsight: a lower reference for an
+          adaptive predictor, which has to choose before it sees the step.
 
 "Where pose M needs the camera" keeps the first frame's camera-to-marker pose. The error of
 a step is the worst of the tracked points' distances to their first-frame pixels, as in
@@ -22,8 +27,13 @@ camera's pinhole intrinsics from targets.csv, whose exact first-frame projection
 points (with the marker at the first pose of the run's motion, which must be one of the
 MOTIONs) fix the focal lengths and the principal point.
 
+The *_after5 columns take the RMS over the steps after the first 5 only: the first steps after a
+start at full speed hold an error no predictor can avoid.
+
 usage: ff_bound.py --run DIR [--vservo EXE] --out FILE.csv MOTION [MOTION ...]
-writes FILE.csv (motion,simple_rms_px,ideal_cv_rms_px,ratio) and prints it as a Markdown table
+writes FILE.csv (motion,simple_rms_px,ideal_cv_rms_px,ratio,ideal_ca_rms_px,ideal_best_rms_px,
+ideal_cv_rms_after5_px,ideal_ca_rms_after5_px,ideal_best_rms_after5_px) and prints it as a
+Markdown table
 """
 
 import argparse
@@ -187,6 +197,45 @@ def extrapolate(previous, current):
     return m
 
 
+def skew(v):
+    return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+
+
+def se3_log(m):
+    """The twist (v, w) whose exponential is the 4x4 rigid motion m."""
+    r, t = m[:3, :3], m[:3, 3]
+    angle = math.acos(max(-1.0, min(1.0, (np.trace(r) - 1) / 2)))
+    if angle < 1e-9:
+        return np.concatenate([t, np.zeros(3)])
+    w_hat = angle / (2 * math.sin(angle)) * (r - r.T)
+    v_inv = np.eye(3) - 0.5 * w_hat + (1 / angle ** 2) * (1 - angle * math.sin(angle) / (2 * (1 - math.cos(angle)))) \
+        * (w_hat @ w_hat)
+    return np.concatenate([v_inv @ t, [w_hat[2, 1], w_hat[0, 2], w_hat[1, 0]]])
+
+
+def se3_exp(twist):
+    v, w = twist[:3], twist[3:]
+    angle = np.linalg.norm(w)
+    w_hat = skew(w)
+    if angle < 1e-9:
+        r, v_mat = np.eye(3) + w_hat, np.eye(3)
+    else:
+        a, b = math.sin(angle) / angle, (1 - math.cos(angle)) / angle ** 2
+        r = np.eye(3) + a * w_hat + b * (w_hat @ w_hat)
+        v_mat = np.eye(3) + b * w_hat + (angle - math.sin(angle)) / angle ** 3 * (w_hat @ w_hat)
+    m = np.eye(4)
+    m[:3, :3], m[:3, 3] = r, v_mat @ v
+    return m
+
+
+def extrapolate_acceleration(before, previous, current):
+    """The pose one step on at constant acceleration of the marker's motion (the twist of each
+    step changes by its last change), as `--predict adaptive`'s second model."""
+    last = current @ np.linalg.inv(previous)
+    earlier = previous @ np.linalg.inv(before)
+    return se3_exp(2 * se3_log(last) - se3_log(earlier)) @ current
+
+
 def project_with(intrinsics, world_T_camera, world_T_marker, points):
     """Pixels of the plate points (rows of a 4 x n homogeneous array) seen from the camera."""
     fu, fv, cu, cv = intrinsics
@@ -194,7 +243,9 @@ def project_with(intrinsics, world_T_camera, world_T_marker, points):
     return np.stack([fu * p[0] / p[2] + cu, fv * p[1] / p[2] + cv])
 
 
-def rms_errors(markers, geometry):
+def step_errors(markers, geometry):
+    """The error of every step (step 0: none) of the simple, ideal constant-velocity and ideal
+    constant-acceleration loops."""
     camera0, intrinsics, points = geometry
     marker_T_camera = np.linalg.inv(np.linalg.inv(camera0) @ markers[0])
     targets = project_with(intrinsics, camera0, markers[0], points)
@@ -203,13 +254,33 @@ def rms_errors(markers, geometry):
         seen = project_with(intrinsics, camera_for @ marker_T_camera, markers[k], points)
         return np.max(np.linalg.norm(seen - targets, axis=0))
 
-    simple, ideal = [0.0], [0.0]
+    simple, ideal, acceleration = [0.0], [0.0], [0.0]
     for k in range(1, len(markers)):
         simple.append(error(markers[k - 1], k))
         predicted = extrapolate(markers[k - 2], markers[k - 1]) if k >= 2 else markers[k - 1]
         ideal.append(error(predicted, k))
-    rms = lambda e: math.sqrt(sum(x * x for x in e) / len(e))  # noqa: E731
+        if k >= 3:
+            predicted = extrapolate_acceleration(markers[k - 3], markers[k - 2], markers[k - 1])
+        acceleration.append(error(predicted, k))
+    return simple, ideal, acceleration
+
+
+def rms(errors, skip=0):
+    kept = errors[skip:]
+    return math.sqrt(sum(x * x for x in kept) / len(kept))
+
+
+def rms_errors(markers, geometry):
+    simple, ideal, _ = step_errors(markers, geometry)
     return rms(simple), rms(ideal)
+
+
+def predictor_bounds(markers, geometry, skip=5):
+    """RMS of every ideal loop, over the whole run and over the steps after the first `skip`."""
+    simple, cv, ca = step_errors(markers, geometry)
+    best = [min(a, b) for a, b in zip(cv, ca)]
+    return {"simple": rms(simple), "cv": rms(cv), "ca": rms(ca), "best": rms(best),
+            "cv_after": rms(cv, skip), "ca_after": rms(ca, skip), "best_after": rms(best, skip)}
 
 
 def main():
@@ -230,19 +301,20 @@ def main():
                  f"MOTIONs ({', '.join(by_name)}): give its motion file too")
     geometry = run_geometry(args.run, by_name[run_motion], args.vservo)
 
-    rows = []
-    for path in args.motions:
-        simple, ideal = rms_errors(read_motion(path), geometry)
-        rows.append((motion_name(path), simple, ideal, simple / ideal))
+    rows = [(motion_name(path), predictor_bounds(read_motion(path), geometry)) for path in args.motions]
     with open(args.out, "w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["motion", "simple_rms_px", "ideal_cv_rms_px", "ratio"])
-        for name, simple, ideal, ratio in rows:
-            writer.writerow([name, f"{simple:.3f}", f"{ideal:.3f}", f"{ratio:.3f}"])
-    print("| motion | simple rms [px] | ideal constant-velocity rms [px] | simple / ideal |")
-    print("|---|---|---|---|")
-    for name, simple, ideal, ratio in rows:
-        print(f"| {name} | {simple:.1f} | {ideal:.1f} | {ratio:.2f} |")
+        writer.writerow(["motion", "simple_rms_px", "ideal_cv_rms_px", "ratio", "ideal_ca_rms_px", "ideal_best_rms_px",
+                         "ideal_cv_rms_after5_px", "ideal_ca_rms_after5_px", "ideal_best_rms_after5_px"])
+        for name, b in rows:
+            writer.writerow([name] + [f"{x:.3f}" for x in (b["simple"], b["cv"], b["simple"] / b["cv"], b["ca"], b["best"],
+                                                            b["cv_after"], b["ca_after"], b["best_after"])])
+    print("| motion | simple rms [px] | ideal constant-velocity rms [px] | simple / ideal | ideal constant-acceleration "
+          "[px] | ideal best of both [px] | after step 5: cv / ca / best [px] |")
+    print("|---|---|---|---|---|---|---|")
+    for name, b in rows:
+        print(f"| {name} | {b['simple']:.1f} | {b['cv']:.1f} | {b['simple'] / b['cv']:.2f} | {b['ca']:.1f} | "
+              f"{b['best']:.1f} | {b['cv_after']:.2f} / {b['ca_after']:.2f} / {b['best_after']:.2f} |")
 
 
 if __name__ == "__main__":
