@@ -102,6 +102,27 @@ class IdealLoops(unittest.TestCase):
             self.assertLess(rms, 1e-9)
 
 
+    def test_the_exponential_map_inverts_its_logarithm(self):
+        motion = ff_bound.pose(0.03, -0.02, 0.01, 0.4, -0.2, 0.3)
+        np.testing.assert_allclose(ff_bound.se3_exp(ff_bound.se3_log(motion)), motion, atol=1e-12)
+        twist = np.array([0.01, 0.02, -0.03, 0.0, 0.0, 0.0])
+        np.testing.assert_allclose(ff_bound.se3_exp(twist)[:3, 3], twist[:3], atol=1e-15)
+
+    def test_constant_acceleration_leaves_that_predictor_only_the_first_steps(self):
+        # The marker's twist per pose grows by the same change each pose: exact for the
+        # constant-acceleration extrapolation from step 3 on, not for the constant-velocity one.
+        twist, change = np.array([0.004, 0.0, 0.002, 0.0, 0.01, 0.0]), np.array([0.001, 0.0005, 0.0, 0.002, 0.0, 0.001])
+        markers = [MARKER0]
+        for k in range(12):
+            markers.append(ff_bound.se3_exp(twist + k * change) @ markers[-1])
+        _, cv, ca = ff_bound.step_errors(markers, self.geometry())
+        self.assertTrue(all(e < 1e-9 for e in ca[3:]), ca)
+        self.assertTrue(all(e > 1e-3 for e in cv[3:]), cv)
+        bounds = ff_bound.predictor_bounds(markers, self.geometry())
+        self.assertLess(bounds["ca_after"], 1e-9)
+        self.assertAlmostEqual(bounds["best"], math.sqrt(sum(min(a, b) ** 2 for a, b in zip(cv, ca)) / len(cv)), places=12)
+
+
 class CommandLine(unittest.TestCase):
     def test_the_runs_motion_must_be_among_the_motions(self):
         with tempfile.TemporaryDirectory() as run:
