@@ -78,8 +78,11 @@ enum class ViewSet {
 /// As many as measure_detection_time (`--tau auto`) renders.
 constexpr std::size_t kStartCameraPoses = 10;
 
+// `tracking`: each view's track() from the answer on the view one pose before it (untimed), as
+// the loop calls it; otherwise its full-frame detect().
 MotionRow measure_motion(const MarkerMotion &motion, ViewSet set, SceneRenderer &renderer,
-                         const MarkerArtwork &artwork, MarkerDetector &detector, int every, int repeats)
+                         const MarkerArtwork &artwork, MarkerDetector &detector, int every, int repeats,
+                         bool tracking = false)
 {
   const vpHomogeneousMatrix start_camera = world_T_camera(make_pa10_model(), pa10_start_configuration());
   const vpHomogeneousMatrix marker_T_camera = motion.world_T_marker.front().inverse() * start_camera;
@@ -88,16 +91,22 @@ MotionRow measure_motion(const MarkerMotion &motion, ViewSet set, SceneRenderer 
   const std::size_t poses =
       follower ? motion.world_T_marker.size() : std::min(kStartCameraPoses, motion.world_T_marker.size());
   MotionRow row{motion.name, {}};
+  const auto camera_at = [&](std::size_t k) {
+    return follower ? motion.world_T_marker[k == 0 ? 0 : k - 1] * marker_T_camera : start_camera;
+  };
   for (std::size_t k = 0; k < poses; k += follower ? static_cast<std::size_t>(every) : 1) {
-    const vpHomogeneousMatrix camera =
-        follower ? motion.world_T_marker[k == 0 ? 0 : k - 1] * marker_T_camera : start_camera;
+    const vpHomogeneousMatrix camera = camera_at(k);
     const cv::Mat image = renderer.render_bgr(camera, motion.world_T_marker[k], k);
+    const std::size_t before = k == 0 ? 0 : k - 1;
+    const MarkerDetection previous =
+        tracking ? detector.detect(renderer.render_bgr(camera_at(before), motion.world_T_marker[before], before))
+                 : MarkerDetection::not_found();
     std::vector<double> times, cpu_times;
     MarkerDetection detection;
     for (int r = 0; r < repeats; ++r) {
       const auto start = std::chrono::steady_clock::now();
       const std::clock_t cpu_start = std::clock();
-      detection = detector.detect(image);
+      detection = tracking ? detector.track(image, previous) : detector.detect(image);
       cpu_times.push_back(1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
       times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
@@ -129,6 +138,25 @@ void print_row(const std::string &camera, const MotionRow &row)
             << " | " << fixed(*std::max_element(cpu_times.begin(), cpu_times.end()), 2) << " |\n";
 }
 
+// AprilTag on the follower views: full frame, and tracking mode (a region around the last answer,
+// quads on an image decimated by the tag's size), which `--tau auto` measures.
+void print_apriltag_table(const std::vector<std::filesystem::path> &motions, int every, int repeats)
+{
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::apriltag);
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
+  const std::unique_ptr<MarkerDetector> detector = make_detector("apriltag");
+  std::cout << "\n**Marker `apriltag` (36h11), full-frame detect() and tracking-mode track() on the follower views** "
+               "(track() from the answer on the view one pose before; the same columns)\n\n| motion | mode | views | "
+               "found | max err px | median ms | p90 ms | max ms | median cpu ms | max cpu ms |\n"
+               "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::filesystem::path &file : motions) {
+    std::cerr << "vservo_bench: apriltag on the rendered views of " << file.string() << '\n';
+    const MarkerMotion motion = load_motion_file(file);
+    print_row("full frame", measure_motion(motion, ViewSet::follower, renderer, artwork, *detector, every, repeats));
+    print_row("tracking", measure_motion(motion, ViewSet::follower, renderer, artwork, *detector, every, repeats, true));
+  }
+}
+
 }  // namespace
 
 void print_loop_view_table(const std::vector<std::filesystem::path> &motions, int every, int repeats)
@@ -153,6 +181,7 @@ void print_loop_view_table(const std::vector<std::filesystem::path> &motions, in
     print_row("follower", measure_motion(motion, ViewSet::follower, renderer, artwork, *detector, every, repeats));
     print_row("q0", measure_motion(motion, ViewSet::start_camera, renderer, artwork, *detector, every, repeats));
   }
+  print_apriltag_table(motions, every, repeats);
 }
 
 }  // namespace vservo::bench

@@ -1,6 +1,7 @@
 #pragma once
-// vservo_bench's table of the textured marker's full-frame detect() on rendered views of the
-// closed loop's motions: what `vservo servo --marker texture` sees.
+// vservo_bench's tables of detection on rendered views of the closed loop's motions: the
+// textured marker's full-frame detect(), what `vservo servo --marker texture` sees, and
+// AprilTag's full-frame and tracking-mode times.
 
 #include <filesystem>
 #include <vector>
@@ -18,7 +19,8 @@ namespace vservo::bench {
 /// Each view's detect() is timed `repeats` times (median). Prints per motion and set the
 /// views, how many were found with every point within 1 px of its exact projection, the
 /// largest point error, the median, 90th percentile and largest wall time, and the median and
-/// largest processor time.
+/// largest processor time. Then the AprilTag marker on the follower views, full-frame detect()
+/// and track() from the answer on the view one pose before.
 void print_loop_view_table(const std::vector<std::filesystem::path> &motions, int every, int repeats);
 
 }  // namespace vservo::bench

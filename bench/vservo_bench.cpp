@@ -267,7 +267,8 @@ int main(int argc, char **argv)
                  "evaluates it (success: every point within 5 px on a trusted frame) and times it on one core\n"
                  "against the classical baseline on the same frames. Prints Markdown tables per marker, then\n"
                  "the false positives of each detector on the other markers' sequences. With --loop-motion, first\n"
-                 "the textured marker's full-frame detection on the closed loop's rendered views of each motion.",
+                 "the textured marker's full-frame detection on the closed loop's rendered views of each motion,\n"
+                 "and AprilTag's full-frame and tracking-mode detection on them.",
                  "");
   cl.value("real", "DIR", "folder of real sequences, e.g. ../shared/data/real (needed unless --loop-motion is given)",
            std::nullopt, true)

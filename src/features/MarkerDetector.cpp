@@ -41,7 +41,7 @@ MarkerDetection shifted(MarkerDetection detection, const cv::Point &offset)
 
 }  // namespace
 
-MarkerDetection MarkerDetector::track(const cv::Mat &image, const MarkerDetection &previous)
+MarkerDetection MarkerDetector::search_around(const cv::Mat &image, const MarkerDetection &previous)
 {
   if (previous.found && !previous.points.empty()) {
     const cv::Rect region = search_region(previous, image.size());
@@ -51,7 +51,13 @@ MarkerDetection MarkerDetector::track(const cv::Mat &image, const MarkerDetectio
         return shifted(local, region.tl());
     }
   }
-  return detect(image);
+  return MarkerDetection::not_found();
+}
+
+MarkerDetection MarkerDetector::track(const cv::Mat &image, const MarkerDetection &previous)
+{
+  MarkerDetection local = search_around(image, previous);
+  return local.found ? local : detect(image);
 }
 
 MarkerDetection MarkerDetector::detect(const vpImage<vpRGBa> &image)

@@ -32,6 +32,11 @@ public:
   /// How much the search region of track() extends beyond the previous marker, as a
   /// fraction of the previous marker's size.
   static constexpr double kTrackingMargin = 0.6;
+
+protected:
+  /// detect() on the previous marker's bounding box grown by kTrackingMargin only (shifted
+  /// back to image coordinates); not found when there is no previous marker or no such region.
+  MarkerDetection search_around(const cv::Mat &image, const MarkerDetection &previous);
 };
 
 }  // namespace vservo

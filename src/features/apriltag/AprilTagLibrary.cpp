@@ -65,6 +65,11 @@ AprilTagLibraryDetector::AprilTagLibraryDetector(const std::string &family, doub
   handles_->detector->nthreads = threads;
 }
 
+void AprilTagLibraryDetector::set_decimation(double decimation)
+{
+  handles_->detector->quad_decimate = static_cast<float>(decimation);
+}
+
 AprilTagLibraryDetector::~AprilTagLibraryDetector()
 {
   apriltag_detector_destroy(handles_->detector);

@@ -31,6 +31,9 @@ public:
   /// Every tag of the family in `grey` (CV_8UC1).
   std::vector<DecodedTag> detect(const cv::Mat &grey) const;
 
+  /// The quad search's decimation from now on (>= 1).
+  void set_decimation(double decimation);
+
 private:
   struct Handles;
   Handles *handles_;

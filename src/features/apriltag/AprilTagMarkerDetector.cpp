@@ -1,5 +1,6 @@
 #include <vservo/features/apriltag/AprilTagMarkerDetector.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -22,6 +23,17 @@ vpDetectorAprilTag::vpAprilTagFamily visp_family(const std::string &family)
       {"16h5", vpDetectorAprilTag::TAG_16h5},
       {"circle21h7", vpDetectorAprilTag::TAG_CIRCLE21h7}};
   return families.at(family);
+}
+
+// The tag's longest side in the previous answer, pixels.
+double tag_side_px(const MarkerDetection &previous)
+{
+  double side = 0;
+  for (std::size_t k = 0; k < previous.points.size(); ++k) {
+    const vpImagePoint &a = previous.points[k], &b = previous.points[(k + 1) % previous.points.size()];
+    side = std::max(side, std::hypot(a.get_u() - b.get_u(), a.get_v() - b.get_v()));
+  }
+  return side;
 }
 
 bool inside(const cv::Point2d &p, const cv::Size &size)
@@ -108,6 +120,28 @@ MarkerDetection AprilTagMarkerDetector::detect(const cv::Mat &image)
     return detection;
   }
   return MarkerDetection::not_found();
+}
+
+void AprilTagMarkerDetector::set_decimation(double decimation)
+{
+  if (visp_)
+    visp_->setAprilTagQuadDecimate(static_cast<float>(decimation));
+  else
+    library_->set_decimation(decimation);
+}
+
+MarkerDetection AprilTagMarkerDetector::track(const cv::Mat &image, const MarkerDetection &previous)
+{
+  if (previous.found && previous.points.size() == 4) {
+    const double decimation = std::clamp(std::floor(tag_side_px(previous) / kDecimatedTagSidePx), params_.decimation,
+                                         std::max(params_.decimation, kMaxTrackingDecimation));
+    set_decimation(decimation);
+    const MarkerDetection local = search_around(image, previous);
+    set_decimation(params_.decimation);
+    if (local.found)
+      return local;
+  }
+  return detect(image);
 }
 
 std::optional<vpHomogeneousMatrix> AprilTagMarkerDetector::pose(const MarkerDetection &detection,

@@ -24,14 +24,23 @@ namespace vservo {
 /// (the image of the tag's centre through its homography), in the project's pixel convention
 /// ((0,0) the centre of the top-left pixel: the library's coordinates minus 0.5). No artwork
 /// homography is given.
-/// Tracking mode: the base class's region search around the previous answer.
+/// Tracking mode: the base class's region search around the previous answer, with the quads
+/// found on an image decimated by the tag's size (a side of kDecimatedTagSidePx pixels left
+/// after decimation, at most kMaxTrackingDecimation, never below params.decimation): the
+/// library decodes and refines the corners at full resolution, so only the quad search is
+/// coarser. The whole frame at params.decimation when the tag is not found there.
 class AprilTagMarkerDetector : public MarkerDetector {
 public:
   explicit AprilTagMarkerDetector(const AprilTagParams &params = {});
   ~AprilTagMarkerDetector() override;
 
+  /// The tag's side in the decimated image that tracking keeps, and the largest decimation.
+  static constexpr double kDecimatedTagSidePx = 48;
+  static constexpr double kMaxTrackingDecimation = 4;
+
   std::string name() const override { return "apriltag"; }
   MarkerDetection detect(const cv::Mat &image) override;
+  MarkerDetection track(const cv::Mat &image, const MarkerDetection &previous) override;
   using MarkerDetector::detect;
 
   /// Every tag of the family in the image, corners in the library's order and the library's
@@ -48,6 +57,8 @@ public:
   const AprilTagParams &params() const { return params_; }
 
 private:
+  void set_decimation(double decimation);
+
   AprilTagParams params_;
   std::unique_ptr<vpDetectorAprilTag> visp_;
   std::unique_ptr<AprilTagLibraryDetector> library_;

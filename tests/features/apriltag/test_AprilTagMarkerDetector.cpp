@@ -19,7 +19,9 @@
 #include "support/ShippedConfig.h"
 #include <vservo/features/apriltag/AprilTagMarkerDetector.h>
 #include <vservo/features/DetectorFactory.h>
+#include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
+#include <vservo/sim/SceneRenderer.h>
 
 namespace vservo {
 namespace {
@@ -216,6 +218,36 @@ TEST(AprilTag, ShippedConfigHoldsEveryParameterAtItsDefault)
 {
   test::expect_every_parameter_in_shipped_config("apriltag", "apriltag/AprilTagParams");
   EXPECT_TRUE(load_apriltag_params(std::string(VSERVO_SOURCE_DIR) + "/data/config/apriltag.yml") == AprilTagParams{});
+}
+
+// Tracking mode searches around the last answer with the quads found on a decimated image; the
+// corners, refined at full resolution, are where the full-frame search puts them. An answer far
+// from the tag leaves it to the full frame, which still finds it.
+TEST(AprilTag, TrackingFindsTheCornersTheFullFrameFinds)
+{
+  SceneRenderer renderer(course_camera(), make_marker_artwork(MarkerKind::apriltag).image, draw_default_background());
+  const auto view = [&](double roll, double shift) {
+    const vpHomogeneousMatrix camera_T_plate =
+        vpHomogeneousMatrix(vpTranslationVector(shift, 0, 0.5), vpThetaUVector(0, 0, roll)) *
+        vpHomogeneousMatrix(vpTranslationVector(0, 0, 0), vpThetaUVector(M_PI, 0, 0));
+    return renderer.render_bgr(camera_T_plate.inverse(), vpHomogeneousMatrix());
+  };
+  AprilTagMarkerDetector detector;
+  const MarkerDetection previous = detector.detect(view(0.12, 0.0));
+  ASSERT_TRUE(previous.found);
+  const cv::Mat next = view(0.15, 0.01);
+  const MarkerDetection full = detector.detect(next);
+  const MarkerDetection tracked = detector.track(next, previous);
+  ASSERT_TRUE(full.found && tracked.found);
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_LT(vpImagePoint::distance(full.points[k], tracked.points[k]), 0.05) << "p" << k + 1;
+  MarkerDetection elsewhere = previous;
+  for (vpImagePoint &p : elsewhere.points)
+    p = vpImagePoint(20 + p.get_i() / 20, 20 + p.get_j() / 20);  // a small tag in the top-left corner
+  const MarkerDetection recovered = detector.track(next, elsewhere);
+  ASSERT_TRUE(recovered.found);
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_LT(vpImagePoint::distance(full.points[k], recovered.points[k]), 1e-9) << "p" << k + 1;
 }
 
 }  // namespace
