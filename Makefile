@@ -14,7 +14,8 @@ VSERVO    := $(BUILD_DIR)/src/apps/vservo
 
 # xvfb: the tests of the --display window run it on a display of their own.
 DEB_PACKAGES := cmake g++ make libvisp-dev visp-images-data libopencv-dev libeigen3-dev \
-                libapriltag-dev libgtest-dev libbenchmark-dev zlib1g-dev python3-matplotlib python3-numpy xvfb
+                libapriltag-dev libgtest-dev libbenchmark-dev zlib1g-dev python3-matplotlib python3-numpy xvfb \
+                pybind11-dev python3-dev python3-pytest
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
@@ -36,7 +37,7 @@ deps:
 	fi
 
 $(BUILD_DIR)/CMakeCache.txt:
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DVSERVO_PYTHON=ON
 
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
@@ -51,7 +52,7 @@ MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/M
 # The whole suite built with -fsanitize=address,undefined (its own build directory), except the
 # tests labelled sanitize-skip (tests/CMakeLists.txt says which and why).
 test-sanitize: deps
-	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF
+	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF -DVSERVO_PYTHON=OFF
 	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS)
 	cd $(BUILD_DIR)-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan_suppressions.txt:print_suppressions=0 \

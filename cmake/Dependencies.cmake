@@ -15,9 +15,21 @@ if(VSERVO_BENCHMARKS)
 endif()
 
 # Debian's interpreter carries Debian's matplotlib; a python3 earlier on PATH may not.
-find_program(VSERVO_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT VSERVO_PYTHON)
+find_program(VSERVO_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT VSERVO_PYTHON_EXECUTABLE)
   message(FATAL_ERROR "/usr/bin/python3 not found: install python3-matplotlib (make deps)")
+endif()
+
+# The Python package (src/python) for that interpreter: on when pybind11 is installed. An
+# extension built with the sanitizers cannot load into an interpreter built without them.
+set(PYTHON_EXECUTABLE ${VSERVO_PYTHON_EXECUTABLE})
+find_package(pybind11 CONFIG QUIET)
+include(CMakeDependentOption)
+cmake_dependent_option(VSERVO_PYTHON "Build the Python package vservo (src/python; needs pybind11-dev, python3-dev)"
+                       ${pybind11_FOUND} "VSERVO_APPS;NOT VSERVO_SANITIZE" OFF)
+if(VSERVO_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "VSERVO_PYTHON=ON needs pybind11 for ${VSERVO_PYTHON_EXECUTABLE}: install pybind11-dev and "
+                      "python3-dev (make deps)")
 endif()
 
 # ViSP's include directories are marked SYSTEM so its headers do not trip our -Werror. Installed,

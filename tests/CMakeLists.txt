@@ -25,7 +25,7 @@ function(vservo_test_settings target)
     VSERVO_VSERVO_BINARY="$<TARGET_FILE:vservo>"
     VSERVO_DEMO_BINARY="$<TARGET_FILE:vservo-demo-color>"
     VSERVO_BENCH_BINARY="$<$<TARGET_EXISTS:vservo_bench>:$<TARGET_FILE:vservo_bench>>"
-    VSERVO_PYTHON_INTERPRETER="${VSERVO_PYTHON}")
+    VSERVO_PYTHON_INTERPRETER="${VSERVO_PYTHON_EXECUTABLE}")
   add_dependencies(${target} vservo)
   vservo_configure_target(${target})
 endfunction()
@@ -91,7 +91,7 @@ add_test(NAME test_labels
 # Every real-data test against fake copies of ../shared/data (no data, an empty folder, ground
 # truth with headers only, empty frame folders): each must skip or fail naming what is missing.
 add_test(NAME fake_shared_data
-  COMMAND ${VSERVO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fake_shared_data.py $<TARGET_FILE:vservo_tests>)
+  COMMAND ${VSERVO_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fake_shared_data.py $<TARGET_FILE:vservo_tests>)
 set_tests_properties(fake_shared_data PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}" SKIP_RETURN_CODE 77
                      TIMEOUT 600)
 
@@ -102,9 +102,17 @@ add_test(NAME servo_viper850
           --dt 0.05 --tau 0.003 --out ${VSERVO_TEST_TMPDIR}/servo_viper850)
 set_tests_properties(servo_viper850 PROPERTIES PASS_REGULAR_EXPRESSION "lost frames 0/80, tracked\n  max \\|qd\\|/limit (0\\.[0-9]+|1)," TIMEOUT 300)
 
+# The Python package (src/python) through pytest, against the built vservo command: tests/python.
+if(VSERVO_PYTHON)
+  add_test(NAME python_package
+    COMMAND ${VSERVO_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_package PROPERTIES TIMEOUT 600 ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VSERVO_EXE=$<TARGET_FILE:vservo>;TMPDIR=${VSERVO_TEST_TMPDIR}")
+endif()
+
 # The report generator and checker (Python, Debian's interpreter).
 add_test(NAME report_tools
-  COMMAND ${VSERVO_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
+  COMMAND ${VSERVO_PYTHON_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
 set_tests_properties(report_tools PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
 
 # make report on a small run: its experiments, templates, generator and checker fit together.
@@ -117,7 +125,7 @@ set_tests_properties(report_smoke PROPERTIES LABELS "report;sanitize-skip" TIMEO
 
 # tools/report/compare_builds.py on the build compared with itself: every CSV identical.
 add_test(NAME compare_builds
-  COMMAND ${CMAKE_COMMAND} -DPYTHON=${VSERVO_PYTHON} -DSCRIPT=${PROJECT_SOURCE_DIR}/tools/report/compare_builds.py
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${VSERVO_PYTHON_EXECUTABLE} -DSCRIPT=${PROJECT_SOURCE_DIR}/tools/report/compare_builds.py
           -DVSERVO=$<TARGET_FILE:vservo> -DWORK_DIR=${VSERVO_TEST_TMPDIR}/compare_builds
           -P ${CMAKE_CURRENT_SOURCE_DIR}/CompareBuilds.cmake)
 set_tests_properties(compare_builds PROPERTIES LABELS "report;sanitize-skip" TIMEOUT 600
@@ -134,7 +142,7 @@ add_test(NAME module_includes_finds_a_forbidden_include
 add_subdirectory(fuzz)
 # The marker inputs of the detectors' fuzz corpus are what tests/fuzz/make_marker_corpus.py writes.
 add_test(NAME fuzz_marker_corpus
-  COMMAND ${CMAKE_COMMAND} -DPYTHON=${VSERVO_PYTHON} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_marker_corpus.py
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${VSERVO_PYTHON_EXECUTABLE} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_marker_corpus.py
           -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/detectors -DWORK_DIR=${VSERVO_TEST_TMPDIR}/fuzz_marker_corpus
           -P ${CMAKE_CURRENT_SOURCE_DIR}/FuzzMarkerCorpus.cmake)
 

@@ -3,7 +3,7 @@ add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments
                               InterruptRequest.cpp DetectionWindow.cpp DisplayWindow.cpp ShareDirectory.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vservo_cli PUBLIC vservo_loop vservo_eval vservo_synth)
-target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}")
+target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON_EXECUTABLE="${VSERVO_PYTHON_EXECUTABLE}")
 vservo_configure_target(vservo_cli)
 
 # The subcommands live one per file: cmd_<name>.cpp.

@@ -29,7 +29,7 @@ bool run_plot_script(const std::string &script, const std::vector<std::string> &
     std::cerr << "warning: plot script not run: " << e.what() << "; the CSV results are complete\n";
     return false;
   }
-  std::string command = shell_quoted(VSERVO_PYTHON) + " " + shell_quoted(path.string());
+  std::string command = shell_quoted(VSERVO_PYTHON_EXECUTABLE) + " " + shell_quoted(path.string());
   for (const std::string &arg : args)
     command += " " + shell_quoted(arg);
   std::cout.flush();  // keep our lines before the script's in a shared terminal or log
