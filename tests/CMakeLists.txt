@@ -108,6 +108,16 @@ if(VSERVO_PYTHON)
     COMMAND ${VSERVO_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_package PROPERTIES TIMEOUT 600 ENVIRONMENT
                        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VSERVO_EXE=$<TARGET_FILE:vservo>;TMPDIR=${VSERVO_TEST_TMPDIR}")
+  # examples/python: detection on the course's colour frames (without them a skip, or a failure
+  # with VSERVO_REQUIRE_SHARED_DATA=1).
+  add_test(NAME example_python_detect_folder
+    COMMAND sh -c "frames=\${VSERVO_SHARED_DATA:-${PROJECT_SOURCE_DIR}/../shared/data}/real/marker_color; \
+                   [ -d \"\$frames\" ] || { echo \"no course frames at \$frames\"; \
+                   [ \"\$VSERVO_REQUIRE_SHARED_DATA\" = 1 ] && exit 1; exit 77; }; \
+                   exec ${VSERVO_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/detect_folder.py \
+                   --out ${VSERVO_TEST_TMPDIR}/python_points.png \"\$frames\"")
+  set_tests_properties(example_python_detect_folder PROPERTIES SKIP_RETURN_CODE 77
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
 
 # The report generator and checker (Python, Debian's interpreter).
@@ -176,6 +186,7 @@ foreach(part IN ITEMS consumer headers shared)
             -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
             -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
             -DPKG_CONFIG=${VSERVO_PKG_CONFIG} -DJOBS=$<IF:$<STREQUAL:${part},shared>,2,1>
+            -DPYTHON=$<$<BOOL:${VSERVO_PYTHON}>:${VSERVO_PYTHON_EXECUTABLE}>
             -DEXAMPLE_RUNS=${PROJECT_BINARY_DIR}/examples/installed_example_runs.txt
             -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
   set_tests_properties(package_${part} PROPERTIES TIMEOUT 600 LABELS sanitize-skip)

@@ -1,7 +1,7 @@
 # cmake -DPART=<consumer|headers|shared> -DBUILD_DIR=<vservo build> -DSOURCE_DIR=<vservo source>
 #       -DCONSUMER_DIR=<tests/consumer> -DWORK_DIR=<scratch> -DGENERATOR=<generator> -DCXX_COMPILER=<c++>
 #       [-DCOMPILER_LAUNCHER=<ccache>] -DBUILD_TYPE=<type> [-DPKG_CONFIG=<pkg-config>] [-DJOBS=<n>]
-#       [-DEXAMPLE_RUNS=<build>/examples/installed_example_runs.txt]
+#       [-DEXAMPLE_RUNS=<build>/examples/installed_example_runs.txt] [-DPYTHON=<python3, when the Python package is built>]
 #       -P PackageConsumer.cmake
 #
 # vservo installed and used the way a user would:
@@ -11,7 +11,8 @@
 #            runs its installed plot scripts; then, against that prefix: tests/consumer (find_package with COMPONENTS, vservo::features, vservo::vservo), a
 #            project asking for an unknown component (must fail naming it and the valid ones), a
 #            plain compiler command line with `pkg-config --cflags --libs vservo`, and every
-#            installed example (its own CMakeLists.txt) configured, built and run.
+#            installed example (its own CMakeLists.txt) configured, built and run; and, when it is
+#            built, the Python package imported from the prefix alone.
 #   headers  installs likewise; the installed headers must be exactly the public set listed in
 #            docs/library.md (and Version.h), and each must compile alone (one .cpp per header).
 #   shared   configures vservo anew with BUILD_SHARED_LIBS=ON, builds the libraries only (no
@@ -200,6 +201,17 @@ foreach(plot IN ITEMS joints.png tool_pose.png error.png)
   endif()
 endforeach()
 message(STATUS "the installed vservo track drew joints.png, tool_pose.png and error.png")
+
+# The installed Python package imports from the prefix alone and finds the installed data.
+set(python_package ${prefix}/lib/python3/dist-packages)
+if(EXISTS ${python_package}/vservo AND PYTHON)
+  run("the installed Python package" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR PYTHONPATH=${python_package}
+      ${PYTHON} -c "import numpy, vservo; face_on = numpy.array([[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.5], [0, 0, 0, 1.0]]); d = vservo.detect(vservo.render('color', face_on), config='color'); assert d.found, d; print(vservo.__file__)")
+  if(NOT output MATCHES "^${python_package}/vservo/__init__.py")
+    message(FATAL_ERROR "PackageConsumer: python imported vservo from elsewhere:\n${output}")
+  endif()
+  message(STATUS "the installed Python package imports from the prefix and detects with a shipped config")
+endif()
 
 build_and_run_consumer()
 
