@@ -205,8 +205,13 @@ message(STATUS "the installed vservo track drew joints.png, tool_pose.png and er
 # The installed Python package imports from the prefix alone and finds the installed data.
 set(python_package ${prefix}/lib/python3/dist-packages)
 if(EXISTS ${python_package}/vservo AND PYTHON)
+  # In a file: run() passes its arguments on as a list, which would split the code at each ';'.
+  file(WRITE ${WORK_DIR}/import_vservo.py "import numpy\nimport vservo\n"
+       "face_on = numpy.array([[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.5], [0, 0, 0, 1.0]])\n"
+       "assert vservo.detect(vservo.render('color', face_on), config='color').found\n"
+       "print(vservo.__file__)\n")
   run("the installed Python package" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR PYTHONPATH=${python_package}
-      ${PYTHON} -c "import numpy, vservo; face_on = numpy.array([[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.5], [0, 0, 0, 1.0]]); d = vservo.detect(vservo.render('color', face_on), config='color'); assert d.found, d; print(vservo.__file__)")
+      ${PYTHON} ${WORK_DIR}/import_vservo.py)
   if(NOT output MATCHES "^${python_package}/vservo/__init__.py")
     message(FATAL_ERROR "PackageConsumer: python imported vservo from elsewhere:\n${output}")
   endif()
@@ -244,7 +249,9 @@ if(NOT EXAMPLE_RUNS OR NOT EXISTS "${EXAMPLE_RUNS}")
 endif()
 set(examples_dir ${prefix}/share/vservo/examples)
 file(STRINGS ${EXAMPLE_RUNS} runs)
-file(GLOB installed LIST_DIRECTORIES true RELATIVE ${examples_dir} ${examples_dir}/*)
+# The C++ examples: the folders with a CMakeLists.txt (examples/python holds the Python package's).
+file(GLOB installed RELATIVE ${examples_dir} ${examples_dir}/*/CMakeLists.txt)
+list(TRANSFORM installed REPLACE "/CMakeLists.txt$" "")
 set(listed "")
 foreach(line IN LISTS runs)
   string(REPLACE "{share}" "${prefix}/share/vservo" line "${line}")
