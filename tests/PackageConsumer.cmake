@@ -1,7 +1,7 @@
 # cmake -DPART=<consumer|headers|shared> -DBUILD_DIR=<vservo build> -DSOURCE_DIR=<vservo source>
 #       -DCONSUMER_DIR=<tests/consumer> -DWORK_DIR=<scratch> -DGENERATOR=<generator> -DCXX_COMPILER=<c++>
 #       [-DCOMPILER_LAUNCHER=<ccache>] -DBUILD_TYPE=<type> [-DPKG_CONFIG=<pkg-config>] [-DJOBS=<n>]
-#       [-DEXAMPLE_RUNS=<build>/examples/installed_example_runs.txt]
+#       [-DEXAMPLE_RUNS=<build>/examples/installed_example_runs.txt] [-DPYTHON=<python3, when the Python package is built>]
 #       -P PackageConsumer.cmake
 #
 # vservo installed and used the way a user would:
@@ -12,7 +12,8 @@
 #            from a folder outside the source tree; then, against that prefix: tests/consumer (find_package with COMPONENTS, vservo::features, vservo::vservo), a
 #            project asking for an unknown component (must fail naming it and the valid ones), a
 #            plain compiler command line with `pkg-config --cflags --libs vservo`, and every
-#            installed example (its own CMakeLists.txt) configured, built and run.
+#            installed example (its own CMakeLists.txt) configured, built and run; and, when it is
+#            built, the Python package imported from the prefix alone.
 #   headers  installs likewise; the installed headers must be exactly the public set listed in
 #            docs/library.md (and Version.h), and each must compile alone (one .cpp per header).
 #   shared   configures vservo anew with BUILD_SHARED_LIBS=ON, builds the libraries only (no
@@ -232,6 +233,22 @@ if(NOT status EQUAL 0)
 endif()
 message(STATUS "the installed vservo servo --marker color --motion fast --out D ran outside the source tree")
 
+# The installed Python package imports from the prefix alone and finds the installed data.
+set(python_package ${prefix}/lib/python3/dist-packages)
+if(EXISTS ${python_package}/vservo AND PYTHON)
+  # In a file: run() passes its arguments on as a list, which would split the code at each ';'.
+  file(WRITE ${WORK_DIR}/import_vservo.py "import numpy\nimport vservo\n"
+       "face_on = numpy.array([[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0.5], [0, 0, 0, 1.0]])\n"
+       "assert vservo.detect(vservo.render('color', face_on), config='color').found\n"
+       "print(vservo.__file__)\n")
+  run("the installed Python package" ${CMAKE_COMMAND} -E env --unset=VSERVO_SHARE_DIR PYTHONPATH=${python_package}
+      ${PYTHON} ${WORK_DIR}/import_vservo.py)
+  if(NOT output MATCHES "^${python_package}/vservo/__init__.py")
+    message(FATAL_ERROR "PackageConsumer: python imported vservo from elsewhere:\n${output}")
+  endif()
+  message(STATUS "the installed Python package imports from the prefix and detects with a shipped config")
+endif()
+
 build_and_run_consumer()
 
 # An unknown component: the package is not found, and the message names it and the valid ones.
@@ -263,7 +280,9 @@ if(NOT EXAMPLE_RUNS OR NOT EXISTS "${EXAMPLE_RUNS}")
 endif()
 set(examples_dir ${prefix}/share/vservo/examples)
 file(STRINGS ${EXAMPLE_RUNS} runs)
-file(GLOB installed LIST_DIRECTORIES true RELATIVE ${examples_dir} ${examples_dir}/*)
+# The C++ examples: the folders with a CMakeLists.txt (examples/python holds the Python package's).
+file(GLOB installed RELATIVE ${examples_dir} ${examples_dir}/*/CMakeLists.txt)
+list(TRANSFORM installed REPLACE "/CMakeLists.txt$" "")
 set(listed "")
 foreach(line IN LISTS runs)
   string(REPLACE "{share}" "${prefix}/share/vservo" line "${line}")

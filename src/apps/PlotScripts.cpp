@@ -19,7 +19,7 @@ namespace vservo::cli {
 void run_plot_script(const std::string &script, const std::vector<std::string> &args)
 {
   const std::filesystem::path path = share_file("plot/" + script);
-  std::vector<std::string> words{VSERVO_PYTHON, path.string()};
+  std::vector<std::string> words{VSERVO_PYTHON_EXECUTABLE, path.string()};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char *> argv;
   for (std::string &word : words)
@@ -29,7 +29,7 @@ void run_plot_script(const std::string &script, const std::vector<std::string> &
   pid_t pid = 0;
   const int spawned = ::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
   if (spawned != 0)
-    throw std::runtime_error("cannot run the plot script " + script + " with " + VSERVO_PYTHON + ": " +
+    throw std::runtime_error("cannot run the plot script " + script + " with " + VSERVO_PYTHON_EXECUTABLE + ": " +
                              std::strerror(spawned) + "; nothing was replaced");
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0)
