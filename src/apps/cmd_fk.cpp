@@ -1,10 +1,11 @@
 // vservo fk Q1..Q7: the camera frame in world for one joint configuration.
 
 #include <cmath>
-#include <cstdio>
+#include <iostream>
 #include <stdexcept>
 
 #include "apps/Commands.h"
+#include <vservo/core/NumberFormat.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/PoseConversion.h>
@@ -28,7 +29,11 @@ int run_fk(const Arguments &args)
   for (const double value : pose)
     if (!std::isfinite(value))
       throw std::runtime_error("the computed camera pose is not finite; nothing was printed");
-  std::printf("%.6f %.6f %.6f %.6f %.6f %.6f\n", pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]);
+  // The shortest text that reads back as each double: a program that reads the line gets the pose.
+  std::cout << shortest_number(pose[0]);
+  for (std::size_t i = 1; i < pose.size(); ++i)
+    std::cout << ' ' << shortest_number(pose[i]);
+  std::cout << '\n';
   return 0;
 }
 

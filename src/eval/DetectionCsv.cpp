@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <vservo/core/NumberFormat.h>
 #include <vservo/core/TextInput.h>
 #include <vservo/io/CsvCells.h>
 
@@ -140,9 +141,10 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::stri
 void write_point_cells(std::ostream &out, const DetectionRecord &r)
 {
   if (r.status == DetectionStatus::found) {
-    out << std::fixed << std::setprecision(4) << ',' << r.center.x << ',' << r.center.y;
+    // Every digit that identifies the value: what reads the file gets the detector's own points.
+    out << ',' << shortest_number(r.center.x) << ',' << shortest_number(r.center.y);
     for (const cv::Point2d &p : r.points)
-      out << ',' << p.x << ',' << p.y;
+      out << ',' << shortest_number(p.x) << ',' << shortest_number(p.y);
   } else {
     out << std::string(kColumns - 3, ',');
   }
