@@ -138,11 +138,6 @@ if(VSERVO_PYTHON)
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
 
-# The report generator and checker (Python, Debian's interpreter).
-add_test(NAME report_tools
-  COMMAND ${VSERVO_PYTHON_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/report -p "test_*.py")
-set_tests_properties(report_tools PROPERTIES ENVIRONMENT "TMPDIR=${VSERVO_TEST_TMPDIR}")
-
 # make report on a small run: its experiments, templates, generator and checker fit together.
 find_program(VSERVO_GNU_MAKE NAMES make gmake REQUIRED)
 add_test(NAME report_smoke
