@@ -1,7 +1,8 @@
 // One closed-loop step for the colour marker at 1024x768: render (vpImageSimulator, marker
 // and background), detect (full frame, the colour detector), servo step with joint-limit
-// avoidance and velocity limiting. Measured as run_closed_loop on a one-pose motion, so it
-// is exactly the loop's code; the first frame is detected without tracking (the slower case).
+// avoidance and velocity limiting. Measured as run_closed_loop on a one-pose motion: one
+// ServoLoop::step on the rendered scene, exactly the loop's code; the first frame is detected
+// without tracking (the slower case).
 // The render alone is measured too, to split the step's time. Both run with OpenCV's default
 // threads, as `vservo servo` does.
 
@@ -37,7 +38,7 @@ void BM_ClosedLoopStepColor(benchmark::State &state)
   options.dt = 0.05;
   options.tau = 0.01;
   for (auto _ : state) {
-    const vservo::ClosedLoopRun run = vservo::run_closed_loop(motion, artwork, renderer, *detector, options);
+    const vservo::LoopRun run = vservo::run_closed_loop(motion, artwork, renderer, *detector, options);
     benchmark::DoNotOptimize(run);
   }
 }

@@ -78,14 +78,14 @@ int main(int argc, char **argv)
     vservo::ClosedLoopOptions options;
     options.camera = camera;
     options.robot = vservo::RobotKind::pa10;
-    const vservo::ClosedLoopRun run = vservo::run_closed_loop(motion, artwork, renderer, *detector, options);
+    const vservo::LoopRun run = vservo::run_closed_loop(motion, artwork, renderer, *detector, options);
 
-    for (const vservo::ClosedLoopStep &step : run.steps) {
+    for (const vservo::LoopStep &step : run.steps) {
       if (step.step % 10 == 0)
         std::cout << "t = " << step.t << " s: " << (step.found ? "found" : "NOT FOUND") << ", error "
                   << step.err_max_px << " px, max |qd|/limit " << step.velocity_ratio << std::endl;
     }
-    const vservo::ClosedLoopSummary &s = run.summary;
+    const vservo::LoopSummary &s = run.summary;
     std::cout << s.marker << " marker on " << s.motion << " (" << run.steps.size() << " steps): max error "
               << s.max_err_px << " px, rms " << s.rms_err_px << " px, lost frames " << s.lost_frames << ", "
               << (s.tracked ? "tracked" : "LOST") << std::endl;

@@ -1,5 +1,5 @@
 # The commands' shared parts (windows, plots, progress); not a module of the library.
-add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp CameraArguments.cpp
+add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp CameraArguments.cpp LoopChoices.cpp
                               InterruptRequest.cpp DetectionWindow.cpp DisplayWindow.cpp ShareDirectory.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vservo_cli PUBLIC vservo_loop vservo_eval vservo_synth)

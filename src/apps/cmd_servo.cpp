@@ -11,6 +11,7 @@
 #include "apps/CameraArguments.h"
 #include "apps/Commands.h"
 #include "apps/DisplayWindow.h"
+#include "apps/LoopChoices.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
 #include "apps/ShareDirectory.h"
@@ -20,6 +21,7 @@
 #include <vservo/io/OutputFiles.h>
 #include <vservo/loop/ClosedLoop.h>
 #include <vservo/loop/ClosedLoopLog.h>
+#include <vservo/loop/DetectionTiming.h>
 #include <vservo/loop/LoopVideo.h>
 #include <vservo/loop/TargetLog.h>
 #include <vservo/robot/Pa10Model.h>
@@ -205,26 +207,25 @@ void write_csv(const std::filesystem::path &path, const std::function<void(std::
   file.commit();
 }
 
-void write_run(const OutputDirectory &out, const ClosedLoopRun &run, const ClosedLoopOptions &options,
+void write_run(const OutputDirectory &out, const LoopRun &run, const ClosedLoopOptions &options,
                const MarkerArtwork &artwork, const Plate &plate)
 {
   write_csv(out.file("steps.csv"), [&](std::ostream &o) { write_servo_steps(o, run.steps); });
   write_csv(out.file("summary.csv"), [&](std::ostream &o) { write_servo_summary(o, {run.summary}); });
   write_csv(out.file("limits.csv"), [&](std::ostream &o) { write_servo_limits(o, {run.summary}); });
-  write_csv(out.file("servo_points.csv"), [&](std::ostream &o) {
-    write_servo_points(o, servo_point_names(options.points), servo_plate_points(artwork, plate, options.points));
-  });
+  const ServoedPoints points = servoed_marker_points(artwork, plate, options.points);
+  write_csv(out.file("servo_points.csv"), [&](std::ostream &o) { write_servo_points(o, points.names, points.in_marker); });
   write_csv(out.file("targets.csv"), [&](std::ostream &o) {
-    write_targets(o, servo_point_names(options.points), run.targets, run.exact_targets);
+    write_targets(o, points.names, run.targets, run.exact_targets);
   });
   // The free camera starts where the PA10's camera is and keeps the PA10's table.
   const RobotLimits &joints = options.robot == RobotKind::camera ? make_pa10_model().limits : run.limits;
   write_csv(out.file("joint_limits.csv"), [&](std::ostream &o) { write_joint_limits(o, joints); });
 }
 
-void print_summary(const ClosedLoopRun &run, bool tau_per_frame)
+void print_summary(const LoopRun &run, bool tau_per_frame)
 {
-  const ClosedLoopSummary &s = run.summary;
+  const LoopSummary &s = run.summary;
   std::cout << s.marker << " marker, " << s.robot << ", motion " << s.motion << ", dt " << s.dt << " s, tau "
             << s.tau * 1e3 << " ms" << (tau_per_frame ? " (mean of the frames')" : "") << ", predict "
             << s.predict << ", " << s.points << " point(s): max error " << s.max_err_px
@@ -277,7 +278,7 @@ int run_servo(const Arguments &args)
       display.show(frame);
     progress.update(static_cast<std::size_t>(frame.step + 1));
   };
-  const ClosedLoopRun run = run_closed_loop(motion, artwork, renderer, *detector, options, observer);
+  const LoopRun run = run_closed_loop(motion, artwork, renderer, *detector, options, observer);
 
   write_run(out, run, options, artwork, renderer.marker_plate());
   print_summary(run, options.tau_per_frame);

@@ -51,7 +51,7 @@ std::vector<double> coarse_dts(const DtSchedule &s, std::size_t runs_per_dt)
   return dts;
 }
 
-void report(const TrackingSummary &s)
+void report(const LoopSummary &s)
 {
   std::fprintf(stderr, "  %-12s %d point(s)  dt %.3f s  max error %8.2f px  %s\n", s.motion.c_str(), s.points, s.dt,
                s.max_err_px, s.tracked ? "tracked" : "LOST");
@@ -88,7 +88,7 @@ int run_sweep(const Arguments &args)
   for (const std::string &given : cl.all("motion"))
     motions.push_back(load_motion_file(data_file_argument(given, "motions", ".txt", "--motion").string()));
 
-  std::vector<TrackingSummary> rows;
+  std::vector<LoopSummary> rows;
   const std::vector<double> dts = coarse_dts(schedule, motions.size() * point_counts.size());
   for (const MarkerMotion &motion : motions) {
     for (const int points : point_counts) {

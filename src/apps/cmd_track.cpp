@@ -37,7 +37,7 @@ int run_track(const Arguments &args)
   const MarkerMotion motion = load_motion_file(data_file_argument(cl.text("motion"), "motions", ".txt", "--motion").string());
 
   ProgressLine progress("track", motion.world_T_marker.size(), "steps");
-  const TrackingRun run = run_tracking(motion, options, [&](std::size_t done) { progress.update(done); });
+  const LoopRun run = run_tracking(motion, options, [&](std::size_t done) { progress.update(done); });
   AtomicTextFile steps(out.file("steps.csv"));
   write_tracking_steps(steps.stream(), run.steps);
   steps.commit();
@@ -45,10 +45,10 @@ int run_track(const Arguments &args)
   write_tracking_summary(summary.stream(), {run.summary});
   summary.commit();
   AtomicTextFile targets(out.file("targets.csv"));
-  write_targets(targets.stream(), tracked_point_names(options.points), run.targets, run.targets);
+  write_targets(targets.stream(), tracked_servoed_points(options.points).names, run.targets, run.targets);
   targets.commit();
 
-  const TrackingSummary &s = run.summary;
+  const LoopSummary &s = run.summary;
   std::cout << "motion " << s.motion << ", " << s.points << " point(s), dt " << s.dt << " s: max error "
             << s.max_err_px << " px, rms " << s.rms_err_px << " px, after the move max " << s.max_err_after_px
             << " px, saturated steps " << s.saturated_steps << "/" << run.steps.size() << ", "

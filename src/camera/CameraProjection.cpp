@@ -1,8 +1,12 @@
 #include <vservo/camera/CameraProjection.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <visp3/core/vpMatrix.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpPixelMeterConversion.h>
+#include <visp3/core/vpPoint.h>
 
 namespace vservo {
 
@@ -48,6 +52,36 @@ vpColVector point_at_depth(const vpCameraParameters &camera, const cv::Point2d &
 {
   return vpColVector({(pixel.x - camera.get_u0()) * z / camera.get_px(), (pixel.y - camera.get_v0()) * z / camera.get_py(),
                       z});
+}
+
+ExactProjection project_object_points(const CameraModel &camera, const vpHomogeneousMatrix &camera_T_object,
+                                      const std::vector<vpColVector> &points)
+{
+  ExactProjection out;
+  out.normalised.assign(points.size(), {});
+  out.pixels.assign(points.size(), {});
+  out.depths.assign(points.size(), 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    vpPoint p(points[i][0], points[i][1], points[i][2]);
+    p.track(camera_T_object);
+    out.depths[i] = p.get_Z();
+    if (!(p.get_Z() > 1e-9)) {
+      out.in_front = out.in_image = false;
+      continue;
+    }
+    out.normalised[i] = {p.get_x(), p.get_y()};
+    out.pixels[i] = pixel_of(camera.parameters, p.get_x(), p.get_y());
+    out.in_image = out.in_image && inside_image(camera.image_size, out.pixels[i].x, out.pixels[i].y);
+  }
+  return out;
+}
+
+double max_pixel_distance(const std::vector<cv::Point2d> &a, const std::vector<cv::Point2d> &b)
+{
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::hypot(a[i].x - b[i].x, a[i].y - b[i].y));
+  return worst;
 }
 
 }  // namespace vservo

@@ -2,9 +2,14 @@
 // The pinhole camera's geometry, in one place: its matrix K, a camera-frame point's pixel and
 // back, and the conversion between pixels and normalised image coordinates (x, y) = (X / Z, Y / Z).
 
+#include <vector>
+
 #include <opencv2/core.hpp>
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpColVector.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <vservo/camera/CameraModel.h>
 
 namespace vservo {
 
@@ -27,5 +32,22 @@ bool project_to_pixel(const vpCameraParameters &camera, const vpColVector &point
 /// The camera-frame point at depth `z` (metres) that projects to `pixel`:
 /// ((u - u0) z / px, (v - v0) z / py, z), the inverse of project_to_pixel.
 vpColVector point_at_depth(const vpCameraParameters &camera, const cv::Point2d &pixel, double z);
+
+/// The exact pixels of points given in an object's frame (metres) seen by a camera: the truth
+/// the servo loop's errors are measured against.
+struct ExactProjection {
+  std::vector<cv::Point2d> normalised;  ///< (x, y) = (X / Z, Y / Z); (0, 0) behind the camera
+  std::vector<cv::Point2d> pixels;      ///< (x, y) through the camera's model; (0, 0) behind it
+  std::vector<double> depths;           ///< Z of each point in the camera frame
+  bool in_front = true;             ///< every point has Z > 1e-9 m (its pixel is defined)
+  bool in_image = true;             ///< every point is in front and inside the image (inside_image)
+};
+
+/// `points` (x, y, z each, the object's frame) seen by `camera` with the object at `camera_T_object`.
+ExactProjection project_object_points(const CameraModel &camera, const vpHomogeneousMatrix &camera_T_object,
+                                      const std::vector<vpColVector> &points);
+
+/// max_i |a_i - b_i| (pixels) of two lists of the same length; 0 for empty lists.
+double max_pixel_distance(const std::vector<cv::Point2d> &a, const std::vector<cv::Point2d> &b);
 
 }  // namespace vservo

@@ -1,5 +1,6 @@
 #include <vservo/control/JointLimitAvoidance.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -33,6 +34,21 @@ vpColVector joint_limit_avoidance(const vpMatrix &task_jacobian, const vpColVect
   null_projector.eye(n);
   null_projector -= task_jacobian.pseudoInverse() * task_jacobian;
   return null_projector * pull;
+}
+
+double joint_limit_margin(const vpColVector &q, const RobotLimits &limits, int &joint)
+{
+  double smallest = 0.5;
+  joint = 0;
+  for (unsigned int i = 0; i < q.size(); ++i) {
+    const double range = limits.position_max[i] - limits.position_min[i];
+    const double margin = std::min(q[i] - limits.position_min[i], limits.position_max[i] - q[i]) / range;
+    if (margin < smallest) {
+      smallest = margin;
+      joint = static_cast<int>(i) + 1;
+    }
+  }
+  return smallest;
 }
 
 }  // namespace vservo

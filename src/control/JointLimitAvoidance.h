@@ -25,4 +25,9 @@ struct JointLimitAvoidanceOptions {
 vpColVector joint_limit_avoidance(const vpMatrix &task_jacobian, const vpColVector &q, const RobotLimits &limits,
                                   const JointLimitAvoidanceOptions &options);
 
+/// How far `q` is from the joint limits: min_i of q_i's distance to its nearer limit over the
+/// joint's range (0..0.5; 0.5 when no joint is closer, or there are none), and in `joint` that
+/// joint i as 1..n (0 when none is below 0.5).
+double joint_limit_margin(const vpColVector &q, const RobotLimits &limits, int &joint);
+
 }  // namespace vservo

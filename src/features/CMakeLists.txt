@@ -7,7 +7,7 @@
 # apriltag library.
 vservo_add_module(features LAYER 2 DEPENDS core camera PRIVATE_LIBRARIES apriltag::apriltag
                   PUBLIC_HEADERS DetectorFactory.h MarkerDetector.h MarkerDetection.h FeatureAdapters.h MarkerKind.h MarkerGeometry.h
-                  MarkerPlate.h MarkerPose.h
+                  MarkerPlate.h MarkerPose.h ServoedPoints.h
                   color/ColorMarkerDetector.h color/ColorMarkerParams.h color/ColorMarkerLayout.h
                   linegrid/LineGridDetector.h linegrid/LineGridParams.h linegrid/LineGridMarker.h linegrid/StripeCandidates.h
                   texture/TextureMarkerDetector.h texture/TextureMarkerParams.h texture/KeypointFeatures.h texture/PlateAlignment.h

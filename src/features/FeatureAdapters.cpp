@@ -19,13 +19,26 @@ std::vector<vpFeaturePoint> to_feature_points(const std::vector<vpImagePoint> &p
   if (Z.size() != points.size())
     throw std::invalid_argument("feature points: " + std::to_string(Z.size()) + " depths for " +
                                 std::to_string(points.size()) + " points");
-  std::vector<vpFeaturePoint> features;
-  features.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  std::vector<cv::Point2d> normalised;
+  normalised.reserve(points.size());
+  for (const vpImagePoint &p : points) {
     double x = 0, y = 0;
-    vpPixelMeterConversion::convertPoint(camera, points[i], x, y);
+    vpPixelMeterConversion::convertPoint(camera, p, x, y);
+    normalised.emplace_back(x, y);
+  }
+  return to_feature_points(normalised, Z);
+}
+
+std::vector<vpFeaturePoint> to_feature_points(const std::vector<cv::Point2d> &normalised, const std::vector<double> &Z)
+{
+  if (Z.size() != normalised.size())
+    throw std::invalid_argument("feature points: " + std::to_string(Z.size()) + " depths for " +
+                                std::to_string(normalised.size()) + " points");
+  std::vector<vpFeaturePoint> features;
+  features.reserve(normalised.size());
+  for (std::size_t i = 0; i < normalised.size(); ++i) {
     vpFeaturePoint feature;
-    feature.buildFrom(x, y, Z[i]);
+    feature.buildFrom(normalised[i].x, normalised[i].y, Z[i]);
     features.push_back(feature);
   }
   return features;

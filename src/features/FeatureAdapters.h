@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
 
@@ -17,5 +19,8 @@ std::vector<vpFeaturePoint> to_feature_points(const MarkerDetection &detection, 
 /// Pixels as vpFeaturePoints (normalised coordinates), point i with depth `Z[i]` (metres).
 std::vector<vpFeaturePoint> to_feature_points(const std::vector<vpImagePoint> &points,
                                               const vpCameraParameters &camera, const std::vector<double> &Z);
+
+/// Normalised image coordinates (x, y) as vpFeaturePoints, point i with depth `Z[i]` (metres).
+std::vector<vpFeaturePoint> to_feature_points(const std::vector<cv::Point2d> &normalised, const std::vector<double> &Z);
 
 }  // namespace vservo

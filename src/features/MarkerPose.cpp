@@ -107,4 +107,45 @@ std::optional<vpHomogeneousMatrix> marker_pose_from_detection(const MarkerDetect
   return to_pose(*best);
 }
 
+MarkerPoseFollower::MarkerPoseFollower(const MarkerArtwork &artwork, const Plate &plate, const vpCameraParameters &camera)
+    : artwork_(artwork), plate_(plate), camera_(camera)
+{
+}
+
+std::optional<vpHomogeneousMatrix> MarkerPoseFollower::update(const MarkerDetection &detection,
+                                                              const vpHomogeneousMatrix &world_T_camera)
+{
+  const std::optional<vpHomogeneousMatrix> near =
+      last_world_T_marker_ ? std::optional<vpHomogeneousMatrix>(world_T_camera.inverse() * *last_world_T_marker_)
+                           : std::nullopt;
+  const std::optional<vpHomogeneousMatrix> estimated =
+      marker_pose_from_detection(detection, artwork_, plate_, camera_, near);
+  last_world_T_marker_ = estimated ? std::optional<vpHomogeneousMatrix>(world_T_camera * *estimated) : std::nullopt;
+  return estimated;
+}
+
+std::vector<double> point_depths(const vpHomogeneousMatrix &camera_T_marker, const std::vector<vpColVector> &points_in_marker,
+                                 double fallback)
+{
+  std::vector<double> depths(points_in_marker.size(), fallback);
+  for (std::size_t i = 0; i < points_in_marker.size(); ++i) {
+    vpPoint p(points_in_marker[i][0], points_in_marker[i][1], points_in_marker[i][2]);
+    p.track(camera_T_marker);
+    if (p.get_Z() > 0)
+      depths[i] = p.get_Z();
+  }
+  return depths;
+}
+
+std::vector<vpPoint> points_in_world(const vpHomogeneousMatrix &world_T_marker,
+                                     const std::vector<vpColVector> &points_in_marker)
+{
+  std::vector<vpPoint> out;
+  for (const vpColVector &p : points_in_marker) {
+    const vpColVector w = world_T_marker * vpColVector({p[0], p[1], p[2], 1.0});
+    out.emplace_back(w[0], w[1], w[2]);
+  }
+  return out;
+}
+
 }  // namespace vservo

@@ -8,7 +8,7 @@
 namespace vservo {
 namespace {
 
-void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
+void write_run_key(std::ostream &out, const LoopSummary &s)
 {
   out << csv::cell(s.marker) << ',' << csv::cell(s.motion) << ',' << s.dt << ',' << s.tau << ',' << csv::cell(s.predict)
       << ',' << s.points;
@@ -16,17 +16,26 @@ void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 
 }  // namespace
 
-void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps)
+const char *camera_twist_header() { return "vx,vy,vz,wx,wy,wz"; }
+
+void write_camera_twist(std::ostream &out, const std::array<double, 6> &twist)
+{
+  for (const double v : twist)
+    out << ',' << v;
+}
+
+void write_servo_steps(std::ostream &out, const std::vector<LoopStep> &steps)
 {
   out << "step,t,found,detect_ms,err_max_px,det_err_max_px,q1,q2,q3,q4,q5,q6,q7,qd1,qd2,qd3,qd4,qd5,qd6,qd7,"
-         "tau_ms,unpainted_px\n";
+         "tau_ms,unpainted_px,"
+      << camera_twist_header() << '\n';
   out << std::setprecision(10);
-  for (const ClosedLoopStep &s : steps) {
+  for (const LoopStep &s : steps) {
     out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
     csv::write_number(out, s.err_max_px);
     out << ',';
     csv::write_number(out, s.det_err_max_px);
-    for (const double q : s.q) {
+    for (const double q : s.q_at_image) {
       out << ',';
       csv::write_number(out, q);
     }
@@ -34,15 +43,17 @@ void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &ste
       out << ',';
       csv::write_number(out, qd);
     }
-    out << ',' << s.tau_ms << ',' << s.unpainted_px << '\n';
+    out << ',' << s.tau_ms << ',' << s.unpainted_px;
+    write_camera_twist(out, s.camera_twist);
+    out << '\n';
   }
 }
 
-void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
+void write_servo_summary(std::ostream &out, const std::vector<LoopSummary> &summaries)
 {
   out << "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot\n";
   out << std::setprecision(10);
-  for (const ClosedLoopSummary &s : summaries) {
+  for (const LoopSummary &s : summaries) {
     write_run_key(out, s);
     out << ',';
     csv::write_number(out, s.max_err_px);
@@ -52,12 +63,12 @@ void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary>
   }
 }
 
-void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
+void write_servo_limits(std::ostream &out, const std::vector<LoopSummary> &summaries)
 {
   out << "marker,motion,dt,tau,predict,points,joint_limit_avoidance,min_joint_margin,min_margin_joint,"
          "max_velocity_ratio,mean_detect_ms\n";
   out << std::setprecision(10);
-  for (const ClosedLoopSummary &s : summaries) {
+  for (const LoopSummary &s : summaries) {
     write_run_key(out, s);
     out << ',' << (s.joint_limit_avoidance ? "on" : "off") << ',' << s.min_joint_margin << ',' << s.min_margin_joint
         << ',' << s.max_velocity_ratio << ',' << s.mean_detect_ms << '\n';

@@ -11,7 +11,6 @@
 
 #include <opencv2/core.hpp>
 #include <visp3/core/vpHomogeneousMatrix.h>
-#include <visp3/core/vpImagePoint.h>
 
 #include <vservo/camera/CameraModel.h>
 
@@ -23,10 +22,12 @@ struct FrameTruth {
   CameraModel camera;                  ///< the camera that took the frame (its exact projections and image)
 };
 
-/// The servoed points as a source measures them itself, without a detector.
+/// The servoed points as a source measures them itself, without a detector: in normalised
+/// image coordinates (x, y) = (X / Z, Y / Z), the camera's intrinsics already applied, so an
+/// exact projection reaches the features without a round trip through pixels.
 struct MeasuredPoints {
-  bool found = false;                ///< false: a dropped frame (then `pixels` is empty)
-  std::vector<vpImagePoint> pixels;  ///< one per servoed point, in ServoedPoints order
+  bool found = false;                   ///< false: a dropped frame (then `normalised` is empty)
+  std::vector<cv::Point2d> normalised;  ///< one per servoed point, in ServoedPoints order
 };
 
 /// One frame of a source.

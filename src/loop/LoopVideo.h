@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include <vservo/loop/ClosedLoop.h>
+#include <vservo/loop/ServoLoop.h>
 
 namespace vservo {
 

@@ -1,7 +1,7 @@
 #pragma once
-// The "tracking points with the image Jacobian" experiment: the marker follows a motion
-// file, the robot follows the marker with one servo-task step per pose (exact projections
-// instead of detections).
+// The "tracking points with the image Jacobian" experiment (`vservo track`): the marker follows
+// a motion file, the robot follows the marker with one servo-task step per pose. The servo loop
+// (ServoLoop.h) on exact projections instead of detections, with the course's one-step law.
 
 #include <functional>
 #include <string>
@@ -9,6 +9,8 @@
 
 #include <vservo/control/RobotKind.h>
 #include <vservo/control/ServoController.h>
+#include <vservo/features/ServoedPoints.h>
+#include <vservo/loop/ServoLoop.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/camera/CameraModel.h>
@@ -31,56 +33,21 @@ struct TrackingOptions {
   double lost_px = 200;    ///< tracking counts as lost when a point's error exceeds this
 };
 
-struct TrackingStep {
-  int step = 0;
-  double t = 0;
-  /// After the move (before it when the step stopped the run). Not a number for the free
-  /// camera, which has no joints.
-  JointVector q{};
-  XyzRpy tool{};            ///< tool pose in world (the camera's for the free camera)
-  XyzRpy camera{};          ///< camera pose in world
-  double err_max_px = 0;    ///< worst point's distance to its target, marker moved, robot not yet
-  double err_after_max_px = 0;  ///< the same after the robot's move
-  double vel_ratio_max = 0; ///< of the requested step, before limiting (0 for the free camera)
-  bool saturated = false;
-  bool in_front = true;     ///< every point in front of the camera before the move (errors defined)
-  bool lost = false;        ///< see TrackingSummary::tracked
-};
+/// The tracked points (tracked_marker_points) as the loop servoes them, named t1..t<count>.
+ServoedPoints tracked_servoed_points(int count);
 
-struct TrackingSummary {
-  std::string motion;
-  std::string robot;
-  int points = 0;
-  double dt = 0;
-  double max_err_px = 0;
-  double rms_err_px = 0;
-  double max_err_after_px = 0;
-  int saturated_steps = 0;
-  /// False when tracking was lost at some step: a point was behind the camera, a tracked
-  /// point's error before the move exceeded TrackingOptions::lost_px, or after the move a point
-  /// was still outside the camera's image. A point that leaves the image only until the robot's
-  /// next move does not count: the marker moves first and the robot answers in the same step.
-  bool tracked = true;
-  std::string lost_reason;  ///< why and at which pose, when not tracked
-};
-
-struct TrackingRun {
-  std::vector<TrackingStep> steps;
-  TrackingSummary summary;
-  /// The targets in pixels: the tracked points' exact projections at the first pose, in the
-  /// order of tracked_marker_points.
-  std::vector<cv::Point2d> targets;
-};
-
-/// The names of the tracked points in targets.csv: t1..t<count>.
-std::vector<std::string> tracked_point_names(int count);
+/// The loop's options for the experiment: the course's law (one vpServo step per pose with
+/// gain 1, no prediction, the features' own points, no joint-limit avoidance, no delay) and
+/// LostRule::stop.
+ServoLoopOptions tracking_loop_options(const TrackingOptions &options);
 
 /// Runs the experiment: the robot at q0, marker at the first pose, targets = the points'
 /// pixels there; then for every pose: move the marker, measure, one servo step (vpServo task,
 /// pixel error, pseudo-inverse, velocity limits over dt), measure again. Stops after the first
-/// step where tracking is lost (that step is recorded with the robot's true pose). `progress`,
-/// when given, is called after each step with the number of steps done.
-TrackingRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options,
-                         const std::function<void(std::size_t)> &progress = {});
+/// step where tracking is lost (that step is recorded with the robot's true pose). Throws when
+/// the points are not all in the image at the first pose. `progress`, when given, is called
+/// after each step with the number of steps done.
+LoopRun run_tracking(const MarkerMotion &motion, const TrackingOptions &options,
+                     const std::function<void(std::size_t)> &progress = {});
 
 }  // namespace vservo

@@ -4,46 +4,50 @@
 #include <iomanip>
 
 #include <vservo/io/CsvCells.h>
+#include <vservo/loop/ClosedLoopLog.h>
 #include <vservo/loop/TargetLog.h>
 
 namespace vservo {
-void write_tracking_steps(std::ostream &out, const std::vector<TrackingStep> &steps)
+void write_tracking_steps(std::ostream &out, const std::vector<LoopStep> &steps)
 {
   out << "step,t,q1,q2,q3,q4,q5,q6,q7,tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,"
-         "cam_x,cam_y,cam_z,cam_roll,cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated\n";
+         "cam_x,cam_y,cam_z,cam_roll,cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated,"
+      << camera_twist_header() << '\n';
   out << std::setprecision(10);
-  for (const TrackingStep &s : steps) {
+  for (const LoopStep &s : steps) {
     out << s.step << ',' << s.t;
-    for (const double q : s.q) {
+    for (const double q : s.q_after_move) {
       out << ',';
       csv::write_number(out, q);
     }
-    for (const double value : s.tool)
+    for (const double value : s.tool_after)
       out << ',' << value;
-    for (const double value : s.camera)
+    for (const double value : s.camera_after)
       out << ',' << value;
     out << ',';
     csv::write_number(out, s.in_front ? s.err_max_px : std::nan(""));
     out << ',';
     csv::write_number(out, s.in_front ? s.err_after_max_px : std::nan(""));
-    out << ',' << s.vel_ratio_max << ',' << (s.saturated ? 1 : 0) << '\n';
+    out << ',' << s.requested_velocity_ratio << ',' << (s.saturated ? 1 : 0);
+    write_camera_twist(out, s.camera_twist);
+    out << '\n';
   }
 }
 
-void write_tracking_summary(std::ostream &out, const std::vector<TrackingSummary> &summaries)
+void write_tracking_summary(std::ostream &out, const std::vector<LoopSummary> &summaries)
 {
   out << "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot\n";
   out << std::setprecision(10);
-  for (const TrackingSummary &s : summaries)
+  for (const LoopSummary &s : summaries)
     out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
         << s.max_err_after_px << ',' << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
 }
 
-void write_sweep(std::ostream &out, const std::vector<TrackingSummary> &summaries)
+void write_sweep(std::ostream &out, const std::vector<LoopSummary> &summaries)
 {
   out << "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot\n";
   out << std::setprecision(10);
-  for (const TrackingSummary &s : summaries)
+  for (const LoopSummary &s : summaries)
     out << csv::cell(s.motion) << ',' << s.points << ',' << s.dt << ',' << s.max_err_px << ',' << s.rms_err_px << ','
         << s.saturated_steps << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
 }

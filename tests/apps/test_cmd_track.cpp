@@ -53,7 +53,7 @@ TEST(VservoCommand, TrackWritesTheContractedCsvFilesAndPlots)
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(first_line(dir / "steps.csv"),
             "step,t,q1,q2,q3,q4,q5,q6,q7,tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,cam_x,cam_y,cam_z,"
-            "cam_roll,cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated");
+            "cam_roll,cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated,vx,vy,vz,wx,wy,wz");
   EXPECT_EQ(first_line(dir / "summary.csv"),
             "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot");
   for (const char *plot : {"joints.png", "tool_pose.png", "error.png"})

@@ -68,9 +68,9 @@ TEST(VpRobotAdapter, TheClosedLoopTracksOnTheSimulatedViperAsOnThePa10)
   options.camera = course_camera();
   options.tau = 0.003;
   options.robot = RobotKind::pa10;
-  const ClosedLoopRun pa10 = run_closed_loop(motion, artwork, renderer, *detector, options);
+  const LoopRun pa10 = run_closed_loop(motion, artwork, renderer, *detector, options);
   options.robot = RobotKind::viper850;
-  const ClosedLoopRun viper = run_closed_loop(motion, artwork, renderer, *detector, options);
+  const LoopRun viper = run_closed_loop(motion, artwork, renderer, *detector, options);
   EXPECT_EQ(viper.summary.robot, "viper850");
   EXPECT_EQ(viper.summary.lost_frames, 0);
   EXPECT_TRUE(viper.summary.tracked);
@@ -80,8 +80,8 @@ TEST(VpRobotAdapter, TheClosedLoopTracksOnTheSimulatedViperAsOnThePa10)
     EXPECT_LT(cv::norm(viper.exact_targets[i] - pa10.exact_targets[i]), 1e-9) << "the Viper's camera starts where the PA10's is";
   EXPECT_LE(viper.summary.rms_err_px, 1.25 * pa10.summary.rms_err_px + 0.5)
       << "PA10 " << pa10.summary.rms_err_px << " px";
-  EXPECT_TRUE(std::isnan(viper.steps[3].q[6])) << "six joints: q7 is empty";
-  EXPECT_FALSE(std::isnan(viper.steps[3].q[5]));
+  EXPECT_TRUE(std::isnan(viper.steps[3].q_at_image[6])) << "six joints: q7 is empty";
+  EXPECT_FALSE(std::isnan(viper.steps[3].q_at_image[5]));
   std::cout << "smooth motion, first " << motion.world_T_marker.size() << " poses: rms " << viper.summary.rms_err_px
             << " px on the Viper 850, " << pa10.summary.rms_err_px << " px on the PA10\n";
 }

@@ -12,7 +12,8 @@
 #include <vservo/control/ServoController.h>
 #include <vservo/control/TargetPrediction.h>
 #include <vservo/core/NameTable.h>
-#include <vservo/loop/ClosedLoop.h>
+#include "apps/LoopChoices.h"
+#include <vservo/control/JointWeights.h>
 #include <vservo/sim/MarkerTextures.h>
 
 namespace vservo {
@@ -102,19 +103,19 @@ TEST(NameTable, StepLimit)
 
 TEST(NameTable, DepthSource)
 {
-  expect_table(depth_source_names(), {"z", "pose", "true"}, parse_depth_source,
+  expect_table(cli::depth_source_names(), {"z", "pose", "true"}, cli::parse_depth_source,
                std::vector<DepthSource>{DepthSource::fixed, DepthSource::pose, DepthSource::truth}, "fixed",
                "unknown depth source 'fixed'; valid: z, pose, true");
-  EXPECT_EQ(parse_depth_source("z"), DepthSource::fixed);
-  EXPECT_EQ(parse_depth_source("true"), DepthSource::truth);
+  EXPECT_EQ(cli::parse_depth_source("z"), DepthSource::fixed);
+  EXPECT_EQ(cli::parse_depth_source("true"), DepthSource::truth);
 }
 
 TEST(NameTable, PointModel)
 {
-  expect_table(point_model_names(), {"pose", "features"}, parse_point_model,
+  expect_table(cli::point_model_names(), {"pose", "features"}, cli::parse_point_model,
                std::vector<PointModel>{PointModel::pose, PointModel::features}, "points",
                "unknown point model 'points'; valid: pose, features");
-  EXPECT_EQ(parse_point_model("features"), PointModel::features);
+  EXPECT_EQ(cli::parse_point_model("features"), PointModel::features);
 }
 
 TEST(NameTable, JointWeights)

@@ -14,6 +14,7 @@
 
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/loop/ClosedLoop.h>
+#include <vservo/loop/DetectionTiming.h>
 #include <vservo/robot/Pa10Kinematics.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/robot/PoseConversion.h>
@@ -67,7 +68,7 @@ struct Scene {
   SceneRenderer renderer{course_camera(), artwork.image, draw_default_background()};
 };
 
-ClosedLoopRun run(Scene &scene, MarkerDetector &detector, const MarkerMotion &motion, const ClosedLoopOptions &options)
+LoopRun run(Scene &scene, MarkerDetector &detector, const MarkerMotion &motion, const ClosedLoopOptions &options)
 {
   return run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);
 }
@@ -84,18 +85,18 @@ TEST(ClosedLoop, DeterministicForFixedTau)
     options.predict = prediction;
     const auto first_detector = make_detector("color");
     const auto second_detector = make_detector("color");
-    const ClosedLoopRun a = run(scene, *first_detector, motion, options);
-    const ClosedLoopRun b = run(scene, *second_detector, motion, options);
+    const LoopRun a = run(scene, *first_detector, motion, options);
+    const LoopRun b = run(scene, *second_detector, motion, options);
     ASSERT_EQ(a.steps.size(), b.steps.size());
     for (std::size_t k = 0; k < a.steps.size(); ++k) {
       EXPECT_EQ(a.steps[k].found, b.steps[k].found);
       EXPECT_EQ(a.steps[k].err_max_px, b.steps[k].err_max_px) << prediction_name(prediction) << " step " << k;
-      EXPECT_EQ(a.steps[k].q, b.steps[k].q) << prediction_name(prediction) << " step " << k;
+      EXPECT_EQ(a.steps[k].q_at_image, b.steps[k].q_at_image) << prediction_name(prediction) << " step " << k;
       EXPECT_EQ(a.steps[k].qd, b.steps[k].qd) << prediction_name(prediction) << " step " << k;
     }
     // The arm did move: the run is not trivially repeatable.
-    EXPECT_GT(std::abs(a.steps.back().q[0] - a.steps.front().q[0]) +
-                  std::abs(a.steps.back().q[1] - a.steps.front().q[1]),
+    EXPECT_GT(std::abs(a.steps.back().q_at_image[0] - a.steps.front().q_at_image[0]) +
+                  std::abs(a.steps.back().q_at_image[1] - a.steps.front().q_at_image[1]),
               1e-3)
         << prediction_name(prediction);
   }
@@ -110,7 +111,7 @@ TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
   options.camera = course_camera();
   options.dt = 0.1;
   options.tau = 0.01;
-  const ClosedLoopRun result = run(scene, detector, motion, options);
+  const LoopRun result = run(scene, detector, motion, options);
   EXPECT_EQ(result.summary.lost_frames, 4);
   EXPECT_FALSE(result.summary.tracked);
   const auto norm = [](const JointVector &v) {
@@ -120,7 +121,7 @@ TEST(ClosedLoop, LostMarkerDecaysToRestAndResumes)
     return std::sqrt(s);
   };
   for (int k = 6; k <= 9; ++k) {
-    const ClosedLoopStep &lost = result.steps[k], &before = result.steps[k - 1];
+    const LoopStep &lost = result.steps[k], &before = result.steps[k - 1];
     EXPECT_FALSE(lost.found);
     // Same direction as the last command, shrinking by the decay factor: no jump.
     EXPECT_NEAR(norm(lost.qd), options.lost_decay * norm(before.qd), 1e-9 * (1 + norm(before.qd))) << "step " << k;
@@ -155,14 +156,14 @@ TEST(ClosedLoop, VelocityAndJointLimitsHold)
   for (int k = 0; k < 30; ++k)
     motion.world_T_marker.push_back(camera * vpHomogeneousMatrix(0, 0, 0.5 - 0.025 * std::min(k, 10), M_PI, 0, 0));
   const auto detector = make_detector("color");
-  const ClosedLoopRun result = run(scene, *detector, motion, options);
+  const LoopRun result = run(scene, *detector, motion, options);
   bool saturated = false;
-  for (const ClosedLoopStep &s : result.steps) {
+  for (const LoopStep &s : result.steps) {
     saturated = saturated || s.saturated;
     for (int i = 0; i < kPa10Joints; ++i) {
       EXPECT_LE(std::abs(s.qd[i]), limits.velocity_max[i] * (1 + 1e-9)) << "step " << s.step << " joint " << i + 1;
-      EXPECT_GE(s.q[i], limits.position_min[i] - 1e-12) << "step " << s.step << " joint " << i + 1;
-      EXPECT_LE(s.q[i], limits.position_max[i] + 1e-12) << "step " << s.step << " joint " << i + 1;
+      EXPECT_GE(s.q_at_image[i], limits.position_min[i] - 1e-12) << "step " << s.step << " joint " << i + 1;
+      EXPECT_LE(s.q_at_image[i], limits.position_max[i] + 1e-12) << "step " << s.step << " joint " << i + 1;
     }
   }
   EXPECT_TRUE(saturated) << "the test motion should push the velocity limits";
@@ -185,7 +186,7 @@ TEST(ClosedLoop, RejectsTauNotBelowDt)
 
 // The colour marker translating at constant velocity (1.2 cm/step sideways, 0.6 cm/step in
 // depth), dt 0.1 s, tau 10 ms: the runs the predictions are compared on.
-ClosedLoopRun constant_velocity_run(Prediction prediction)
+LoopRun constant_velocity_run(Prediction prediction)
 {
   Scene scene;
   const MarkerMotion motion = straight_motion({0.012, 0.0, 0.006}, 25);
@@ -200,8 +201,8 @@ ClosedLoopRun constant_velocity_run(Prediction prediction)
 
 TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
 {
-  const ClosedLoopRun plain = constant_velocity_run(Prediction::none);
-  const ClosedLoopRun ff = constant_velocity_run(Prediction::feed_forward);
+  const LoopRun plain = constant_velocity_run(Prediction::none);
+  const LoopRun ff = constant_velocity_run(Prediction::feed_forward);
   EXPECT_TRUE(plain.summary.tracked);
   EXPECT_TRUE(ff.summary.tracked);
   // Constant velocity: after the unavoidable first step the prediction removes most of the
@@ -212,8 +213,8 @@ TEST(ClosedLoop, FeedForwardBeatsThePlainLoopOnConstantVelocity)
 
 TEST(ClosedLoop, PosePredictionCancelsAConstantVelocity)
 {
-  const ClosedLoopRun none = constant_velocity_run(Prediction::none);
-  const ClosedLoopRun pose = constant_velocity_run(Prediction::pose);
+  const LoopRun none = constant_velocity_run(Prediction::none);
+  const LoopRun pose = constant_velocity_run(Prediction::pose);
   EXPECT_TRUE(pose.summary.tracked);
   EXPECT_EQ(pose.summary.predict, "pose");
   // Step 1 lags (no velocity known yet), step 2 still carries step 1's lag; from then on
@@ -239,7 +240,7 @@ TEST(ClosedLoop, AprilTagFollowsTheMediumMotionsTilt)
   options.camera = course_camera();
   options.dt = 0.05;
   options.tau = 0.015;
-  const ClosedLoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
+  const LoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
   EXPECT_EQ(loop.summary.lost_frames, 0);
   EXPECT_TRUE(loop.summary.tracked);
   EXPECT_LT(loop.summary.max_err_px, 30.0);
@@ -276,7 +277,7 @@ TEST(ClosedLoop, TexturedMarkerTracksTheCourseFastMotionAtDtAuto)
   options.camera = course_camera();
   options.tau = 0.024;
   options.dt = dt_for_tau(options.tau);
-  const ClosedLoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
+  const LoopRun loop = run_closed_loop(motion, artwork, renderer, *detector, options);
   EXPECT_EQ(loop.summary.lost_frames, 0);
   EXPECT_TRUE(loop.summary.tracked);
   EXPECT_LE(loop.summary.max_velocity_ratio, 1.0 + 1e-9);
@@ -350,9 +351,9 @@ TEST(ClosedLoop, DefaultsTrackMotionsTheyWereNotTunedOn)
           options.tau = 0.003;
           options.robot = robot;
           options.predict = prediction;
-          const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, *detector, options);
+          const LoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, *detector, options);
           const auto [simple, predictor] =
-              ideal_rms(motion, servo_plate_points(scene.artwork, scene.renderer.marker_plate(), options.points));
+              ideal_rms(motion, servoed_marker_points(scene.artwork, scene.renderer.marker_plate(), options.points).in_marker);
           const double ideal = prediction == Prediction::none ? simple : predictor;
           const std::string what = motion.name + " " + robot_kind_name(robot) + " " + prediction_name(prediction);
           EXPECT_EQ(run.summary.lost_frames, 0) << what;
@@ -376,12 +377,12 @@ TEST(ClosedLoop, FreeCameraFollowsWithoutJoints)
   options.dt = 0.1;
   options.tau = 0.01;
   options.robot = RobotKind::camera;
-  const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, *detector, options);
+  const LoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, *detector, options);
   EXPECT_EQ(run.summary.robot, "camera");
   EXPECT_TRUE(run.summary.tracked);
   for (std::size_t k = 3; k < run.steps.size(); ++k)
     EXPECT_LT(run.steps[k].err_max_px, 0.5) << "step " << k << ": constant velocity, pose prediction";
-  EXPECT_TRUE(std::isnan(run.steps[5].q[0])) << "no joints to log";
+  EXPECT_TRUE(std::isnan(run.steps[5].q_at_image[0])) << "no joints to log";
   EXPECT_EQ(run.summary.max_velocity_ratio, 0) << "no limits";
 }
 
@@ -420,12 +421,12 @@ TEST(ClosedLoop, PerFrameDelayIsEachFramesDetectionTime)
   // outlasts it; the property below holds whatever the load.
   options.dt = 0.5;
   options.tau_per_frame = true;
-  const ClosedLoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);
-  for (const ClosedLoopStep &s : run.steps)
+  const LoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, detector, options);
+  for (const LoopStep &s : run.steps)
     EXPECT_EQ(s.tau_ms, s.detect_ms) << "step " << s.step;
   EXPECT_GT(run.steps[4].tau_ms, options.dt * 1e3);
   // A detection that outlasted its step left no time to move: the arm held still.
-  for (const ClosedLoopStep &s : run.steps) {
+  for (const LoopStep &s : run.steps) {
     if (s.tau_ms < options.dt * 1e3)
       continue;
     for (int i = 0; i < kPa10Joints; ++i)
@@ -434,7 +435,7 @@ TEST(ClosedLoop, PerFrameDelayIsEachFramesDetectionTime)
   ASSERT_LT(run.steps[3].tau_ms, options.dt * 1e3);
   EXPECT_NE(run.steps[3].qd[0], 0.0) << "a frame detected within its step moves";
   double mean = 0;
-  for (const ClosedLoopStep &s : run.steps)
+  for (const LoopStep &s : run.steps)
     mean += s.tau_ms / 1e3 / static_cast<double>(run.steps.size());
   EXPECT_NEAR(run.summary.tau, mean, 1e-12);
 }

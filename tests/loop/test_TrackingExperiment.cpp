@@ -27,7 +27,7 @@ TEST(TrackingExperiment, ReproducesTheCourseFiguresOnTheFastMotion)
     options.camera = course_camera();
     options.points = points;
     options.dt = 1.0;
-    const TrackingRun run = run_tracking(motion, options);
+    const LoopRun run = run_tracking(motion, options);
     EXPECT_TRUE(run.summary.tracked) << points << " point(s)";
     EXPECT_NEAR(run.summary.max_err_px, figure, 0.05) << points << " point(s)";
     EXPECT_EQ(run.summary.saturated_steps, 0) << points << " point(s)";
@@ -41,13 +41,13 @@ TEST(TrackingExperiment, FreeCameraHasNoLimitsAndNoJoints)
   options.points = 3;
   options.dt = 0.01;  // the arm saturates at this step (SmallTimeStepsSaturateAndGrowTheError)
   options.robot = RobotKind::camera;
-  const TrackingRun run = run_tracking(load_motion_file(kProjectFast), options);
+  const LoopRun run = run_tracking(load_motion_file(kProjectFast), options);
   EXPECT_TRUE(run.summary.tracked);
   EXPECT_EQ(run.summary.robot, "camera");
   EXPECT_EQ(run.summary.saturated_steps, 0);
-  EXPECT_TRUE(std::isnan(run.steps.back().q[0]));
+  EXPECT_TRUE(std::isnan(run.steps.back().q_after_move[0]));
   for (int i = 0; i < 3; ++i)
-    EXPECT_EQ(run.steps.back().tool[i], run.steps.back().camera[i]) << "the end effector is the camera";
+    EXPECT_EQ(run.steps.back().tool_after[i], run.steps.back().camera_after[i]) << "the end effector is the camera";
 }
 
 // The marker passing behind the camera: the run stops there with that reason, and the last
@@ -62,16 +62,16 @@ TEST(TrackingExperiment, StopsWithTheTrueReasonAndPoseWhenAPointGoesBehindTheCam
   TrackingOptions options;
   options.camera = course_camera();
   options.dt = 1.0;
-  const TrackingRun run = run_tracking(motion, options);
+  const LoopRun run = run_tracking(motion, options);
   EXPECT_FALSE(run.summary.tracked);
   EXPECT_EQ(run.summary.lost_reason, "a tracked point is behind the camera at pose 5");
   ASSERT_EQ(run.steps.size(), 5u);
-  const TrackingStep &last = run.steps.back();
+  const LoopStep &last = run.steps.back();
   EXPECT_FALSE(last.in_front);
   const XyzRpy expected = xyz_rpy_from_pose(camera);
   for (int i = 0; i < 6; ++i)
-    EXPECT_NEAR(last.camera[i], expected[i], 1e-9) << "the camera has not moved: the marker stayed put";
-  EXPECT_NEAR(last.q[3], 1.80, 1e-9);
+    EXPECT_NEAR(last.camera_after[i], expected[i], 1e-9) << "the camera has not moved: the marker stayed put";
+  EXPECT_NEAR(last.q_after_move[3], 1.80, 1e-9);
 }
 
 TEST(TrackingExperiment, ErrorAfterEachMoveIsMuchSmallerThanBefore)
@@ -80,7 +80,7 @@ TEST(TrackingExperiment, ErrorAfterEachMoveIsMuchSmallerThanBefore)
   options.camera = course_camera();
   options.points = 3;
   options.dt = 1.0;
-  const TrackingRun run = run_tracking(load_motion_file(kProjectFast), options);
+  const LoopRun run = run_tracking(load_motion_file(kProjectFast), options);
   ASSERT_TRUE(run.summary.tracked);
   EXPECT_EQ(run.steps.size(), 49u);
   EXPECT_DOUBLE_EQ(run.steps.front().err_max_px, 0.0);  // the targets are the first pose's pixels
@@ -94,9 +94,9 @@ TEST(TrackingExperiment, SmallTimeStepsSaturateAndGrowTheError)
   options.points = 1;
   options.dt = 1.0;
   const MarkerMotion motion = load_motion_file(kProjectFast);
-  const TrackingSummary relaxed = run_tracking(motion, options).summary;
+  const LoopSummary relaxed = run_tracking(motion, options).summary;
   options.dt = 0.005;
-  const TrackingSummary tight = run_tracking(motion, options).summary;
+  const LoopSummary tight = run_tracking(motion, options).summary;
   EXPECT_EQ(relaxed.saturated_steps, 0);
   EXPECT_GT(tight.saturated_steps, 0);
   EXPECT_GT(tight.max_err_px, relaxed.max_err_px);

@@ -1,5 +1,5 @@
-// Soak: the closed loop's servo step for 100,000 steps on a random smooth marker motion,
-// measured with noise and dropped frames (single drops and bursts). It must stay bounded,
+// Soak: the servo loop (ServoLoop) for 100,000 steps on a random smooth marker motion, on exact
+// projections with pixel noise and dropped frames (single drops and bursts). It must stay bounded,
 // within every limit, finite and deterministic. Under `make test-sanitize` the same run is
 // checked for leaks and undefined behaviour.
 
@@ -10,13 +10,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include <vservo/control/Pa10KinematicModel.h>
-#include <vservo/control/SimulatedRobot.h>
-#include <vservo/control/ServoController.h>
-#include <vservo/control/TargetPrediction.h>
-#include <vservo/robot/PoseConversion.h>
 #include <vservo/camera/CameraModel.h>
-#include <vservo/camera/CameraProjection.h>
+#include <vservo/control/RobotKind.h>
+#include <vservo/loop/ExactProjections.h>
+#include <vservo/loop/ServoLoop.h>
+#include <vservo/robot/PoseConversion.h>
 #include <vservo/sim/Scene.h>
 
 namespace vservo {
@@ -64,89 +62,54 @@ private:
   std::array<std::array<Term, 3>, 6> terms_{};
 };
 
-std::vector<cv::Point2d> project(const std::vector<vpPoint> &points, const vpHomogeneousMatrix &camera_T_marker,
-                                 bool &in_image)
-{
-  std::vector<cv::Point2d> pixels;
-  in_image = true;
-  for (const vpPoint &p : points) {
-    vpColVector X(4);
-    X[0] = p.get_oX(); X[1] = p.get_oY(); X[2] = p.get_oZ(); X[3] = 1;
-    double u = 0, v = 0;
-    in_image = project_to_pixel(course_camera().parameters, camera_T_marker * X, u, v) && inside_image(course_camera().image_size, u, v) && in_image;
-    pixels.emplace_back(u, v);
-  }
-  return pixels;
-}
-
-// The features of the measured pixels, with the loop's default depth (0.5 m).
-std::vector<vpFeaturePoint> features_of(const std::vector<cv::Point2d> &pixels)
-{
-  const vpCameraParameters camera = course_camera().parameters;
-  std::vector<vpFeaturePoint> features(pixels.size());
-  for (std::size_t i = 0; i < pixels.size(); ++i)
-    features[i].buildFrom((pixels[i].x - camera.get_u0()) / camera.get_px(),
-                          (pixels[i].y - camera.get_v0()) / camera.get_py(), 0.5);
-  return features;
-}
-
 SoakResult soak(unsigned seed, Prediction prediction)
 {
   std::mt19937 rng(seed);
-  const SmoothMotion motion(rng);
-  std::normal_distribution<double> noise(0.0, 0.5);
-  std::uniform_real_distribution<double> unit(0, 1);
+  const SmoothMotion smooth(rng);
+  const double dt = 0.05;
+  MarkerMotion motion;
+  motion.name = "soak";
+  for (int k = 0; k < kSteps; ++k)
+    motion.world_T_marker.push_back(smooth.world_T_marker(k * dt));
   // The colour marker's four disc centres (about 0.1 m apart), marker frame.
-  const std::vector<vpPoint> points{vpPoint(0.053, -0.053, 0), vpPoint(-0.053, -0.053, 0), vpPoint(-0.053, 0.053, 0),
-                                    vpPoint(0.053, 0.053, 0)};
-  const double dt = 0.05, tau = 0.01, lost_decay = 0.5;
-  const auto model = std::make_shared<const Pa10KinematicModel>();
-  SimulatedRobot arm(model, pa10_configuration(pa10_start_configuration()));
-  RobotState state = model->state_at(arm.getPosition());
-  bool in_image = true;
-  const auto camera_T = [&](double t) { return state.world_T_camera.inverse() * motion.world_T_marker(t); };
-  const std::vector<cv::Point2d> targets = project(points, camera_T(0), in_image);
-  ServoController controller(features_of(targets), model->servo_type(), ServoStepOptions{});
-  TargetPredictor predictor(prediction);
-  const RobotLimits &limits = model->limits();
+  ServoedPoints points;
+  points.names = {"p1", "p2", "p3", "p4"};
+  points.in_marker = {vpColVector({0.053, -0.053, 0}), vpColVector({-0.053, -0.053, 0}),
+                      vpColVector({-0.053, 0.053, 0}), vpColVector({0.053, 0.053, 0})};
+  MeasurementNoise noise;
+  noise.pixel_sigma = 0.5;
+  noise.drop_probability = 0.03;
+  noise.burst_probability = 0.0005;  // the marker hidden for 0.5 to 2 s
+  noise.burst_min = 10;
+  noise.burst_max = 39;
+  noise.seed = seed;
+  ExactProjections projections(motion, course_camera(), points, noise);
+  ServoLoopOptions options;
+  options.camera = course_camera();
+  options.dt = dt;
+  options.tau = 0.01;
+  options.predict = prediction;
+  options.model = PointModel::features;  // the features back-projected to the loop's default depth (0.5 m)
+  options.lost_decay = 0.5;
+  ServoRobot robot = make_robot(RobotKind::pa10, pa10_start_configuration());
+  ServoLoop loop(projections, robot, points, options);
+  const LoopRun run = run_servo_loop(loop);
 
+  const RobotLimits &limits = run.limits;
   SoakResult result;
-  int burst = 0;
-  vpColVector velocity(kPa10Joints, 0.0);
-  for (int k = 0; k < kSteps; ++k) {
-    const double t = k * dt;
-    const std::vector<cv::Point2d> exact = project(points, camera_T(t), in_image);
-    for (std::size_t i = 0; i < exact.size(); ++i)
-      result.max_err_px = std::max(result.max_err_px, cv::norm(exact[i] - targets[i]));
-    if (burst == 0 && unit(rng) < 0.0005)
-      burst = 10 + static_cast<int>(rng() % 30);  // the marker hidden for 0.5 to 2 s
-    const bool dropped = !in_image || burst > 0 || unit(rng) < 0.03;
-    burst = std::max(0, burst - 1);
-    if (dropped) {
-      ++result.dropped;
-      predictor.forget();
-      velocity = lost_decay * velocity;
-    } else {
-      std::vector<cv::Point2d> measured = exact;
-      for (cv::Point2d &p : measured)
-        p += cv::Point2d(noise(rng), noise(rng));
-      const std::vector<vpPoint> seen = world_points(features_of(measured), state.world_T_camera);
-      velocity = controller.step(*model, state, predictor.predict(seen), dt - tau).velocity;
-    }
-    for (unsigned int i = 0; i < kPa10Joints; ++i)
-      result.max_velocity_ratio = std::max(result.max_velocity_ratio, std::abs(velocity[i]) / limits.velocity_max[i]);
-    velocity = arm.setVelocity(vpRobot::JOINT_STATE, velocity, dt - tau);
-    state = model->state_at(arm.getPosition());
+  result.steps = static_cast<int>(run.steps.size());
+  result.dropped = run.summary.lost_frames;
+  result.max_err_px = run.summary.max_err_px;
+  result.max_velocity_ratio = run.summary.max_velocity_ratio;
+  for (const LoopStep &step : run.steps) {
     for (unsigned int i = 0; i < kPa10Joints; ++i) {
-      const double q = state.configuration.joints[i];
+      const double q = step.q_after_move[i];
       result.finite = result.finite && std::isfinite(q);
       result.within_position_limits =
           result.within_position_limits && q >= limits.position_min[i] && q <= limits.position_max[i];
     }
-    ++result.steps;
   }
-  for (unsigned int i = 0; i < kPa10Joints; ++i)
-    result.final_q[i] = state.configuration.joints[i];
+  result.final_q = run.steps.back().q_after_move;
   return result;
 }
 

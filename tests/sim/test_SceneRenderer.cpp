@@ -290,7 +290,7 @@ void expect_every_frame_filled(const std::vector<std::filesystem::path> &files)
     options.camera = course_camera();
     options.points = 3;
     options.dt = 0.1;
-    const TrackingRun run = run_tracking(motion, options);
+    const LoopRun run = run_tracking(motion, options);
     ASSERT_EQ(run.steps.size(), motion.world_T_marker.size())
         << file << ": the arm lost the marker at step " << run.steps.size() - 1 << "; later poses are not tested";
     int frames = 0, unpainted_frames = 0, black_frames = 0, worst_step = -1, worst_px = 0;
@@ -307,7 +307,7 @@ void expect_every_frame_filled(const std::vector<std::filesystem::path> &files)
         worst_step = static_cast<int>(k);
       }
       if (k < run.steps.size())
-        q = run.steps[k].q;
+        q = run.steps[k].q_after_move;
     }
     EXPECT_EQ(unpainted_frames, 0) << file << ": " << unpainted_frames << " of " << frames
                                    << " frames with unpainted pixels reported, worst step " << worst_step << " ("
