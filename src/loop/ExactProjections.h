@@ -1,7 +1,8 @@
 #pragma once
 // Exact projections as the servo loop's image source: no image and no detector, the servoed
-// points' pixels through the true camera, optionally with pixel noise and dropped frames (single
-// drops and bursts), all drawn from one seeded generator so a run repeats exactly.
+// points' exact image coordinates through the true camera, optionally with pixel noise and
+// dropped frames (single drops and bursts), all drawn from one seeded generator so a run repeats
+// exactly.
 
 #include <random>
 
@@ -24,8 +25,9 @@ struct MeasurementNoise {
 class ExactProjections final : public ImageSource {
 public:
   /// Frame k is the marker at pose k of `motion` (one frame per pose) seen through `camera`:
-  /// each of `points` projected, a frame with a point behind the camera not measured. The
-  /// first frame, which gives the desired features, is never dropped. `motion` must outlive it.
+  /// each of `points` projected (noise is added in pixels, then the camera's intrinsics are
+  /// removed), a frame with a point behind the camera not measured. The first frame, which
+  /// gives the desired features, is never dropped. `motion` must outlive it.
   ExactProjections(const MarkerMotion &motion, const CameraModel &camera, const ServoedPoints &points,
                    const MeasurementNoise &noise = {});
 

@@ -25,7 +25,7 @@ FOLDERS = [
     ("src/sim", "scene poses, marker plate and textures, backgrounds, renderer, degradations, motion files"),
     ("src/synth", "synthetic sequence specs, their views, renders and exact ground truth, sensitivity sweeps"),
     ("src/eval", "detection records, evaluation against ground truth"),
-    ("src/loop", "the closed loop, the tracking experiment, their logs and videos"),
+    ("src/loop", "the servo loop and its image sources, the closed loop and the tracking experiment on it, their logs and videos"),
     ("src/apps", "the vservo command line and the demo executables"),
     ("bench", "benchmark binaries"),
     ("tests", "GoogleTest suite: its build, and the checks ctest runs besides it"),
