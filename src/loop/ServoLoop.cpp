@@ -69,7 +69,9 @@ std::string pose_number(std::size_t k) { return std::to_string(k + 1); }
 
 void check_loop_options(const ServoLoopOptions &o)
 {
-  check_pinhole_camera(o.camera, "servo loop (ServoLoopOptions::camera unset? course_camera() is the course's)");
+  if (o.camera.image_size.width <= 0 || o.camera.image_size.height <= 0)
+    throw std::invalid_argument("servo loop: the loop's camera has no image size (ServoLoopOptions::camera unset? "
+                                "course_camera() is the course's)");
   if (!(o.dt > 0) || !std::isfinite(o.dt))
     throw std::invalid_argument("servo loop: dt must be > 0 s, got " + std::to_string(o.dt));
   if (!o.tau_per_frame && (!(o.tau >= 0) || !(o.tau < o.dt)))
@@ -112,6 +114,9 @@ struct ServoLoop::State {
   Perception perceive(const Measurement &measured, const std::optional<vpHomogeneousMatrix> &camera_T_marker);
   void set_desired(const Measurement &measured, const Perception &seen, const std::optional<ExactProjection> &exact);
   vpColVector command(const Measurement &measured, const Perception &seen, LoopStep &step);
+  void record_stop_before_move(std::size_t k, LoopStep &step);
+  void record_move(const Acquisition &frame, const RobotState &at_image, const vpColVector &velocity, LoopStep &step) const;
+  std::string lost_reason(std::size_t k, const LoopStep &step) const;
 };
 
 // The detector's answer on the frame (tracking from the last one when there is one), or the
@@ -218,6 +223,50 @@ vpColVector ServoLoop::State::command(const Measurement &measured, const Percept
   return velocity;
 }
 
+// The course's experiment stops where a point passes behind the camera, before any move.
+void ServoLoop::State::record_stop_before_move(std::size_t k, LoopStep &step)
+{
+  step.err_max_px = std::numeric_limits<double>::infinity();
+  step.err_after_max_px = step.det_err_max_px = kNaN;
+  step.q_after_move = step.q_at_image;
+  step.qd = joint_cells(vpColVector(now.configuration.joints.size(), 0.0));
+  step.tool_after = xyz_rpy_from_pose(now.world_T_end_effector);
+  step.camera_after = xyz_rpy_from_pose(now.world_T_camera);
+  metrics->lose("a tracked point is behind the camera at pose " + pose_number(k));
+  ended = true;
+}
+
+// What the move did: the velocity executed and its camera twist, where the robot is now, and the
+// true error from there (the marker still where the frame saw it).
+void ServoLoop::State::record_move(const Acquisition &frame, const RobotState &at_image, const vpColVector &velocity,
+                                   LoopStep &step) const
+{
+  step.qd = joint_cells(at_image.configuration.joints.size() ? velocity : vpColVector());
+  step.camera_twist = camera_twist(at_image, velocity);
+  step.velocity_ratio = velocity_limit_ratio(velocity, robot.model->limits());
+  step.q_after_move = joint_cells(now.configuration.joints);
+  step.tool_after = xyz_rpy_from_pose(now.world_T_end_effector);
+  step.camera_after = xyz_rpy_from_pose(now.world_T_camera);
+  step.err_after_max_px = kNaN;
+  if (frame.truth) {
+    const ExactProjection after = project_object_points(
+        frame.truth->camera, now.world_T_camera.inverse() * frame.truth->world_T_marker, points.in_marker);
+    if (after.in_front)
+      step.err_after_max_px = max_pixel_distance(after.pixels, run.exact_targets);
+    step.in_view_after = after.in_image;
+  }
+}
+
+// LostRule::stop: why step k lost the tracking, or empty.
+std::string ServoLoop::State::lost_reason(std::size_t k, const LoopStep &step) const
+{
+  if (!step.in_view_after)
+    return "a tracked point is outside the image after the move at pose " + pose_number(k);
+  if (step.err_max_px > options.lost_px)
+    return "the error before the move exceeded " + std::to_string(options.lost_px) + " px at pose " + pose_number(k);
+  return {};
+}
+
 ServoLoop::ServoLoop(ImageSource &source, ServoRobot &robot, const ServoedPoints &points,
                      const ServoLoopOptions &options, std::optional<LoopDetector> detector)
 {
@@ -287,18 +336,10 @@ bool ServoLoop::step(const LoopObserver &observer)
   step.in_front = !exact || exact->in_front;
   step.in_view = !exact || exact->in_image;
 
-  // The course's experiment stops where a point passes behind the camera, before any move.
   if (s.options.lost_rule == LostRule::stop && !step.in_front) {
-    step.err_max_px = std::numeric_limits<double>::infinity();
-    step.err_after_max_px = step.det_err_max_px = kNaN;
-    step.q_after_move = step.q_at_image;
-    step.qd = joint_cells(vpColVector(q.size(), 0.0));
-    step.tool_after = xyz_rpy_from_pose(s.now.world_T_end_effector);
-    step.camera_after = xyz_rpy_from_pose(s.now.world_T_camera);
+    s.record_stop_before_move(k, step);
     s.run.steps.push_back(step);
     s.metrics->add(step);
-    s.metrics->lose("a tracked point is behind the camera at pose " + pose_number(k));
-    s.ended = true;
     if (observer)
       observer(LoopFrame{step.step, frame->image, measured.detection, {}, s.run.targets, {}, s.run.steps.back()});
     return false;
@@ -318,26 +359,9 @@ bool ServoLoop::step(const LoopObserver &observer)
   s.now = s.robot.state();
 
   // 5. The record.
-  step.qd = joint_cells(q.size() ? velocity : vpColVector());
-  step.camera_twist = camera_twist(at_image, velocity);
-  step.velocity_ratio = velocity_limit_ratio(velocity, s.robot.model->limits());
-  step.q_after_move = joint_cells(s.now.configuration.joints);
-  step.tool_after = xyz_rpy_from_pose(s.now.world_T_end_effector);
-  step.camera_after = xyz_rpy_from_pose(s.now.world_T_camera);
-  if (frame->truth) {
-    const ExactProjection after = project_object_points(
-        frame->truth->camera, s.now.world_T_camera.inverse() * frame->truth->world_T_marker, s.points.in_marker);
-    step.err_after_max_px = after.in_front ? max_pixel_distance(after.pixels, s.run.exact_targets) : kNaN;
-    step.in_view_after = after.in_image;
-  } else {
-    step.err_after_max_px = kNaN;
-  }
+  s.record_move(*frame, at_image, velocity, step);
   if (s.options.lost_rule == LostRule::stop) {
-    const std::string reason =
-        !step.in_view_after ? "a tracked point is outside the image after the move at pose " + pose_number(k)
-        : step.err_max_px > s.options.lost_px
-            ? "the error before the move exceeded " + std::to_string(s.options.lost_px) + " px at pose " + pose_number(k)
-            : std::string();
+    const std::string reason = s.lost_reason(k, step);
     step.lost = !reason.empty();
     if (step.lost)
       s.metrics->lose(reason);

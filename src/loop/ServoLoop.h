@@ -64,8 +64,8 @@ enum class PointModel { pose, features };
 enum class LostRule { watch, stop };
 
 struct ServoLoopOptions {
-  /// The camera the loop believes it has (its calibration): measured pixels become features
-  /// and marker poses through these intrinsics. Not set (0 x 0) is refused.
+  /// The camera the loop believes it has (its calibration, a lens distortion included):
+  /// measured pixels become features and marker poses through it. Not set (0 x 0) is refused.
   CameraModel camera;
   double dt = 0.05;             ///< seconds per step (= per frame)
   double tau = 0.0;             ///< detection delay, 0 <= tau < dt
@@ -196,8 +196,9 @@ public:
   ServoLoop(const ServoLoop &) = delete;
   ServoLoop &operator=(const ServoLoop &) = delete;
 
-  /// Runs one step on the source's next frame and records it; false (and nothing done) when
-  /// the source has ended or LostRule::stop ended the run. The first step throws
+  /// Runs one step on the source's next frame and records it. Returns whether the run goes
+  /// on: false when the source has ended (nothing is done then, and on every later call) or
+  /// when LostRule::stop lost the tracking at this step (recorded). The first step throws
   /// std::runtime_error when the first frame does not measure the points and no desired
   /// features were given.
   bool step(const LoopObserver &observer = {});
