@@ -9,7 +9,7 @@
 namespace vservo {
 namespace {
 
-void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
+void write_run_key(std::ostream &out, const LoopSummary &s)
 {
   out << csv::cell(s.marker) << ',' << csv::cell(s.motion) << ',' << s.dt << ',' << s.tau << ',' << csv::cell(s.predict)
       << ',' << s.points;
@@ -17,16 +17,22 @@ void write_run_key(std::ostream &out, const ClosedLoopSummary &s)
 
 }  // namespace
 
-void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &steps)
+void write_camera_twist(std::ostream &out, const std::array<double, 6> &twist)
+{
+  for (const double v : twist)
+    out << ',' << v;
+}
+
+void write_servo_steps(std::ostream &out, const std::vector<LoopStep> &steps)
 {
   out << csv_header(servo_step_columns()) << '\n';
   out << std::setprecision(10);
-  for (const ClosedLoopStep &s : steps) {
+  for (const LoopStep &s : steps) {
     out << s.step << ',' << s.t << ',' << (s.found ? 1 : 0) << ',' << s.detect_ms << ',';
     csv::write_number(out, s.err_max_px);
     out << ',';
     csv::write_number(out, s.det_err_max_px);
-    for (const double q : s.q) {
+    for (const double q : s.q_at_image) {
       out << ',';
       csv::write_number(out, q);
     }
@@ -34,15 +40,17 @@ void write_servo_steps(std::ostream &out, const std::vector<ClosedLoopStep> &ste
       out << ',';
       csv::write_number(out, qd);
     }
-    out << ',' << s.tau_ms << ',' << s.unpainted_px << '\n';
+    out << ',' << s.tau_ms << ',' << s.unpainted_px;
+    write_camera_twist(out, s.camera_twist);
+    out << '\n';
   }
 }
 
-void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
+void write_servo_summary(std::ostream &out, const std::vector<LoopSummary> &summaries)
 {
   out << csv_header(servo_summary_columns()) << '\n';
   out << std::setprecision(10);
-  for (const ClosedLoopSummary &s : summaries) {
+  for (const LoopSummary &s : summaries) {
     write_run_key(out, s);
     out << ',';
     csv::write_number(out, s.max_err_px);
@@ -52,11 +60,11 @@ void write_servo_summary(std::ostream &out, const std::vector<ClosedLoopSummary>
   }
 }
 
-void write_servo_limits(std::ostream &out, const std::vector<ClosedLoopSummary> &summaries)
+void write_servo_limits(std::ostream &out, const std::vector<LoopSummary> &summaries)
 {
   out << csv_header(servo_limits_columns()) << '\n';
   out << std::setprecision(10);
-  for (const ClosedLoopSummary &s : summaries) {
+  for (const LoopSummary &s : summaries) {
     write_run_key(out, s);
     out << ',' << (s.joint_limit_avoidance ? "on" : "off") << ',' << s.min_joint_margin << ',' << s.min_margin_joint
         << ',' << s.max_velocity_ratio << ',' << s.mean_detect_ms << '\n';

@@ -28,7 +28,18 @@ void add_pose_columns(CsvColumns &columns, const std::string &prefix, const std:
                                                   "'s orientation in world, R = Rz(roll) Ry(pitch) Rx(yaw)"});
 }
 
-const char *robot_meaning() { return "the robot: pa10, camera (--robot free-camera) or viper850"; }
+const char *robot_meaning() { return "the robot: pa10, camera (--robot free-camera), viper850 or afma6"; }
+
+// The camera twist of the step's executed velocity, in the camera frame.
+void add_camera_twist_columns(CsvColumns &columns)
+{
+  for (const char *axis : {"x", "y", "z"})
+    columns.push_back({std::string("v") + axis, "m/s",
+                       std::string("camera velocity along its ") + axis + " axis (executed, camera frame)"});
+  for (const char *axis : {"x", "y", "z"})
+    columns.push_back({std::string("w") + axis, "rad/s",
+                       std::string("camera rotation rate about its ") + axis + " axis (executed, camera frame)"});
+}
 
 }  // namespace
 
@@ -49,6 +60,7 @@ CsvColumns servo_step_columns()
                        ", executed during dt - tau (empty for the free camera)");
   columns.push_back({"tau_ms", "ms", "the delay this step's move waited for"});
   columns.push_back({"unpainted_px", "", "count of the frame's pixels the renderer left unpainted"});
+  add_camera_twist_columns(columns);
   return columns;
 }
 
@@ -117,6 +129,7 @@ CsvColumns tracking_step_columns()
                   {"vel_ratio_max", "fraction", "largest abs(dq_i) / (dt qd_max_i) of the requested step, before "
                                                 "limiting (0 for the free camera)"},
                   {"saturated", "", "1 when the velocity limit shaped the step, else 0"}});
+  add_camera_twist_columns(columns);
   return columns;
 }
 

@@ -27,11 +27,11 @@ TEST(CsvReference, EveryFileHasItsContractedHeader)
       "frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,"
       "median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms",
       "step,t," + joints + ",tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,cam_x,cam_y,cam_z,cam_roll,"
-      "cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated",
+      "cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated,vx,vy,vz,wx,wy,wz",
       "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot",
       "point,u_px,v_px,exact_u_px,exact_v_px",
       "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot",
-      "step,t,found,detect_ms,err_max_px,det_err_max_px," + joints + ",qd1,qd2,qd3,qd4,qd5,qd6,qd7,tau_ms,unpainted_px",
+      "step,t,found,detect_ms,err_max_px,det_err_max_px," + joints + ",qd1,qd2,qd3,qd4,qd5,qd6,qd7,tau_ms,unpainted_px,vx,vy,vz,wx,wy,wz",
       "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot",
       "marker,motion,dt,tau,predict,points,joint_limit_avoidance,min_joint_margin,min_margin_joint,"
       "max_velocity_ratio,mean_detect_ms",

@@ -109,9 +109,9 @@ TEST_P(SimulatedViSPRobot, TheClosedLoopTracksAsOnThePa10)
   options.camera = course_camera();
   options.tau = 0.003;
   options.robot = RobotKind::pa10;
-  const ClosedLoopRun pa10 = run_closed_loop(motion, artwork, renderer, *detector, options);
+  const LoopRun pa10 = run_closed_loop(motion, artwork, renderer, *detector, options);
   options.robot = GetParam();
-  const ClosedLoopRun arm = run_closed_loop(motion, artwork, renderer, *detector, options);
+  const LoopRun arm = run_closed_loop(motion, artwork, renderer, *detector, options);
   EXPECT_EQ(arm.summary.robot, robot_kind_name(GetParam()));
   EXPECT_EQ(arm.summary.lost_frames, 0);
   EXPECT_TRUE(arm.summary.tracked);
@@ -121,8 +121,8 @@ TEST_P(SimulatedViSPRobot, TheClosedLoopTracksAsOnThePa10)
     EXPECT_LT(cv::norm(arm.exact_targets[i] - pa10.exact_targets[i]), 1e-9) << "the camera starts where the PA10's is";
   EXPECT_LE(arm.summary.rms_err_px, 1.25 * pa10.summary.rms_err_px + 0.5)
       << "PA10 " << pa10.summary.rms_err_px << " px";
-  EXPECT_TRUE(std::isnan(arm.steps[3].q[6])) << "six joints: q7 is empty";
-  EXPECT_FALSE(std::isnan(arm.steps[3].q[5]));
+  EXPECT_TRUE(std::isnan(arm.steps[3].q_at_image[6])) << "six joints: q7 is empty";
+  EXPECT_FALSE(std::isnan(arm.steps[3].q_at_image[5]));
   std::cout << "smooth motion, first " << motion.world_T_marker.size() << " poses: rms " << arm.summary.rms_err_px
             << " px on the " << arm.summary.robot << ", " << pa10.summary.rms_err_px << " px on the PA10\n";
 }
