@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <vservo/core/Statistics.h>
@@ -18,7 +19,51 @@ constexpr double kProfileStep = 0.5;
 struct StripeLevels {
   double contrast = -1.0;
   std::vector<double> dark, plate;
+  double spread = 0.0;  ///< image px, the median blurred width (ink reading only)
 };
+
+// Most places must be readable: a marker half outside the image is not a detection.
+bool enough_places(std::size_t read, int places) { return places > 0 && read * 10 >= static_cast<std::size_t>(places) * 8; }
+
+// The ink reading of a stripe: at each place, its ink within the blur's reach (never more than
+// halfway to the next parallel stripe) against its predicted width.
+StripeLevels ink_levels(const GreySampler &image, const LineGridMarker &marker, const Stripe &stripe,
+                        const cv::Matx33d &H, double window, const LineGridParams &params)
+{
+  double begin = 0.0, end = 0.0;
+  reference_span(marker, stripe, begin, end);
+  StripeLevels levels;
+  std::vector<double> fractions, spreads, scratch;
+  const double gap = half_gap(marker, stripe);
+  int places = 0;
+  for (int k = 0; k < kPlacesPerStripe; ++k) {
+    const double along = begin + (k + 0.5) * (end - begin) / kPlacesPerStripe;
+    const double scale = local_scale(H, stripe_point(stripe, 0.0, along));
+    if (scale <= 0.0)
+      return levels;
+    const StripeSection s = stripe_section(H, stripe, along);
+    const double width = s.right - s.left;
+    const double reach = std::min(0.5 * width + window + params.max_blur_px, std::max(0.5 * width + 1.0, gap * scale));
+    if (near_crossing(marker, stripe, along, (reach + kPlateGap) / scale))
+      continue;
+    ++places;
+    const std::optional<StripeInk> ink = cut_ink(image, s, 0.5 * (s.left + s.right), reach, scratch);
+    if (!ink)
+      continue;
+    fractions.push_back(ink->ink_width / std::max(width, 1e-6));
+    spreads.push_back(ink->spread());
+    levels.dark.push_back(ink->plate * (1.0 - ink->peak));
+    levels.plate.push_back(ink->plate);
+  }
+  if (!enough_places(fractions.size(), places))
+    return levels;
+  const double fraction = median(fractions);
+  if (fraction > params.max_ink_fraction)
+    return levels;
+  levels.contrast = fraction;
+  levels.spread = median(spreads);
+  return levels;
+}
 
 StripeLevels stripe_levels(const GreySampler &image, const LineGridMarker &marker, const Stripe &stripe,
                            const cv::Matx33d &H, double window)
@@ -53,20 +98,40 @@ StripeLevels stripe_levels(const GreySampler &image, const LineGridMarker &marke
     levels.dark.push_back(dark);
     levels.plate.push_back(plate);
   }
-  // Most places must be readable: a marker half outside the image is not a detection.
-  if (places == 0 || contrasts.size() * 10 < static_cast<std::size_t>(places) * 8)
+  if (!enough_places(contrasts.size(), places))
     return levels;
   levels.contrast = median(contrasts);
   return levels;
 }
 
+// The mean grey of five samples over `length` image px along `direction` centred on p (p alone
+// when length is 0); samples outside the image are left out.
+double smoothed_at(const GreySampler &image, const cv::Point2d &p, const cv::Point2d &direction, double length)
+{
+  if (length <= 0.0)
+    return image.at(p);
+  double sum = 0.0;
+  int count = 0;
+  for (int k = -2; k <= 2; ++k) {
+    const cv::Point2d q = p + (0.25 * k * length) * direction;
+    if (image.inside(q)) {
+      sum += image.at(q);
+      ++count;
+    }
+  }
+  return sum / count;  // count >= 1: p itself is inside
+}
+
 // The longest run (image px) of samples darker than `threshold` on the artwork segment a -> b,
 // skipping samples within `clearance` (artwork px) of the marker's stripes parallel to `skip`.
+// With `smoothing` > 0 (image px) each sample is the mean of five spread over that length along
+// the segment: the dark run of a blurred extra line is long, the runs of noise are short.
 double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &H,
                         const cv::Point2d &a, const cv::Point2d &b, bool skip_vertical, double clearance,
-                        double threshold)
+                        double threshold, double smoothing)
 {
   const double length = cv::norm(apply_homography(H, b) - apply_homography(H, a));
+  const cv::Point2d along = (apply_homography(H, b) - apply_homography(H, a)) / std::max(length, 1e-9);
   const int samples = std::max(2, static_cast<int>(length / kProfileStep));
   const double step_px = length / samples;
   double longest = 0.0, run = 0.0;
@@ -77,7 +142,7 @@ double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, 
       return s.vertical == skip_vertical && std::abs(coordinate - s.center) < 0.5 * s.width + clearance;
     });
     const cv::Point2d q = apply_homography(H, p);
-    if (on_stripe || !image.inside(q) || image.at(q) >= threshold) {
+    if (on_stripe || !image.inside(q) || smoothed_at(image, q, along, smoothing) >= threshold) {
       run = 0.0;
       continue;
     }
@@ -90,15 +155,18 @@ double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, 
 }  // namespace
 
 double appearance_score(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &artwork_to_image,
-                        const LineGridParams &params, double window)
+                        const LineGridParams &params, double window, StripeReading reading)
 {
-  double score = 1.0;
+  double score = INFINITY, spread = 0.0;
   std::vector<double> dark, plate;
+  const bool ink = reading == StripeReading::ink;
   for (const Stripe &stripe : marker.stripes) {
-    const StripeLevels levels = stripe_levels(image, marker, stripe, artwork_to_image, window);
-    if (levels.contrast < params.min_stripe_contrast)
+    const StripeLevels levels = ink ? ink_levels(image, marker, stripe, artwork_to_image, window, params)
+                                    : stripe_levels(image, marker, stripe, artwork_to_image, window);
+    if (levels.contrast < (ink ? params.min_ink_fraction : params.min_stripe_contrast))
       return -1.0;
     score = std::min(score, levels.contrast);
+    spread = std::max(spread, levels.spread);
     dark.insert(dark.end(), levels.dark.begin(), levels.dark.end());
     plate.insert(plate.end(), levels.plate.begin(), levels.plate.end());
   }
@@ -108,14 +176,17 @@ double appearance_score(const GreySampler &image, const LineGridMarker &marker, 
   const double threshold = 0.5 * (median(dark) + median(plate));
   const std::array<cv::Point2d, 4> corners = marker.reference_points();
   const double scale = local_scale(artwork_to_image, marker.center());
-  const double clearance = (window + 1.0) / std::max(scale, 1e-6);
+  // A blurred stripe's darkness reaches about three quarters of its spread from its centre.
+  const double clearance = (window + 1.0 + 0.75 * spread) / std::max(scale, 1e-6);
+  const double smoothing = ink ? 0.5 * spread : 0.0;
+  const double longest_run = ink ? std::max(params.max_unexpected_dark_run, 0.5 * spread) : params.max_unexpected_dark_run;
   for (const double f : {0.25, 0.5, 0.75}) {
     const double y = corners[0].y + f * (corners[3].y - corners[0].y);
     const double x = corners[0].x + f * (corners[1].x - corners[0].x);
     if (longest_dark_run(image, marker, artwork_to_image, {corners[0].x, y}, {corners[1].x, y}, true, clearance,
-                         threshold) > params.max_unexpected_dark_run ||
+                         threshold, smoothing) > longest_run ||
         longest_dark_run(image, marker, artwork_to_image, {x, corners[0].y}, {x, corners[3].y}, false, clearance,
-                         threshold) > params.max_unexpected_dark_run)
+                         threshold, smoothing) > longest_run)
       return -1.0;
   }
   return score;

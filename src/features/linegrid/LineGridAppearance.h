@@ -9,13 +9,16 @@
 #include <vservo/features/linegrid/GreySampler.h>
 #include <vservo/features/linegrid/LineGridMarker.h>
 #include <vservo/features/linegrid/LineGridParams.h>
+#include <vservo/features/linegrid/StripeInk.h>
 
 namespace vservo {
 
 /// The smallest stripe contrast (plate - stripe) / plate over the marker's stripes when every
 /// check passes, otherwise a negative number. `window` (image px) is how far a stripe may lie
-/// from where H puts it.
+/// from where H puts it. With StripeReading::ink a stripe's contrast is its ink width over its
+/// predicted width (params.min_ink_fraction..max_ink_fraction), read within
+/// params.max_blur_px beyond its edges, and the probes keep clear of each stripe's blurred spread.
 double appearance_score(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &artwork_to_image,
-                        const LineGridParams &params, double window);
+                        const LineGridParams &params, double window, StripeReading reading = StripeReading::edges);
 
 }  // namespace vservo

@@ -51,10 +51,13 @@ LineGridDetector::LineGridDetector(LineGridMarker marker, LineGridParams params)
       throw std::invalid_argument("marker '" + marker_.name + "' has a wide reference stripe: wide_search_level must be > 0");
 }
 
-std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &grey, const GreySampler &sampler)
+std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &grey, const GreySampler &sampler,
+                                                               StripeReading reading)
 {
   const std::array<cv::Point2d, 4> artwork = marker_.reference_points();
-  const std::vector<StripeCandidate> candidates = find_stripe_candidates(grey, params_, search_buffers_);
+  const std::vector<StripeCandidate> candidates = reading == StripeReading::edges
+                                                      ? find_stripe_candidates(grey, params_, search_buffers_)
+                                                      : find_blurred_stripe_candidates(grey, params_, search_buffers_);
   std::vector<std::pair<double, cv::Matx33d>> passed;
   int wide_sides = 0;
   for (int k = 0; k < 4; ++k)
@@ -71,7 +74,7 @@ std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &gr
       if (!widths_match)
         continue;
       const cv::Matx33d H = homography(artwork, corners);
-      const double score = appearance_score(sampler, marker_, H, params_, params_.verify_window);
+      const double score = appearance_score(sampler, marker_, H, params_, params_.verify_window, reading);
       if (score > 0.0)
         passed.emplace_back(score, H);
     }
@@ -84,7 +87,8 @@ std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &gr
 
 std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refinement_pass(const GreySampler &sampler,
                                                                            const cv::Matx33d &H, double search,
-                                                                           double width_share, double spacing) const
+                                                                           double width_share, double spacing,
+                                                                           StripeReading reading) const
 {
   std::array<ImageLine, 4> lines;
   for (int k = 0; k < 4; ++k) {
@@ -93,7 +97,7 @@ std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refinement_pass(cons
     const cv::Point2d middle = marker_.center();
     const double width = stripe.width * local_scale(H, stripe_point(stripe, 0.0, stripe.vertical ? middle.y : middle.x));
     const std::optional<ImageLine> line =
-        refine_stripe(sampler, marker_, index, H, search + width_share * width, spacing, params_);
+        refine_stripe(sampler, marker_, index, H, search + width_share * width, spacing, params_, reading);
     if (!line)
       return std::nullopt;
     lines[k] = *line;
@@ -111,16 +115,18 @@ std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refinement_pass(cons
 }
 
 std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refined_points(const GreySampler &sampler,
-                                                                          const cv::Matx33d &H) const
+                                                                          const cv::Matx33d &H,
+                                                                          StripeReading reading) const
 {
   const std::array<cv::Point2d, 4> artwork = marker_.reference_points();
   // The first pass only has to bring the lines within final_edge_search: half the cuts do.
   const std::optional<std::array<cv::Point2d, 4>> first = refinement_pass(
-      sampler, H, params_.edge_search, params_.edge_search_width_share, 2.0 * params_.profile_spacing);
+      sampler, H, params_.edge_search, params_.edge_search_width_share, 2.0 * params_.profile_spacing, reading);
   if (!first)
     return std::nullopt;
   const std::optional<std::array<cv::Point2d, 4>> second =
-      refinement_pass(sampler, homography(artwork, *first), params_.final_edge_search, 0.0, params_.profile_spacing);
+      refinement_pass(sampler, homography(artwork, *first), params_.final_edge_search, 0.0, params_.profile_spacing,
+                      reading);
   if (!second)
     return std::nullopt;
   for (int k = 0; k < 4; ++k)
@@ -130,16 +136,44 @@ std::optional<std::array<cv::Point2d, 4>> LineGridDetector::refined_points(const
 }
 
 std::optional<cv::Matx33d> LineGridDetector::verified_refinement(const GreySampler &sampler,
-                                                                  const cv::Matx33d &coarse) const
+                                                                  const cv::Matx33d &coarse,
+                                                                  StripeReading reading) const
 {
-  const std::optional<std::array<cv::Point2d, 4>> points = refined_points(sampler, coarse);
+  const std::optional<std::array<cv::Point2d, 4>> points = refined_points(sampler, coarse, reading);
   if (!points)
     return std::nullopt;
   const cv::Matx33d H = homography(marker_.reference_points(), *points);
   // The refined lines must still look like the marker (nothing drifted onto a neighbour).
-  if (appearance_score(sampler, marker_, H, params_, params_.final_edge_search) < params_.min_stripe_contrast)
+  if (appearance_score(sampler, marker_, H, params_, params_.final_edge_search, reading) < 0.0)
+    return std::nullopt;
+  // The blurred pass's weaker evidence is held to the model as well: each other stripe refined
+  // on its own must lie where the homography of the reference stripes puts it.
+  if (reading == StripeReading::ink && !other_stripes_agree(sampler, H, reading))
     return std::nullopt;
   return H;
+}
+
+bool LineGridDetector::other_stripes_agree(const GreySampler &sampler, const cv::Matx33d &H,
+                                           StripeReading reading) const
+{
+  for (int index = 0; index < static_cast<int>(marker_.stripes.size()); ++index) {
+    if (std::find(marker_.reference_stripes.begin(), marker_.reference_stripes.end(), index) !=
+        marker_.reference_stripes.end())
+      continue;
+    const std::optional<ImageLine> line =
+        refine_stripe(sampler, marker_, index, H, params_.final_edge_search, params_.profile_spacing, params_, reading);
+    if (!line)
+      return false;
+    const Stripe &stripe = marker_.stripes[index];
+    double begin = 0.0, end = 0.0;
+    reference_span(marker_, stripe, begin, end);
+    for (const double along : {begin, end}) {
+      const cv::Point2d p = apply_homography(H, stripe_point(stripe, 0.0, along));
+      if (std::abs((*line)[0] * p.x + (*line)[1] * p.y + (*line)[2]) > params_.max_model_residual)
+        return false;
+    }
+  }
+  return true;
 }
 
 MarkerDetection LineGridDetector::detect(const cv::Mat &image)
@@ -152,9 +186,12 @@ MarkerDetection LineGridDetector::detect(const cv::Mat &image)
     grey = grey_;
   }
   const GreySampler sampler(grey);
-  for (const cv::Matx33d &coarse : coarse_homographies(grey, sampler))
-    if (const std::optional<cv::Matx33d> H = verified_refinement(sampler, coarse))
-      return detection_from(*H);
+  // The sharp pass first: it is what the real frames' accuracy was measured with, and the
+  // blurred pass costs more.
+  for (const StripeReading reading : {StripeReading::edges, StripeReading::ink})
+    for (const cv::Matx33d &coarse : coarse_homographies(grey, sampler, reading))
+      if (const std::optional<cv::Matx33d> H = verified_refinement(sampler, coarse, reading))
+        return detection_from(*H);
   return MarkerDetection::not_found();
 }
 

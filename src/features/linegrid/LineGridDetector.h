@@ -6,7 +6,9 @@
 // stripe pairs (StripeQuads) -> for each, the four rotations' homographies scored by the
 // artwork's appearance (LineGridAppearance), best kept -> each reference stripe refined to
 // sub-pixel at full resolution (StripeRefinement), twice, the second time from the first
-// pass's homography -> reference points = crossings of the refined centrelines.
+// pass's homography -> reference points = crossings of the refined centrelines. When that
+// finds nothing, the same pipeline runs once more as the blurred pass: a coarse search for
+// spread-out lines, stripes read by their ink instead of their edges (StripeInk.h).
 
 #include <optional>
 #include <vector>
@@ -15,6 +17,7 @@
 #include <vservo/features/linegrid/LineGridParams.h>
 #include <vservo/features/MarkerDetector.h>
 #include <vservo/features/linegrid/StripeCandidates.h>
+#include <vservo/features/linegrid/StripeInk.h>
 
 namespace vservo {
 
@@ -33,17 +36,24 @@ public:
 
 private:
   /// The coarse hypotheses that pass the appearance test, best first (at most a few).
-  std::vector<cv::Matx33d> coarse_homographies(const cv::Mat &grey, const GreySampler &sampler);
+  std::vector<cv::Matx33d> coarse_homographies(const cv::Mat &grey, const GreySampler &sampler,
+                                               StripeReading reading);
   /// The refined homography when refinement succeeds and the result passes the appearance test.
-  std::optional<cv::Matx33d> verified_refinement(const GreySampler &sampler, const cv::Matx33d &coarse) const;
+  std::optional<cv::Matx33d> verified_refinement(const GreySampler &sampler, const cv::Matx33d &coarse,
+                                                 StripeReading reading) const;
+  /// True when every stripe other than the four reference ones, refined on its own from H,
+  /// lies within params_.max_model_residual of where H puts it.
+  bool other_stripes_agree(const GreySampler &sampler, const cv::Matx33d &H, StripeReading reading) const;
   MarkerDetection detection_from(const cv::Matx33d &H) const;
   /// Sub-pixel reference points from a homography good to about params_.edge_search px.
-  std::optional<std::array<cv::Point2d, 4>> refined_points(const GreySampler &sampler, const cv::Matx33d &H) const;
+  std::optional<std::array<cv::Point2d, 4>> refined_points(const GreySampler &sampler, const cv::Matx33d &H,
+                                                          StripeReading reading) const;
   /// One refinement pass: the four reference stripes refined, intersected. Each edge is
   /// searched within `search` + `width_share` times the stripe's predicted width, on cuts
   /// `spacing` px apart.
   std::optional<std::array<cv::Point2d, 4>> refinement_pass(const GreySampler &sampler, const cv::Matx33d &H,
-                                                           double search, double width_share, double spacing) const;
+                                                           double search, double width_share, double spacing,
+                                                           StripeReading reading) const;
 
   LineGridMarker marker_;
   LineGridParams params_;

@@ -1,5 +1,6 @@
 #include <vservo/features/linegrid/LineGridGeometry.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -48,6 +49,15 @@ void reference_span(const LineGridMarker &marker, const Stripe &stripe, double &
   const int second = stripe.vertical ? marker.reference_stripes[3] : marker.reference_stripes[2];
   begin = marker.stripes[first].center;
   end = marker.stripes[second].center;
+}
+
+double half_gap(const LineGridMarker &marker, const Stripe &stripe)
+{
+  double gap = INFINITY;
+  for (const Stripe &other : marker.stripes)
+    if (&other != &stripe && other.vertical == stripe.vertical)
+      gap = std::min(gap, std::abs(other.center - stripe.center) - 0.5 * other.width);
+  return 0.5 * gap;
 }
 
 bool near_crossing(const LineGridMarker &marker, const Stripe &stripe, double along, double margin)

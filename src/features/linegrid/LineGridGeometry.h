@@ -29,6 +29,10 @@ double local_scale(const cv::Matx33d &H, const cv::Point2d &p);
 /// The reference rectangle's span along a stripe: between the two reference stripes of the other family.
 void reference_span(const LineGridMarker &marker, const Stripe &stripe, double &begin, double &end);
 
+/// Half the artwork distance from `stripe` (one of marker.stripes) to its nearest parallel
+/// neighbour's edge; infinity when it has none.
+double half_gap(const LineGridMarker &marker, const Stripe &stripe);
+
 /// True when artwork position `along` on `stripe` lies within `margin` of a stripe of the other family.
 bool near_crossing(const LineGridMarker &marker, const Stripe &stripe, double along, double margin);
 

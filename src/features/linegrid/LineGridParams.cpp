@@ -39,6 +39,13 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("min_edge_gradient", p.min_edge_gradient);
   visit("min_profile_fraction", p.min_profile_fraction);
   visit("max_refinement_shift", p.max_refinement_shift);
+  visit("blur_blackhat_kernel", p.blur_blackhat_kernel);
+  visit("blur_blackhat_threshold", p.blur_blackhat_threshold);
+  visit("blur_min_stripe_contrast", p.blur_min_stripe_contrast);
+  visit("max_blur_px", p.max_blur_px);
+  visit("min_ink_fraction", p.min_ink_fraction);
+  visit("max_ink_fraction", p.max_ink_fraction);
+  visit("max_model_residual", p.max_model_residual);
 }
 
 const auto kVisitAll = [](auto &params, auto &&visit) { for_each_field(params, visit); };
@@ -86,6 +93,16 @@ void validate(const LineGridParams &p)
   require(p.min_edge_gradient > 0.0, "min_edge_gradient must be > 0");
   require(p.min_profile_fraction > 0.0 && p.min_profile_fraction <= 1.0, "min_profile_fraction must lie in (0, 1]");
   require(p.max_refinement_shift > 0.0, "max_refinement_shift must be > 0");
+  require(p.blur_blackhat_kernel >= 3 && p.blur_blackhat_kernel <= 63 && p.blur_blackhat_kernel % 2 == 1,
+          "blur_blackhat_kernel must be odd, 3..63");
+  require(p.blur_blackhat_threshold > 0.0 && p.blur_blackhat_threshold < 255.0,
+          "blur_blackhat_threshold must lie in (0, 255)");
+  require(p.blur_min_stripe_contrast > 0.0 && p.blur_min_stripe_contrast < 1.0,
+          "blur_min_stripe_contrast must lie in (0, 1)");
+  require(p.max_blur_px >= 0.0, "max_blur_px must be >= 0");
+  require(p.min_ink_fraction > 0.0 && p.min_ink_fraction < p.max_ink_fraction,
+          "min_ink_fraction must be > 0 and below max_ink_fraction");
+  require(p.max_model_residual > 0.0, "max_model_residual must be > 0");
 }
 
 LineGridParams load_line_grid_params(const std::string &path, const LineGridParams &defaults,

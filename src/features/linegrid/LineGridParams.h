@@ -62,6 +62,27 @@ struct LineGridParams {
   double min_profile_fraction = 0.4;
   /// The refined corners may move at most this far (image px) from the coarse ones.
   double max_refinement_shift = 16.0;
+
+  /// The blurred pass, tried when the sharp one above finds nothing: motion blur and defocus
+  /// spread a thin line's darkness over many pixels and lower its peak, so the coarse search's
+  /// black-hat is wider (kernel in search pixels) with a lower threshold and a lower contrast for
+  /// the trimmed support; the appearance test and the refinement read each stripe's ink (the
+  /// integral of its darkness across it, which blur keeps) and its centroid instead of its peak
+  /// and edges (StripeInk.h).
+  int blur_blackhat_kernel = 9;
+  double blur_blackhat_threshold = 6.0;
+  double blur_min_stripe_contrast = 0.04;
+  /// How far (image px) beyond its edges a stripe's ink may have spread: half a motion path of
+  /// 20 px, or 2.5 Gaussian sigmas of 4 px, plus room.
+  double max_blur_px = 12.0;
+  /// A stripe's ink width against its predicted width, median over its places: at least the
+  /// first (it is there, whatever the blur), at most the second (no wide dark band).
+  double min_ink_fraction = 0.3;
+  double max_ink_fraction = 2.0;
+  /// The blurred pass's result is checked against the model: every stripe other than the four
+  /// reference ones, refined on its own, must lie within this distance (image px, at both ends
+  /// of its reference span) of where the reference stripes' homography puts it.
+  double max_model_residual = 1.0;
 };
 
 /// The defaults for a marker by its detector name: "thinline" or "thickline" (which needs a

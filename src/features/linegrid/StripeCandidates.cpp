@@ -25,6 +25,15 @@ constexpr double kContrastSpacing = 8.0;
 // At most this many rounds of line fit and support trim (settle, below).
 constexpr int kSettleRounds = 4;
 
+// How one search reads its pyramid level.
+struct SearchSettings {
+  int level;
+  int kernel;
+  double threshold;     ///< black-hat grey levels
+  double min_contrast;  ///< of the trimmed support, full resolution
+  bool wide;
+};
+
 // Level `level` of the frame's halving pyramid (0: the frame itself), built on demand: the
 // wide search's level continues from the thin search's. Each halving first drops an odd last
 // row or column, so that search pixel (i, j) covers exactly full pixels [s*i, s*i + s), s = 2^level.
@@ -294,12 +303,12 @@ std::optional<double> contrast_at(const cv::Mat &grey, const StripeCandidate &li
 }
 
 // Trims the support to its longest stretch that is dark between brighter sides (contrast >=
-// params.min_stripe_contrast), bridging failing stretches up to twice the support gap
+// min_contrast), bridging failing stretches up to twice the support gap
 // (crossing stripes, glare), and sets the contrast to the median over that stretch. A line
 // of the plate continues into the background in the mask where dark clutter lines up with it;
 // without the trim that part would lower the line's contrast below the threshold.
 // False when the stretch is shorter than params.min_line_length.
-bool trim_to_contrast(const cv::Mat &grey, StripeCandidate &line, const LineGridParams &params)
+bool trim_to_contrast(const cv::Mat &grey, StripeCandidate &line, double min_contrast, const LineGridParams &params)
 {
   const int places = std::max(2, static_cast<int>(line.length() / kContrastSpacing));
   const double step = line.length() / places;
@@ -311,7 +320,7 @@ bool trim_to_contrast(const cv::Mat &grey, StripeCandidate &line, const LineGrid
   const double max_bridge = 2.0 * params.max_line_gap;
   int best_first = -1, best_last = -1, first = -1, last = -1;
   for (int k = 0; k <= places; ++k) {
-    if (contrast[k] < params.min_stripe_contrast)
+    if (contrast[k] < min_contrast)
       continue;
     if (first < 0 || t[k] - t[last] > max_bridge)
       first = k;
@@ -347,13 +356,13 @@ StripeCandidate at_full_resolution(StripeCandidate line, double scale)
 // that runs diagonally through the bar picks up clutter beyond the plate as support; each
 // round moves it towards the bar's axis and the clutter out of its support. False when too
 // little support is left.
-bool settle(const cv::Mat &grey, const cv::Mat &blackhat, double scale, const LineGridParams &params,
-            StripeCandidate &line)
+bool settle(const cv::Mat &grey, const cv::Mat &blackhat, double scale, const SearchSettings &search,
+            const LineGridParams &params, StripeCandidate &line)
 {
   for (int round = 0; round < kSettleRounds; ++round) {
-    fit_to_band(blackhat, params.blackhat_threshold, line);
+    fit_to_band(blackhat, search.threshold, line);
     StripeCandidate full = at_full_resolution(line, scale);
-    if (!trim_to_contrast(grey, full, params))
+    if (!trim_to_contrast(grey, full, search.min_contrast, params))
       return false;
     const bool unchanged = std::abs(full.begin / scale - line.begin) < 1.0 && std::abs(full.end / scale - line.end) < 1.0;
     line.begin = full.begin / scale;
@@ -362,20 +371,21 @@ bool settle(const cv::Mat &grey, const cv::Mat &blackhat, double scale, const Li
     if (unchanged)
       return true;
   }
-  fit_to_band(blackhat, params.blackhat_threshold, line);
+  fit_to_band(blackhat, search.threshold, line);
   return true;
 }
 
 // The stripes of one pyramid level, in full-resolution pixels.
-std::vector<StripeCandidate> stripes_at_level(const cv::Mat &grey, int level, int kernel, bool wide,
-                                              std::size_t max_peaks, const LineGridParams &params,
-                                              StripeSearchBuffers &buffers)
+std::vector<StripeCandidate> stripes_at_level(const cv::Mat &grey, const SearchSettings &search, std::size_t max_peaks,
+                                              const LineGridParams &params, StripeSearchBuffers &buffers)
 {
+  const int level = search.level, kernel = search.kernel;
+  const bool wide = search.wide;
   // Too small an image has no room for a stripe at this level (and would downsample to nothing).
   if ((grey.cols >> level) <= kernel || (grey.rows >> level) <= kernel)
     return {};
   StripeSearchBuffers::Level &images = wide ? buffers.wide : buffers.thin;
-  search_images(pyramid_level(grey, level, buffers), kernel, params.blackhat_threshold, images);
+  search_images(pyramid_level(grey, level, buffers), kernel, search.threshold, images);
   const double scale = 1 << level;
   const double min_length = params.min_line_length / scale, max_gap = params.max_line_gap / scale;
   int rho_max = 0;
@@ -396,7 +406,7 @@ std::vector<StripeCandidate> stripes_at_level(const cv::Mat &grey, int level, in
     if (!stripe_profile(images.mask, line, normal, kernel, offset, line.width))
       continue;
     line.origin += offset * normal;
-    if (settle(grey, images.blackhat, scale, params, line))
+    if (settle(grey, images.blackhat, scale, search, params, line))
       found.push_back(at_full_resolution(line, scale));
   }
   return found;
@@ -415,10 +425,9 @@ bool duplicate_of(const StripeCandidate &kept, const StripeCandidate &other)
   return t > kept.begin - 0.5 * other.length() && t < kept.end + 0.5 * other.length();
 }
 
-}  // namespace
-
-std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
-                                                    StripeSearchBuffers &buffers)
+// The thin search with `thin` settings, then the wide one when it is on.
+std::vector<StripeCandidate> search_stripes(const cv::Mat &grey, const SearchSettings &thin,
+                                            const LineGridParams &params, StripeSearchBuffers &buffers)
 {
   CV_Assert(grey.type() == CV_8UC1);
   buffers.pyramid_levels = 0;  // a new frame
@@ -441,14 +450,33 @@ std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const L
         stripes.push_back(candidate);
     }
   };
-  add_strongest(stripes_at_level(grey, params.search_level, params.blackhat_kernel, false, 2 * params.max_lines, params,
-                                 buffers),
-              params.max_lines);
-  if (params.wide_search_level > 0)
-    add_strongest(stripes_at_level(grey, params.wide_search_level, params.wide_blackhat_kernel, true,
-                                 3 * params.max_wide_lines, params, buffers),
-                params.max_wide_lines);
+  add_strongest(stripes_at_level(grey, thin, 2 * params.max_lines, params, buffers), params.max_lines);
+  if (params.wide_search_level > 0) {
+    const SearchSettings wide{params.wide_search_level, params.wide_blackhat_kernel, params.blackhat_threshold,
+                              params.min_stripe_contrast, true};
+    add_strongest(stripes_at_level(grey, wide, 3 * params.max_wide_lines, params, buffers), params.max_wide_lines);
+  }
   return stripes;
+}
+
+}  // namespace
+
+std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
+                                                    StripeSearchBuffers &buffers)
+{
+  return search_stripes(grey,
+                        {params.search_level, params.blackhat_kernel, params.blackhat_threshold,
+                         params.min_stripe_contrast, false},
+                        params, buffers);
+}
+
+std::vector<StripeCandidate> find_blurred_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
+                                                            StripeSearchBuffers &buffers)
+{
+  return search_stripes(grey,
+                        {params.search_level, params.blur_blackhat_kernel, params.blur_blackhat_threshold,
+                         params.blur_min_stripe_contrast, false},
+                        params, buffers);
 }
 
 }  // namespace vservo

@@ -53,4 +53,10 @@ struct StripeSearchBuffers {
 std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
                                                     StripeSearchBuffers &buffers);
 
+/// The same search with the blurred pass's settings for the thin stripes (LineGridParams::blur_*):
+/// a wider black-hat kernel, a lower threshold and a lower contrast, for lines that motion blur or
+/// defocus spread over many pixels and whose peak darkness they lowered.
+std::vector<StripeCandidate> find_blurred_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
+                                                            StripeSearchBuffers &buffers);
+
 }  // namespace vservo

@@ -170,11 +170,44 @@ std::vector<cv::Point2f> near_line(const std::vector<cv::Point2f> &points, const
   return inliers;
 }
 
+// The centreline's offsets along s.normal of the cuts from their ink centroids (ink_cuts), or
+// nullopt where a cut has none. A first round reads each cut within its `reaches`; the second
+// re-reads each within three quarters of the median spread (blur's reach) around the first
+// centroid, re-centred: the less plate a cut holds, the less noise its centroid takes in.
+std::vector<std::optional<double>> ink_centres(const GreySampler &image, const std::vector<StripeSection> &cuts,
+                                               const std::vector<double> &reaches, std::vector<double> &scratch)
+{
+  constexpr int kCentringRounds = 3;
+  std::vector<std::optional<StripeInk>> first(cuts.size());
+  std::vector<double> spreads;
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    first[k] = cut_ink(image, cuts[k], 0.5 * (cuts[k].left + cuts[k].right), reaches[k], scratch);
+    if (first[k])
+      spreads.push_back(first[k]->spread());
+  }
+  std::vector<std::optional<double>> centres(cuts.size());
+  if (spreads.empty())
+    return centres;
+  const double spread = median(spreads);
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    if (!first[k])
+      continue;
+    const StripeSection &s = cuts[k];
+    const double narrow = std::min(reaches[k], 0.5 * (s.right - s.left) + 0.75 * spread + 1.5);
+    const std::optional<StripeInk> ink = centred_ink(image, s, first[k]->centroid, narrow, kCentringRounds, scratch);
+    // The ink of a wide bar is centred on the midpoint of its image edges, its centreline is
+    // where the homography puts it between them.
+    if (ink)
+      centres[k] = ink->centroid - 0.5 * (s.left + s.right);
+  }
+  return centres;
+}
+
 }  // namespace
 
 std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridMarker &marker, int index,
                                        const cv::Matx33d &H, double search, double spacing,
-                                       const LineGridParams &params)
+                                       const LineGridParams &params, StripeReading reading)
 {
   const Stripe &stripe = marker.stripes[index];
   double begin = 0.0, end = 0.0;
@@ -188,19 +221,40 @@ std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridM
 
   std::vector<cv::Point2f> midpoints;
   std::vector<double> scratch;
-  int usable = 0;
+  const bool ink = reading == StripeReading::ink;
+  const double gap = half_gap(marker, stripe);
+  std::vector<StripeSection> sections;
+  std::vector<double> reaches;
   for (int k = 0; k <= cuts; ++k) {
     const double along = begin + (end - begin) * k / cuts;
-    const double scale = local_scale(H, stripe_point(stripe, 0.0, along));
-    if (near_crossing(marker, stripe, along, (search + 2.0) / std::max(scale, 1e-6)))
-      continue;
-    ++usable;
+    const double scale = std::max(local_scale(H, stripe_point(stripe, 0.0, along)), 1e-6);
     const StripeSection s = stripe_section(H, stripe, along);
-    const std::optional<double> centre = cut_centre(image, s, search, params.min_edge_gradient, scratch);
-    if (!centre)
+    const double half_width = 0.5 * (s.right - s.left);
+    // The ink reading reaches beyond the search by the blur, never past halfway to the next
+    // parallel stripe, and keeps that far from crossings.
+    const double cut_reach =
+        ink ? std::min(half_width + search + params.max_blur_px, std::max(half_width + 1.0, gap * scale)) : search;
+    if (near_crossing(marker, stripe, along, (cut_reach + 2.0) / scale))
       continue;
-    const cv::Point2d mid = s.center + *centre * s.normal;
-    midpoints.emplace_back(static_cast<float>(mid.x), static_cast<float>(mid.y));
+    sections.push_back(s);
+    reaches.push_back(cut_reach);
+  }
+  const int usable = static_cast<int>(sections.size());
+  if (ink) {
+    const std::vector<std::optional<double>> centres = ink_centres(image, sections, reaches, scratch);
+    for (std::size_t k = 0; k < sections.size(); ++k)
+      if (centres[k]) {
+        const cv::Point2d mid = sections[k].center + *centres[k] * sections[k].normal;
+        midpoints.emplace_back(static_cast<float>(mid.x), static_cast<float>(mid.y));
+      }
+  } else {
+    for (const StripeSection &s : sections) {
+      const std::optional<double> centre = cut_centre(image, s, search, params.min_edge_gradient, scratch);
+      if (!centre)
+        continue;
+      const cv::Point2d mid = s.center + *centre * s.normal;
+      midpoints.emplace_back(static_cast<float>(mid.x), static_cast<float>(mid.y));
+    }
   }
   if (usable == 0 || midpoints.size() < 4 ||
       static_cast<double>(midpoints.size()) < params.min_profile_fraction * usable)

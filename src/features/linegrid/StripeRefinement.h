@@ -12,6 +12,7 @@
 #include <vservo/features/linegrid/GreySampler.h>
 #include <vservo/features/linegrid/LineGridMarker.h>
 #include <vservo/features/linegrid/LineGridParams.h>
+#include <vservo/features/linegrid/StripeInk.h>
 
 namespace vservo {
 
@@ -20,10 +21,13 @@ using ImageLine = cv::Vec3d;
 
 /// The centreline of `marker.stripes[index]`, searched within `search` image px of where the
 /// homography puts each edge, from cuts `spacing` image px apart. nullopt when fewer than
-/// params.min_profile_fraction of the cuts find both edges.
+/// params.min_profile_fraction of the cuts find both edges. With StripeReading::ink each cut's
+/// point is the centroid of the stripe's ink instead (StripeInk.h), read within
+/// params.max_blur_px beyond the search on a first round, then within three quarters of the
+/// stripe's median blurred spread: blur spreads a line symmetrically, so its centroid stays.
 std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridMarker &marker, int index,
                                        const cv::Matx33d &artwork_to_image, double search, double spacing,
-                                       const LineGridParams &params);
+                                       const LineGridParams &params, StripeReading reading = StripeReading::edges);
 
 /// The intersection of two image lines; nullopt when they are (nearly) parallel.
 std::optional<cv::Point2d> intersect(const ImageLine &a, const ImageLine &b);
