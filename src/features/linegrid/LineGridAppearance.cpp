@@ -122,19 +122,27 @@ double smoothed_at(const GreySampler &image, const cv::Point2d &p, const cv::Poi
   return sum / count;  // count >= 1: p itself is inside
 }
 
-// The longest run (image px) of samples darker than `threshold` on the artwork segment a -> b,
-// skipping samples within `clearance` (artwork px) of the marker's stripes parallel to `skip`.
-// With `smoothing` > 0 (image px) each sample is the mean of five spread over that length along
-// the segment: the dark run of a blurred extra line is long, the runs of noise are short.
+// What counts as an unexpected dark run on a probe.
+struct DarkTest {
+  double threshold = 0.0;  ///< grey level (sharp reading)
+  /// Ink reading: darker by this fraction than the probe's plate, a straight line fitted to the
+  /// probe's grey (illumination gradients), over the mean of five samples `smoothing` px long.
+  double relative_depth = 0.0;
+  double smoothing = 0.0;
+};
+
+// The longest run (image px) of dark samples (`test`) on the artwork segment a -> b, skipping
+// samples within `clearance` (artwork px) of the marker's stripes parallel to `skip`.
 double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &H,
                         const cv::Point2d &a, const cv::Point2d &b, bool skip_vertical, double clearance,
-                        double threshold, double smoothing)
+                        const DarkTest &test)
 {
   const double length = cv::norm(apply_homography(H, b) - apply_homography(H, a));
   const cv::Point2d along = (apply_homography(H, b) - apply_homography(H, a)) / std::max(length, 1e-9);
   const int samples = std::max(2, static_cast<int>(length / kProfileStep));
   const double step_px = length / samples;
-  double longest = 0.0, run = 0.0;
+  // -1: skipped (on a stripe or outside the image).
+  std::vector<double> grey(samples + 1, -1.0);
   for (int k = 0; k <= samples; ++k) {
     const cv::Point2d p = a + (b - a) * (static_cast<double>(k) / samples);
     const double coordinate = skip_vertical ? p.x : p.y;
@@ -142,7 +150,30 @@ double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, 
       return s.vertical == skip_vertical && std::abs(coordinate - s.center) < 0.5 * s.width + clearance;
     });
     const cv::Point2d q = apply_homography(H, p);
-    if (on_stripe || !image.inside(q) || smoothed_at(image, q, along, smoothing) >= threshold) {
+    if (!on_stripe && image.inside(q))
+      grey[k] = smoothed_at(image, q, along, test.smoothing);
+  }
+  // The plate along the probe: a constant threshold, or the least-squares line of its grey.
+  double slope = 0.0, offset = test.threshold;
+  if (test.relative_depth > 0.0) {
+    double n = 0.0, sk = 0.0, sg = 0.0, skk = 0.0, skg = 0.0;
+    for (int k = 0; k <= samples; ++k)
+      if (grey[k] >= 0.0) {
+        n += 1.0;
+        sk += k;
+        sg += grey[k];
+        skk += static_cast<double>(k) * k;
+        skg += k * grey[k];
+      }
+    const double denominator = n * skk - sk * sk;
+    if (n < 2.0 || std::abs(denominator) < 1e-9)
+      return 0.0;
+    slope = (n * skg - sk * sg) / denominator * (1.0 - test.relative_depth);
+    offset = (sg - slope / (1.0 - test.relative_depth) * sk) / n * (1.0 - test.relative_depth);
+  }
+  double longest = 0.0, run = 0.0;
+  for (int k = 0; k <= samples; ++k) {
+    if (grey[k] < 0.0 || grey[k] >= offset + slope * k) {
       run = 0.0;
       continue;
     }
@@ -157,7 +188,8 @@ double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, 
 double appearance_score(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &artwork_to_image,
                         const LineGridParams &params, double window, StripeReading reading)
 {
-  double score = INFINITY, spread = 0.0;
+  double score = INFINITY;
+  std::array<double, 2> spread = {0.0, 0.0};  // the largest blurred spread: horizontal, vertical stripes
   std::vector<double> dark, plate;
   const bool ink = reading == StripeReading::ink;
   for (const Stripe &stripe : marker.stripes) {
@@ -166,27 +198,34 @@ double appearance_score(const GreySampler &image, const LineGridMarker &marker, 
     if (levels.contrast < (ink ? params.min_ink_fraction : params.min_stripe_contrast))
       return -1.0;
     score = std::min(score, levels.contrast);
-    spread = std::max(spread, levels.spread);
+    spread[stripe.vertical] = std::max(spread[stripe.vertical], levels.spread);
     dark.insert(dark.end(), levels.dark.begin(), levels.dark.end());
     plate.insert(plate.end(), levels.plate.begin(), levels.plate.end());
   }
 
   // Probes across the inside of the reference rectangle at a quarter, half and three quarters
   // of its height (crossing the vertical stripes) and of its width (crossing the horizontal ones).
-  const double threshold = 0.5 * (median(dark) + median(plate));
   const std::array<cv::Point2d, 4> corners = marker.reference_points();
-  const double scale = local_scale(artwork_to_image, marker.center());
-  // A blurred stripe's darkness reaches about three quarters of its spread from its centre.
-  const double clearance = (window + 1.0 + 0.75 * spread) / std::max(scale, 1e-6);
-  const double smoothing = ink ? 0.5 * spread : 0.0;
-  const double longest_run = ink ? std::max(params.max_unexpected_dark_run, 0.5 * spread) : params.max_unexpected_dark_run;
+  const double scale = std::max(local_scale(artwork_to_image, marker.center()), 1e-6);
+  DarkTest test;
+  test.threshold = 0.5 * (median(dark) + median(plate));
+  if (ink)
+    test.relative_depth = 0.5 * (1.0 - median(dark) / std::max(median(plate), 1.0));
+  // Each probe keeps clear of the stripes it crosses by the window and, blurred, about three
+  // quarters of their spread; an extra line would be as blurred as they are.
+  const auto run_limit = [&](bool vertical) {
+    return ink ? std::max(params.max_unexpected_dark_run, 0.5 * spread[vertical]) : params.max_unexpected_dark_run;
+  };
+  const auto probe = [&](const cv::Point2d &a, const cv::Point2d &b, bool vertical) {
+    DarkTest t = test;
+    t.smoothing = ink ? 0.5 * spread[vertical] : 0.0;
+    const double clearance = (window + 1.0 + 0.75 * spread[vertical]) / scale;
+    return longest_dark_run(image, marker, artwork_to_image, a, b, vertical, clearance, t) <= run_limit(vertical);
+  };
   for (const double f : {0.25, 0.5, 0.75}) {
     const double y = corners[0].y + f * (corners[3].y - corners[0].y);
     const double x = corners[0].x + f * (corners[1].x - corners[0].x);
-    if (longest_dark_run(image, marker, artwork_to_image, {corners[0].x, y}, {corners[1].x, y}, true, clearance,
-                         threshold, smoothing) > longest_run ||
-        longest_dark_run(image, marker, artwork_to_image, {x, corners[0].y}, {x, corners[3].y}, false, clearance,
-                         threshold, smoothing) > longest_run)
+    if (!probe({corners[0].x, y}, {corners[1].x, y}, true) || !probe({x, corners[0].y}, {x, corners[3].y}, false))
       return -1.0;
   }
   return score;
