@@ -32,8 +32,8 @@ min_edge_gradient: 4.0
 min_profile_fraction: 0.4
 max_refinement_shift: 16.0
 
-# The blurred pass (tried when the sharp one finds nothing): coarse search, ink-based appearance
-# test and refinement.
+# The robust pass (tried when the sharp one finds nothing; blur, occluders): coarse search,
+# ink-based appearance test and refinement, the model check, hidden corners and occluded probes.
 blur_blackhat_kernel: 9
 blur_blackhat_threshold: 6.0
 blur_min_stripe_contrast: 0.04
@@ -41,3 +41,5 @@ max_blur_px: 12.0
 min_ink_fraction: 0.3
 max_ink_fraction: 2.0
 max_model_residual: 1.0
+max_hidden_corner_gap: 80.0
+max_occluded_share: 0.7

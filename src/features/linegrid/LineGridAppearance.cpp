@@ -25,22 +25,32 @@ struct StripeLevels {
 // Most places must be readable: a marker half outside the image is not a detection.
 bool enough_places(std::size_t read, int places) { return places > 0 && read * 10 >= static_cast<std::size_t>(places) * 8; }
 
+// One place of a stripe's ink reading.
+struct InkPlace {
+  cv::Point2d at;  ///< image point
+  double fraction = 0.0;  ///< ink width over the predicted width
+  double spread = 0.0;
+  double plate = 0.0;
+  double dark = 0.0;
+};
+
 // The ink reading of a stripe: at each place, its ink within the blur's reach (never more than
-// halfway to the next parallel stripe) against its predicted width.
-StripeLevels ink_levels(const GreySampler &image, const LineGridMarker &marker, const Stripe &stripe,
-                        const cv::Matx33d &H, double window, const LineGridParams &params)
+// halfway to the next parallel stripe) against its predicted width. `places` counts the places
+// away from crossings, read or not.
+std::vector<InkPlace> ink_places(const GreySampler &image, const LineGridMarker &marker, const Stripe &stripe,
+                                 const cv::Matx33d &H, double window, const LineGridParams &params, int &places)
 {
   double begin = 0.0, end = 0.0;
   reference_span(marker, stripe, begin, end);
-  StripeLevels levels;
-  std::vector<double> fractions, spreads, scratch;
+  std::vector<InkPlace> read;
+  std::vector<double> scratch;
   const double gap = half_gap(marker, stripe);
-  int places = 0;
+  places = 0;
   for (int k = 0; k < kPlacesPerStripe; ++k) {
     const double along = begin + (k + 0.5) * (end - begin) / kPlacesPerStripe;
     const double scale = local_scale(H, stripe_point(stripe, 0.0, along));
     if (scale <= 0.0)
-      return levels;
+      return {};
     const StripeSection s = stripe_section(H, stripe, along);
     const double width = s.right - s.left;
     const double reach = std::min(0.5 * width + window + params.max_blur_px, std::max(0.5 * width + 1.0, gap * scale));
@@ -48,20 +58,80 @@ StripeLevels ink_levels(const GreySampler &image, const LineGridMarker &marker, 
       continue;
     ++places;
     const std::optional<StripeInk> ink = cut_ink(image, s, 0.5 * (s.left + s.right), reach, scratch);
-    if (!ink)
-      continue;
-    fractions.push_back(ink->ink_width / std::max(width, 1e-6));
-    spreads.push_back(ink->spread());
-    levels.dark.push_back(ink->plate * (1.0 - ink->peak));
-    levels.plate.push_back(ink->plate);
+    if (ink)
+      read.push_back({s.center, ink->ink_width / std::max(width, 1e-6), ink->spread(), ink->plate,
+                      ink->plate * (1.0 - ink->peak)});
   }
-  if (!enough_places(fractions.size(), places))
+  return read;
+}
+
+// The plate's grey as a plane over the image (illumination gain and gradient), fitted to the
+// places' plate levels, refitted once without the places more than kPlateTolerance off it (an
+// occluder's grey). Empty when fewer than three places fit.
+constexpr double kPlateTolerance = 0.2;
+std::optional<cv::Vec3d> plate_plane(const std::vector<InkPlace> &places)
+{
+  std::optional<cv::Vec3d> plane;
+  for (int round = 0; round < 2; ++round) {
+    cv::Mat A(0, 3, CV_64F), y(0, 1, CV_64F);
+    for (const InkPlace &p : places) {
+      if (plane && std::abs(p.plate - plane->dot({1.0, p.at.x, p.at.y})) > kPlateTolerance * p.plate)
+        continue;
+      A.push_back(cv::Mat(cv::Matx13d(1.0, p.at.x, p.at.y)));
+      y.push_back(p.plate);
+    }
+    cv::Vec3d solution;
+    if (A.rows < 3 || !cv::solve(A, y, solution, cv::DECOMP_SVD))
+      return plane;
+    plane = solution;
+  }
+  return plane;
+}
+
+// A stripe's levels from the places whose plate is the plate (an occluder over the stripe reads
+// as a cut with another grey), or contrast -1 when too few are left or the ink is too much.
+StripeLevels ink_levels(const std::vector<InkPlace> &read, int places, const cv::Vec3d &plane,
+                        const LineGridParams &params)
+{
+  StripeLevels levels;
+  std::vector<double> fractions, spreads;
+  for (const InkPlace &p : read) {
+    const double expected = plane.dot({1.0, p.at.x, p.at.y});
+    if (std::abs(p.plate - expected) > kPlateTolerance * std::max(expected, 1.0))
+      continue;
+    fractions.push_back(p.fraction);
+    spreads.push_back(p.spread);
+    levels.dark.push_back(p.dark);
+    levels.plate.push_back(p.plate);
+  }
+  if (places == 0 || static_cast<double>(fractions.size()) < (1.0 - params.max_occluded_share) * places)
     return levels;
   const double fraction = median(fractions);
   if (fraction > params.max_ink_fraction)
     return levels;
   levels.contrast = fraction;
   levels.spread = median(spreads);
+  return levels;
+}
+
+// Every stripe's ink levels, in the order of marker.stripes; empty when the plate cannot be fitted.
+std::vector<StripeLevels> all_ink_levels(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &H,
+                                         double window, const LineGridParams &params)
+{
+  std::vector<std::vector<InkPlace>> read;
+  std::vector<int> places;
+  std::vector<InkPlace> all;
+  for (const Stripe &stripe : marker.stripes) {
+    places.push_back(0);
+    read.push_back(ink_places(image, marker, stripe, H, window, params, places.back()));
+    all.insert(all.end(), read.back().begin(), read.back().end());
+  }
+  const std::optional<cv::Vec3d> plane = plate_plane(all);
+  if (!plane)
+    return {};
+  std::vector<StripeLevels> levels;
+  for (std::size_t k = 0; k < read.size(); ++k)
+    levels.push_back(ink_levels(read[k], places[k], *plane, params));
   return levels;
 }
 
@@ -125,9 +195,11 @@ double smoothed_at(const GreySampler &image, const cv::Point2d &p, const cv::Poi
 // What counts as an unexpected dark run on a probe.
 struct DarkTest {
   double threshold = 0.0;  ///< grey level (sharp reading)
-  /// Ink reading: darker by this fraction than the probe's plate, a straight line fitted to the
-  /// probe's grey (illumination gradients), over the mean of five samples `smoothing` px long.
+  /// Ink reading: a sample is dark when darker by this fraction than both samples `side` px
+  /// before and after it (a line on the plate, not the inside of an occluder or a gradient);
+  /// each sample the mean of five over `smoothing` px.
   double relative_depth = 0.0;
+  double side = 0.0;
   double smoothing = 0.0;
 };
 
@@ -153,31 +225,19 @@ double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, 
     if (!on_stripe && image.inside(q))
       grey[k] = smoothed_at(image, q, along, test.smoothing);
   }
-  // The plate along the probe: a constant threshold, or the least-squares line of its grey.
-  double slope = 0.0, offset = test.threshold;
-  if (test.relative_depth > 0.0) {
-    double n = 0.0, sk = 0.0, sg = 0.0, skk = 0.0, skg = 0.0;
-    for (int k = 0; k <= samples; ++k)
-      if (grey[k] >= 0.0) {
-        n += 1.0;
-        sk += k;
-        sg += grey[k];
-        skk += static_cast<double>(k) * k;
-        skg += k * grey[k];
-      }
-    const double denominator = n * skk - sk * sk;
-    if (n < 2.0 || std::abs(denominator) < 1e-9)
-      return 0.0;
-    slope = (n * skg - sk * sg) / denominator * (1.0 - test.relative_depth);
-    offset = (sg - slope / (1.0 - test.relative_depth) * sk) / n * (1.0 - test.relative_depth);
-  }
+  const int side = std::max(1, static_cast<int>(std::lround(test.side / step_px)));
+  const auto dark = [&](int k) {
+    if (grey[k] < 0.0)
+      return false;
+    if (test.relative_depth <= 0.0)
+      return grey[k] < test.threshold;
+    if (k < side || k + side > samples || grey[k - side] < 0.0 || grey[k + side] < 0.0)
+      return false;
+    return grey[k] < (1.0 - test.relative_depth) * std::min(grey[k - side], grey[k + side]);
+  };
   double longest = 0.0, run = 0.0;
   for (int k = 0; k <= samples; ++k) {
-    if (grey[k] < 0.0 || grey[k] >= offset + slope * k) {
-      run = 0.0;
-      continue;
-    }
-    run += step_px;
+    run = dark(k) ? run + step_px : 0.0;
     longest = std::max(longest, run);
   }
   return longest;
@@ -192,9 +252,13 @@ double appearance_score(const GreySampler &image, const LineGridMarker &marker, 
   std::array<double, 2> spread = {0.0, 0.0};  // the largest blurred spread: horizontal, vertical stripes
   std::vector<double> dark, plate;
   const bool ink = reading == StripeReading::ink;
-  for (const Stripe &stripe : marker.stripes) {
-    const StripeLevels levels = ink ? ink_levels(image, marker, stripe, artwork_to_image, window, params)
-                                    : stripe_levels(image, marker, stripe, artwork_to_image, window);
+  const std::vector<StripeLevels> inks =
+      ink ? all_ink_levels(image, marker, artwork_to_image, window, params) : std::vector<StripeLevels>{};
+  if (ink && inks.empty())
+    return -1.0;
+  for (std::size_t k = 0; k < marker.stripes.size(); ++k) {
+    const Stripe &stripe = marker.stripes[k];
+    const StripeLevels levels = ink ? inks[k] : stripe_levels(image, marker, stripe, artwork_to_image, window);
     if (levels.contrast < (ink ? params.min_ink_fraction : params.min_stripe_contrast))
       return -1.0;
     score = std::min(score, levels.contrast);
@@ -216,16 +280,25 @@ double appearance_score(const GreySampler &image, const LineGridMarker &marker, 
   const auto run_limit = [&](bool vertical) {
     return ink ? std::max(params.max_unexpected_dark_run, 0.5 * spread[vertical]) : params.max_unexpected_dark_run;
   };
+  // The ink reading is the robust pass's: an occluder's corner may clip one probe, so an extra
+  // line must show on two of a family's three.
   const auto probe = [&](const cv::Point2d &a, const cv::Point2d &b, bool vertical) {
     DarkTest t = test;
-    t.smoothing = ink ? 0.5 * spread[vertical] : 0.0;
+    if (ink) {
+      t.smoothing = 0.5 * spread[vertical];
+      t.side = 0.5 * spread[vertical] + 2.0;
+    }
     const double clearance = (window + 1.0 + 0.75 * spread[vertical]) / scale;
     return longest_dark_run(image, marker, artwork_to_image, a, b, vertical, clearance, t) <= run_limit(vertical);
   };
+  const int max_lined_probes = ink ? 1 : 0;
+  int lined_rows = 0, lined_columns = 0;
   for (const double f : {0.25, 0.5, 0.75}) {
     const double y = corners[0].y + f * (corners[3].y - corners[0].y);
     const double x = corners[0].x + f * (corners[1].x - corners[0].x);
-    if (!probe({corners[0].x, y}, {corners[1].x, y}, true) || !probe({x, corners[0].y}, {x, corners[3].y}, false))
+    lined_rows += probe({corners[0].x, y}, {corners[1].x, y}, true) ? 0 : 1;
+    lined_columns += probe({x, corners[0].y}, {x, corners[3].y}, false) ? 0 : 1;
+    if (lined_rows > max_lined_probes || lined_columns > max_lined_probes)
       return -1.0;
   }
   return score;

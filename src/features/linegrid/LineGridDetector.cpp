@@ -62,7 +62,9 @@ std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &gr
   int wide_sides = 0;
   for (int k = 0; k < 4; ++k)
     wide_sides += is_wide(marker_.side_stripe(k)) ? 1 : 0;
-  for (const StripeQuad &quad : stripe_quads(candidates, grey.size(), params_, wide_sides))
+  // The robust pass also pairs candidates whose crossing an occluder hides.
+  const double corner_reach = reading == StripeReading::edges ? 0.0 : params_.max_hidden_corner_gap;
+  for (const StripeQuad &quad : stripe_quads(candidates, grey.size(), params_, wide_sides, corner_reach))
     for (int rotation = 0; rotation < 4; ++rotation) {
       // A wide candidate must be where the artwork has its wide stripe.
       bool widths_match = true;

@@ -46,6 +46,8 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("min_ink_fraction", p.min_ink_fraction);
   visit("max_ink_fraction", p.max_ink_fraction);
   visit("max_model_residual", p.max_model_residual);
+  visit("max_hidden_corner_gap", p.max_hidden_corner_gap);
+  visit("max_occluded_share", p.max_occluded_share);
 }
 
 const auto kVisitAll = [](auto &params, auto &&visit) { for_each_field(params, visit); };
@@ -103,6 +105,8 @@ void validate(const LineGridParams &p)
   require(p.min_ink_fraction > 0.0 && p.min_ink_fraction < p.max_ink_fraction,
           "min_ink_fraction must be > 0 and below max_ink_fraction");
   require(p.max_model_residual > 0.0, "max_model_residual must be > 0");
+  require(p.max_hidden_corner_gap >= 0.0, "max_hidden_corner_gap must be >= 0");
+  require(p.max_occluded_share >= 0.0 && p.max_occluded_share < 1.0, "max_occluded_share must lie in [0, 1)");
 }
 
 LineGridParams load_line_grid_params(const std::string &path, const LineGridParams &defaults,

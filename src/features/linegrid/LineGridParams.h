@@ -83,6 +83,11 @@ struct LineGridParams {
   /// reference ones, refined on its own, must lie within this distance (image px, at both ends
   /// of its reference span) of where the reference stripes' homography puts it.
   double max_model_residual = 1.0;
+  /// Occluders, in the same pass: a quadrilateral's corner may lie this far (image px) beyond
+  /// its candidates' support, and at most this share of each stripe's places may be unreadable
+  /// or show another grey than the plate's (an occluder over the stripe).
+  double max_hidden_corner_gap = 80.0;
+  double max_occluded_share = 0.7;
 };
 
 /// The defaults for a marker by its detector name: "thinline" or "thickline" (which needs a

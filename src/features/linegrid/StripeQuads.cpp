@@ -1,5 +1,6 @@
 #include <vservo/features/linegrid/StripeQuads.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -50,15 +51,21 @@ bool inside(const cv::Point2d &p, const cv::Size &size)
 }  // namespace
 
 std::vector<StripeQuad> stripe_quads(const std::vector<StripeCandidate> &candidates, const cv::Size &image_size,
-                                     const LineGridParams &params, int wide_sides)
+                                     const LineGridParams &params, int wide_sides, double corner_reach)
 {
   const int n = static_cast<int>(candidates.size());
   const double sin_min_angle = std::sin(params.min_crossing_angle_deg * CV_PI / 180.0);
   const double tolerance = 2.0 * params.max_line_gap;
-  std::vector<std::optional<cv::Point2d>> crossings(n * n);
+  // corners: crossings within corner_reach; crossings: within the support's tolerance (a pair).
+  std::vector<std::optional<cv::Point2d>> corners(n * n), crossings(n * n);
   for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      crossings[i * n + j] = crossings[j * n + i] = crossing(candidates[i], candidates[j], sin_min_angle, tolerance);
+    for (int j = i + 1; j < n; ++j) {
+      corners[i * n + j] = corners[j * n + i] =
+          crossing(candidates[i], candidates[j], sin_min_angle, std::max(tolerance, corner_reach));
+      crossings[i * n + j] = crossings[j * n + i] =
+          corner_reach > tolerance ? crossing(candidates[i], candidates[j], sin_min_angle, tolerance)
+                                   : corners[i * n + j];
+    }
 
   std::vector<StripeQuad> quads;
   // i1 is the smallest index of the four, so each quadrilateral comes up once.
@@ -67,10 +74,10 @@ std::vector<StripeQuad> stripe_quads(const std::vector<StripeCandidate> &candida
       if (crossings[i1 * n + i2])
         continue;
       for (int j1 = i1 + 1; j1 < n; ++j1) {
-        if (j1 == i2 || !crossings[i1 * n + j1] || !crossings[i2 * n + j1])
+        if (j1 == i2 || !corners[i1 * n + j1] || !corners[i2 * n + j1])
           continue;
         for (int j2 = j1 + 1; j2 < n; ++j2) {
-          if (j2 == i2 || crossings[j1 * n + j2] || !crossings[i1 * n + j2] || !crossings[i2 * n + j2])
+          if (j2 == i2 || crossings[j1 * n + j2] || !corners[i1 * n + j2] || !corners[i2 * n + j2])
             continue;
           // Sides: i1 (corner 3 -> 0), j1 (0 -> 1), i2 (1 -> 2), j2 (2 -> 3).
           const std::array<int, 4> sides = {j1, i2, j2, i1};
@@ -80,7 +87,7 @@ std::vector<StripeQuad> stripe_quads(const std::vector<StripeCandidate> &candida
           if (wide != wide_sides)
             continue;
           StripeQuad q;
-          q.corners = {*crossings[i1 * n + j1], *crossings[i2 * n + j1], *crossings[i2 * n + j2], *crossings[i1 * n + j2]};
+          q.corners = {*corners[i1 * n + j1], *corners[i2 * n + j1], *corners[i2 * n + j2], *corners[i1 * n + j2]};
           for (int k = 0; k < 4; ++k)
             q.wide_side[k] = candidates[sides[k]].wide;
           if (!convex(q.corners))

@@ -21,10 +21,11 @@ struct StripeQuad {
 };
 
 /// Every convex quadrilateral whose four corners are crossings of candidates inside both
-/// candidates' support, where the two candidates of each pair do not cross each other (the
+/// candidates' support (or within `corner_reach` px beyond it: an occluder over a corner), where
+/// the two candidates of each pair do not cross each other within twice params.max_line_gap (the
 /// lines of one family are parallel on the plate), with sides of at least params.min_side and
 /// exactly `wide_sides` wide candidates among its sides.
 std::vector<StripeQuad> stripe_quads(const std::vector<StripeCandidate> &candidates, const cv::Size &image_size,
-                                     const LineGridParams &params, int wide_sides);
+                                     const LineGridParams &params, int wide_sides, double corner_reach);
 
 }  // namespace vservo

@@ -175,20 +175,32 @@ std::vector<cv::Point2f> near_line(const std::vector<cv::Point2f> &points, const
 // re-reads each within three quarters of the median spread (blur's reach) around the first
 // centroid, re-centred: the less plate a cut holds, the less noise its centroid takes in.
 std::vector<std::optional<double>> ink_centres(const GreySampler &image, const std::vector<StripeSection> &cuts,
-                                               const std::vector<double> &reaches, std::vector<double> &scratch)
+                                               const std::vector<double> &reaches, const LineGridParams &params,
+                                               std::vector<double> &scratch)
 {
   constexpr int kCentringRounds = 3;
+  // A cut whose plate is off the line's median plate by more than this share reads an occluder.
+  constexpr double kPlateTolerance = 0.2;
   std::vector<std::optional<StripeInk>> first(cuts.size());
-  std::vector<double> spreads;
+  std::vector<double> spreads, plates;
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     first[k] = cut_ink(image, cuts[k], 0.5 * (cuts[k].left + cuts[k].right), reaches[k], scratch);
-    if (first[k])
+    // Too little or too much ink for this stripe: an occluder's edge or the occluder itself.
+    const double fraction = first[k] ? first[k]->ink_width / std::max(cuts[k].right - cuts[k].left, 1e-6) : 0.0;
+    if (fraction < params.min_ink_fraction || fraction > params.max_ink_fraction)
+      first[k].reset();
+    if (first[k]) {
       spreads.push_back(first[k]->spread());
+      plates.push_back(first[k]->plate);
+    }
   }
   std::vector<std::optional<double>> centres(cuts.size());
   if (spreads.empty())
     return centres;
-  const double spread = median(spreads);
+  const double spread = median(spreads), plate = median(plates);
+  for (std::optional<StripeInk> &ink : first)
+    if (ink && std::abs(ink->plate - plate) > kPlateTolerance * plate)
+      ink.reset();
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     if (!first[k])
       continue;
@@ -241,7 +253,7 @@ std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridM
   }
   const int usable = static_cast<int>(sections.size());
   if (ink) {
-    const std::vector<std::optional<double>> centres = ink_centres(image, sections, reaches, scratch);
+    const std::vector<std::optional<double>> centres = ink_centres(image, sections, reaches, params, scratch);
     for (std::size_t k = 0; k < sections.size(); ++k)
       if (centres[k]) {
         const cv::Point2d mid = sections[k].center + *centres[k] * sections[k].normal;
