@@ -43,3 +43,4 @@ max_ink_fraction: 2.0
 max_model_residual: 1.0
 max_hidden_corner_gap: 80.0
 max_occluded_share: 0.7
+robust_min_line_length: 48.0

@@ -90,7 +90,7 @@ std::optional<cv::Vec3d> plate_plane(const std::vector<InkPlace> &places)
 
 // A stripe's levels from the places whose plate is the plate (an occluder over the stripe reads
 // as a cut with another grey), or contrast -1 when too few are left or the ink is too much.
-StripeLevels ink_levels(const std::vector<InkPlace> &read, int places, const cv::Vec3d &plane,
+StripeLevels ink_levels(const std::vector<InkPlace> &read, int places, const cv::Vec3d &plane, double hidden_share,
                         const LineGridParams &params)
 {
   StripeLevels levels;
@@ -104,7 +104,7 @@ StripeLevels ink_levels(const std::vector<InkPlace> &read, int places, const cv:
     levels.dark.push_back(p.dark);
     levels.plate.push_back(p.plate);
   }
-  if (places == 0 || static_cast<double>(fractions.size()) < (1.0 - params.max_occluded_share) * places)
+  if (places == 0 || static_cast<double>(fractions.size()) < (1.0 - hidden_share) * places)
     return levels;
   const double fraction = median(fractions);
   if (fraction > params.max_ink_fraction)
@@ -114,9 +114,11 @@ StripeLevels ink_levels(const std::vector<InkPlace> &read, int places, const cv:
   return levels;
 }
 
-// Every stripe's ink levels, in the order of marker.stripes; empty when the plate cannot be fitted.
+// Every stripe's ink levels, in the order of marker.stripes, and the plate plane; empty when the
+// plate cannot be fitted.
 std::vector<StripeLevels> all_ink_levels(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &H,
-                                         double window, const LineGridParams &params)
+                                         double window, double hidden_share, const LineGridParams &params,
+                                         cv::Vec3d &plate_grey)
 {
   std::vector<std::vector<InkPlace>> read;
   std::vector<int> places;
@@ -131,8 +133,42 @@ std::vector<StripeLevels> all_ink_levels(const GreySampler &image, const LineGri
     return {};
   std::vector<StripeLevels> levels;
   for (std::size_t k = 0; k < read.size(); ++k)
-    levels.push_back(ink_levels(read[k], places[k], *plane, params));
+    levels.push_back(ink_levels(read[k], places[k], *plane, hidden_share, params));
+  plate_grey = *plane;
   return levels;
+}
+
+// The plate's margins: on each of the four sides, between the outermost stripe and the plate's
+// border (the artwork's edge, half a pixel beyond its last pixels), kPlacesPerStripe points along
+// the reference span must mostly show the plate's grey. A hypothesis that put a reference line on
+// a plate edge or on the wrong line would have background or a stripe there.
+bool margins_are_plate(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &H,
+                       const cv::Vec3d &plate_grey, double hidden_share)
+{
+  constexpr double kPlateBorder = -0.5, kPlateSize = 250.0;
+  for (const bool vertical : {true, false})
+    for (const bool low_side : {true, false}) {
+      double outer = low_side ? INFINITY : -INFINITY;
+      for (const Stripe &s : marker.stripes)
+        if (s.vertical == vertical)
+          outer = low_side ? std::min(outer, s.center - 0.5 * s.width) : std::max(outer, s.center + 0.5 * s.width);
+      const double margin = 0.5 * (outer + (low_side ? kPlateBorder : kPlateBorder + kPlateSize));
+      const Stripe line{vertical, margin, 0.0};
+      double begin = 0.0, end = 0.0;
+      reference_span(marker, line, begin, end);
+      int plate = 0, read = 0;
+      for (int k = 0; k < kPlacesPerStripe; ++k) {
+        const cv::Point2d q = apply_homography(H, stripe_point(line, 0.0, begin + (k + 0.5) * (end - begin) / kPlacesPerStripe));
+        if (!image.inside(q))
+          continue;
+        ++read;
+        const double expected = plate_grey.dot({1.0, q.x, q.y});
+        plate += std::abs(image.at(q) - expected) <= kPlateTolerance * std::max(expected, 1.0) ? 1 : 0;
+      }
+      if (read == 0 || plate < (1.0 - hidden_share) * read)
+        return false;
+    }
+  return true;
 }
 
 StripeLevels stripe_levels(const GreySampler &image, const LineGridMarker &marker, const Stripe &stripe,
@@ -246,15 +282,19 @@ double longest_dark_run(const GreySampler &image, const LineGridMarker &marker, 
 }  // namespace
 
 double appearance_score(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &artwork_to_image,
-                        const LineGridParams &params, double window, StripeReading reading)
+                        const LineGridParams &params, double window, StripeReading reading, bool occluders)
 {
   double score = INFINITY;
   std::array<double, 2> spread = {0.0, 0.0};  // the largest blurred spread: horizontal, vertical stripes
   std::vector<double> dark, plate;
   const bool ink = reading == StripeReading::ink;
+  // Without occluders a fifth of the places may still be unreadable, as in stripe_levels.
+  const double hidden_share = occluders ? params.max_occluded_share : 0.2;
+  cv::Vec3d plate_grey;
   const std::vector<StripeLevels> inks =
-      ink ? all_ink_levels(image, marker, artwork_to_image, window, params) : std::vector<StripeLevels>{};
-  if (ink && inks.empty())
+      ink ? all_ink_levels(image, marker, artwork_to_image, window, hidden_share, params, plate_grey)
+          : std::vector<StripeLevels>{};
+  if (ink && (inks.empty() || !margins_are_plate(image, marker, artwork_to_image, plate_grey, hidden_share)))
     return -1.0;
   for (std::size_t k = 0; k < marker.stripes.size(); ++k) {
     const Stripe &stripe = marker.stripes[k];
@@ -280,8 +320,8 @@ double appearance_score(const GreySampler &image, const LineGridMarker &marker, 
   const auto run_limit = [&](bool vertical) {
     return ink ? std::max(params.max_unexpected_dark_run, 0.5 * spread[vertical]) : params.max_unexpected_dark_run;
   };
-  // The ink reading is the robust pass's: an occluder's corner may clip one probe, so an extra
-  // line must show on two of a family's three.
+  // With occluders, an occluder's corner may clip one probe, so an extra line must show on two
+  // of a family's three.
   const auto probe = [&](const cv::Point2d &a, const cv::Point2d &b, bool vertical) {
     DarkTest t = test;
     if (ink) {
@@ -291,7 +331,7 @@ double appearance_score(const GreySampler &image, const LineGridMarker &marker, 
     const double clearance = (window + 1.0 + 0.75 * spread[vertical]) / scale;
     return longest_dark_run(image, marker, artwork_to_image, a, b, vertical, clearance, t) <= run_limit(vertical);
   };
-  const int max_lined_probes = ink ? 1 : 0;
+  const int max_lined_probes = occluders ? 1 : 0;
   int lined_rows = 0, lined_columns = 0;
   for (const double f : {0.25, 0.5, 0.75}) {
     const double y = corners[0].y + f * (corners[3].y - corners[0].y);

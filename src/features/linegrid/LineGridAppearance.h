@@ -18,7 +18,10 @@ namespace vservo {
 /// from where H puts it. With StripeReading::ink a stripe's contrast is its ink width over its
 /// predicted width (params.min_ink_fraction..max_ink_fraction), read within
 /// params.max_blur_px beyond its edges, and the probes keep clear of each stripe's blurred spread.
+/// With `occluders` as well, up to params.max_occluded_share of a stripe's places may be hidden
+/// and an extra line must show on two of a family's three probes (an occluder's corner clips one).
 double appearance_score(const GreySampler &image, const LineGridMarker &marker, const cv::Matx33d &artwork_to_image,
-                        const LineGridParams &params, double window, StripeReading reading = StripeReading::edges);
+                        const LineGridParams &params, double window, StripeReading reading = StripeReading::edges,
+                        bool occluders = false);
 
 }  // namespace vservo

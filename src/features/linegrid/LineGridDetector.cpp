@@ -57,13 +57,14 @@ std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &gr
   const std::array<cv::Point2d, 4> artwork = marker_.reference_points();
   const std::vector<StripeCandidate> candidates = reading == StripeReading::edges
                                                       ? find_stripe_candidates(grey, params_, search_buffers_)
-                                                      : find_blurred_stripe_candidates(grey, params_, search_buffers_);
+                                                      : find_robust_stripe_candidates(grey, params_, search_buffers_);
   std::vector<std::pair<double, cv::Matx33d>> passed;
   int wide_sides = 0;
   for (int k = 0; k < 4; ++k)
     wide_sides += is_wide(marker_.side_stripe(k)) ? 1 : 0;
   // The robust pass also pairs candidates whose crossing an occluder hides.
-  const double corner_reach = reading == StripeReading::edges ? 0.0 : params_.max_hidden_corner_gap;
+  const bool occluders = tolerates_occluders(reading);
+  const double corner_reach = occluders ? params_.max_hidden_corner_gap : 0.0;
   for (const StripeQuad &quad : stripe_quads(candidates, grey.size(), params_, wide_sides, corner_reach))
     for (int rotation = 0; rotation < 4; ++rotation) {
       // A wide candidate must be where the artwork has its wide stripe.
@@ -76,7 +77,7 @@ std::vector<cv::Matx33d> LineGridDetector::coarse_homographies(const cv::Mat &gr
       if (!widths_match)
         continue;
       const cv::Matx33d H = homography(artwork, corners);
-      const double score = appearance_score(sampler, marker_, H, params_, params_.verify_window, reading);
+      const double score = appearance_score(sampler, marker_, H, params_, params_.verify_window, reading, occluders);
       if (score > 0.0)
         passed.emplace_back(score, H);
     }
@@ -146,13 +147,19 @@ std::optional<cv::Matx33d> LineGridDetector::verified_refinement(const GreySampl
     return std::nullopt;
   const cv::Matx33d H = homography(marker_.reference_points(), *points);
   // The refined lines must still look like the marker (nothing drifted onto a neighbour).
-  if (appearance_score(sampler, marker_, H, params_, params_.final_edge_search, reading) < 0.0)
+  if (appearance_score(sampler, marker_, H, params_, params_.final_edge_search, reading,
+                       tolerates_occluders(reading)) < 0.0)
     return std::nullopt;
   // The blurred pass's weaker evidence is held to the model as well: each other stripe refined
   // on its own must lie where the homography of the reference stripes puts it.
   if (reading == StripeReading::ink && !other_stripes_agree(sampler, H, reading))
     return std::nullopt;
   return H;
+}
+
+bool LineGridDetector::tolerates_occluders(StripeReading reading) const
+{
+  return reading == StripeReading::ink && marker_.stripes.size() > marker_.reference_stripes.size();
 }
 
 bool LineGridDetector::other_stripes_agree(const GreySampler &sampler, const cv::Matx33d &H,

@@ -41,6 +41,11 @@ private:
   /// The refined homography when refinement succeeds and the result passes the appearance test.
   std::optional<cv::Matx33d> verified_refinement(const GreySampler &sampler, const cv::Matx33d &coarse,
                                                  StripeReading reading) const;
+  /// Whether a pass lets occluders hide parts of the marker: the robust pass (ink reading) does,
+  /// when the marker has stripes beyond the reference four to check the result against
+  /// (other_stripes_agree). The 2b marker has none: there the occluder's tolerance let thin
+  /// lines and plate edges pose as the bar.
+  bool tolerates_occluders(StripeReading reading) const;
   /// True when every stripe other than the four reference ones, refined on its own from H,
   /// lies within params_.max_model_residual of where H puts it.
   bool other_stripes_agree(const GreySampler &sampler, const cv::Matx33d &H, StripeReading reading) const;

@@ -48,6 +48,7 @@ void for_each_field(Params &p, Visitor &&visit)
   visit("max_model_residual", p.max_model_residual);
   visit("max_hidden_corner_gap", p.max_hidden_corner_gap);
   visit("max_occluded_share", p.max_occluded_share);
+  visit("robust_min_line_length", p.robust_min_line_length);
 }
 
 const auto kVisitAll = [](auto &params, auto &&visit) { for_each_field(params, visit); };
@@ -107,6 +108,7 @@ void validate(const LineGridParams &p)
   require(p.max_model_residual > 0.0, "max_model_residual must be > 0");
   require(p.max_hidden_corner_gap >= 0.0, "max_hidden_corner_gap must be >= 0");
   require(p.max_occluded_share >= 0.0 && p.max_occluded_share < 1.0, "max_occluded_share must lie in [0, 1)");
+  require(p.robust_min_line_length >= 8.0, "robust_min_line_length must be >= 8");
 }
 
 LineGridParams load_line_grid_params(const std::string &path, const LineGridParams &defaults,

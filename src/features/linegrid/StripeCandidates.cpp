@@ -31,6 +31,7 @@ struct SearchSettings {
   int kernel;
   double threshold;     ///< black-hat grey levels
   double min_contrast;  ///< of the trimmed support, full resolution
+  double min_length;    ///< of the trimmed support, full-resolution px
   bool wide;
 };
 
@@ -307,8 +308,9 @@ std::optional<double> contrast_at(const cv::Mat &grey, const StripeCandidate &li
 // (crossing stripes, glare), and sets the contrast to the median over that stretch. A line
 // of the plate continues into the background in the mask where dark clutter lines up with it;
 // without the trim that part would lower the line's contrast below the threshold.
-// False when the stretch is shorter than params.min_line_length.
-bool trim_to_contrast(const cv::Mat &grey, StripeCandidate &line, double min_contrast, const LineGridParams &params)
+// False when the stretch is shorter than min_length.
+bool trim_to_contrast(const cv::Mat &grey, StripeCandidate &line, double min_contrast, double min_length,
+                      const LineGridParams &params)
 {
   const int places = std::max(2, static_cast<int>(line.length() / kContrastSpacing));
   const double step = line.length() / places;
@@ -330,7 +332,7 @@ bool trim_to_contrast(const cv::Mat &grey, StripeCandidate &line, double min_con
       best_last = last;
     }
   }
-  if (best_first < 0 || t[best_last] - t[best_first] < params.min_line_length)
+  if (best_first < 0 || t[best_last] - t[best_first] < min_length)
     return false;
   line.begin = t[best_first];
   line.end = t[best_last];
@@ -362,7 +364,7 @@ bool settle(const cv::Mat &grey, const cv::Mat &blackhat, double scale, const Se
   for (int round = 0; round < kSettleRounds; ++round) {
     fit_to_band(blackhat, search.threshold, line);
     StripeCandidate full = at_full_resolution(line, scale);
-    if (!trim_to_contrast(grey, full, search.min_contrast, params))
+    if (!trim_to_contrast(grey, full, search.min_contrast, search.min_length, params))
       return false;
     const bool unchanged = std::abs(full.begin / scale - line.begin) < 1.0 && std::abs(full.end / scale - line.end) < 1.0;
     line.begin = full.begin / scale;
@@ -387,7 +389,7 @@ std::vector<StripeCandidate> stripes_at_level(const cv::Mat &grey, const SearchS
   StripeSearchBuffers::Level &images = wide ? buffers.wide : buffers.thin;
   search_images(pyramid_level(grey, level, buffers), kernel, search.threshold, images);
   const double scale = 1 << level;
-  const double min_length = params.min_line_length / scale, max_gap = params.max_line_gap / scale;
+  const double min_length = search.min_length / scale, max_gap = params.max_line_gap / scale;
   int rho_max = 0;
   const cv::Mat &votes = oriented_votes(images, rho_max);
 
@@ -425,9 +427,11 @@ bool duplicate_of(const StripeCandidate &kept, const StripeCandidate &other)
   return t > kept.begin - 0.5 * other.length() && t < kept.end + 0.5 * other.length();
 }
 
-// The thin search with `thin` settings, then the wide one when it is on.
-std::vector<StripeCandidate> search_stripes(const cv::Mat &grey, const SearchSettings &thin,
-                                            const LineGridParams &params, StripeSearchBuffers &buffers)
+// The thin searches with each of `thin`'s settings, then the wide one (stripes at least
+// `min_length` long) when it is on.
+std::vector<StripeCandidate> search_stripes(const cv::Mat &grey, const std::vector<SearchSettings> &thin,
+                                            double min_length, const LineGridParams &params,
+                                            StripeSearchBuffers &buffers)
 {
   CV_Assert(grey.type() == CV_8UC1);
   buffers.pyramid_levels = 0;  // a new frame
@@ -450,10 +454,11 @@ std::vector<StripeCandidate> search_stripes(const cv::Mat &grey, const SearchSet
         stripes.push_back(candidate);
     }
   };
-  add_strongest(stripes_at_level(grey, thin, 2 * params.max_lines, params, buffers), params.max_lines);
+  for (const SearchSettings &settings : thin)
+    add_strongest(stripes_at_level(grey, settings, 2 * params.max_lines, params, buffers), params.max_lines);
   if (params.wide_search_level > 0) {
     const SearchSettings wide{params.wide_search_level, params.wide_blackhat_kernel, params.blackhat_threshold,
-                              params.min_stripe_contrast, true};
+                              params.min_stripe_contrast, min_length, true};
     add_strongest(stripes_at_level(grey, wide, 3 * params.max_wide_lines, params, buffers), params.max_wide_lines);
   }
   return stripes;
@@ -465,18 +470,21 @@ std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const L
                                                     StripeSearchBuffers &buffers)
 {
   return search_stripes(grey,
-                        {params.search_level, params.blackhat_kernel, params.blackhat_threshold,
-                         params.min_stripe_contrast, false},
-                        params, buffers);
+                        {{params.search_level, params.blackhat_kernel, params.blackhat_threshold,
+                          params.min_stripe_contrast, params.min_line_length, false}},
+                        params.min_line_length, params, buffers);
 }
 
-std::vector<StripeCandidate> find_blurred_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
+std::vector<StripeCandidate> find_robust_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
                                                             StripeSearchBuffers &buffers)
 {
+  const double length = params.robust_min_line_length;
   return search_stripes(grey,
-                        {params.search_level, params.blur_blackhat_kernel, params.blur_blackhat_threshold,
-                         params.blur_min_stripe_contrast, false},
-                        params, buffers);
+                        {{params.search_level, params.blackhat_kernel, params.blackhat_threshold,
+                          params.min_stripe_contrast, length, false},
+                         {params.search_level, params.blur_blackhat_kernel, params.blur_blackhat_threshold,
+                          params.blur_min_stripe_contrast, length, false}},
+                        length, params, buffers);
 }
 
 }  // namespace vservo

@@ -53,10 +53,11 @@ struct StripeSearchBuffers {
 std::vector<StripeCandidate> find_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
                                                     StripeSearchBuffers &buffers);
 
-/// The same search with the blurred pass's settings for the thin stripes (LineGridParams::blur_*):
-/// a wider black-hat kernel, a lower threshold and a lower contrast, for lines that motion blur or
-/// defocus spread over many pixels and whose peak darkness they lowered.
-std::vector<StripeCandidate> find_blurred_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
+/// The search of the robust pass: stripes as short as params.robust_min_line_length (a far
+/// plate), and the thin ones searched twice, as above and with a wider black-hat kernel, a lower
+/// threshold and a lower contrast (LineGridParams::blur_*: lines that motion blur or defocus
+/// spread over many pixels and whose peak darkness they lowered); at most params.max_lines of each.
+std::vector<StripeCandidate> find_robust_stripe_candidates(const cv::Mat &grey, const LineGridParams &params,
                                                             StripeSearchBuffers &buffers);
 
 }  // namespace vservo
