@@ -42,5 +42,5 @@ min_ink_fraction: 0.3
 max_ink_fraction: 2.0
 max_model_residual: 1.0
 max_hidden_corner_gap: 80.0
-max_occluded_share: 0.7
+max_occluded_share: 0.5
 robust_min_line_length: 48.0

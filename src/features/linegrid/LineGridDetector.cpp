@@ -150,10 +150,22 @@ std::optional<cv::Matx33d> LineGridDetector::verified_refinement(const GreySampl
   if (appearance_score(sampler, marker_, H, params_, params_.final_edge_search, reading,
                        tolerates_occluders(reading)) < 0.0)
     return std::nullopt;
-  // The blurred pass's weaker evidence is held to the model as well: each other stripe refined
-  // on its own must lie where the homography of the reference stripes puts it.
-  if (reading == StripeReading::ink && !other_stripes_agree(sampler, H, reading))
-    return std::nullopt;
+  // The robust pass's weaker evidence is held to the model as well: each other stripe refined
+  // on its own must lie where the homography of the reference stripes puts it, and no other
+  // rotation of the reference rectangle may pass the appearance test (the orientation must be
+  // seen: with the orientation line hidden, the half-turned marker looked as good).
+  if (reading == StripeReading::ink) {
+    if (!other_stripes_agree(sampler, H, reading))
+      return std::nullopt;
+    for (int rotation = 1; rotation < 4; ++rotation) {
+      std::array<cv::Point2d, 4> turned;
+      for (int k = 0; k < 4; ++k)
+        turned[k] = (*points)[(k + rotation) % 4];
+      if (appearance_score(sampler, marker_, homography(marker_.reference_points(), turned), params_,
+                           params_.verify_window, reading, tolerates_occluders(reading)) >= 0.0)
+        return std::nullopt;
+    }
+  }
   return H;
 }
 
@@ -169,8 +181,12 @@ bool LineGridDetector::other_stripes_agree(const GreySampler &sampler, const cv:
     if (std::find(marker_.reference_stripes.begin(), marker_.reference_stripes.end(), index) !=
         marker_.reference_stripes.end())
       continue;
+    // Most of it must be seen: with the orientation line hidden, the half-turned hypothesis
+    // finds enough of an occluder's edge where it puts that line.
+    LineGridParams strict = params_;
+    strict.min_profile_fraction = std::max(params_.min_profile_fraction, 1.0 - params_.max_occluded_share);
     const std::optional<ImageLine> line =
-        refine_stripe(sampler, marker_, index, H, params_.final_edge_search, params_.profile_spacing, params_, reading);
+        refine_stripe(sampler, marker_, index, H, params_.final_edge_search, params_.profile_spacing, strict, reading);
     if (!line)
       return false;
     const Stripe &stripe = marker_.stripes[index];

@@ -87,7 +87,7 @@ struct LineGridParams {
   /// its candidates' support, and at most this share of each stripe's places may be unreadable
   /// or show another grey than the plate's (an occluder over the stripe).
   double max_hidden_corner_gap = 80.0;
-  double max_occluded_share = 0.7;
+  double max_occluded_share = 0.5;
   /// A far plate, in the same pass: the coarse search keeps stripes this long (image px; a
   /// 1.6 m plate's lines are about 100 px long, less once trimmed).
   double robust_min_line_length = 48.0;

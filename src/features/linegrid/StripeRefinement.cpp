@@ -182,25 +182,30 @@ std::vector<std::optional<double>> ink_centres(const GreySampler &image, const s
   // A cut whose plate is off the line's median plate by more than this share reads an occluder.
   constexpr double kPlateTolerance = 0.2;
   std::vector<std::optional<StripeInk>> first(cuts.size());
-  std::vector<double> spreads, plates;
+  // A cut's ink may differ from the line's median by this share: more is a stripe partly hidden
+  // (its centroid moves towards the visible part) or an occluder's edge taken in.
+  constexpr double kInkTolerance = 0.3;
+  std::vector<double> spreads, plates, fractions(cuts.size(), 0.0), kept;
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     first[k] = cut_ink(image, cuts[k], 0.5 * (cuts[k].left + cuts[k].right), reaches[k], scratch);
     // Too little or too much ink for this stripe: an occluder's edge or the occluder itself.
-    const double fraction = first[k] ? first[k]->ink_width / std::max(cuts[k].right - cuts[k].left, 1e-6) : 0.0;
-    if (fraction < params.min_ink_fraction || fraction > params.max_ink_fraction)
+    fractions[k] = first[k] ? first[k]->ink_width / std::max(cuts[k].right - cuts[k].left, 1e-6) : 0.0;
+    if (fractions[k] < params.min_ink_fraction || fractions[k] > params.max_ink_fraction)
       first[k].reset();
     if (first[k]) {
       spreads.push_back(first[k]->spread());
       plates.push_back(first[k]->plate);
+      kept.push_back(fractions[k]);
     }
   }
   std::vector<std::optional<double>> centres(cuts.size());
   if (spreads.empty())
     return centres;
-  const double spread = median(spreads), plate = median(plates);
-  for (std::optional<StripeInk> &ink : first)
-    if (ink && std::abs(ink->plate - plate) > kPlateTolerance * plate)
-      ink.reset();
+  const double spread = median(spreads), plate = median(plates), fraction = median(kept);
+  for (std::size_t k = 0; k < cuts.size(); ++k)
+    if (first[k] && (std::abs(first[k]->plate - plate) > kPlateTolerance * plate ||
+                     std::abs(fractions[k] - fraction) > kInkTolerance * fraction))
+      first[k].reset();
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     if (!first[k])
       continue;
@@ -233,7 +238,9 @@ std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridM
 
   std::vector<cv::Point2f> midpoints;
   std::vector<double> scratch;
-  const bool ink = reading == StripeReading::ink;
+  // A wide stripe keeps its edges under blur (two step edges, not a spread-out line), and its
+  // ink centroid moves when an occluder hides part of its width: it is read by its edges always.
+  const bool ink = reading == StripeReading::ink && !is_wide(stripe);
   const double gap = half_gap(marker, stripe);
   std::vector<StripeSection> sections;
   std::vector<double> reaches;

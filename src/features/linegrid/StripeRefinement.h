@@ -22,7 +22,7 @@ using ImageLine = cv::Vec3d;
 /// The centreline of `marker.stripes[index]`, searched within `search` image px of where the
 /// homography puts each edge, from cuts `spacing` image px apart. nullopt when fewer than
 /// params.min_profile_fraction of the cuts find both edges. With StripeReading::ink each cut's
-/// point is the centroid of the stripe's ink instead (StripeInk.h), read within
+/// point of a thin stripe (not is_wide) is the centroid of the stripe's ink instead (StripeInk.h), read within
 /// params.max_blur_px beyond the search on a first round, then within three quarters of the
 /// stripe's median blurred spread: blur spreads a line symmetrically, so its centroid stays.
 std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridMarker &marker, int index,
