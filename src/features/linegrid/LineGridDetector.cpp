@@ -212,7 +212,7 @@ MarkerDetection LineGridDetector::detect(const cv::Mat &image)
   }
   const GreySampler sampler(grey);
   // The sharp pass first: it is what the real frames' accuracy was measured with, and the
-  // blurred pass costs more.
+  // robust pass costs more.
   for (const StripeReading reading : {StripeReading::edges, StripeReading::ink})
     for (const cv::Matx33d &coarse : coarse_homographies(grey, sampler, reading))
       if (const std::optional<cv::Matx33d> H = verified_refinement(sampler, coarse, reading))

@@ -7,8 +7,10 @@
 // artwork's appearance (LineGridAppearance), best kept -> each reference stripe refined to
 // sub-pixel at full resolution (StripeRefinement), twice, the second time from the first
 // pass's homography -> reference points = crossings of the refined centrelines. When that
-// finds nothing, the same pipeline runs once more as the blurred pass: a coarse search for
-// spread-out lines, stripes read by their ink instead of their edges (StripeInk.h).
+// finds nothing, the same pipeline runs once more as the robust pass: a coarse search for
+// spread-out and shorter lines, thin stripes read by their ink instead of their edges
+// (StripeInk.h), occluders tolerated where the model can check the result, and the result
+// checked against the model (the other stripes, the other rotations).
 
 #include <optional>
 #include <vector>

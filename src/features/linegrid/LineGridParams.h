@@ -63,7 +63,7 @@ struct LineGridParams {
   /// The refined corners may move at most this far (image px) from the coarse ones.
   double max_refinement_shift = 16.0;
 
-  /// The blurred pass, tried when the sharp one above finds nothing: motion blur and defocus
+  /// The robust pass, tried when the sharp one above finds nothing: motion blur and defocus
   /// spread a thin line's darkness over many pixels and lower its peak, so the coarse search's
   /// black-hat is wider (kernel in search pixels) with a lower threshold and a lower contrast for
   /// the trimmed support; the appearance test and the refinement read each stripe's ink (the
@@ -79,7 +79,7 @@ struct LineGridParams {
   /// first (it is there, whatever the blur), at most the second (no wide dark band).
   double min_ink_fraction = 0.3;
   double max_ink_fraction = 2.0;
-  /// The blurred pass's result is checked against the model: every stripe other than the four
+  /// The robust pass's result is checked against the model: every stripe other than the four
   /// reference ones, refined on its own, must lie within this distance (image px, at both ends
   /// of its reference span) of where the reference stripes' homography puts it.
   double max_model_residual = 1.0;

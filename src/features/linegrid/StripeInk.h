@@ -2,7 +2,7 @@
 // A stripe's cross-section measured by its ink rather than its edges: motion blur and defocus
 // spread a thin line's darkness over many pixels and lower its peak, but they keep its mass
 // (the integral of the darkness across it) and, being symmetric, its centroid. This is what the
-// line-grid detector's blurred pass (LineGridDetector) reads when the edges are gone.
+// line-grid detector's robust pass (LineGridDetector) reads when the edges are gone.
 
 #include <optional>
 #include <vector>
@@ -13,7 +13,7 @@
 namespace vservo {
 
 /// What the appearance test and the refinement read of a stripe: its peak darkness and its two
-/// edges (the sharp pass), or its ink and the ink's centroid (the blurred pass).
+/// edges (the sharp pass), or its ink and the ink's centroid (the robust pass).
 enum class StripeReading { edges, ink };
 
 /// One cut across a stripe's image, offsets along StripeSection::normal from its centre.
