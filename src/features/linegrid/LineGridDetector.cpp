@@ -11,6 +11,7 @@
 #include <vservo/features/linegrid/LineGridAppearance.h>
 #include <vservo/features/linegrid/LineGridGeometry.h>
 #include <vservo/features/linegrid/StripeCandidates.h>
+#include <vservo/features/linegrid/StripeInk.h>
 #include <vservo/features/linegrid/StripeQuads.h>
 #include <vservo/features/linegrid/StripeRefinement.h>
 

@@ -19,11 +19,11 @@
 #include <vservo/features/linegrid/LineGridParams.h>
 #include <vservo/features/MarkerDetector.h>
 #include <vservo/features/linegrid/StripeCandidates.h>
-#include <vservo/features/linegrid/StripeInk.h>
 
 namespace vservo {
 
 class GreySampler;
+enum class StripeReading;  // StripeInk.h (not a public header)
 
 class LineGridDetector : public MarkerDetector {
 public:
