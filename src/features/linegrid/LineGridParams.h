@@ -62,6 +62,35 @@ struct LineGridParams {
   double min_profile_fraction = 0.4;
   /// The refined corners may move at most this far (image px) from the coarse ones.
   double max_refinement_shift = 16.0;
+
+  /// The robust pass, tried when the sharp one above finds nothing: motion blur and defocus
+  /// spread a thin line's darkness over many pixels and lower its peak, so the coarse search's
+  /// black-hat is wider (kernel in search pixels) with a lower threshold and a lower contrast for
+  /// the trimmed support; the appearance test and the refinement read each stripe's ink (the
+  /// integral of its darkness across it, which blur keeps) and its centroid instead of its peak
+  /// and edges (StripeInk.h).
+  int blur_blackhat_kernel = 9;
+  double blur_blackhat_threshold = 6.0;
+  double blur_min_stripe_contrast = 0.04;
+  /// How far (image px) beyond its edges a stripe's ink may have spread: half a motion path of
+  /// 20 px, or 2.5 Gaussian sigmas of 4 px, plus room.
+  double max_blur_px = 12.0;
+  /// A stripe's ink width against its predicted width, median over its places: at least the
+  /// first (it is there, whatever the blur), at most the second (no wide dark band).
+  double min_ink_fraction = 0.3;
+  double max_ink_fraction = 2.0;
+  /// The robust pass's result is checked against the model: every stripe other than the four
+  /// reference ones, refined on its own, must lie within this distance (image px, at both ends
+  /// of its reference span) of where the reference stripes' homography puts it.
+  double max_model_residual = 1.0;
+  /// Occluders, in the same pass: a quadrilateral's corner may lie this far (image px) beyond
+  /// its candidates' support, and at most this share of each stripe's places may be unreadable
+  /// or show another grey than the plate's (an occluder over the stripe).
+  double max_hidden_corner_gap = 80.0;
+  double max_occluded_share = 0.5;
+  /// A far plate, in the same pass: the coarse search keeps stripes this long (image px; a
+  /// 1.6 m plate's lines are about 100 px long, less once trimmed).
+  double robust_min_line_length = 48.0;
 };
 
 /// The defaults for a marker by its detector name: "thinline" or "thickline" (which needs a

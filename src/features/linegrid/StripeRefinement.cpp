@@ -170,11 +170,61 @@ std::vector<cv::Point2f> near_line(const std::vector<cv::Point2f> &points, const
   return inliers;
 }
 
+// The centreline's offsets along s.normal of the cuts from their ink centroids (ink_cuts), or
+// nullopt where a cut has none. A first round reads each cut within its `reaches`; the second
+// re-reads each within three quarters of the median spread (blur's reach) around the first
+// centroid, re-centred: the less plate a cut holds, the less noise its centroid takes in.
+std::vector<std::optional<double>> ink_centres(const GreySampler &image, const std::vector<StripeSection> &cuts,
+                                               const std::vector<double> &reaches, const LineGridParams &params,
+                                               std::vector<double> &scratch)
+{
+  constexpr int kCentringRounds = 3;
+  // A cut whose plate is off the line's median plate by more than this share reads an occluder.
+  constexpr double kPlateTolerance = 0.2;
+  std::vector<std::optional<StripeInk>> first(cuts.size());
+  // A cut's ink may differ from the line's median by this share: more is a stripe partly hidden
+  // (its centroid moves towards the visible part) or an occluder's edge taken in.
+  constexpr double kInkTolerance = 0.3;
+  std::vector<double> spreads, plates, fractions(cuts.size(), 0.0), kept;
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    first[k] = cut_ink(image, cuts[k], 0.5 * (cuts[k].left + cuts[k].right), reaches[k], scratch);
+    // Too little or too much ink for this stripe: an occluder's edge or the occluder itself.
+    fractions[k] = first[k] ? first[k]->ink_width / std::max(cuts[k].right - cuts[k].left, 1e-6) : 0.0;
+    if (fractions[k] < params.min_ink_fraction || fractions[k] > params.max_ink_fraction)
+      first[k].reset();
+    if (first[k]) {
+      spreads.push_back(first[k]->spread());
+      plates.push_back(first[k]->plate);
+      kept.push_back(fractions[k]);
+    }
+  }
+  std::vector<std::optional<double>> centres(cuts.size());
+  if (spreads.empty())
+    return centres;
+  const double spread = median(spreads), plate = median(plates), fraction = median(kept);
+  for (std::size_t k = 0; k < cuts.size(); ++k)
+    if (first[k] && (std::abs(first[k]->plate - plate) > kPlateTolerance * plate ||
+                     std::abs(fractions[k] - fraction) > kInkTolerance * fraction))
+      first[k].reset();
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    if (!first[k])
+      continue;
+    const StripeSection &s = cuts[k];
+    const double narrow = std::min(reaches[k], 0.5 * (s.right - s.left) + 0.75 * spread + 1.5);
+    const std::optional<StripeInk> ink = centred_ink(image, s, first[k]->centroid, narrow, kCentringRounds, scratch);
+    // The ink of a wide bar is centred on the midpoint of its image edges, its centreline is
+    // where the homography puts it between them.
+    if (ink)
+      centres[k] = ink->centroid - 0.5 * (s.left + s.right);
+  }
+  return centres;
+}
+
 }  // namespace
 
 std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridMarker &marker, int index,
                                        const cv::Matx33d &H, double search, double spacing,
-                                       const LineGridParams &params)
+                                       const LineGridParams &params, StripeReading reading)
 {
   const Stripe &stripe = marker.stripes[index];
   double begin = 0.0, end = 0.0;
@@ -188,19 +238,42 @@ std::optional<ImageLine> refine_stripe(const GreySampler &image, const LineGridM
 
   std::vector<cv::Point2f> midpoints;
   std::vector<double> scratch;
-  int usable = 0;
+  // A wide stripe keeps its edges under blur (two step edges, not a spread-out line), and its
+  // ink centroid moves when an occluder hides part of its width: it is read by its edges always.
+  const bool ink = reading == StripeReading::ink && !is_wide(stripe);
+  const double gap = half_gap(marker, stripe);
+  std::vector<StripeSection> sections;
+  std::vector<double> reaches;
   for (int k = 0; k <= cuts; ++k) {
     const double along = begin + (end - begin) * k / cuts;
-    const double scale = local_scale(H, stripe_point(stripe, 0.0, along));
-    if (near_crossing(marker, stripe, along, (search + 2.0) / std::max(scale, 1e-6)))
-      continue;
-    ++usable;
+    const double scale = std::max(local_scale(H, stripe_point(stripe, 0.0, along)), 1e-6);
     const StripeSection s = stripe_section(H, stripe, along);
-    const std::optional<double> centre = cut_centre(image, s, search, params.min_edge_gradient, scratch);
-    if (!centre)
+    const double half_width = 0.5 * (s.right - s.left);
+    // The ink reading reaches beyond the search by the blur, never past halfway to the next
+    // parallel stripe, and keeps that far from crossings.
+    const double cut_reach =
+        ink ? std::min(half_width + search + params.max_blur_px, std::max(half_width + 1.0, gap * scale)) : search;
+    if (near_crossing(marker, stripe, along, (cut_reach + 2.0) / scale))
       continue;
-    const cv::Point2d mid = s.center + *centre * s.normal;
-    midpoints.emplace_back(static_cast<float>(mid.x), static_cast<float>(mid.y));
+    sections.push_back(s);
+    reaches.push_back(cut_reach);
+  }
+  const int usable = static_cast<int>(sections.size());
+  if (ink) {
+    const std::vector<std::optional<double>> centres = ink_centres(image, sections, reaches, params, scratch);
+    for (std::size_t k = 0; k < sections.size(); ++k)
+      if (centres[k]) {
+        const cv::Point2d mid = sections[k].center + *centres[k] * sections[k].normal;
+        midpoints.emplace_back(static_cast<float>(mid.x), static_cast<float>(mid.y));
+      }
+  } else {
+    for (const StripeSection &s : sections) {
+      const std::optional<double> centre = cut_centre(image, s, search, params.min_edge_gradient, scratch);
+      if (!centre)
+        continue;
+      const cv::Point2d mid = s.center + *centre * s.normal;
+      midpoints.emplace_back(static_cast<float>(mid.x), static_cast<float>(mid.y));
+    }
   }
   if (usable == 0 || midpoints.size() < 4 ||
       static_cast<double>(midpoints.size()) < params.min_profile_fraction * usable)
