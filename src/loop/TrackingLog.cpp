@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include <vservo/io/CsvCells.h>
+#include <vservo/loop/ClosedLoopLog.h>
 #include <vservo/loop/LogColumns.h>
 #include <vservo/loop/TargetLog.h>
 
