@@ -1,6 +1,7 @@
 # The commands' shared parts (windows, plots, progress); not a module of the library.
 add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp CameraArguments.cpp
-                              InterruptRequest.cpp DetectionWindow.cpp DisplayWindow.cpp ShareDirectory.cpp)
+                              InterruptRequest.cpp DetectionWindow.cpp DisplayWindow.cpp ShareDirectory.cpp
+                              DesiredFeaturesFile.cpp ServoWindow.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vservo_cli PUBLIC vservo_loop vservo_eval vservo_synth)
 target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON="${VSERVO_PYTHON}")

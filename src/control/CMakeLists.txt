@@ -2,5 +2,5 @@
 # camera behind one interface, delay prediction. Knows nothing of images, detectors or the scene.
 vservo_add_module(control LAYER 2 DEPENDS core robot
                   PUBLIC_HEADERS ServoRobot.h RobotModel.h RobotActuator.h Pa10KinematicModel.h SimulatedRobot.h FreeCameraModel.h
-                  FreeCamera.h ViSPArmModel.h VpRobotActuator.h SynchronousSimulator.h Viper850Robot.h RobotKind.h
+                  FreeCamera.h StillCamera.h ViSPArmModel.h VpRobotActuator.h SynchronousSimulator.h Viper850Robot.h RobotKind.h
                   ServoController.h JointLimitAvoidance.h PointServoTask.h TargetPrediction.h)

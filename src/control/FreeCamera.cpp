@@ -1,8 +1,6 @@
 #include <vservo/control/FreeCamera.h>
 
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 #include <vservo/control/FreeCameraModel.h>
 
@@ -18,13 +16,7 @@ FreeCamera::FreeCamera(const vpHomogeneousMatrix &world_T_camera)
 
 vpColVector FreeCamera::setVelocity(vpRobot::vpControlFrameType frame, const vpColVector &velocity, double duration)
 {
-  if (frame != vpRobot::CAMERA_FRAME)
-    throw std::invalid_argument("free camera: velocities are camera twists (vpRobot::CAMERA_FRAME)");
-  if (velocity.size() != 6)
-    throw std::invalid_argument("free camera: a velocity twist has 6 components, got " +
-                                std::to_string(velocity.size()));
-  if (!(duration > 0))
-    throw std::invalid_argument("free camera: a velocity needs a duration > 0 s, got " + std::to_string(duration));
+  check_camera_twist_command("free camera", frame, velocity, duration);
   camera_.setSamplingTime(duration);
   camera_.setVelocity(vpRobot::CAMERA_FRAME, velocity);
   return velocity;

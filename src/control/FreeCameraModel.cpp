@@ -55,4 +55,15 @@ RobotConfiguration free_camera_configuration(const vpHomogeneousMatrix &world_T_
   return configuration;
 }
 
+void check_camera_twist_command(const std::string &actuator, vpRobot::vpControlFrameType frame,
+                                const vpColVector &velocity, double duration)
+{
+  if (frame != vpRobot::CAMERA_FRAME)
+    throw std::invalid_argument(actuator + ": velocities are camera twists (vpRobot::CAMERA_FRAME)");
+  if (velocity.size() != 6)
+    throw std::invalid_argument(actuator + ": a velocity twist has 6 components, got " + std::to_string(velocity.size()));
+  if (!(duration > 0))
+    throw std::invalid_argument(actuator + ": a velocity needs a duration > 0 s, got " + std::to_string(duration));
+}
+
 }  // namespace vservo

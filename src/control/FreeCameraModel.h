@@ -2,6 +2,8 @@
 // A free-flying camera as a RobotModel: its configuration is its pose, it takes its own twist
 // (vpServo::EYEINHAND_CAMERA) and has no joints and no limits.
 
+#include <string>
+
 #include <vservo/control/RobotModel.h>
 
 namespace vservo {
@@ -26,5 +28,10 @@ private:
 
 /// The configuration of a free camera at `world_T_camera`.
 RobotConfiguration free_camera_configuration(const vpHomogeneousMatrix &world_T_camera);
+
+/// Refuses, naming `actuator`, a command a camera cannot take: `frame` not
+/// vpRobot::CAMERA_FRAME, a velocity of other than 6 components, a duration not > 0.
+void check_camera_twist_command(const std::string &actuator, vpRobot::vpControlFrameType frame,
+                                const vpColVector &velocity, double duration);
 
 }  // namespace vservo

@@ -6,6 +6,7 @@
 #include <vservo/control/FreeCameraModel.h>
 #include <vservo/control/Pa10KinematicModel.h>
 #include <vservo/control/SimulatedRobot.h>
+#include <vservo/control/StillCamera.h>
 #include <vservo/control/Viper850Robot.h>
 #include <vservo/core/NameTable.h>
 
@@ -13,8 +14,10 @@ namespace vservo {
 
 namespace {
 
-constexpr NameTable<RobotKind, 3> kRobotKindNames{
-    {{RobotKind::pa10, "pa10"}, {RobotKind::camera, "camera"}, {RobotKind::viper850, "viper850"}}};
+constexpr NameTable<RobotKind, 4> kRobotKindNames{{{RobotKind::pa10, "pa10"},
+                                                   {RobotKind::camera, "camera"},
+                                                   {RobotKind::viper850, "viper850"},
+                                                   {RobotKind::none, "none"}}};
 
 }  // namespace
 
@@ -33,6 +36,8 @@ ServoRobot make_robot(RobotKind kind, const JointVector &start_q)
   const vpHomogeneousMatrix world_T_camera = arm->state_at(arm_start).world_T_camera;
   if (kind == RobotKind::viper850)
     return make_viper850_robot(world_T_camera);
+  if (kind == RobotKind::none)
+    return {std::make_shared<const FreeCameraModel>(), std::make_unique<StillCamera>(world_T_camera)};
   return {std::make_shared<const FreeCameraModel>(), std::make_unique<FreeCamera>(world_T_camera)};
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Which robot carries the camera: `--robot pa10|camera|viper850`.
+// Which robot carries the camera: `--robot pa10|camera|viper850|none`.
 
 #include <string>
 #include <vector>
@@ -12,10 +12,12 @@ namespace vservo {
 /// pa10: the arm, with its kinematics and limits. camera: a free-flying camera without joints
 /// or limits, starting where the arm's camera is at the same configuration. viper850: ViSP's
 /// simulated Viper 850 (vpSimulatorViper850 on its vpViper850 model), its camera starting there
-/// too; it moves in real time, one sampling time per command.
-enum class RobotKind { pa10, camera, viper850 };
+/// too; it moves in real time, one sampling time per command. none: no robot, the dry run: a
+/// camera that stays where the arm's camera is and reports every twist it is given as executed
+/// (StillCamera).
+enum class RobotKind { pa10, camera, viper850, none };
 
-std::vector<std::string> robot_kind_names();  ///< "pa10", "camera", "viper850"
+std::vector<std::string> robot_kind_names();  ///< "pa10", "camera", "viper850", "none"
 RobotKind parse_robot_kind(const std::string &name);
 std::string robot_kind_name(RobotKind kind);
 

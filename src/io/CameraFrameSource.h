@@ -23,6 +23,9 @@ public:
   /// ends (end of file, camera unplugged).
   std::optional<Frame> next();
 
+  /// The frame rate the camera or video reports (cv::CAP_PROP_FPS); 0 when it reports none.
+  double frames_per_second() const { return capture_.get(cv::CAP_PROP_FPS); }
+
 private:
   cv::VideoCapture capture_;
   std::string name_;
