@@ -29,13 +29,14 @@ MarkerDetection detection_of(const DetectionRecord &record)
 }
 
 // The largest distance between the detection's points and their reprojection at the plate
-// pose that explains them best; nullopt when no pose in front of the camera is found.
+// pose that explains them best; nullopt when no pose is found or the camera is behind the
+// plate there (on its -z side: features/MarkerPlate.h), which the mirrored order gives.
 std::optional<double> reprojection_error_px(const MarkerDetection &detection, const MarkerArtwork &artwork,
                                             const vpCameraParameters &camera)
 {
   const Plate plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
   const std::optional<vpHomogeneousMatrix> pose = marker_pose_from_detection(detection, artwork, plate, camera);
-  if (!pose)
+  if (!pose || !(pose->inverse().getTranslationVector()[2] > 0))
     return std::nullopt;
   double worst = 0;
   for (std::size_t i = 0; i < artwork.reference_points.size(); ++i) {
@@ -71,7 +72,7 @@ MarkerDetection load_desired_detection(const std::filesystem::path &path, const 
     if (error)
       why << "the best plate pose reprojects them " << *error << " px off";
     else
-      why << "no plate pose in front of the camera fits them";
+      why << "no pose of the plate with its front to the camera fits them";
     throw std::runtime_error("--desired " + path.string() + ": the points of frame " + first->frame +
                              " (its first found row) are not the " + marker + " marker seen from the front (" +
                              why.str() + "); was it written by vservo detect --marker " + marker + "?");

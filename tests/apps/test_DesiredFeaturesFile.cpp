@@ -82,7 +82,9 @@ TEST(DesiredFeaturesFile, BadFilesAreOneErrorNamingTheFile)
   DetectionRecord lost;
   lost.frame = "away.png";
   lost.ms = 3.0;
-  const std::string none_found = error_for(test::write_file(dir / "none.csv", detections_csv({lost, lost})));
+  DetectionRecord lost_again = lost;
+  lost_again.frame = "away2.png";
+  const std::string none_found = error_for(test::write_file(dir / "none.csv", detections_csv({lost, lost_again})));
   EXPECT_NE(none_found.find("none.csv: no row with found = 1 among its 2 rows"), std::string::npos) << none_found;
 
   // A point short: the strict reader names the file and the line.
