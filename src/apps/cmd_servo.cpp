@@ -10,15 +10,18 @@
 
 #include "apps/CameraArguments.h"
 #include "apps/Commands.h"
-#include "apps/DisplayWindow.h"
+#include "apps/DesiredFeaturesFile.h"
+#include "apps/InterruptRequest.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
+#include "apps/ServoWindow.h"
 #include "apps/ShareDirectory.h"
 #include <vservo/core/TextList.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CommandLine.h>
 #include <vservo/io/OutputFiles.h>
 #include <vservo/loop/ClosedLoop.h>
+#include <vservo/loop/CameraImageSource.h>
 #include <vservo/loop/ClosedLoopLog.h>
 #include <vservo/loop/LoopVideo.h>
 #include <vservo/loop/TargetLog.h>
@@ -47,37 +50,36 @@ ImageDegradation degradation_from(const CommandLine &cl)
   return d;
 }
 
-// A ViSP window showing the annotated camera view (open_display_window's errors when none opens).
-class LoopDisplay {
-public:
-  void show(const LoopFrame &frame)
-  {
-    vpImageConvert::convert(annotate_loop_frame(frame), image_);
-    if (!display_)
-      display_ = open_display_window(image_, "vservo closed loop");
-    vpDisplay::display(image_);
-    vpDisplay::flush(image_);
-  }
-
-private:
-  vpImage<vpRGBa> image_;
-  std::unique_ptr<vpDisplay> display_;
-};
-
 void declare_servo_options(CommandLine &cl)
 {
   cl.value("marker", join_list(marker_kind_names(), "|"), "marker to servo on (its detector and its artwork)")
-      .value("motion", "FILE", "marker motion file, one 'X Y Z Roll Pitch Yaw' per line, or a shipped motion's name "
-                       "(fast, slow, ...: the motions/ folder of vservo --data-dir)")
-      .value("dt", "S|auto", "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau", "auto")
+      .value("motion", "FILE", "marker motion file of the rendered scene, one 'X Y Z Roll Pitch Yaw' per line, or a "
+                       "shipped motion's name (fast, slow, ...: the motions/ folder of vservo --data-dir); required "
+                       "unless --camera", std::nullopt, true)
+      .value("camera", "N|PATH",
+             "the frames of a live camera (an index or /dev/videoN) or of a video file instead of the rendered "
+             "scene, until it ends (Ctrl-C stops a camera); needs --robot none (the robots are simulated)",
+             std::nullopt, true)
+      .value("desired", "FILE.csv",
+             "the desired features: the first row with found = 1 of a detections CSV that vservo detect wrote "
+             "with the marker held where it should be (its points p1..p4 and c, not the undistorted ones); "
+             "default: the first frame's detection",
+             std::nullopt, true)
+      .value("dt", "S|auto",
+             "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau; with --robot none "
+             "(nothing waits for the detector) 0.05 s, or the camera's frame period with --camera",
+             "auto")
       .within(valid::time_step_s)
       .value("points", "1|2|3|4",
              "servoed points: 1 = centre c, 2 = p1,p3 (diagonal), 3 = p1,p2,p4, 4 = p1..p4 (3 corners of the "
              "plate are near-singular for this camera, see docs/closed_loop.md)",
              "4")
       .value("robot", join_list(robot_kind_names(), "|"),
-             "the PA10 carrying the camera, a free-flying camera without limits (vpSimulatorCamera), or ViSP's "
-             "simulated Viper 850 (vpSimulatorViper850, runs in real time)",
+             "the PA10 carrying the camera, a free-flying camera without limits (vpSimulatorCamera), ViSP's "
+             "simulated Viper 850 (vpSimulatorViper850, runs in real time), or none: a dry run, nothing moves; "
+             "each frame's camera twist of one vpServo step on its detection (lambda = servo-gain / dt, the "
+             "interaction matrix at the current features) is logged (vx..wz) and drawn by --display, and "
+             "--tau, --predict, --model, --iterations, --limit and --damping do not apply",
              "pa10")
       .value("tau", "auto|frame|S",
              "detection delay: auto = the detector's mean time measured on this motion in tracking mode, frame = "
@@ -198,6 +200,82 @@ void choose_timing(const TimingArguments &t, const MarkerMotion &motion, SceneRe
     std::cout << "dt auto: " << options.dt << " s (smallest multiple of 0.05 s >= 3 tau)\n";
 }
 
+// The dry run's law (--robot none): one vpServo step on each frame's detection, the camera
+// still, so nothing waits for the detector and there is nothing to predict or plan. Options that
+// would shape a move are refused when given: they would be silently without effect.
+void set_dry_run_law(const CommandLine &cl, ClosedLoopOptions &options)
+{
+  for (const char *name : {"tau", "predict", "model", "iterations", "limit", "damping"})
+    if (cl.given(name))
+      throw UsageError(std::string("servo: --robot none commands one vpServo step on each detection and moves "
+                                   "nothing: --") +
+                       name + " does not apply");
+  options.tau = 0;
+  options.tau_per_frame = false;
+  options.predict = Prediction::none;
+  options.model = PointModel::features;
+  options.step.iterations = 1;
+  options.step.limit = StepLimit::scale;
+  options.step.damping = 0;
+}
+
+// The image source's arguments: the rendered scene (--motion) or a camera (--camera), which
+// only a dry run can take (what a real camera sees does not follow a simulated robot).
+void check_source_arguments(const CommandLine &cl, bool dry_run)
+{
+  const bool camera = cl.has("camera"), motion = cl.has("motion");
+  if (camera && motion)
+    throw UsageError("servo: give --motion or --camera, not both");
+  if (!camera && !motion)
+    throw UsageError("servo: give --motion FILE or --camera N|PATH (the rendered scene or a camera's frames)");
+  if (camera && !dry_run)
+    throw UsageError("servo: --camera needs --robot none (the robots are simulated: a real camera's view would "
+                     "not follow them)");
+  if (camera && cl.text("depth") == "true")
+    throw UsageError("servo: --depth true needs the rendered scene's truth; a camera has none (--depth z|pose)");
+}
+
+// The plate a printed marker is on (vservo texture --print: its artwork over 250 mm).
+Plate printed_plate(const MarkerArtwork &artwork)
+{
+  return Plate{cv::Size(static_cast<int>(artwork.image.getWidth()), static_cast<int>(artwork.image.getHeight()))};
+}
+
+// --desired: the detections CSV's first found row, as the servoed points' pixels.
+std::vector<cv::Point2d> desired_pixels(const CommandLine &cl, MarkerKind kind, const MarkerArtwork &artwork,
+                                        const ClosedLoopOptions &options)
+{
+  const MarkerDetection desired =
+      load_desired_detection(cl.text("desired"), marker_kind_name(kind), artwork, options.camera.parameters);
+  std::vector<cv::Point2d> pixels;
+  for (const vpImagePoint &p : servoed_pixels(desired, servoed_marker_points(artwork, printed_plate(artwork), options.points)))
+    pixels.emplace_back(p.get_u(), p.get_v());
+  return pixels;
+}
+
+vpColVector twist_of(const LoopStep &step)
+{
+  return vpColVector(std::vector<double>(step.camera_twist.begin(), step.camera_twist.end()));
+}
+
+// The dry run on a camera's or a video's frames, until they end or Ctrl-C.
+LoopRun run_on_camera(CameraImageSource &source, const MarkerArtwork &artwork, MarkerDetector &detector,
+                      const ClosedLoopOptions &options, const LoopObserver &observer)
+{
+  ServoRobot robot = make_robot(RobotKind::none, options.start_q);
+  const Plate plate = printed_plate(artwork);
+  ServoLoop loop(source, robot, servoed_marker_points(artwork, plate, options.points), options,
+                 LoopDetector{detector, artwork, plate});
+  std::cerr << "servo: frames of camera " << source.name() << " until it ends; Ctrl-C stops\n";
+  const InterruptRequest interrupt;
+  while (!interrupt.requested() && loop.step(observer)) {
+  }
+  LoopRun run = loop.run();
+  if (run.steps.empty())
+    throw std::runtime_error("camera " + source.name() + ": no frame was read");
+  return run;
+}
+
 void write_csv(const std::filesystem::path &path, const std::function<void(std::ostream &)> &write)
 {
   AtomicTextFile file(path);
@@ -217,8 +295,9 @@ void write_run(const OutputDirectory &out, const ClosedLoopRun &run, const Close
   write_csv(out.file("targets.csv"), [&](std::ostream &o) {
     write_targets(o, servo_point_names(options.points), run.targets, run.exact_targets);
   });
-  // The free camera starts where the PA10's camera is and keeps the PA10's table.
-  const RobotLimits &joints = options.robot == RobotKind::camera ? make_pa10_model().limits : run.limits;
+  // The free camera and the dry run's still one start where the PA10's camera is and keep the PA10's table.
+  const bool arm = options.robot != RobotKind::camera && options.robot != RobotKind::none;
+  const RobotLimits &joints = arm ? run.limits : make_pa10_model().limits;
   write_csv(out.file("joint_limits.csv"), [&](std::ostream &o) { write_joint_limits(o, joints); });
 }
 
@@ -243,13 +322,19 @@ int run_servo(const Arguments &args)
                           "robot's camera view is rendered, the detector finds the marker's points, they become\n"
                           "vpFeaturePoints and a vpServo task moves the robot to keep them at their first-frame\n"
                           "positions. Writes DIR/steps.csv, DIR/summary.csv, DIR/limits.csv, DIR/joint_limits.csv,\n"
-                          "DIR/targets.csv and the plots error.png, joints.png, velocities.png (joints only for the PA10).");
+                          "DIR/targets.csv and the plots error.png, joints.png, velocities.png (joints only for the PA10).\n"
+                          "A dry run (--robot none) moves nothing: on the rendered scene or on a camera's or video's\n"
+                          "frames (--camera), each frame's commanded camera twist is logged and shown (docs/robots.md).");
   declare_servo_options(cl);
   if (!cl.parse(args))
     return 0;
 
   const MarkerKind kind = parse_marker_kind(cl.choice("marker", marker_kind_names()));
   ClosedLoopOptions options = loop_options_from(cl);
+  const bool dry_run = options.robot == RobotKind::none;
+  check_source_arguments(cl, dry_run);
+  if (dry_run)
+    set_dry_run_law(cl, options);
   const TimingArguments timing = timing_arguments_from(cl);
   const ImageDegradation degradation = degradation_from(cl);
   const std::filesystem::path out_dir = cl.text("out");
@@ -257,29 +342,51 @@ int run_servo(const Arguments &args)
   const std::filesystem::path video_path = optional_text(cl, "video");
   const std::filesystem::path video_file =
       video_path.empty() ? video_path : out.place(video_path, {"*.avi", avi_video(), "an AVI video"}, "--video");
-  const MarkerMotion motion = load_motion_file(data_file_argument(cl.text("motion"), "motions", ".txt", "--motion").string());
 
   const MarkerArtwork artwork = make_marker_artwork(kind, optional_text(cl, "texture"));
-  SceneRenderer renderer(options.camera, artwork.image, load_background(optional_text(cl, "background")), degradation);
+  if (cl.has("desired"))
+    options.desired = desired_pixels(cl, kind, artwork, options);
   const std::unique_ptr<MarkerDetector> detector = make_detector(marker_kind_name(kind), config_argument(optional_text(cl, "config")));
-  choose_timing(timing, motion, renderer, *detector, options);
+  std::optional<CameraImageSource> camera;
+  std::optional<MarkerMotion> motion;
+  std::optional<SceneRenderer> renderer;
+  if (cl.has("camera")) {
+    camera.emplace(cl.text("camera"), options.camera.image_size);
+    options.dt = timing.dt ? *timing.dt : camera->frame_period().value_or(dt_for_tau(0));
+    if (!timing.dt)
+      std::cout << "dt auto: " << options.dt << " s ("
+                << (camera->frame_period() ? "the camera's frame period" : "the camera reports no frame rate")
+                << ")\n";
+  } else {
+    motion = load_motion_file(data_file_argument(cl.text("motion"), "motions", ".txt", "--motion").string());
+    renderer.emplace(options.camera, artwork.image, load_background(optional_text(cl, "background")), degradation);
+    if (dry_run)
+      options.dt = timing.dt ? *timing.dt : dt_for_tau(0);
+    else
+      choose_timing(timing, *motion, *renderer, *detector, options);
+  }
 
   std::optional<LoopVideoWriter> video;
   if (!video_path.empty())
     video.emplace(video_file, std::max(1.0, 1.0 / options.dt), options.camera.image_size);
-  const bool show = cl.flag_set("display");
-  LoopDisplay display;
-  ProgressLine progress("servo", motion.world_T_marker.size(), "steps");
+  std::optional<ServoWindow> window;
+  if (cl.flag_set("display"))
+    window.emplace();
+  std::optional<ProgressLine> progress;
+  if (motion)
+    progress.emplace("servo", motion->world_T_marker.size(), "steps");
   const LoopObserver observer = [&](const LoopFrame &frame) {
     if (video)
       video->write(frame);
-    if (show)
-      display.show(frame);
-    progress.update(static_cast<std::size_t>(frame.step + 1));
+    if (window)
+      window->show(annotate_loop_frame(frame), dry_run ? std::optional<vpColVector>(twist_of(frame.record)) : std::nullopt);
+    if (progress)
+      progress->update(static_cast<std::size_t>(frame.step + 1));
   };
-  const ClosedLoopRun run = run_closed_loop(motion, artwork, renderer, *detector, options, observer);
+  const LoopRun run = camera ? run_on_camera(*camera, artwork, *detector, options, observer)
+                             : run_closed_loop(*motion, artwork, *renderer, *detector, options, observer);
 
-  write_run(out, run, options, artwork, renderer.marker_plate());
+  write_run(out, run, options, artwork, renderer ? renderer->marker_plate() : printed_plate(artwork));
   print_summary(run, options.tau_per_frame);
   run_plot_script("plot_servo.py", {out.file("steps.csv").string(), out.file("joint_limits.csv").string(),
                                     out.staging().string()});
