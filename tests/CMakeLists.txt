@@ -74,7 +74,8 @@ set(VSERVO_TEST_LABEL_RULES
   [[reliability VelocityLimitProperty\.]]
   [[reliability ^ServoLaw\.FiniteAndBounded]]
   [[reliability ^JointLimitAvoidance\.AJointInItsZone]]
-  [[gui ^DetectionWindow\.(DrawsThePointsAndTheCentreOverTheFrame|DetectCommandOpensItOnEveryFrame)$]])
+  [[gui ^DetectionWindow\.(DrawsThePointsAndTheCentreOverTheFrame|DetectCommandOpensItOnEveryFrame)$]]
+  [[gui ^ServoWindow\.]])
 set(VSERVO_TEST_LABEL_RULES_FILE ${CMAKE_CURRENT_BINARY_DIR}/test_label_rules.txt)
 list(JOIN VSERVO_TEST_LABEL_RULES "\n" rules)
 file(CONFIGURE OUTPUT ${VSERVO_TEST_LABEL_RULES_FILE} CONTENT "${rules}\n" @ONLY)

@@ -1,6 +1,7 @@
 // The window of `vservo servo --display` under a private Xvfb server: the camera twist of a dry
 // run is drawn as an arrow from the image centre along (vx, vy), read back from the window
-// (vpDisplay::getImage); without a twist the window shows the view as it is.
+// (vpDisplay::getImage); without a twist the window shows the view as it is; and the dry run
+// on a video opens it.
 
 #include <cmath>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "support/LiveTestSupport.h"
 #include "support/ScopedVariable.h"
 #include "support/ScratchDirectory.h"
+#include "support/TestFiles.h"
 
 namespace vservo {
 namespace {
@@ -96,6 +98,24 @@ TEST(ServoWindow, DrawsTheCameraTwistAsAnArrowFromTheImageCentre)
     for (unsigned int x = 0; x < plain.getWidth(); ++x)
       coloured += is_twist_colour(plain[y][x]) ? 1 : 0;
   EXPECT_EQ(coloured, 0);
+}
+
+TEST(ServoWindow, DryRunOnAVideoShowsEveryFrame)
+{
+  if (!std::filesystem::exists(XvfbServer::kBinary))
+    GTEST_SKIP() << "Xvfb (Debian package xvfb, which `make deps` installs) is missing: " << XvfbServer::kBinary;
+  const XvfbServer xvfb;
+  if (xvfb.display().empty())
+    GTEST_SKIP() << "Xvfb is installed but did not start a display here: " << XvfbServer::kBinary;
+  const test::ScratchDirectory dir("in"), out("out");
+  const std::filesystem::path video = dir / "servo.avi";
+  ASSERT_TRUE(test::write_video(video, test::colour_marker_frames(3), 3));
+  const test::CommandResult run =
+      test::run_vservo("servo --marker color --robot none --camera " + video.string() + " --display --out " +
+                           out.path().string(),
+                       "DISPLAY=" + xvfb.display());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(test::read_lines(out / "steps.csv").size(), 4u);  // the header and one row per frame
 }
 
 }  // namespace
