@@ -24,6 +24,7 @@
 #include <vservo/loop/CameraImageSource.h>
 #include <vservo/loop/ClosedLoopLog.h>
 #include <vservo/loop/LoopVideo.h>
+#include <vservo/loop/ServoLoop.h>
 #include <vservo/loop/TargetLog.h>
 #include <vservo/robot/Pa10Model.h>
 #include <vservo/sim/BackgroundTexture.h>
