@@ -12,6 +12,7 @@
 #include "apps/Commands.h"
 #include "apps/DesiredFeaturesFile.h"
 #include "apps/InterruptRequest.h"
+#include "apps/LoopChoices.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
 #include "apps/ServoWindow.h"
@@ -23,6 +24,7 @@
 #include <vservo/loop/ClosedLoop.h>
 #include <vservo/loop/CameraImageSource.h>
 #include <vservo/loop/ClosedLoopLog.h>
+#include <vservo/loop/DetectionTiming.h>
 #include <vservo/loop/LoopVideo.h>
 #include <vservo/loop/ServoLoop.h>
 #include <vservo/loop/TargetLog.h>
@@ -284,17 +286,16 @@ void write_csv(const std::filesystem::path &path, const std::function<void(std::
   file.commit();
 }
 
-void write_run(const OutputDirectory &out, const ClosedLoopRun &run, const ClosedLoopOptions &options,
+void write_run(const OutputDirectory &out, const LoopRun &run, const ClosedLoopOptions &options,
                const MarkerArtwork &artwork, const Plate &plate)
 {
   write_csv(out.file("steps.csv"), [&](std::ostream &o) { write_servo_steps(o, run.steps); });
   write_csv(out.file("summary.csv"), [&](std::ostream &o) { write_servo_summary(o, {run.summary}); });
   write_csv(out.file("limits.csv"), [&](std::ostream &o) { write_servo_limits(o, {run.summary}); });
-  write_csv(out.file("servo_points.csv"), [&](std::ostream &o) {
-    write_servo_points(o, servo_point_names(options.points), servo_plate_points(artwork, plate, options.points));
-  });
+  const ServoedPoints points = servoed_marker_points(artwork, plate, options.points);
+  write_csv(out.file("servo_points.csv"), [&](std::ostream &o) { write_servo_points(o, points.names, points.in_marker); });
   write_csv(out.file("targets.csv"), [&](std::ostream &o) {
-    write_targets(o, servo_point_names(options.points), run.targets, run.exact_targets);
+    write_targets(o, points.names, run.targets, run.exact_targets);
   });
   // The free camera and the dry run's still one start where the PA10's camera is and keep the PA10's table.
   const bool arm = options.robot != RobotKind::camera && options.robot != RobotKind::none;
@@ -302,9 +303,9 @@ void write_run(const OutputDirectory &out, const ClosedLoopRun &run, const Close
   write_csv(out.file("joint_limits.csv"), [&](std::ostream &o) { write_joint_limits(o, joints); });
 }
 
-void print_summary(const ClosedLoopRun &run, bool tau_per_frame)
+void print_summary(const LoopRun &run, bool tau_per_frame)
 {
-  const ClosedLoopSummary &s = run.summary;
+  const LoopSummary &s = run.summary;
   std::cout << s.marker << " marker, " << s.robot << ", motion " << s.motion << ", dt " << s.dt << " s, tau "
             << s.tau * 1e3 << " ms" << (tau_per_frame ? " (mean of the frames')" : "") << ", predict "
             << s.predict << ", " << s.points << " point(s): max error " << s.max_err_px
