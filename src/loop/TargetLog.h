@@ -15,7 +15,7 @@
 namespace vservo {
 
 /// point,u_px,v_px,exact_u_px,exact_v_px: one row per point, `names`, `desired` and `exact`
-/// in the same order.
+/// in the same order; `exact` empty (a camera's frames have no truth) leaves the exact cells empty.
 void write_targets(std::ostream &out, const std::vector<std::string> &names, const std::vector<cv::Point2d> &desired,
                    const std::vector<cv::Point2d> &exact);
 

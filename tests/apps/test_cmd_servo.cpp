@@ -152,10 +152,11 @@ TEST(ServoDryRun, EveryFramesTwistIsVpServosOnItsDetection)
   const std::vector<MarkerDetection> detections = detections_of(video);
   ASSERT_EQ(detections.size(), static_cast<std::size_t>(kFrames));
   expect_vpservo_twists(out / "steps.csv", detections, features_of(detections.front().points));
-  // The desired features are the first frame's: it commands nothing, the marker's moves do.
+  // The desired features are the first frame's: it commands nothing (but the rounding of its
+  // features' way through 3-D and back), the marker's moves do.
   const std::map<std::string, std::vector<double>> columns = csv_columns(out / "steps.csv");
   for (const char *name : kTwistColumns)
-    EXPECT_EQ(columns.at(name).front(), 0) << name;
+    EXPECT_NEAR(columns.at(name).front(), 0, 1e-12) << name;
   EXPECT_GT(std::abs(columns.at("vx").back()), 1e-3);
 }
 
