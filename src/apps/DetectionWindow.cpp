@@ -61,12 +61,6 @@ void DetectionWindow::draw_detection(const DetectionRecord &record)
   vpDisplay::displayCross(image_, image_point(record.center), 15, kCentreColour, 3);
 }
 
-vpImage<vpRGBa> DetectionWindow::screenshot() const
-{
-  vpImage<vpRGBa> shown;
-  if (display_)
-    vpDisplay::getImage(image_, shown);
-  return shown;
-}
+vpImage<vpRGBa> DetectionWindow::screenshot() const { return window_contents(image_, display_.get()); }
 
 }  // namespace vservo::cli

@@ -55,4 +55,12 @@ std::unique_ptr<vpDisplay> open_display_window(vpImage<vpRGBa> &image, const std
   throw std::runtime_error("--display: cannot open a window (" + tried + ")");
 }
 
+vpImage<vpRGBa> window_contents(const vpImage<vpRGBa> &image, const vpDisplay *display)
+{
+  vpImage<vpRGBa> shown;
+  if (display)
+    vpDisplay::getImage(image, shown);
+  return shown;
+}
+
 }  // namespace vservo::cli

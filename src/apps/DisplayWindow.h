@@ -16,4 +16,8 @@ namespace vservo::cli {
 /// there is no display (DISPLAY and WAYLAND_DISPLAY unset) or none accepts a window.
 std::unique_ptr<vpDisplay> open_display_window(vpImage<vpRGBa> &image, const std::string &title);
 
+/// What the window of `display` shows of `image`, overlay included (vpDisplay::getImage);
+/// empty when no window is open (`display` null).
+vpImage<vpRGBa> window_contents(const vpImage<vpRGBa> &image, const vpDisplay *display);
+
 }  // namespace vservo::cli

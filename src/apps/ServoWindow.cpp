@@ -52,12 +52,6 @@ void ServoWindow::draw_twist(const vpColVector &twist)
                          kTwistColour);
 }
 
-vpImage<vpRGBa> ServoWindow::screenshot() const
-{
-  vpImage<vpRGBa> shown;
-  if (display_)
-    vpDisplay::getImage(image_, shown);
-  return shown;
-}
+vpImage<vpRGBa> ServoWindow::screenshot() const { return window_contents(image_, display_.get()); }
 
 }  // namespace vservo::cli

@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
-#include <visp3/core/vpImageConvert.h>
 
 #include "support/LiveTestSupport.h"
 #include "support/ScopedVariable.h"
@@ -56,10 +55,8 @@ TEST(DetectionWindow, DrawsThePointsAndTheCentreOverTheFrame)
   const vpImage<vpRGBa> shown = window.screenshot();
   ASSERT_EQ(shown.getWidth(), static_cast<unsigned>(frame.cols));
   ASSERT_EQ(shown.getHeight(), static_cast<unsigned>(frame.rows));
-  cv::Mat shown_bgr;
-  vpImageConvert::convert(shown, shown_bgr);
   const test::ScratchDirectory dir;
-  cv::imwrite((dir / "vservo_detection_window.png").string(), shown_bgr);
+  test::write_screenshot(shown, dir / "vservo_detection_window.png");
 
   // The frame's own pixels there are the marker's red, blue and green: none is the overlay's colour.
   for (int k = 0; k < 4; ++k) {

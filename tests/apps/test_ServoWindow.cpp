@@ -7,8 +7,6 @@
 #include <optional>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
-#include <visp3/core/vpImageConvert.h>
 
 #include "apps/ServoWindow.h"
 #include "support/LiveTestSupport.h"
@@ -60,10 +58,8 @@ TEST(ServoWindow, DrawsTheCameraTwistAsAnArrowFromTheImageCentre)
   const vpImage<vpRGBa> shown = window.screenshot();
   ASSERT_EQ(shown.getWidth(), static_cast<unsigned>(frame.cols));
   ASSERT_EQ(shown.getHeight(), static_cast<unsigned>(frame.rows));
-  cv::Mat shown_bgr;
-  vpImageConvert::convert(shown, shown_bgr);
   const test::ScratchDirectory dir;
-  cv::imwrite((dir / "vservo_servo_window.png").string(), shown_bgr);
+  test::write_screenshot(shown, dir / "vservo_servo_window.png");
 
   const double scale = cli::ServoWindow::kArrowPxPerMetrePerSecond;
   const cv::Point2d centre(frame.cols / 2.0, frame.rows / 2.0);

@@ -1,6 +1,7 @@
 #pragma once
 // What the live-use tests (camera, window, calibration) share: frames of the colour
-// marker, a video of them, a private Xvfb server, and vservo running in the background.
+// marker, a video of them, a private Xvfb server, a window's screenshot written out, and vservo
+// running in the background.
 
 #include <fcntl.h>
 #include <poll.h>
@@ -17,7 +18,9 @@
 #include <thread>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <visp3/core/vpImageConvert.h>
 
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
@@ -49,6 +52,14 @@ inline bool write_video(const std::filesystem::path &path, const std::vector<cv:
   for (int k = 0; k < total; ++k)
     writer.write(frames[static_cast<std::size_t>(k) % frames.size()]);
   return true;
+}
+
+/// A window's screenshot as a PNG at `path`, to look at when its test fails.
+inline void write_screenshot(const vpImage<vpRGBa> &shown, const std::filesystem::path &path)
+{
+  cv::Mat bgr;
+  vpImageConvert::convert(shown, bgr);
+  cv::imwrite(path.string(), bgr);
 }
 
 /// Starts `argv_text` (argv[0] the program's path) with `actions`; the child's pid, -1 on failure.
