@@ -69,8 +69,8 @@ void declare_servo_options(CommandLine &cl)
              "default: the first frame's detection",
              std::nullopt, true)
       .value("dt", "S|auto",
-             "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau; with --robot none "
-             "(nothing waits for the detector) 0.05 s, or the camera's frame period with --camera",
+             "time step per pose in seconds; auto = smallest multiple of 0.05 s >= 3 tau; in a dry run (robot "
+             "none: nothing waits for the detector) 0.05 s, or a camera's or video's frame period",
              "auto")
       .within(valid::time_step_s)
       .value("points", "1|2|3|4",
