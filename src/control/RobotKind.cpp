@@ -7,6 +7,7 @@
 #include <vservo/control/Pa10KinematicModel.h>
 #include <vservo/control/SimulatedRobot.h>
 #include <vservo/control/Afma6Robot.h>
+#include <vservo/control/StillCamera.h>
 #include <vservo/control/Viper850Robot.h>
 #include <vservo/core/NameTable.h>
 
@@ -14,10 +15,11 @@ namespace vservo {
 
 namespace {
 
-constexpr NameTable<RobotKind, 4> kRobotKindNames{{{RobotKind::pa10, "pa10"},
+constexpr NameTable<RobotKind, 5> kRobotKindNames{{{RobotKind::pa10, "pa10"},
                                                    {RobotKind::camera, "camera"},
                                                    {RobotKind::viper850, "viper850"},
-                                                   {RobotKind::afma6, "afma6"}}};
+                                                   {RobotKind::afma6, "afma6"},
+                                                   {RobotKind::none, "none"}}};
 
 }  // namespace
 
@@ -38,6 +40,8 @@ ServoRobot make_robot(RobotKind kind, const JointVector &start_q)
     return make_viper850_robot(world_T_camera);
   if (kind == RobotKind::afma6)
     return make_afma6_robot(world_T_camera);
+  if (kind == RobotKind::none)
+    return {std::make_shared<const FreeCameraModel>(), std::make_unique<StillCamera>(world_T_camera)};
   return {std::make_shared<const FreeCameraModel>(), std::make_unique<FreeCamera>(world_T_camera)};
 }
 
