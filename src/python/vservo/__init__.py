@@ -1,5 +1,5 @@
 """vservo for Python: marker detectors on NumPy images, the PA10 model, the simulated camera's
-renderer and the closed servo loop, the same code and numbers as the `vservo` command.
+renderer, the same code and numbers as the `vservo` command.
 
     import cv2, vservo
     d = vservo.detect(cv2.imread("frame.png"), marker="color")
