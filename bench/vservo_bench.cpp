@@ -118,7 +118,7 @@ SequenceRun run_sequence(vservo::MarkerDetector &detector, const Baseline *basel
     if (frame->image.empty()) {
       std::cerr << "vservo_bench: unreadable frame " << sequence.name << "/" << frame->name << ": " << frame->error
                 << '\n';
-      run.records.push_back({frame->name, vservo::DetectionStatus::unreadable, std::nullopt, {}, {}});
+      run.records.push_back({frame->name, vservo::DetectionStatus::unreadable, std::nullopt, {}, {}, "", ""});
       continue;
     }
     MarkerDetection detection;

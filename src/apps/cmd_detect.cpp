@@ -1,5 +1,5 @@
 // vservo detect: runs a marker detector on images, directories of images, videos or a live
-// camera and writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y).
+// camera and writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y,inside,reason).
 
 #include <algorithm>
 #include <chrono>
@@ -130,9 +130,11 @@ int run_detect(const Arguments &args)
 {
   CommandLine cl("detect",
                  "Runs a marker detector on every frame of the inputs and writes one CSV row per frame:\n"
-                 "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y (points in the ground-truth order,\n"
-                 "pixels with (0,0) the centre of the top-left pixel; empty cells when not found; found =\n"
-                 "'unreadable' for a frame that could not be read). INPUT: image files, directories (their\n"
+                 "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y,inside,reason (points in the ground-truth\n"
+                 "order, pixels with (0,0) the centre of the top-left pixel; empty cells when not found; found =\n"
+                 "'unreadable' for a frame that could not be read; a plate at least half in view is reported\n"
+                 "with all four points from its fitted model, inside = which lie in the image, such as 1101;\n"
+                 "reason = why a frame was not found). INPUT: image files, directories (their\n"
                  "images in sorted order) or video files (frames named <video>#<index>, from 0). With --camera\n"
                  "the frames come from a camera until Ctrl-C, q in the window or --frames; rows are flushed as\n"
                  "they come, to .FILE.partial-<pid>.csv beside FILE.csv until the run ends. Try it: docs/webcam.md.");
@@ -193,7 +195,7 @@ int run_detect(const Arguments &args)
   const bool track = cl.flag_set("track") || live;
 
   AtomicTextFile csv(out_path);
-  csv.stream() << kDetectionHeader << (calibration ? std::string(",") + kUndistortedHeader : "") << '\n';
+  csv.stream() << detection_csv_header(calibration.has_value()) << '\n';
   std::size_t count = 0, found = 0, unreadable = 0;
   std::vector<double> times;
   MarkerDetection previous;

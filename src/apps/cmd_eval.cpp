@@ -40,6 +40,9 @@ std::string summary_text(const EvaluationSummary &s)
       << "trusted found:    " << s.trusted_found << "\n"
       << "visible=0 frames: " << s.invisible_found << " found, " << s.invisible_not_found
       << " not found  (neither success nor false positive)\n"
+      << "visible=0 scored: " << s.invisible_within_tolerance << " of " << s.invisible_found
+      << " found with every point within " << formatted("%g", s.tolerance)
+      << " px (points outside the image included)\n"
       << "unreadable:       " << s.unreadable << "\n";
   if (s.point_error.count > 0)
     out << "point error px:   median " << formatted("%.3f", s.point_error.median) << "  p95 "
@@ -60,7 +63,7 @@ int run_eval(const Arguments &args)
   CommandLine cl("eval",
                  "Compares detections (vservo detect --out) with a ground-truth CSV over the frames present in\n"
                  "both. Success: a trusted frame found with every point within the tolerance. Frames with\n"
-                 "visible=0 are reported apart. Writes DIR/summary.txt, DIR/summary.csv, DIR/per_frame.csv and\n"
+                 "visible=0 are reported apart, their points scored too. Writes DIR/summary.txt, DIR/summary.csv, DIR/per_frame.csv and\n"
                  "plots of the error and runtime per frame (DIR/errors.png, DIR/runtime.png).");
   cl.value("detections", "FILE.csv", "detections CSV written by vservo detect")
       .value("gt", "GT.csv", "ground-truth CSV (format: ../shared/data/real/ground_truth/README.md)")

@@ -13,10 +13,47 @@ namespace vservo {
 
 const char *const kDetectionHeader = "frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y";
 const char *const kUndistortedHeader = "ud_cx,ud_cy,ud_p1x,ud_p1y,ud_p2x,ud_p2y,ud_p3x,ud_p3y,ud_p4x,ud_p4y";
+const char *const kDetectionStatusHeader = "inside,reason";
+
+std::string detection_csv_header(bool undistorted)
+{
+  return std::string(kDetectionHeader) + (undistorted ? std::string(",") + kUndistortedHeader : "") + "," +
+         kDetectionStatusHeader;
+}
 
 namespace {
 
 constexpr std::size_t kColumns = 13;
+constexpr std::size_t kStatusColumns = 2;
+
+bool has_status_columns(const std::string &header)
+{
+  const std::string tail = std::string(",") + kDetectionStatusHeader;
+  return header.size() > tail.size() && header.compare(header.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+bool is_inside_mask(const std::string &text)
+{
+  return text.size() == 4 && text.find_first_not_of("01") == std::string::npos;
+}
+
+/// The inside and reason cells of a row whose status is already read.
+void parse_status_cells(const std::string &inside, const std::string &reason, DetectionRecord &r,
+                        const std::filesystem::path &path, std::size_t line)
+{
+  if (r.status == DetectionStatus::found) {
+    if (!is_inside_mask(inside))
+      csv::fail(path, line, "column 'inside' of a found row must be four 0/1 characters such as 1101, got " +
+                                quoted_excerpt(inside));
+    if (!reason.empty())
+      csv::fail(path, line, "column 'reason' must be empty when found is 1, got " + quoted_excerpt(reason));
+    r.inside = inside;
+    return;
+  }
+  if (!inside.empty())
+    csv::fail(path, line, "column 'inside' must be empty when nothing was found, got " + quoted_excerpt(inside));
+  r.reason = reason;
+}
 
 const char *status_cell(DetectionStatus status)
 {
@@ -56,7 +93,8 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::stri
     r.ms = csv::number_in(cells[2], "ms", valid::runtime_ms, path, line);
   else if (!cells[2].empty())
     csv::fail(path, line, "an unreadable frame has an empty 'ms' cell, got " + quoted_excerpt(cells[2]));
-  for (std::size_t k = 3; k < names.size(); ++k) {
+  const std::size_t point_columns = names.size() - (has_status_columns(header) ? kStatusColumns : 0);
+  for (std::size_t k = 3; k < point_columns; ++k) {
     if (r.status != DetectionStatus::found) {
       if (!cells[k].empty())
         csv::fail(path, line, "column '" + names[k] + "' must be empty when found is " + cells[1]);
@@ -69,6 +107,8 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::stri
     cv::Point2d &target = point == 0 ? r.center : r.points[point - 1];
     (axis == 0 ? target.x : target.y) = v;
   }
+  if (point_columns < names.size())
+    parse_status_cells(cells[point_columns], cells[point_columns + 1], r, path, line);
   return r;
 }
 
@@ -84,6 +124,13 @@ void write_point_cells(std::ostream &out, const DetectionRecord &r)
   }
 }
 
+/// ",inside,reason".
+void write_status_cells(std::ostream &out, const DetectionRecord &r)
+{
+  out << ',' << (r.status == DetectionStatus::found ? r.inside : std::string()) << ','
+      << (r.status == DetectionStatus::not_found ? csv::cell(r.reason) : std::string());
+}
+
 void write_frame_cells(std::ostream &out, const DetectionRecord &r)
 {
   out << csv::cell(r.frame) << ',' << status_cell(r.status) << ',';
@@ -91,10 +138,12 @@ void write_frame_cells(std::ostream &out, const DetectionRecord &r)
     out << std::fixed << std::setprecision(4) << *r.ms;
 }
 
-/// kDetectionHeader followed by kUndistortedHeader when the file's first non-blank line is that.
+/// The file's first non-blank line when it is one of the headers load_detections accepts,
+/// else kDetectionHeader.
 std::string header_of(const std::filesystem::path &path)
 {
   const std::string extended = std::string(kDetectionHeader) + "," + kUndistortedHeader;
+  const std::string accepted[] = {extended, detection_csv_header(false), detection_csv_header(true)};
   std::ifstream in(path);
   std::string line;
   // Plain text comparison: a malformed first line is left to csv::read_table, which names the
@@ -104,7 +153,8 @@ std::string header_of(const std::filesystem::path &path)
       line.erase(0, 3);
     line.erase(std::remove_if(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c); }), line.end());
     if (!line.empty())
-      return line == extended ? extended : kDetectionHeader;
+      return std::find(std::begin(accepted), std::end(accepted), line) != std::end(accepted) ? line
+                                                                                             : kDetectionHeader;
   }
   return kDetectionHeader;
 }
@@ -115,6 +165,7 @@ void write_detection_row(std::ostream &out, const DetectionRecord &r)
 {
   write_frame_cells(out, r);
   write_point_cells(out, r);
+  write_status_cells(out, r);
   out.unsetf(std::ios::floatfield);
   out << '\n';
 }
@@ -124,6 +175,7 @@ void write_detection_row(std::ostream &out, const DetectionRecord &r, const Dete
   write_frame_cells(out, r);
   write_point_cells(out, r);
   write_point_cells(out, undistorted);
+  write_status_cells(out, r);
   out.unsetf(std::ios::floatfield);
   out << '\n';
 }
@@ -165,7 +217,7 @@ void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &
 void write_summary_csv(std::ostream &out, const EvaluationSummary &s)
 {
   out << "frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,"
-         "median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms\n";
+         "median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms,visible0_within_tolerance\n";
   out << s.frames << ',' << s.visible << ',' << s.trusted << ',' << s.successes << ',';
   out << std::fixed << std::setprecision(4) << s.success_rate() << ',';
   out << s.trusted_found << ',' << s.invisible_found << ',' << s.invisible_not_found << ',' << s.unreadable;
@@ -178,6 +230,7 @@ void write_summary_csv(std::ostream &out, const EvaluationSummary &s)
   else
     out << ",,,";
   out.unsetf(std::ios::floatfield);
+  out << ',' << s.invisible_within_tolerance;
   out << '\n';
 }
 

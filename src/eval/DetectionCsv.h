@@ -2,9 +2,12 @@
 // The detections CSV: frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y. `found` is 1, 0 or
 // `unreadable`; the other cells are empty when nothing was found. With a calibrated camera
 // (`vservo detect --camera-params`) the same points undistorted follow: ud_cx,ud_cy,ud_p1x..ud_p4y.
+// Last come inside,reason: for a found frame the 4-character mask of the points that lie in
+// the image ("1101"), for a frame not found the detector's reason (MarkerDetection.h).
 
 #include <filesystem>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include <vservo/eval/DetectionEvaluation.h>
@@ -16,15 +19,22 @@ namespace vservo {
 extern const char *const kDetectionHeader;
 /// The columns after p4y when the points are also given undistorted.
 extern const char *const kUndistortedHeader;
+/// The last columns: inside,reason.
+extern const char *const kDetectionStatusHeader;
+
+/// The header `vservo detect` writes: kDetectionHeader[,kUndistortedHeader],kDetectionStatusHeader.
+std::string detection_csv_header(bool undistorted);
 
 void write_detection_row(std::ostream &out, const DetectionRecord &record);
 /// The row followed by the centre and points of `undistorted` (the same frame's record).
 void write_detection_row(std::ostream &out, const DetectionRecord &record, const DetectionRecord &undistorted);
 
-/// Strict reader: exact header (kDetectionHeader, or it followed by kUndistortedHeader, whose
-/// cells are checked like the others and not returned), 13 (or 23) cells per row, found in
-/// {1, 0, unreadable}, numbers where the row says found. Accepts CRLF and blanks. Throws
-/// std::runtime_error "file:line: expected ...".
+/// Strict reader: exact header (kDetectionHeader, optionally followed by kUndistortedHeader,
+/// whose cells are checked like the others and not returned, then optionally by
+/// kDetectionStatusHeader), as many cells per row, found in {1, 0, unreadable}, numbers where
+/// the row says found, an inside mask of four 0/1 exactly for found rows, a reason only for
+/// rows not found. Without the last two columns a found row's mask is "1111". Accepts CRLF and
+/// blanks. Throws std::runtime_error "file:line: expected ...".
 std::vector<DetectionRecord> load_detections(const std::filesystem::path &path);
 
 /// DIR/per_frame.csv of `vservo eval`:
@@ -33,7 +43,8 @@ void write_per_frame_csv(std::ostream &out, const std::vector<FrameEvaluation> &
 
 /// DIR/summary.csv of `vservo eval`, one row:
 /// frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,
-/// median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms (empty cells when undefined).
+/// median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms,visible0_within_tolerance (empty
+/// cells when undefined).
 void write_summary_csv(std::ostream &out, const EvaluationSummary &summary);
 
 /// The detections CSV as an output of `vservo detect` (recognised by its header).

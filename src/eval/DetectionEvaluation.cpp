@@ -76,10 +76,13 @@ Evaluation evaluate(const std::vector<DetectionRecord> &detections, const std::v
       for (int k = 0; k < 4; ++k)
         errors[k] = cv::norm(d.points[k] - t.geometry->points[k]);
       f.errors = errors;
+      const bool within = *std::max_element(errors.begin(), errors.end()) <= tolerance;
+      if (!t.visible)
+        s.invisible_within_tolerance += within ? 1 : 0;
       if (t.trusted) {
         ++s.trusted_found;
         point_errors.insert(point_errors.end(), errors.begin(), errors.end());
-        f.success = *std::max_element(errors.begin(), errors.end()) <= tolerance;
+        f.success = within;
         s.successes += f.success ? 1 : 0;
       }
     }

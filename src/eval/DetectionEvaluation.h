@@ -45,6 +45,8 @@ struct EvaluationSummary {
   /// visible=0 frames, found or not: neither success nor false positive.
   std::size_t invisible_found = 0;
   std::size_t invisible_not_found = 0;
+  /// visible=0 frames found with every point, those outside the image included, within the tolerance.
+  std::size_t invisible_within_tolerance = 0;
   std::size_t only_in_detections = 0;
   std::size_t only_in_ground_truth = 0;
   /// Over all points of trusted found frames.

@@ -12,6 +12,9 @@ DetectionRecord to_detection_record(const std::string &frame, const MarkerDetect
     r.center = cv::Point2d(detection.center.get_u(), detection.center.get_v());
     for (std::size_t k = 0; k < 4; ++k)
       r.points[k] = cv::Point2d(detection.points[k].get_u(), detection.points[k].get_v());
+    r.inside = inside_mask(detection);
+  } else {
+    r.reason = detection.reason;
   }
   return r;
 }

@@ -21,6 +21,10 @@ struct DetectionRecord {
   /// Valid when status == found.
   cv::Point2d center;
   std::array<cv::Point2d, 4> points;
+  /// Valid when status == found: which points lie in the image, "1101" (inside_mask).
+  std::string inside = "1111";
+  /// When status == not_found, why (MarkerDetection::reason; may be empty in older files).
+  std::string reason;
 };
 
 /// The record of a detector's answer for `frame` that took `ms`.

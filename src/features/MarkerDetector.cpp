@@ -39,6 +39,18 @@ MarkerDetection shifted(MarkerDetection detection, const cv::Point &offset)
   return detection;
 }
 
+/// Whether every point of `local` (found in `region`) that lies outside the region lies
+/// outside the whole image too: the region then saw all of the plate that the frame shows.
+bool cut_only_by_the_image(const MarkerDetection &local, const cv::Rect &region, const cv::Size &image_size)
+{
+  for (std::size_t k = 0; k < local.points.size(); ++k) {
+    const cv::Point2d in_frame(local.points[k].get_u() + region.x, local.points[k].get_v() + region.y);
+    if (!local.inside[k] && in_image(in_frame, image_size))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 MarkerDetection MarkerDetector::track(const cv::Mat &image, const MarkerDetection &previous)
@@ -47,8 +59,11 @@ MarkerDetection MarkerDetector::track(const cv::Mat &image, const MarkerDetectio
     const cv::Rect region = search_region(previous, image.size());
     if (region.area() > 0 && region.area() < image.size().area()) {
       const MarkerDetection local = detect(image(region));
-      if (local.found)
-        return shifted(local, region.tl());
+      if (local.found && cut_only_by_the_image(local, region, image.size())) {
+        MarkerDetection detection = shifted(local, region.tl());
+        update_inside(detection, image.size());
+        return detection;
+      }
     }
   }
   return detect(image);

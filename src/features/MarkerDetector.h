@@ -19,12 +19,16 @@ public:
   virtual std::string name() const = 0;
 
   /// Searches the whole frame. `image` is 8-bit BGR (CV_8UC3) or grey (CV_8UC1) of any size;
-  /// the detector never reports points outside the image or non-finite coordinates.
+  /// the detector never reports non-finite coordinates, nor a point outside the image unless
+  /// at least half of the plate is in it (MarkerDetection::inside says which points are).
+  /// Every detection is checked against the marker's model before it is reported; one that
+  /// fails is "not found" with the reason.
   virtual MarkerDetection detect(const cv::Mat &image) = 0;
 
   /// Tracking mode: uses the previous answer to search a region around it first and
   /// falls back to the whole frame. The default searches the previous marker's bounding box
-  /// grown by `kTrackingMargin` and falls back to detect().
+  /// grown by `kTrackingMargin` and falls back to detect(), also when the region's answer has
+  /// a point outside the region but inside the frame (the frame shows more of the plate).
   virtual MarkerDetection track(const cv::Mat &image, const MarkerDetection &previous);
 
   MarkerDetection detect(const vpImage<vpRGBa> &image);

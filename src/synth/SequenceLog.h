@@ -1,7 +1,8 @@
 #pragma once
 // DIR/conditions.csv of `vservo synth`: what each synthetic frame shows, beside its ground truth.
 // frame,visible,u_px,v_px,distance_m,roll_deg,tilt_x_deg,tilt_y_deg,gain,gradient,gamma,
-// blur_sigma_px,motion_blur_px,noise_sigma,jpeg_quality,occluded,out_of_view
+// blur_sigma_px,motion_blur_px,noise_sigma,jpeg_quality,occluded,out_of_view,plate_in_view,
+// occluded_fraction (the fractions of the plate's projected area inside the image and under occluders)
 
 #include <ostream>
 

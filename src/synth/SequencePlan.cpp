@@ -1,9 +1,11 @@
 #include <vservo/synth/SequencePlan.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/ClutterBackground.h>
@@ -71,6 +73,44 @@ Occluder occluder_on_marker(const SyntheticScene &scene, const GroundTruthFrame 
   return o;
 }
 
+/// The plate's outline in the image (convex while the plate is in front of the camera).
+std::vector<cv::Point2f> plate_outline(const SyntheticScene &scene, const GroundTruthFrame &truth)
+{
+  const double w = scene.artwork().image.getWidth() - 0.5, h = scene.artwork().image.getHeight() - 0.5;
+  std::vector<cv::Point2f> outline;
+  for (const cv::Point2d &corner : {cv::Point2d(-0.5, -0.5), cv::Point2d(w, -0.5), cv::Point2d(w, h), cv::Point2d(-0.5, h)})
+    outline.emplace_back(apply_homography(truth.geometry->artwork_to_image, corner));
+  return outline;
+}
+
+/// Area of the convex polygons' intersection / area of `plate`.
+double covered_fraction(const std::vector<cv::Point2f> &plate, const std::vector<cv::Point2f> &other)
+{
+  const double area = cv::contourArea(plate);
+  if (!(area > 0.0))
+    return 0.0;
+  std::vector<cv::Point2f> common;
+  return std::clamp(static_cast<double>(cv::intersectConvexConvex(plate, other, common)) / area, 0.0, 1.0);
+}
+
+/// How much of the plate the frame shows and how much its occluders hide.
+void measure_plate(const SyntheticScene &scene, PlannedFrame &f)
+{
+  const GroundTruthFrame truth = scene.ground_truth(f.view, f.name);
+  if (!truth.geometry)
+    return;
+  const std::vector<cv::Point2f> plate = plate_outline(scene, truth);
+  const cv::Size image = scene.camera().image_size;
+  const std::vector<cv::Point2f> frame{{-0.5f, -0.5f}, {image.width - 0.5f, -0.5f},
+                                       {image.width - 0.5f, image.height - 0.5f}, {-0.5f, image.height - 0.5f}};
+  f.plate_in_view = covered_fraction(plate, frame);
+  f.occluded_fraction = 0.0;
+  for (const Occluder &o : f.conditions.occluders) {
+    std::vector<cv::Point2f> polygon(o.polygon.begin(), o.polygon.end());
+    f.occluded_fraction += covered_fraction(plate, polygon);
+  }
+}
+
 }  // namespace
 
 std::vector<PlannedFrame> plan_sequence(const SequenceSpec &spec, const SyntheticScene &scene, const std::string &prefix)
@@ -121,6 +161,7 @@ std::vector<PlannedFrame> plan_sequence(const SequenceSpec &spec, const Syntheti
       s.occluders.push_back(occluder_on_marker(scene, scene.ground_truth(f.view, f.name), occluder_size, frame_rng));
       f.occluded = true;
     }
+    measure_plate(scene, f);
     plan.push_back(f);
   }
   return plan;

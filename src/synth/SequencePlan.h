@@ -20,6 +20,9 @@ struct PlannedFrame {
   SyntheticConditions conditions;
   bool occluded = false;     ///< an occluder lies over the marker
   bool out_of_view = false;  ///< the centre was moved onto an image border
+  /// Fraction of the plate's projected area inside the image, and under the occluders.
+  double plate_in_view = 1.0;
+  double occluded_fraction = 0.0;
 };
 
 /// Every ranged value follows its own slow path through its range (a cosine swing with a

@@ -19,25 +19,39 @@ namespace fs = std::filesystem;
 
 TEST(DetectionCsv, WrittenRowsReadBack)
 {
-  DetectionRecord found{"f.png", DetectionStatus::found, 0.25, {1.5, 2.5}, {}};
+  DetectionRecord found{"f.png", DetectionStatus::found, 0.25, {1.5, 2.5}, {}, "1101", ""};
   for (int k = 0; k < 4; ++k)
     found.points[k] = cv::Point2d(10.0 * k, 20.0 * k + 0.125);
-  const DetectionRecord missing{"g.png", DetectionStatus::not_found, 0.5, {}, {}};
-  const DetectionRecord unreadable{"h.png", DetectionStatus::unreadable, std::nullopt, {}, {}};
+  const DetectionRecord missing{"g.png", DetectionStatus::not_found, 0.5, {}, {}, "", "model-residual"};
+  const DetectionRecord unreadable{"h.png", DetectionStatus::unreadable, std::nullopt, {}, {}, "", ""};
   std::ostringstream out;
-  out << kDetectionHeader << '\n';
+  out << detection_csv_header(false) << '\n';
   for (const auto &r : {found, missing, unreadable})
     write_detection_row(out, r);
-  EXPECT_NE(out.str().find("g.png,0,0.5000,,,,,,,,,,\n"), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("h.png,unreadable,,,,,,,,,,,\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("f.png,1,0.2500,1.5000,2.5000,0.0000,0.1250,"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find(",60.1250,1101,\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("g.png,0,0.5000,,,,,,,,,,,,model-residual\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("h.png,unreadable,,,,,,,,,,,,,\n"), std::string::npos) << out.str();
   const test::ScratchDirectory dir;
   const auto back = load_detections(test::write_file(dir / "rt.csv", out.str()));
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[0].status, DetectionStatus::found);
   EXPECT_DOUBLE_EQ(back[0].points[3].y, 60.125);
+  EXPECT_EQ(back[0].inside, "1101");
   EXPECT_EQ(back[1].status, DetectionStatus::not_found);
+  EXPECT_EQ(back[1].reason, "model-residual");
   EXPECT_EQ(back[2].status, DetectionStatus::unreadable);
   EXPECT_FALSE(back[2].ms);
+}
+
+TEST(DetectionCsv, FilesWithoutTheInsideAndReasonColumnsStillRead)
+{
+  const test::ScratchDirectory dir;
+  const auto back = load_detections(test::write_file(
+      dir / "old.csv", std::string(kDetectionHeader) + "\na.png,1,1,1,2,3,4,5,6,7,8,9,10\nb.png,0,1,,,,,,,,,,\n"));
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].inside, "1111");
+  EXPECT_EQ(back[1].reason, "");
 }
 
 TEST(DetectionCsv, ErrorsNameFileAndLine)
@@ -51,6 +65,9 @@ TEST(DetectionCsv, ErrorsNameFileAndLine)
       {header + "a.png,0,1,5,,,,,,,,,\n", ":2: column 'cx' must be empty"},
       {header + "a.png,1,1,1,2,3,4,5,6,7,8,x,11\n", ":2: column 'p4x': expected a decimal number"},
       {"frame,found\n", ":1: expected the header"},
+      {detection_csv_header(false) + "\na.png,1,1,1,2,3,4,5,6,7,8,9,10,11x1,\n", ":2: column 'inside' of a found row"},
+      {detection_csv_header(false) + "\na.png,1,1,1,2,3,4,5,6,7,8,9,10,1111,why\n", ":2: column 'reason' must be empty"},
+      {detection_csv_header(false) + "\na.png,0,1,,,,,,,,,,,1111,\n", ":2: column 'inside' must be empty"},
   };
   for (const auto &[text, expected] : cases) {
     test::write_file(path, text);

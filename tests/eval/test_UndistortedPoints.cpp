@@ -38,11 +38,12 @@ TEST(UndistortedPoints, DetectWritesThemAfterTheRawColumnsAndEvalReadsTheFile)
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, std::string(kDetectionHeader) + "," + kUndistortedHeader);
+  EXPECT_EQ(header, detection_csv_header(true));
   int rows = 0;
   for (std::string line; std::getline(in, line); ++rows) {
     const std::vector<std::string> cells = csv::split_cells(line);
-    ASSERT_EQ(cells.size(), 23u) << line;
+    ASSERT_EQ(cells.size(), 25u) << line;
+    EXPECT_EQ(cells[23], "1111") << line;
     ASSERT_EQ(cells[1], "1") << line;
     double largest_shift = 0;
     for (int k = 0; k < 5; ++k) {

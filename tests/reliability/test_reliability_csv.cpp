@@ -48,7 +48,7 @@ TEST(ReliabilityCsv, DetectionsAndGroundTruthWithAwkwardFrameNamesReadBack)
 {
   const test::ScratchDirectory dir("csv-round-trip");
   std::ostringstream detections, truth_text;
-  detections << kDetectionHeader << '\n';
+  detections << detection_csv_header(false) << '\n';
   std::vector<GroundTruthFrame> truth;
   for (const std::string &name : awkward_names()) {
     DetectionRecord record;
