@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <vservo/features/color/ColorMarkerLayout.h>
+#include <vservo/features/color/ColorMarkerModel.h>
 #include <vservo/features/color/ColorSegmentation.h>
 #include <vservo/features/color/DiscCentre.h>
 
@@ -16,6 +17,23 @@ namespace {
 // More candidates than this of one colour means a scene full of look-alikes; the search over
 // combinations stays small (at most 4 * C(8,3) = 224 quadruples).
 constexpr std::size_t kMaxCandidates = 8;
+// The three-disc search, tried when no four discs pass, on this many largest of each colour.
+constexpr std::size_t kMaxTripleCandidates = 5;
+// A disc may lie this far (px) from where the other three put it: the three-disc model's
+// error on clean views is a few tenths of a pixel; a disc an occluder cut or a look-alike
+// moves by more.
+constexpr double kMaxLeaveOneOutPx = 2.0;
+// Appearance: of the samples whose colour is a marker class, at most this fraction another
+// class than the artwork's (an occluder may have a marker colour); of each disc's samples in
+// the image, at most kMaxDiscDisagreement; of the samples in the image, at least
+// kMinAgreement the artwork's (an occluder over a quarter of the plate and blur leave more).
+constexpr double kMaxDisagreement = 0.15;
+constexpr double kMaxDiscDisagreement = 0.25;
+constexpr double kMinAgreement = 0.6;
+// Two fits that both pass and put a point this far (px) apart: the image does not decide.
+constexpr double kAmbiguousPx = 2.0;
+// The plate must have at least this fraction of its area in the image.
+constexpr double kMinPlateInView = 0.5;
 
 /// Coarse checks on four blobs before any full-resolution work: similar sizes, and the spacing
 /// of the discs relative to their size that the artwork has (2.97 radii), within the
@@ -63,12 +81,6 @@ double area_mismatch(const std::array<DiscBlob, 4> &ordered, const color_marker:
   return std::max(std::abs(*smallest - 1.0), std::abs(*largest - 1.0));
 }
 
-bool inside(const cv::Point2d &p, const cv::Size &size)
-{
-  return std::isfinite(p.x) && std::isfinite(p.y) && p.x >= 0 && p.y >= 0 && p.x <= size.width - 1 &&
-         p.y <= size.height - 1;
-}
-
 std::vector<std::size_t> largest_of_color(const std::vector<DiscBlob> &blobs, DiscColor color)
 {
   std::vector<std::size_t> indices;
@@ -85,13 +97,64 @@ std::vector<std::size_t> largest_of_color(const std::vector<DiscBlob> &blobs, Di
 
 ColorMarkerDetector::ColorMarkerDetector(const ColorMarkerParams &params) : params_(params) { validate(params_); }
 
+namespace {
+
+/// How well a fit's appearance passes (higher is better), or nullopt when it fails.
+std::optional<double> appearance_quality(const cv::Mat &image, const color_marker::MarkerFit &fit,
+                                         const ColorClassifier &classify)
+{
+  const color_marker::AppearanceScore a = color_marker::appearance(image, fit.artwork_to_image, classify);
+  const int known = a.agree + a.disagree, in_view = known + a.unknown;
+  if (known == 0 || a.disagree > kMaxDisagreement * known || a.agree < kMinAgreement * in_view)
+    return std::nullopt;
+  // A disc where the plate or another disc colour shows: the fit put a disc where there is none.
+  for (int k = 0; k < 4; ++k)
+    if (a.disc_disagree[k] > kMaxDiscDisagreement * a.disc_samples[k])
+      return std::nullopt;
+  return static_cast<double>(a.agree) - 4.0 * a.disagree;
+}
+
+double largest_point_distance(const color_marker::MarkerFit &a, const color_marker::MarkerFit &b)
+{
+  double d = 0.0;
+  for (int k = 0; k < 4; ++k)
+    d = std::max(d, cv::norm(a.points[k] - b.points[k]));
+  return d;
+}
+
+/// The artwork discs three measured discs may be, in clockwise image order: the red one is
+/// p1; blue ones any three (or two, with red) of p2..p4 that keep the clockwise order.
+std::vector<std::array<int, 3>> triple_assignments(const std::array<DiscBlob, 3> &discs)
+{
+  const cv::Point2d a = discs[1].centre - discs[0].centre, b = discs[2].centre - discs[0].centre;
+  const bool clockwise = a.x * b.y - a.y * b.x > 0.0;
+  std::vector<std::array<int, 3>> out;
+  const bool red_first = discs[0].color == DiscColor::red;
+  for (int i = red_first ? 0 : 1; i <= (red_first ? 0 : 3); ++i)
+    for (int j = 1; j <= 3; ++j)
+      for (int k = 1; k <= 3; ++k) {
+        if (i == j || j == k || i == k)
+          continue;
+        // The artwork's indices run clockwise; a triple keeps their cyclic order or reverses it.
+        const cv::Point2d A = color_marker::kArtworkPoints[i], B = color_marker::kArtworkPoints[j],
+                          C = color_marker::kArtworkPoints[k];
+        const cv::Point2d ab = B - A, ac = C - A;
+        if ((ab.x * ac.y - ab.y * ac.x > 0.0) == clockwise)
+          out.push_back({i, j, k});
+      }
+  return out;
+}
+
+}  // namespace
+
 MarkerDetection ColorMarkerDetector::detect(const cv::Mat &image)
 {
   if (image.type() != CV_8UC3 || image.empty())
-    return MarkerDetection::not_found();
+    return MarkerDetection::not_found(not_found_reason::kImageType);
   const std::vector<DiscBlob> blobs = find_disc_blobs(image, params_);
   const std::vector<std::size_t> reds = largest_of_color(blobs, DiscColor::red);
   const std::vector<std::size_t> blues = largest_of_color(blobs, DiscColor::blue);
+  const ColorClassifier classify(params_);
 
   // Sub-pixel refinement is the expensive step: done at most once per blob.
   std::map<std::size_t, std::optional<DiscBlob>> refined;
@@ -103,6 +166,7 @@ MarkerDetection ColorMarkerDetector::detect(const cv::Mat &image)
   };
 
   std::optional<color_marker::MarkerFit> best;
+  std::array<DiscBlob, 4> best_discs;
   double best_mismatch = params_.area_tolerance;
   for (const std::size_t r : reds)
     for (std::size_t i = 0; i < blues.size(); ++i)
@@ -138,21 +202,112 @@ MarkerDetection ColorMarkerDetector::detect(const cv::Mat &image)
           if (mismatch < best_mismatch) {
             best_mismatch = mismatch;
             best = fit;
+            best_discs = ordered;
           }
         }
-  if (!best)
-    return MarkerDetection::not_found();
-  for (const cv::Point2d &p : best->points)
-    if (!inside(p, image.size()))
-      return MarkerDetection::not_found();
+  const char *reason = not_found_reason::kNoCandidate;
+  if (best) {
+    // Four discs fit any homography exactly; the fifth and later checks are the discs against
+    // the plane of the other three, and the image against the artwork.
+    // The check models the ellipse centres' perspective bias whether or not the points do.
+    if (color_marker::leave_one_out_residual(best_discs, true) > kMaxLeaveOneOutPx)
+      reason = not_found_reason::kModelResidual;
+    else if (!appearance_quality(image, *best, classify))
+      reason = not_found_reason::kAppearance;
+    else
+      return reported(*best, image.size());
+  }
+  return three_disc_search(image, blobs, refine, reason);
+}
 
-  MarkerDetection detection;
-  detection.found = true;
-  for (const cv::Point2d &p : best->points)
-    detection.points.emplace_back(p.y, p.x);
-  detection.center = vpImagePoint(best->centre.y, best->centre.x);
-  detection.artwork_to_image = best->artwork_to_image;
-  return detection;
+MarkerDetection ColorMarkerDetector::reported(const color_marker::MarkerFit &fit, const cv::Size &image_size) const
+{
+  if (color_marker::plate_fraction_in_view(fit.artwork_to_image, image_size) < kMinPlateInView)
+    return MarkerDetection::not_found(not_found_reason::kOutOfView);
+  return found_detection(fit.points, fit.centre, fit.artwork_to_image, image_size);
+}
+
+MarkerDetection ColorMarkerDetector::three_disc_search(
+    const cv::Mat &image, const std::vector<DiscBlob> &blobs,
+    const std::function<const std::optional<DiscBlob> &(std::size_t)> &refine, const char *reason) const
+{
+  std::vector<DiscBlob> discs;
+  for (const DiscColor color : {DiscColor::red, DiscColor::blue}) {
+    std::vector<std::size_t> picked = largest_of_color(blobs, color);
+    if (picked.size() > kMaxTripleCandidates)
+      picked.resize(kMaxTripleCandidates);
+    for (const std::size_t k : picked)
+      if (const std::optional<DiscBlob> &disc = refine(k))
+        discs.push_back(*disc);
+  }
+  const ColorClassifier classify(params_);
+  std::optional<color_marker::MarkerFit> best, runner_up;
+  double best_quality = -INFINITY, runner_up_quality = -INFINITY;
+  bool candidate = false;
+  for (std::size_t a = 0; a < discs.size(); ++a)
+    for (std::size_t b = 0; b < discs.size(); ++b)
+      for (std::size_t c = b + 1; c < discs.size(); ++c) {
+        if (b == a || c == a || (discs[a].color != DiscColor::red && (b < a || c < a)))
+          continue;  // red first when there is one; three blues once each
+        if (discs[b].color == DiscColor::red || discs[c].color == DiscColor::red)
+          continue;
+        const std::array<DiscBlob, 3> triple{discs[a], discs[b], discs[c]};
+        const auto [smallest, largest] = std::minmax({triple[0].area, triple[1].area, triple[2].area});
+        if (largest > params_.max_area_ratio * smallest)
+          continue;
+        for (const std::array<int, 3> &assigned : triple_assignments(triple)) {
+          const std::optional<color_marker::MarkerFit> fit = color_marker::fit_three_discs(
+              {{{triple[0], assigned[0]}, {triple[1], assigned[1]}, {triple[2], assigned[2]}}},
+              params_.perspective_correction);
+          if (!fit)
+            continue;
+          // Each disc's area as the model predicts it: the three agree with one plane only
+          // through the perspective they fixed, so this checks their size against their spacing.
+          bool sizes_fit = true;
+          for (int k = 0; k < 3 && sizes_fit; ++k) {
+            const double predicted = color_marker::project_circle(fit->artwork_to_image,
+                                                                  color_marker::kArtworkPoints[assigned[k]],
+                                                                  color_marker::kDiscRadius)
+                                         .area;
+            sizes_fit = std::abs(triple[k].area / predicted - 1.0) < params_.area_tolerance;
+          }
+          if (!sizes_fit || !color_marker::plausible_plate(fit->artwork_to_image))
+            continue;
+          candidate = true;
+          // The three discs fix the perspective too loosely for the points: the plate's corners
+          // pin it down, and the fit must hold for discs and corners together.
+          const std::optional<color_marker::MarkerFit> refined = color_marker::refine_with_plate_corners(
+              image, *fit, {{triple[0], assigned[0]}, {triple[1], assigned[1]}, {triple[2], assigned[2]}}, classify,
+              params_.perspective_correction);
+          if (!refined || !color_marker::plausible_plate(refined->artwork_to_image))
+            continue;
+          const std::optional<double> quality = appearance_quality(image, *refined, classify);
+          if (!quality)
+            continue;
+          if (best && largest_point_distance(*best, *refined) < kAmbiguousPx) {
+            if (*quality > best_quality) {
+              best = refined;
+              best_quality = *quality;
+            }
+            continue;
+          }
+          if (*quality > best_quality) {
+            runner_up = best;
+            runner_up_quality = best_quality;
+            best = refined;
+            best_quality = *quality;
+          } else if (*quality > runner_up_quality) {
+            runner_up = refined;
+            runner_up_quality = *quality;
+          }
+        }
+      }
+  if (best && !runner_up)
+    return reported(*best, image.size());
+  if (best)
+    return MarkerDetection::not_found(not_found_reason::kAppearance);
+  return MarkerDetection::not_found(candidate && reason == not_found_reason::kNoCandidate ? not_found_reason::kAppearance
+                                                                                         : reason);
 }
 
 }  // namespace vservo

@@ -1,7 +1,14 @@
 #pragma once
 // Marker 1: one red and three blue discs on a green plate.
 
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <vservo/features/color/ColorMarkerLayout.h>
 #include <vservo/features/color/ColorMarkerParams.h>
+#include <vservo/features/color/DiscBlob.h>
 #include <vservo/features/MarkerDetector.h>
 
 namespace vservo {
@@ -10,6 +17,14 @@ namespace vservo {
 /// their centres to sub-pixel accuracy at full resolution around each disc only. Points are
 /// the projected circle centres p1 (red) .. p4, clockwise, as in the ground-truth README; the
 /// result carries the artwork-to-image homography.
+///
+/// Every answer is checked against the marker's model before it is reported: each of four
+/// discs must lie where the other three put it (ColorMarkerModel.h), and the image must show
+/// the artwork's colours where the homography puts them (an occluder's colour counts for
+/// nothing, another marker colour against). When no four discs pass, any three that do give
+/// the homography (a disc hidden, or outside the image); a disc that disagrees is left out,
+/// never averaged in. All four points come from the fitted homography, also those outside
+/// the image when at least half of the plate is in it; less in view is "not found".
 class ColorMarkerDetector : public MarkerDetector {
 public:
   explicit ColorMarkerDetector(const ColorMarkerParams &params = {});
@@ -22,6 +37,14 @@ public:
   const ColorMarkerParams &params() const { return params_; }
 
 private:
+  /// The fit as a detection, or "not found" when less than half of the plate is in view.
+  MarkerDetection reported(const color_marker::MarkerFit &fit, const cv::Size &image_size) const;
+  /// The best fit of three discs that passes the appearance check, unless another one that
+  /// passes puts the points elsewhere. `reason` is the four-disc search's.
+  MarkerDetection three_disc_search(const cv::Mat &image, const std::vector<DiscBlob> &blobs,
+                                    const std::function<const std::optional<DiscBlob> &(std::size_t)> &refine,
+                                    const char *reason) const;
+
   ColorMarkerParams params_;
 };
 

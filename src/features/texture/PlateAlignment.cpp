@@ -24,6 +24,8 @@ constexpr int kMaxPoints = 150;
 constexpr double kGridMargin = 0.2;
 constexpr double kMinGridFraction = 0.5;
 constexpr double kMinGridPx = 200.0;
+/// A plate partly out of view is aligned when at least this fraction of its points is in view.
+constexpr double kMinPointsInView = 0.4;
 /// Local normalisation: box of this side (level pixels) for the local mean and contrast.
 constexpr int kNormalisationBox = 31;
 
@@ -83,6 +85,43 @@ double correlation(const cv::Mat &a, const cv::Mat &b)
     return 0.0;
   const double covariance = a.dot(b) / static_cast<double>(a.total()) - mean_a[0] * mean_b[0];
   return covariance / (deviation_a[0] * deviation_b[0]);
+}
+
+/// The same over the pixels where `mask` is set.
+double masked_correlation(const cv::Mat &a, const cv::Mat &b, const cv::Mat &mask)
+{
+  cv::Mat fa, fb;
+  a.convertTo(fa, CV_64F);
+  b.convertTo(fb, CV_64F);
+  cv::Scalar mean_a, deviation_a, mean_b, deviation_b;
+  cv::meanStdDev(fa, mean_a, deviation_a, mask);
+  cv::meanStdDev(fb, mean_b, deviation_b, mask);
+  const double count = cv::countNonZero(mask);
+  if (deviation_a[0] <= 0.0 || deviation_b[0] <= 0.0 || count <= 0.0)
+    return 0.0;
+  cv::Mat product;
+  cv::multiply(fa - mean_a[0], fb - mean_b[0], product);
+  return cv::sum(product.setTo(0, mask == 0))[0] / count / (deviation_a[0] * deviation_b[0]);
+}
+
+/// Where the frame warped onto a level's grid by `grid_to_frame` comes from inside the frame
+/// (255), or an empty Mat when all of it does.
+cv::Mat in_view_mask(const cv::Size &frame_size, const cv::Matx33d &grid_to_frame, const cv::Size &grid_size)
+{
+  std::vector<cv::Point2d> corners{{0, 0},
+                                   {grid_size.width - 1.0, 0},
+                                   {grid_size.width - 1.0, grid_size.height - 1.0},
+                                   {0, grid_size.height - 1.0}};
+  cv::perspectiveTransform(corners, corners, grid_to_frame);
+  const bool all_in = std::all_of(corners.begin(), corners.end(), [&](const cv::Point2d &p) {
+    return p.x >= 0 && p.y >= 0 && p.x <= frame_size.width - 1 && p.y <= frame_size.height - 1;
+  });
+  if (all_in)
+    return cv::Mat();
+  cv::Mat mask;
+  cv::warpPerspective(cv::Mat(frame_size, CV_8U, cv::Scalar(255)), mask, cv::Mat(grid_to_frame), grid_size,
+                      cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, cv::Scalar(0));
+  return mask;
 }
 
 }  // namespace
@@ -150,9 +189,23 @@ std::optional<RoundResult> klt_round(const cv::Mat &frame_grey, const PlateRefer
   normalise(ws.warped, ws, ws.frame_on_grid);
   const int pyramid_levels = std::clamp(klt_levels, 0, padded ? kMaxKltLevels : 1);
   cv::buildOpticalFlowPyramid(ws.frame_on_grid, ws.pyramid, kWindow, pyramid_levels, false);
-  std::vector<cv::Point2f> start;
-  for (const cv::Point2f &p : level.points)
-    start.emplace_back(p.x + static_cast<float>(pad), p.y + static_cast<float>(pad));
+  // Only the points that the estimate puts inside the frame, by half a window: the warp
+  // replicates the frame's border beyond it, where nothing can be followed.
+  std::vector<cv::Point2f> start, start_artwork, predicted;
+  cv::perspectiveTransform(level.artwork_points, predicted, h);
+  const float half_window = static_cast<float>(kWindow.width) / 2.0f;
+  for (std::size_t k = 0; k < level.points.size(); ++k) {
+    const cv::Point2f &q = predicted[k];
+    if (q.x < half_window || q.y < half_window || q.x > frame_grey.cols - 1 - half_window ||
+        q.y > frame_grey.rows - 1 - half_window)
+      continue;
+    start.emplace_back(level.points[k].x + static_cast<float>(pad), level.points[k].y + static_cast<float>(pad));
+    start_artwork.push_back(level.artwork_points[k]);
+  }
+  // A plate partly out of view is followed on what is in view, if that is at least half of it.
+  if (static_cast<double>(start.size()) < kMinPointsInView * static_cast<double>(level.points.size()) ||
+      start.empty())
+    return std::nullopt;
   std::vector<cv::Point2f> tracked;
   std::vector<unsigned char> status;
   std::vector<float> error;
@@ -163,11 +216,11 @@ std::optional<RoundResult> klt_round(const cv::Mat &frame_grey, const PlateRefer
   std::vector<cv::Point2f> from, to;
   for (std::size_t k = 0; k < tracked.size(); ++k) {
     if (status[k]) {
-      from.push_back(level.artwork_points[k]);
+      from.push_back(start_artwork[k]);
       to.push_back(tracked[k]);
     }
   }
-  const double needed = std::max(8.0, min_fraction * static_cast<double>(level.points.size()));
+  const double needed = std::max(8.0, min_fraction * static_cast<double>(start.size()));
   if (static_cast<double>(from.size()) < needed)
     return std::nullopt;
   cv::Mat mask;
@@ -193,7 +246,8 @@ std::optional<PlateAlignment> align_plate(const cv::Mat &frame_grey, const Plate
 {
   if (reference.levels.empty())
     return std::nullopt;
-  const std::size_t fine = level_for(reference, initial);
+  const std::size_t fine = std::min(level_for(reference, initial) + static_cast<std::size_t>(std::max(0, settings.coarser_levels)),
+                                    reference.levels.size() - 1);
   const std::size_t coarse = std::min(fine + 1, reference.levels.size() - 1);
   // Coarse to fine: the half-resolution round on the padded grid absorbs the estimate's
   // error (4x less area to warp and normalise), the full-resolution round on the
@@ -210,8 +264,13 @@ std::optional<PlateAlignment> align_plate(const cv::Mat &frame_grey, const Plate
                                                       settings.min_inlier_fraction, workspace.fine);
   if (!second)
     return std::nullopt;
-  return PlateAlignment{second->artwork_to_image, correlation(workspace.fine.frame_on_grid, level.normalised),
-                        second->inliers};
+  const cv::Matx33d grid_to_frame = second->artwork_to_image * resize_scaling(level.scale).inv();
+  const cv::Mat mask = in_view_mask(frame_grey.size(), grid_to_frame, level.normalised.size());
+  // The photometric check on the fine round's warp (from the first round's homography, which
+  // differs from the final one by a fraction of a pixel).
+  const double ncc = mask.empty() ? correlation(workspace.fine.frame_on_grid, level.normalised)
+                                  : masked_correlation(workspace.fine.frame_on_grid, level.normalised, mask);
+  return PlateAlignment{second->artwork_to_image, ncc, second->inliers};
 }
 
 }  // namespace vservo

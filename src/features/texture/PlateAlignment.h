@@ -40,8 +40,11 @@ struct AlignmentSettings {
   /// Pyramid levels of KLT in the first round (at most kMaxKltLevels): motion up to about
   /// 2^levels * 7 px is followed.
   int klt_levels = 3;
-  /// Fraction of the reference points that must be tracked and agree with the homography.
+  /// Fraction of the reference points in the frame that must be tracked and agree with the homography.
   double min_inlier_fraction = 0.5;
+  /// Reference levels coarser than the plate's size in the frame asks for: a blurred frame
+  /// matches a coarser, smoother reference, whose KLT windows also span more of the plate.
+  int coarser_levels = 0;
 };
 
 struct PlateAlignment {
@@ -61,7 +64,9 @@ struct AlignmentWorkspace {
   Round coarse, fine;
 };
 
-/// nullopt when too few points could be tracked or agree with one homography.
+/// Only the points that `initial` puts in the frame are followed, and the photometric check
+/// covers the part of the plate in the frame. nullopt when fewer than 40 % of the points are
+/// in the frame, or too few of them could be tracked or agree with one homography.
 std::optional<PlateAlignment> align_plate(const cv::Mat &frame_grey, const PlateReference &reference,
                                           const cv::Matx33d &initial, const AlignmentSettings &settings,
                                           AlignmentWorkspace &workspace);

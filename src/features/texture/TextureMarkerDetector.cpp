@@ -74,9 +74,24 @@ bool plausible_quadrilateral(const std::array<cv::Point2d, 5> &points, double mi
   return true;
 }
 
-bool inside(const cv::Point2d &p, const cv::Size &size)
+/// The last pass's scale, for frames too blurred for keypoints at the finer ones.
+constexpr double kBlurRetryScale = 0.3;
+/// Coarser reference levels tried when the alignment fails (a blurred frame).
+constexpr int kBlurRetryLevels = 2;
+/// The plate must have at least this fraction of its area in the image.
+constexpr double kMinPlateInView = 0.5;
+
+/// Fraction of the quadrilateral p1..p4 (the reference's corners) inside an image of `size`.
+double plate_fraction_in_view(const std::array<cv::Point2d, 5> &points, const cv::Size &size)
 {
-  return p.x >= 0 && p.y >= 0 && p.x <= size.width - 1 && p.y <= size.height - 1;
+  const std::vector<cv::Point2f> plate{points[0], points[1], points[2], points[3]};
+  const double area = cv::contourArea(plate);
+  if (!(area > 0.0))
+    return 0.0;
+  const std::vector<cv::Point2f> frame{{-0.5f, -0.5f}, {size.width - 0.5f, -0.5f},
+                                       {size.width - 0.5f, size.height - 0.5f}, {-0.5f, size.height - 0.5f}};
+  std::vector<cv::Point2f> common;
+  return std::clamp(static_cast<double>(cv::intersectConvexConvex(plate, frame, common)) / area, 0.0, 1.0);
 }
 
 std::array<cv::Point2d, 5> mapped(const cv::Matx33d &h, const cv::Size &reference_size)
@@ -173,30 +188,30 @@ TextureMarkerDetector::Attempt TextureMarkerDetector::verified(const cv::Mat &gr
                                                                const PlateAlignment &alignment) const
 {
   if (alignment.correlation < params_.min_correlation)
-    return {};
+    return {MarkerDetection::not_found(not_found_reason::kAppearance), false};
   const std::array<cv::Point2d, 5> points = mapped(alignment.artwork_to_image, reference_size_);
   if (!plausible_quadrilateral(points, params_.min_side_px, params_.min_angle_deg))
-    return {};
-  for (const cv::Point2d &p : points)
-    if (!inside(p, grey.size()))
-      return {MarkerDetection::not_found(), true};
-  MarkerDetection detection;
-  detection.found = true;
-  for (int k = 0; k < 4; ++k)
-    detection.points.emplace_back(points[k].y, points[k].x);
-  detection.center = vpImagePoint(points[4].y, points[4].x);
-  detection.artwork_to_image = alignment.artwork_to_image;
-  return {detection, false};
+    return {MarkerDetection::not_found(not_found_reason::kModelResidual), false};
+  if (plate_fraction_in_view(points, grey.size()) < kMinPlateInView)
+    return {MarkerDetection::not_found(not_found_reason::kOutOfView), true};
+  return {found_detection({points[0], points[1], points[2], points[3]}, points[4], alignment.artwork_to_image,
+                          grey.size()),
+          false};
 }
 
 MarkerDetection TextureMarkerDetector::detect(const cv::Mat &image)
 {
   const cv::Mat grey = to_grey(image, grey_buffer_);
   if (grey.empty())
-    return MarkerDetection::not_found();
+    return MarkerDetection::not_found(not_found_reason::kImageType);
+  // The most telling reason of the attempts: a candidate that failed a check beats none.
+  const char *reason = not_found_reason::kNoCandidate;
   std::vector<double> scales{params_.detection_scale};
-  if (params_.retry_scale > 0.0)
+  if (params_.retry_scale > 0.0) {
     scales.push_back(params_.retry_scale);
+    // A blurred frame has its corners back at a coarse scale, where the blur is a pixel or two.
+    scales.push_back(kBlurRetryScale);
+  }
   for (std::size_t pass = 0; pass < scales.size(); ++pass) {
     const double scale = scales[pass];
     if (std::min(grey.cols, grey.rows) * scale < params_.min_side_px)
@@ -210,9 +225,13 @@ MarkerDetection TextureMarkerDetector::detect(const cv::Mat &image)
       const Attempt attempt = aligned_and_verified(grey, frame, scale, references_[r]);
       if (attempt.detection.found || attempt.partly_outside)
         return attempt.detection;
+      if (attempt.detection.reason == not_found_reason::kAppearance)
+        reason = not_found_reason::kAppearance;
+      else if (attempt.detection.reason == not_found_reason::kModelResidual && reason != not_found_reason::kAppearance)
+        reason = not_found_reason::kModelResidual;
     }
   }
-  return MarkerDetection::not_found();
+  return MarkerDetection::not_found(reason);
 }
 
 TextureMarkerDetector::Attempt TextureMarkerDetector::aligned_and_verified(const cv::Mat &grey,
@@ -222,19 +241,25 @@ TextureMarkerDetector::Attempt TextureMarkerDetector::aligned_and_verified(const
   const std::optional<cv::Matx33d> initial = keypoint_homography(frame, scale, reference);
   if (!initial)
     return {};
+  const Attempt off_model{MarkerDetection::not_found(not_found_reason::kModelResidual), false};
   const std::array<cv::Point2d, 5> before = mapped(*initial, reference_size_);
   if (!plausible_quadrilateral(before, params_.min_side_px, params_.min_angle_deg))
-    return {};
-  const AlignmentSettings settings{params_.detect_klt_levels, params_.min_tracked_fraction};
-  const std::optional<PlateAlignment> alignment = align_plate(grey, plate_reference_, *initial, settings, workspace_);
+    return off_model;
+  // A blurred frame loses the fine reference's texture: the alignment is tried once more on
+  // the coarser levels, for that case only; the blur pass starts there.
+  std::optional<PlateAlignment> alignment;
+  for (int coarser = scale < kBlurRetryScale + 1e-9 ? 1 : 0; coarser <= kBlurRetryLevels && !alignment; ++coarser)
+    alignment = align_plate(grey, plate_reference_, *initial,
+                            AlignmentSettings{params_.detect_klt_levels, params_.min_tracked_fraction, coarser}, workspace_);
   if (!alignment)
-    return {};
+    return off_model;
   const std::array<cv::Point2d, 5> after = mapped(alignment->artwork_to_image, reference_size_);
   double shift = 0.0;
   for (int k = 0; k < 5; ++k)
     shift = std::max(shift, cv::norm(after[k] - before[k]));
-  if (shift > params_.max_refinement_shift_px)
-    return {};
+  // Keypoints found on a coarser pass than the first place the plate less precisely.
+  if (shift > params_.max_refinement_shift_px * std::max(1.0, params_.detection_scale / scale))
+    return off_model;
   return verified(grey, *alignment);
 }
 
@@ -243,8 +268,8 @@ MarkerDetection TextureMarkerDetector::track(const cv::Mat &image, const MarkerD
   if (previous.found && previous.artwork_to_image) {
     const cv::Mat grey = to_grey(image, grey_buffer_);
     if (grey.empty())
-      return MarkerDetection::not_found();
-    const AlignmentSettings settings{params_.track_klt_levels, params_.min_tracked_fraction};
+      return MarkerDetection::not_found(not_found_reason::kImageType);
+    const AlignmentSettings settings{params_.track_klt_levels, params_.min_tracked_fraction, 0};
     if (const std::optional<PlateAlignment> alignment =
             align_plate(grey, plate_reference_, *previous.artwork_to_image, settings, workspace_)) {
       const Attempt attempt = verified(grey, *alignment);

@@ -32,13 +32,15 @@ namespace vservo {
 ///  - at least min_tracked_fraction of the reference's KLT points agree with the refined
 ///    homography, their correlation >= min_correlation (photometric check), and the
 ///    refinement moved no corner further than max_refinement_shift_px from the keypoint estimate;
-///  - every point inside the image. A plate that passes every other check but has a point
-///    outside is "not found" at once: any other pass would find the same plate (a corner
-///    leaving the view, the way the closed loop loses the marker, then costs one pass, not
-///    the retry and its tilted views).
+///  - at least half of the plate in the image (KLT follows the points in view, and the
+///    photometric check covers the part in view); then all four points come from the
+///    homography, `inside` marking those in the image. A plate that passes every other check
+///    but has less in view is "not found" at once: any other pass would find the same plate
+///    (the plate leaving the view, the way the closed loop loses the marker, then costs one
+///    pass, not the retry and its tilted views).
 /// track(): the alignment from the previous homography (track_klt_levels, so it follows tens
 /// of pixels of motion), the same checks; falls back to detect() when any fails, except the
-/// last (the plate found with a point outside: not found).
+/// last (the plate found with less than half in view: not found).
 class TextureMarkerDetector : public MarkerDetector {
 public:
   /// `reference` is the artwork (BGR or grey, 8-bit). Throws std::invalid_argument when it
@@ -60,7 +62,7 @@ private:
   std::optional<cv::Matx33d> keypoint_homography(const KeypointSet &frame, double scale,
                                                  const KeypointSet &reference) const;
   /// One attempt's answer; `partly_outside` when the plate passed every check except that
-  /// one of its points lies outside the image.
+  /// less than half of it lies in the image.
   struct Attempt {
     MarkerDetection detection;
     bool partly_outside = false;

@@ -14,6 +14,8 @@
 #include "support/RealSequence.h"
 #include <vservo/features/color/ColorMarkerDetector.h>
 #include <vservo/features/color/ColorMarkerLayout.h>
+#include <vservo/features/color/ColorSegmentation.h>
+#include <vservo/features/color/DiscCentre.h>
 #include <vservo/io/GroundTruth.h>
 
 namespace vservo {
@@ -160,25 +162,30 @@ TEST(ColorMarkerDetector, NothingToFindIsNotFound)
 TEST(ColorMarkerDetector, ADiscPartlyHiddenGivesNotFoundRatherThanAPointOff)
 {
   // A light-blue card over a fifth of one disc at a time (inside the plate ring): that disc's
-  // centroid moves about a sixth of its radius towards its visible part. Without the area-spread check the detector
-  // answers with that point several pixels off; with it, not found.
+  // centroid moves about a sixth of its radius towards its visible part. Even without the
+  // area-spread check the disc disagrees with the other three (the model residual): not found,
+  // or found from the others, never with that point off.
   const cv::Matx33d H = view(12, 1.4, 1e-4, -1e-4);
   ColorMarkerParams unchecked;
   unchecked.max_area_spread = 100.0;
-  double worst_unchecked = 0.0;
+  double largest_shift = 0.0;
   for (int k = 0; k < 4; ++k) {
     cv::Mat frame = render(color_artwork(), H);
     const cv::Point2d c = cm::apply(H, cm::kArtworkPoints[k]);
     const double r = cm::kDiscRadius * 1.4;
     cv::rectangle(frame, cv::Point2d(c.x + 0.3 * r, c.y - 0.6 * r), cv::Point2d(c.x + 1.1 * r, c.y + 0.6 * r),
                   cv::Scalar(230, 220, 120), cv::FILLED);
-    const MarkerDetection checked = ColorMarkerDetector().detect(frame);
-    EXPECT_TRUE(!checked.found || max_error(checked, H) < 1.0) << "disc " << k << ": " << max_error(checked, H);
-    const MarkerDetection d = ColorMarkerDetector(unchecked).detect(frame);
-    if (d.found)
-      worst_unchecked = std::max(worst_unchecked, max_error(d, H));
+    for (const ColorMarkerParams &params : {ColorMarkerParams(), unchecked}) {
+      const MarkerDetection d = ColorMarkerDetector(params).detect(frame);
+      EXPECT_TRUE(!d.found || max_error(d, H) < 1.0) << "disc " << k << ": " << max_error(d, H);
+      EXPECT_TRUE(d.found || !d.reason.empty());
+    }
+    for (const DiscBlob &blob : find_disc_blobs(frame, unchecked))
+      if (cv::norm(blob.centre - c) < r)
+        if (const std::optional<DiscBlob> disc = refine_disc(frame, blob, unchecked))
+          largest_shift = std::max(largest_shift, cv::norm(disc->centre - c));
   }
-  EXPECT_GT(worst_unchecked, 3.0) << "the occluders must be large enough to matter";
+  EXPECT_GT(largest_shift, 3.0) << "the occluders must be large enough to move a disc's centroid";
 }
 
 // Real frames: a few of each colour sequence against the ground truth, every frame tracked

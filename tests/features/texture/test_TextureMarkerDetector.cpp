@@ -143,10 +143,10 @@ TEST(TextureMarker, FramesWithoutTheMarkerAreNotFound)
   EXPECT_FALSE(detector.detect(cv::Mat(768, 1024, CV_8UC3, cv::Scalar(128, 128, 128))).found);
 }
 
-/// How the closed loop loses the plate: a corner leaves the image. Not found, by full detection
-/// and by tracking from the previous view (the plate itself is found there; only its points
-/// are not all in the image), while the same plate a little further in is found.
-TEST(TextureMarker, APlateWithACornerOutsideTheImageIsNotFound)
+/// How the closed loop nears losing the plate: corners leave the image. While at least half of
+/// the plate is in view, full detection and tracking from the previous view give all four
+/// points from the homography, `inside` marking those in the image; further out, not found.
+TEST(TextureMarker, APlatePartlyOutsideTheImageGivesItsPointsUntilHalfOfItLeaves)
 {
   SyntheticScene scene = klimt_scene();
   TextureMarkerDetector detector = klimt_detector();
@@ -162,9 +162,18 @@ TEST(TextureMarker, APlateWithACornerOutsideTheImageIsNotFound)
     outside.centre_px.x += shift;
     const SyntheticFrame frame = scene.render(outside, {}, 2, "b.png");
     ASSERT_FALSE(frame.truth.visible) << "shift " << shift;
-    EXPECT_FALSE(detector.detect(frame.image).found) << "shift " << shift;
-    EXPECT_FALSE(detector.track(frame.image, previous).found) << "shift " << shift;
+    for (const MarkerDetection &d : {detector.detect(frame.image), detector.track(frame.image, previous)}) {
+      ASSERT_TRUE(d.found) << "shift " << shift << ": " << d.reason;
+      EXPECT_LT(worst_error(d, *frame.truth.geometry), 1.0) << "shift " << shift;
+      for (int k = 0; k < 4; ++k)
+        EXPECT_EQ(d.inside[k], frame.truth.geometry->points[k].x <= 1023) << "shift " << shift << ", point " << k + 1;
+    }
   }
+  MarkerView out = inside;
+  out.centre_px.x = 1024 + 40;  // less than half of the plate in view
+  const MarkerDetection gone = detector.detect(scene.render(out, {}, 3, "c.png").image);
+  EXPECT_FALSE(gone.found);
+  EXPECT_FALSE(gone.reason.empty());
 }
 
 TEST(TextureMarker, TrackingFollowsAMoveAndAgreesWithFullDetection)
