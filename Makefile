@@ -149,6 +149,8 @@ servo-matrix: build
 # Synthetic sequences: every spec of data/sequences rendered, then detected and evaluated
 # when its marker has a detector; then the sensitivity sweep of every detector.
 SEQUENCE_SPECS := $(sort $(wildcard data/sequences/*_easy.yml data/sequences/*_hard.yml))
+# One hard condition each, rendered for every marker (<marker>_<condition>).
+CONDITION_SPECS := $(sort $(wildcard data/sequences/conditions/*.yml))
 sensitivity: build
 	$(MAKE) --no-print-directory run-synth run-sensitivity
 
@@ -165,7 +167,14 @@ run-synth:
 	      $(VSERVO) eval --detections $$dir/detections.csv --gt $$dir/frames/ground_truth.csv --out $$dir/eval;; \
 	    *) echo "no '$$marker' detector: $$name rendered, not evaluated";; \
 	  esac; \
-	done
+	done; \
+	for spec in $(CONDITION_SPECS); do for marker in $$detectors; do \
+	  name=$${marker}_$$(basename $$spec .yml); dir=$(OUT_DIR)/synth/$$name; \
+	  echo "== $$name"; \
+	  $(VSERVO) synth --marker $$marker --spec $$spec --out $$dir/frames; \
+	  $(VSERVO) detect --marker $$marker --out $$dir/detections.csv $$dir/frames; \
+	  $(VSERVO) eval --detections $$dir/detections.csv --gt $$dir/frames/ground_truth.csv --out $$dir/eval; \
+	done; done
 
 run-sensitivity:
 	$(VSERVO) sensitivity --marker all $(SENSITIVITY_OPTIONS) --out $(OUT_DIR)/sensitivity

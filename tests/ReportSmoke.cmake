@@ -31,7 +31,7 @@ foreach(target IN ITEMS report-data report-write)
                           BUILD_DIR=${BUILD_DIR} REPORT_DIR=${report} SHARED=${WORK_DIR}/no-course-data
                           MOTIONS=${WORK_DIR}/motions/fast.txt
                           "SERVO_MOTIONS=${WORK_DIR}/motions/fast.txt ${WORK_DIR}/motions/smooth.txt"
-                          SEQUENCE_SPECS=${spec_file} "LIST_MARKERS=echo color"
+                          SEQUENCE_SPECS=${spec_file} CONDITION_SPECS= "LIST_MARKERS=echo color"
                           "REPORT_SENSITIVITY=--samples 1 --factors tilt_x_deg,distance_m"
                   RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
   if(NOT status EQUAL 0)
