@@ -47,15 +47,17 @@ void expect_sane(const MarkerDetection &result, const cv::Mat &image, const std:
     EXPECT_TRUE(result.points.empty()) << what << ": not found but points reported";
     return;
   }
-  ASSERT_FALSE(result.points.empty()) << what;
-  const auto inside = [&](const vpImagePoint &p) {
-    return std::isfinite(p.get_u()) && std::isfinite(p.get_v()) && p.get_u() >= -0.5 && p.get_v() >= -0.5 &&
-           p.get_u() <= image.cols - 0.5 && p.get_v() <= image.rows - 0.5;
-  };
-  for (const vpImagePoint &p : result.points)
-    EXPECT_TRUE(inside(p)) << what << ": point (" << p.get_u() << ", " << p.get_v() << ") in a " << image.cols
-                           << "x" << image.rows << " image";
-  EXPECT_TRUE(inside(result.center)) << what;
+  ASSERT_EQ(result.points.size(), 4u) << what;
+  // A point may lie outside the image (a plate partly out of view) when `inside` says so.
+  for (std::size_t k = 0; k < result.points.size(); ++k) {
+    const vpImagePoint &p = result.points[k];
+    ASSERT_TRUE(std::isfinite(p.get_u()) && std::isfinite(p.get_v())) << what;
+    EXPECT_EQ(result.inside[k], in_image({p.get_u(), p.get_v()}, image.size()))
+        << what << ": point (" << p.get_u() << ", " << p.get_v() << ") in a " << image.cols << "x" << image.rows
+        << " image";
+  }
+  EXPECT_TRUE(std::any_of(result.inside.begin(), result.inside.end(), [](bool in) { return in; })) << what;
+  EXPECT_TRUE(std::isfinite(result.center.get_u()) && std::isfinite(result.center.get_v())) << what;
 }
 
 std::vector<std::unique_ptr<MarkerDetector>> all_detectors()
@@ -243,7 +245,7 @@ std::vector<StressedView> stressed_views(const SyntheticScene &scene)
   return views;
 }
 
-TEST(DetectorRobustness, MarkersUnderStressAreOftenFoundAndAlwaysInsideTheImage)
+TEST(DetectorRobustness, MarkersUnderStressAreOftenFoundAndTheirPointsWhereInsideSays)
 {
   std::map<std::string, int> found_by_stress;
   int views = 0, found = 0;
@@ -267,7 +269,7 @@ TEST(DetectorRobustness, MarkersUnderStressAreOftenFoundAndAlwaysInsideTheImage)
   for (const auto &[stress, count] : found_by_stress)
     EXPECT_GE(count, 3) << stress << ": found on too few views to check found answers";
   std::cout << "checked " << views << " views of the five markers under stress (cut by the border, tiny, steeply "
-            << "tilted, occluded, noisy): " << found << " found, every point finite and inside the image\n";
+            << "tilted, occluded, noisy): " << found << " found, every point finite and where `inside` says\n";
 }
 
 /// The fuzz corpus of the detectors (tests/fuzz/corpus/detectors): its marker inputs are found

@@ -1,6 +1,6 @@
 // Fuzz target: every registered detector, on an image made from the input bytes (raw pixels
-// or a marker under stress, FuzzImage.h), either reports "not found" or points that are
-// finite and inside the image.
+// or a marker under stress, FuzzImage.h), either reports "not found" with a reason or four
+// finite points, each inside the image exactly when its `inside` flag says so.
 
 #include <cmath>
 #include <memory>
@@ -14,11 +14,7 @@
 
 namespace {
 
-bool inside(const vpImagePoint &p, const cv::Mat &image)
-{
-  return std::isfinite(p.get_u()) && std::isfinite(p.get_v()) && p.get_u() >= -0.5 && p.get_v() >= -0.5 &&
-         p.get_u() <= image.cols - 0.5 && p.get_v() <= image.rows - 0.5;
-}
+bool finite(const vpImagePoint &p) { return std::isfinite(p.get_u()) && std::isfinite(p.get_v()); }
 
 }  // namespace
 
@@ -35,12 +31,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     const vservo::MarkerDetection result = detector->detect(image);
     if (!result.found) {
       VSERVO_FUZZ_CHECK(result.points.empty());
+      VSERVO_FUZZ_CHECK(!result.reason.empty());
       continue;
     }
-    VSERVO_FUZZ_CHECK(!result.points.empty());
-    for (const vpImagePoint &p : result.points)
-      VSERVO_FUZZ_CHECK(inside(p, image));
-    VSERVO_FUZZ_CHECK(inside(result.center, image));
+    VSERVO_FUZZ_CHECK(result.points.size() == 4);
+    for (std::size_t k = 0; k < result.points.size(); ++k) {
+      VSERVO_FUZZ_CHECK(finite(result.points[k]));
+      VSERVO_FUZZ_CHECK(result.inside[k] ==
+                        vservo::in_image({result.points[k].get_u(), result.points[k].get_v()}, image.size()));
+    }
+    VSERVO_FUZZ_CHECK(finite(result.center));
   }
   return 0;
 }
