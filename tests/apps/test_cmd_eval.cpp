@@ -36,10 +36,12 @@ TEST(EvalCommand, WritesSummaryPerFrameCsvAndPlots)
   std::getline(summary_csv, summary_header);
   std::getline(summary_csv, summary_row);
   EXPECT_EQ(summary_header, "frames,visible,trusted,success,success_rate,trusted_found,visible0_found,"
-                            "visible0_not_found,unreadable,median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms");
+                            "visible0_not_found,unreadable,median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms,"
+                            "visible0_within_tolerance");
   // 5 frames in both (a-e), 4 visible, 3 trusted (a, b, e), 1 success (a), 2 trusted found,
-  // d found with visible=0, e unreadable; times of a-d: 1, 3, 2, 2 ms.
-  EXPECT_EQ(summary_row, "5,4,3,1,0.3333,2,1,0,1,0.5000,4.0750,6.0000,2.0000,0.8165,2.0000");
+  // d found with visible=0 (at its ground truth: within the tolerance), e unreadable; times of
+  // a-d: 1, 3, 2, 2 ms.
+  EXPECT_EQ(summary_row, "5,4,3,1,0.3333,2,1,0,1,0.5000,4.0750,6.0000,2.0000,0.8165,2.0000,1");
   std::ifstream per_frame(dir / "out/per_frame.csv");
   std::string header, first;
   std::getline(per_frame, header);

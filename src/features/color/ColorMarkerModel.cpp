@@ -235,12 +235,13 @@ struct Correspondence {
 };
 constexpr int kDiscWeight = 8;
 /// Largest disagreement (px) of a disc and of a corner with the fitted homography.
-constexpr double kMaxDiscResidualPx = 0.7;
-constexpr double kMaxCornerResidualPx = 1.5;
-/// At least this many correspondences, of which at least three corners, must agree: three
-/// discs and three corners leave four equations to check the fit by.
+constexpr double kMaxDiscResidualPx = 0.5;
+constexpr double kMaxCornerResidualPx = 1.0;
+/// At least this many correspondences, of which all four corners, must agree: the corners
+/// pin the perspective that the discs leave loose (with three, an extrapolated point was off
+/// by 2 px on the occluder set), and six correspondences leave four equations to check the fit by.
 constexpr std::size_t kMinCorrespondences = 6;
-constexpr std::size_t kMinCorners = 3;
+constexpr std::size_t kMinCorners = 4;
 
 /// Fits H to the correspondences, dropping the worst (relative to its tolerance) while one
 /// is off and enough remain.

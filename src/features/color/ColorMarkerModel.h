@@ -50,8 +50,8 @@ AppearanceScore appearance(const cv::Mat &image, const cv::Matx33d &artwork_to_i
 bool plausible_plate(const cv::Matx33d &artwork_to_image);
 
 /// The fit refined with the plate's measured corners (ColorPlateEdges.h) beside the discs:
-/// the weighted least-squares homography of at least six correspondences, three of them
-/// corners, each disc within 0.7 px of it and each corner within 1.5 px (the worst dropped
+/// the weighted least-squares homography of at least six correspondences, the four corners
+/// among them, each disc within 0.5 px of it and each corner within 1 px (the worst dropped
 /// while enough remain). nullopt when fewer agree.
 std::optional<MarkerFit> refine_with_plate_corners(const cv::Mat &image, const MarkerFit &fit,
                                                    const std::vector<DiscMatch> &discs, const ColorClassifier &classify,
