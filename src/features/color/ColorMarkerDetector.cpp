@@ -1,6 +1,7 @@
 #include <vservo/features/color/ColorMarkerDetector.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -145,6 +146,99 @@ std::vector<std::array<int, 3>> triple_assignments(const std::array<DiscBlob, 3>
   return out;
 }
 
+/// The fit as a detection, or "not found" when less than half of the plate is in view.
+MarkerDetection reported(const color_marker::MarkerFit &fit, const cv::Size &image_size)
+{
+  if (color_marker::plate_fraction_in_view(fit.artwork_to_image, image_size) < kMinPlateInView)
+    return MarkerDetection::not_found(not_found_reason::kOutOfView);
+  return found_detection(fit.points, fit.centre, fit.artwork_to_image, image_size);
+}
+
+/// The best fit of three discs that passes the appearance check, unless another one that
+/// passes puts the points elsewhere. `reason` is the four-disc search's.
+MarkerDetection three_disc_search(const cv::Mat &image, const std::vector<DiscBlob> &blobs,
+                                  const std::function<const std::optional<DiscBlob> &(std::size_t)> &refine,
+                                  const char *reason, const ColorMarkerParams &params)
+{
+  std::vector<DiscBlob> discs;
+  for (const DiscColor color : {DiscColor::red, DiscColor::blue}) {
+    std::vector<std::size_t> picked = largest_of_color(blobs, color);
+    if (picked.size() > kMaxTripleCandidates)
+      picked.resize(kMaxTripleCandidates);
+    for (const std::size_t k : picked)
+      if (const std::optional<DiscBlob> &disc = refine(k))
+        discs.push_back(*disc);
+  }
+  const ColorClassifier classify(params);
+  std::optional<color_marker::MarkerFit> best, runner_up;
+  double best_quality = -INFINITY, runner_up_quality = -INFINITY;
+  bool candidate = false;
+  for (std::size_t a = 0; a < discs.size(); ++a)
+    for (std::size_t b = 0; b < discs.size(); ++b)
+      for (std::size_t c = b + 1; c < discs.size(); ++c) {
+        if (b == a || c == a || (discs[a].color != DiscColor::red && (b < a || c < a)))
+          continue;  // red first when there is one; three blues once each
+        if (discs[b].color == DiscColor::red || discs[c].color == DiscColor::red)
+          continue;
+        const std::array<DiscBlob, 3> triple{discs[a], discs[b], discs[c]};
+        const auto [smallest, largest] = std::minmax({triple[0].area, triple[1].area, triple[2].area});
+        if (largest > params.max_area_ratio * smallest)
+          continue;
+        for (const std::array<int, 3> &assigned : triple_assignments(triple)) {
+          const std::optional<color_marker::MarkerFit> fit = color_marker::fit_three_discs(
+              {{{triple[0], assigned[0]}, {triple[1], assigned[1]}, {triple[2], assigned[2]}}},
+              params.perspective_correction);
+          if (!fit)
+            continue;
+          // Each disc's area as the model predicts it: the three agree with one plane only
+          // through the perspective they fixed, so this checks their size against their spacing.
+          bool sizes_fit = true;
+          for (int k = 0; k < 3 && sizes_fit; ++k) {
+            const double predicted = color_marker::project_circle(fit->artwork_to_image,
+                                                                  color_marker::kArtworkPoints[assigned[k]],
+                                                                  color_marker::kDiscRadius)
+                                         .area;
+            sizes_fit = std::abs(triple[k].area / predicted - 1.0) < params.area_tolerance;
+          }
+          if (!sizes_fit || !color_marker::plausible_plate(fit->artwork_to_image))
+            continue;
+          candidate = true;
+          // The three discs fix the perspective too loosely for the points: the plate's corners
+          // pin it down, and the fit must hold for discs and corners together.
+          const std::optional<color_marker::MarkerFit> refined = color_marker::refine_with_plate_corners(
+              image, *fit, {{triple[0], assigned[0]}, {triple[1], assigned[1]}, {triple[2], assigned[2]}}, classify,
+              params.perspective_correction);
+          if (!refined || !color_marker::plausible_plate(refined->artwork_to_image))
+            continue;
+          const std::optional<double> quality = appearance_quality(image, *refined, classify);
+          if (!quality)
+            continue;
+          if (best && largest_point_distance(*best, *refined) < kAmbiguousPx) {
+            if (*quality > best_quality) {
+              best = refined;
+              best_quality = *quality;
+            }
+            continue;
+          }
+          if (*quality > best_quality) {
+            runner_up = best;
+            runner_up_quality = best_quality;
+            best = refined;
+            best_quality = *quality;
+          } else if (*quality > runner_up_quality) {
+            runner_up = refined;
+            runner_up_quality = *quality;
+          }
+        }
+      }
+  if (best && !runner_up)
+    return reported(*best, image.size());
+  if (best)
+    return MarkerDetection::not_found(not_found_reason::kAppearance);
+  return MarkerDetection::not_found(candidate && reason == not_found_reason::kNoCandidate ? not_found_reason::kAppearance
+                                                                                         : reason);
+}
+
 }  // namespace
 
 MarkerDetection ColorMarkerDetector::detect(const cv::Mat &image)
@@ -217,97 +311,7 @@ MarkerDetection ColorMarkerDetector::detect(const cv::Mat &image)
     else
       return reported(*best, image.size());
   }
-  return three_disc_search(image, blobs, refine, reason);
-}
-
-MarkerDetection ColorMarkerDetector::reported(const color_marker::MarkerFit &fit, const cv::Size &image_size) const
-{
-  if (color_marker::plate_fraction_in_view(fit.artwork_to_image, image_size) < kMinPlateInView)
-    return MarkerDetection::not_found(not_found_reason::kOutOfView);
-  return found_detection(fit.points, fit.centre, fit.artwork_to_image, image_size);
-}
-
-MarkerDetection ColorMarkerDetector::three_disc_search(
-    const cv::Mat &image, const std::vector<DiscBlob> &blobs,
-    const std::function<const std::optional<DiscBlob> &(std::size_t)> &refine, const char *reason) const
-{
-  std::vector<DiscBlob> discs;
-  for (const DiscColor color : {DiscColor::red, DiscColor::blue}) {
-    std::vector<std::size_t> picked = largest_of_color(blobs, color);
-    if (picked.size() > kMaxTripleCandidates)
-      picked.resize(kMaxTripleCandidates);
-    for (const std::size_t k : picked)
-      if (const std::optional<DiscBlob> &disc = refine(k))
-        discs.push_back(*disc);
-  }
-  const ColorClassifier classify(params_);
-  std::optional<color_marker::MarkerFit> best, runner_up;
-  double best_quality = -INFINITY, runner_up_quality = -INFINITY;
-  bool candidate = false;
-  for (std::size_t a = 0; a < discs.size(); ++a)
-    for (std::size_t b = 0; b < discs.size(); ++b)
-      for (std::size_t c = b + 1; c < discs.size(); ++c) {
-        if (b == a || c == a || (discs[a].color != DiscColor::red && (b < a || c < a)))
-          continue;  // red first when there is one; three blues once each
-        if (discs[b].color == DiscColor::red || discs[c].color == DiscColor::red)
-          continue;
-        const std::array<DiscBlob, 3> triple{discs[a], discs[b], discs[c]};
-        const auto [smallest, largest] = std::minmax({triple[0].area, triple[1].area, triple[2].area});
-        if (largest > params_.max_area_ratio * smallest)
-          continue;
-        for (const std::array<int, 3> &assigned : triple_assignments(triple)) {
-          const std::optional<color_marker::MarkerFit> fit = color_marker::fit_three_discs(
-              {{{triple[0], assigned[0]}, {triple[1], assigned[1]}, {triple[2], assigned[2]}}},
-              params_.perspective_correction);
-          if (!fit)
-            continue;
-          // Each disc's area as the model predicts it: the three agree with one plane only
-          // through the perspective they fixed, so this checks their size against their spacing.
-          bool sizes_fit = true;
-          for (int k = 0; k < 3 && sizes_fit; ++k) {
-            const double predicted = color_marker::project_circle(fit->artwork_to_image,
-                                                                  color_marker::kArtworkPoints[assigned[k]],
-                                                                  color_marker::kDiscRadius)
-                                         .area;
-            sizes_fit = std::abs(triple[k].area / predicted - 1.0) < params_.area_tolerance;
-          }
-          if (!sizes_fit || !color_marker::plausible_plate(fit->artwork_to_image))
-            continue;
-          candidate = true;
-          // The three discs fix the perspective too loosely for the points: the plate's corners
-          // pin it down, and the fit must hold for discs and corners together.
-          const std::optional<color_marker::MarkerFit> refined = color_marker::refine_with_plate_corners(
-              image, *fit, {{triple[0], assigned[0]}, {triple[1], assigned[1]}, {triple[2], assigned[2]}}, classify,
-              params_.perspective_correction);
-          if (!refined || !color_marker::plausible_plate(refined->artwork_to_image))
-            continue;
-          const std::optional<double> quality = appearance_quality(image, *refined, classify);
-          if (!quality)
-            continue;
-          if (best && largest_point_distance(*best, *refined) < kAmbiguousPx) {
-            if (*quality > best_quality) {
-              best = refined;
-              best_quality = *quality;
-            }
-            continue;
-          }
-          if (*quality > best_quality) {
-            runner_up = best;
-            runner_up_quality = best_quality;
-            best = refined;
-            best_quality = *quality;
-          } else if (*quality > runner_up_quality) {
-            runner_up = refined;
-            runner_up_quality = *quality;
-          }
-        }
-      }
-  if (best && !runner_up)
-    return reported(*best, image.size());
-  if (best)
-    return MarkerDetection::not_found(not_found_reason::kAppearance);
-  return MarkerDetection::not_found(candidate && reason == not_found_reason::kNoCandidate ? not_found_reason::kAppearance
-                                                                                         : reason);
+  return three_disc_search(image, blobs, refine, reason, params_);
 }
 
 }  // namespace vservo

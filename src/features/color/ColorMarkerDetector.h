@@ -1,14 +1,7 @@
 #pragma once
 // Marker 1: one red and three blue discs on a green plate.
 
-#include <cstddef>
-#include <functional>
-#include <optional>
-#include <vector>
-
-#include <vservo/features/color/ColorMarkerLayout.h>
 #include <vservo/features/color/ColorMarkerParams.h>
-#include <vservo/features/color/DiscBlob.h>
 #include <vservo/features/MarkerDetector.h>
 
 namespace vservo {
@@ -37,14 +30,6 @@ public:
   const ColorMarkerParams &params() const { return params_; }
 
 private:
-  /// The fit as a detection, or "not found" when less than half of the plate is in view.
-  MarkerDetection reported(const color_marker::MarkerFit &fit, const cv::Size &image_size) const;
-  /// The best fit of three discs that passes the appearance check, unless another one that
-  /// passes puts the points elsewhere. `reason` is the four-disc search's.
-  MarkerDetection three_disc_search(const cv::Mat &image, const std::vector<DiscBlob> &blobs,
-                                    const std::function<const std::optional<DiscBlob> &(std::size_t)> &refine,
-                                    const char *reason) const;
-
   ColorMarkerParams params_;
 };
 
