@@ -12,6 +12,7 @@ std::vector<CsvFileColumns> csv_files()
 {
   return {{"detect", "FILE.csv (--out)", detection_columns()},
           {"detect --calibration", "FILE.csv, after p4y", undistorted_columns()},
+          {"detect", "FILE.csv, the last columns", status_columns()},
           {"eval", "DIR/per_frame.csv", per_frame_columns()},
           {"eval", "DIR/summary.csv", evaluation_summary_columns()},
           {"track", "DIR/steps.csv", tracking_step_columns()},

@@ -41,9 +41,23 @@ CsvColumns undistorted_columns()
   return columns;
 }
 
+CsvColumns status_columns()
+{
+  return {{"inside", "", "a found frame's mask of the points p1..p4 that lie in the image, such as 1101 (points "
+                         "outside come from the marker's fitted model)"},
+          {"reason", "", "why a frame was not found: no-candidate, image-type, model-residual, appearance or "
+                         "out-of-view"}};
+}
+
 std::string detection_header() { return csv_header(detection_columns()); }
 
 std::string undistorted_header() { return csv_header(undistorted_columns()); }
+
+std::string detection_csv_header(bool undistorted)
+{
+  return detection_header() + (undistorted ? "," + undistorted_header() : std::string()) + "," +
+         csv_header(status_columns());
+}
 
 CsvColumns per_frame_columns()
 {
@@ -76,12 +90,44 @@ CsvColumns evaluation_summary_columns()
           {"max_err_px", "px", "largest of the same"},
           {"mean_ms", "ms", "mean detector time per frame (empty when no time)"},
           {"std_ms", "ms", "standard deviation of the same"},
-          {"median_ms", "ms", "median of the same"}};
+          {"median_ms", "ms", "median of the same"},
+          {"visible0_within_tolerance", "", "visible = 0 frames found with every point within --tolerance of the "
+                                            "ground truth (the points the model extrapolates out of view)"}};
 }
 
 namespace {
 
 constexpr std::size_t kColumns = 13;  // detection_columns()
+constexpr std::size_t kStatusColumns = 2;  // status_columns()
+
+bool has_status_columns(const std::string &header)
+{
+  const std::string tail = "," + csv_header(status_columns());
+  return header.size() > tail.size() && header.compare(header.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+bool is_inside_mask(const std::string &text)
+{
+  return text.size() == 4 && text.find_first_not_of("01") == std::string::npos;
+}
+
+/// The inside and reason cells of a row whose status is already read.
+void parse_status_cells(const std::string &inside, const std::string &reason, DetectionRecord &r,
+                        const std::filesystem::path &path, std::size_t line)
+{
+  if (r.status == DetectionStatus::found) {
+    if (!is_inside_mask(inside))
+      csv::fail(path, line, "column 'inside' of a found row must be four 0/1 characters such as 1101, got " +
+                                quoted_excerpt(inside));
+    if (!reason.empty())
+      csv::fail(path, line, "column 'reason' must be empty when found is 1, got " + quoted_excerpt(reason));
+    r.inside = inside;
+    return;
+  }
+  if (!inside.empty())
+    csv::fail(path, line, "column 'inside' must be empty when nothing was found, got " + quoted_excerpt(inside));
+  r.reason = reason;
+}
 
 const char *status_cell(DetectionStatus status)
 {
@@ -121,7 +167,8 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::stri
     r.ms = csv::number_in(cells[2], "ms", valid::runtime_ms, path, line);
   else if (!cells[2].empty())
     csv::fail(path, line, "an unreadable frame has an empty 'ms' cell, got " + quoted_excerpt(cells[2]));
-  for (std::size_t k = 3; k < names.size(); ++k) {
+  const std::size_t point_columns = names.size() - (has_status_columns(header) ? kStatusColumns : 0);
+  for (std::size_t k = 3; k < point_columns; ++k) {
     if (r.status != DetectionStatus::found) {
       if (!cells[k].empty())
         csv::fail(path, line, "column '" + names[k] + "' must be empty when found is " + cells[1]);
@@ -134,6 +181,8 @@ DetectionRecord parse_row(const std::vector<std::string> &cells, const std::stri
     cv::Point2d &target = point == 0 ? r.center : r.points[point - 1];
     (axis == 0 ? target.x : target.y) = v;
   }
+  if (point_columns < names.size())
+    parse_status_cells(cells[point_columns], cells[point_columns + 1], r, path, line);
   return r;
 }
 
@@ -150,6 +199,13 @@ void write_point_cells(std::ostream &out, const DetectionRecord &r)
   }
 }
 
+/// ",inside,reason".
+void write_status_cells(std::ostream &out, const DetectionRecord &r)
+{
+  out << ',' << (r.status == DetectionStatus::found ? r.inside : std::string()) << ','
+      << (r.status == DetectionStatus::not_found ? csv::cell(r.reason) : std::string());
+}
+
 void write_frame_cells(std::ostream &out, const DetectionRecord &r)
 {
   out << csv::cell(r.frame) << ',' << status_cell(r.status) << ',';
@@ -157,10 +213,12 @@ void write_frame_cells(std::ostream &out, const DetectionRecord &r)
     out << std::fixed << std::setprecision(4) << *r.ms;
 }
 
-/// detection_header() followed by undistorted_header() when the file's first non-blank line is that.
+/// The file's first non-blank line when it is one of the headers load_detections accepts, else
+/// detection_header().
 std::string header_of(const std::filesystem::path &path)
 {
   const std::string extended = std::string(detection_header()) + "," + undistorted_header();
+  const std::string accepted[] = {extended, detection_csv_header(false), detection_csv_header(true)};
   // Standard input cannot be read twice: a file from it has the plain header.
   if (is_standard_stream(path))
     return detection_header();
@@ -174,7 +232,8 @@ std::string header_of(const std::filesystem::path &path)
       line.erase(0, 3);
     line.erase(std::remove_if(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c); }), line.end());
     if (!line.empty())
-      return line == extended ? extended : detection_header();
+      return std::find(std::begin(accepted), std::end(accepted), line) != std::end(accepted) ? line
+                                                                                             : detection_header();
   }
   return detection_header();
 }
@@ -185,6 +244,7 @@ void write_detection_row(std::ostream &out, const DetectionRecord &r)
 {
   write_frame_cells(out, r);
   write_point_cells(out, r);
+  write_status_cells(out, r);
   out.unsetf(std::ios::floatfield);
   out << '\n';
 }
@@ -194,6 +254,7 @@ void write_detection_row(std::ostream &out, const DetectionRecord &r, const Dete
   write_frame_cells(out, r);
   write_point_cells(out, r);
   write_point_cells(out, undistorted);
+  write_status_cells(out, r);
   out.unsetf(std::ios::floatfield);
   out << '\n';
 }
@@ -247,7 +308,7 @@ void write_summary_csv(std::ostream &out, const EvaluationSummary &s)
   else
     out << ",,,";
   out.unsetf(std::ios::floatfield);
-  out << '\n';
+  out << ',' << s.invisible_within_tolerance << '\n';
 }
 
 OutputKind detections_output_kind() { return csv_kind("*.csv", "frame,found,ms"); }

@@ -22,7 +22,9 @@ CsvColumns conditions_columns()
           {"noise_sigma", "grey levels", "additive Gaussian sensor noise (0 = none)"},
           {"jpeg_quality", "", "quality 1..100 of a JPEG round trip (0 = none)"},
           {"occluded", "", "1 when an occluder lies over the marker, else 0"},
-          {"out_of_view", "", "1 when the centre was moved onto an image border, else 0"}};
+          {"out_of_view", "", "1 when the centre was moved onto an image border, else 0"},
+          {"plate_in_view", "fraction", "share of the plate's area inside the image"},
+          {"occluded_fraction", "fraction", "share of the plate's area an occluder covers"}};
 }
 
 std::string conditions_header() { return csv_header(conditions_columns()); }
@@ -34,7 +36,7 @@ void write_conditions_row(std::ostream &out, const PlannedFrame &f, const Ground
       << f.view.distance_m << ',' << f.view.roll_deg << ',' << f.view.tilt_x_deg << ',' << f.view.tilt_y_deg << ','
       << c.sensor.illumination_gain << ',' << c.gradient << ',' << c.gamma << ',' << c.sensor.blur_sigma_px << ','
       << c.motion_blur_px << ',' << c.sensor.noise_sigma << ',' << c.jpeg_quality << ',' << (f.occluded ? 1 : 0)
-      << ',' << (f.out_of_view ? 1 : 0) << '\n';
+      << ',' << (f.out_of_view ? 1 : 0) << ',' << f.plate_in_view << ',' << f.occluded_fraction << '\n';
 }
 
 std::vector<OutputKind> synth_output_kinds()

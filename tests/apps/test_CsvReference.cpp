@@ -23,9 +23,10 @@ TEST(CsvReference, EveryFileHasItsContractedHeader)
   const std::vector<std::string> expected = {
       "frame,found,ms," + points,
       "ud_cx,ud_cy,ud_p1x,ud_p1y,ud_p2x,ud_p2y,ud_p3x,ud_p3y,ud_p4x,ud_p4y",
+      "inside,reason",
       "frame,visible,trusted,found,e1,e2,e3,e4,max_error,success,ms",
       "frames,visible,trusted,success,success_rate,trusted_found,visible0_found,visible0_not_found,unreadable,"
-      "median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms",
+      "median_err_px,p95_err_px,max_err_px,mean_ms,std_ms,median_ms,visible0_within_tolerance",
       "step,t," + joints + ",tool_x,tool_y,tool_z,tool_roll,tool_pitch,tool_yaw,cam_x,cam_y,cam_z,cam_roll,"
       "cam_pitch,cam_yaw,err_max_px,err_after_max_px,vel_ratio_max,saturated,vx,vy,vz,wx,wy,wz",
       "motion,points,dt,max_err_px,rms_err_px,max_err_after_px,saturated_steps,tracked,robot",
@@ -39,7 +40,7 @@ TEST(CsvReference, EveryFileHasItsContractedHeader)
       "point,x_m,y_m,z_m",
       "frame,visible,trusted,ecc,h11,h12,h13,h21,h22,h23,h31,h32,h33," + points,
       "frame,visible,u_px,v_px,distance_m,roll_deg,tilt_x_deg,tilt_y_deg,gain,gradient,gamma,blur_sigma_px,"
-      "motion_blur_px,noise_sigma,jpeg_quality,occluded,out_of_view",
+      "motion_blur_px,noise_sigma,jpeg_quality,occluded,out_of_view,plate_in_view,occluded_fraction",
       "marker,factor,value,samples,success_rate,median_err_px,p95_err_px,median_ms"};
   const std::vector<cli::CsvFileColumns> files = cli::csv_files();
   ASSERT_EQ(files.size(), expected.size());

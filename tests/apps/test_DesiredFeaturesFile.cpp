@@ -23,7 +23,7 @@ namespace {
 std::string detections_csv(const std::vector<DetectionRecord> &records)
 {
   std::ostringstream out;
-  out << kDetectionHeader << '\n';
+  out << detection_header() << '\n';
   for (const DetectionRecord &r : records)
     write_detection_row(out, r);
   return out.str();

@@ -219,10 +219,10 @@ TEST(ServoDryRun, InputsThatDoNotFitAreOneLine)
   lost.frame = "away.png";
   lost.ms = 2.0;
   std::ostringstream no_found_row;
-  no_found_row << kDetectionHeader << '\n';
+  no_found_row << detection_header() << '\n';
   write_detection_row(no_found_row, lost);
   const fs::path none_found = test::write_file(dir / "none_found.csv", no_found_row.str());
-  const fs::path short_row = test::write_file(dir / "short.csv", std::string(kDetectionHeader) + "\nf.png,1,2,3,4\n");
+  const fs::path short_row = test::write_file(dir / "short.csv", detection_header() + "\nf.png,1,2,3,4\n");
   const std::vector<Case> cases{
       {"servo --marker color --robot none --out " + out.path().string(), "give --motion FILE or --camera N|PATH"},
       {"servo --marker color" + camera, "--camera needs --robot none"},

@@ -10,6 +10,14 @@ namespace vservo {
 /// their centres to sub-pixel accuracy at full resolution around each disc only. Points are
 /// the projected circle centres p1 (red) .. p4, clockwise, as in the ground-truth README; the
 /// result carries the artwork-to-image homography.
+///
+/// Every answer is checked against the marker's model before it is reported: each of four
+/// discs must lie where the other three put it (ColorMarkerModel.h), and the image must show
+/// the artwork's colours where the homography puts them (an occluder's colour counts for
+/// nothing, another marker colour against). When no four discs pass, any three that do give
+/// the homography (a disc hidden, or outside the image); a disc that disagrees is left out,
+/// never averaged in. All four points come from the fitted homography, also those outside
+/// the image when at least half of the plate is in it; less in view is "not found".
 class ColorMarkerDetector : public MarkerDetector {
 public:
   explicit ColorMarkerDetector(const ColorMarkerParams &params = {});
