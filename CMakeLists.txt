@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 cmake_minimum_required(VERSION 3.22)
 project(vservo VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Eye-in-hand image-based visual servoing on ViSP and OpenCV")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # vservo on Debian 12 for those on another system (`make docker`): installs the Debian packages
 # with `make deps`, builds, and runs the test suite (`make test`) while the image is built; the
 # image holds the build. Without the course data (../shared/data) the real-data tests skip; to

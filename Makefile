@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Top-level wrapper around CMake. `make test` and `make demo` work on a fresh
 # Debian 12 machine: they install the missing packages first.
 

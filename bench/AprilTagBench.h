@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // vservo_bench's AprilTag table: runtime per frame and corner error on ViSP's own benchmark
 // images (visp-images-data AprilTag/benchmark), every family.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Benchmark binaries: google-benchmark micro-benchmarks and the detector tables.
 file(GLOB VSERVO_MICROBENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro_*.cpp)
 if(VSERVO_MICROBENCH_SOURCES)

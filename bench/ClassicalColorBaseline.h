@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The classical colour-blob pipeline the colour-marker detector is timed against:
 // HSV threshold -> morphological close/open -> contours -> moments, on the whole frame.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The classical line pipeline the line-grid detectors are timed against, on the whole frame:
 // Canny -> probabilistic Hough -> all pairwise intersections -> the first plausible square.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // vservo_bench's tables of detection on rendered views of the closed loop's motions: the
 // textured marker's full-frame detect(), what `vservo servo --marker texture` sees, and

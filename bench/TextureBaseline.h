@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The classical keypoint pipeline the texture-marker detector is timed against, as in the
 // textbook and the course's examples: SIFT on the whole frame -> FLANN matching -> keep the

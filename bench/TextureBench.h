@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // vservo_bench's extra tables for the texture marker: tracking mode, and the keypoint types
 // compared on the real sequences.

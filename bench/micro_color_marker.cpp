@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // What the colour marker's perspective correction costs: the homography fit from four disc
 // centroids with and without the correction (vservo_microbench --benchmark_filter=ColorMarkerFit).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The line-grid detectors on the real sequences, full frame and tracking mode, per frame:
 // google-benchmark reports CPU time next to wall time, which stays meaningful when the
 // machine is shared. Frames come from ../shared/data/real (run from the repository root, or

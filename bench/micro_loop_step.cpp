@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // One closed-loop step for the colour marker at 1024x768: render (vpImageSimulator, marker
 // and background), detect (full frame, the colour detector), servo step with joint-limit
 // avoidance and velocity limiting. Measured as run_closed_loop on a one-pose motion: one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // One servo-task step (vpServo task on the predicted points, bounded least-squares solve within
 // the velocity limits, joint-limit avoidance) on the PA10 at its start configuration, for 1, 3
 // and 4 points, with the loop's default 3 task evaluations and with 1 (the classical IBVS step).

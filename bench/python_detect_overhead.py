@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """What calling a detector from Python costs beyond the C++ detection: for every frame of a folder,
 the wall time of vservo.Detector.detect measured in Python against the C++ detection time it
 reports (Detection.ms, the same clock the CLI's ms column reads), in one run. Prints the medians

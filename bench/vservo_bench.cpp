@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo_bench: every registered detector on every real sequence, evaluated against the ground
 // truth, timed on one core against the classical baseline; Markdown tables on stdout (and CSV
 // files with --csv).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DRULES=<file> -P CheckModuleIncludes.cmake
 #
 # Fails when a source file of a module includes <vservo/<other>/...> (or "<other>/...") for a

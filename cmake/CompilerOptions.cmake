@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Warning and sanitizer flags for vservo's own targets (never for third-party code).
 function(vservo_configure_target target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)

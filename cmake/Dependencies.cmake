@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Every dependency is a Debian 12 package (see the `deps` target of the top-level Makefile).
 # The same lists are looked up again by an installed vservo's vservoConfig.cmake (cmake/vservoConfig.cmake.in).
 set(VSERVO_VISP_COMPONENTS visp_core visp_vision visp_vs visp_robot visp_detection visp_io visp_gui visp_imgproc)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # vservo's data: detector configs, motion files, sequence specs and the plot scripts the commands
 # run. Installed under <prefix>/share/vservo; in the build tree, build/share/vservo links to the
 # source tree. The binaries find either one beside themselves (src/apps/ShareDirectory.h).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # vservo_add_module(<name> LAYER <n> [DEPENDS <module>...] [PRIVATE_LIBRARIES <target>...]
 #                   PUBLIC_HEADERS <header>...)
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # vservo as an installed package: the version header, the exported module targets (vservo::<module>,
 # each a component of find_package) and the umbrella vservo::vservo, vservoConfig.cmake and its
 # version file under <libdir>/cmake/vservo, vservo.pc for pkg-config, the examples' sources, LICENSE.

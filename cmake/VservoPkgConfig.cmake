@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # vservo.pc (<libdir>/pkgconfig): `pkg-config --cflags --libs vservo` is what a plain compiler
 # command line needs. Our headers use OpenCV's and ViSP's types, so both are public dependencies:
 # opencv4 through its own .pc; ViSP's libraries listed as its visp.pc lists them (-L, -l per

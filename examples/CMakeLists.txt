@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # The example programs: short, read top to bottom, each linking only the vservo modules whose
 # headers it includes (ViSP and OpenCV come with them). Each folder <name>/ holds <name>.cpp and
 # the CMakeLists.txt that builds it against an installed vservo (installed with it to

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 include(GoogleTest)
 
 # One test binary; tests/<module>/test_<File>.cpp holds the tests of src/<module>/<File>

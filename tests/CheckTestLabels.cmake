@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DCTEST=<ctest> -DBUILD_DIR=<build tree> -DRULES_FILE=<test_label_rules.txt> -P CheckTestLabels.cmake
 #
 # The label rules of tests/CMakeLists.txt as ctest applies them (ctest --show-only=json-v1): every

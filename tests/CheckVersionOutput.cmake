@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DVSERVO=<vservo binary> -DEXPECTED=<project version> -P CheckVersionOutput.cmake
 #
 # `vservo --version` prints "vservo <project(VERSION)>" and exits 0; `vservo --help` lists it.

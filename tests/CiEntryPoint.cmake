@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # .ci/run: without the course data it fails, naming the folder, before building anything;
 # with it, it runs `make test` then `make test-sanitize` with VSERVO_REQUIRE_SHARED_DATA=1.
 # A stand-in `make` on PATH records its calls, so the test never builds.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DPYTHON=<python3> -DSCRIPT=<tools/report/compare_builds.py> -DVSERVO=<vservo binary> -DWORK_DIR=<scratch>
 #       -P CompareBuilds.cmake
 #

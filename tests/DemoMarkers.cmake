@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DVSERVO=<vservo binary> -P DemoMarkers.cmake
 #
 # A vservo-demo-<marker> program beside vservo for every marker the binary registers

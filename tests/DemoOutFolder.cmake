@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # vservo-demo-color --out DIR writes its results and its video into DIR, and nothing into the
 # working directory's out/.
 # Run by ctest demo_out_folder: -DDEMO=<vservo-demo-color> -DMOTION=<a motion file> -DWORK_DIR=<scratch>.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DPYTHON=<python3> -DSCRIPT=<tests/fuzz/make_marker_corpus.py> -DCORPUS=<tests/fuzz/corpus/detectors>
 #       -DWORK_DIR=<scratch> -P FuzzMarkerCorpus.cmake
 #

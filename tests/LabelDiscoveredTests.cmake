@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Included by ctest right after the cases gtest_discover_tests found (tests/CMakeLists.txt appends
 # it to TEST_INCLUDE_FILES): each case gets the labels of every rule its name matches. Expects
 # label_cases (the discovered names) and label_rules_file (one rule "LABEL,LABEL... REGEX" a line).

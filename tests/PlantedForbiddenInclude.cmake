@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DCHECKER=<CheckModuleIncludes.cmake> -DWORK_DIR=<dir> -P PlantedForbiddenInclude.cmake
 #
 # Builds two modules in WORK_DIR, "low" and "high" (high DEPENDS low), and runs the checker:

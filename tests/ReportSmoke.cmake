@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # cmake -DMAKE=<GNU make> -DSOURCE_DIR=<vservo source> -DBUILD_DIR=<vservo build> -DWORK_DIR=<scratch>
 #       -P ReportSmoke.cmake
 #

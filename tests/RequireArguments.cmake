@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # For the tests' cmake -P scripts: require_arguments(VARIABLE...) stops the script, naming it and
 # the first -DVARIABLE=... it was not given.
 function(require_arguments)

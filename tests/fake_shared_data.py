@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Runs every real-data test (a GoogleTest case of tests/**/test_*.cpp that uses VSERVO_REQUIRE_SHARED)
 against fake copies of ../shared/data and checks that none of them passes or skips quietly:
 

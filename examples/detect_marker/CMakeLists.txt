@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Builds detect_marker against an installed vservo (<prefix>/share/vservo/examples/detect_marker):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build && build/detect_marker
 cmake_minimum_required(VERSION 3.22)

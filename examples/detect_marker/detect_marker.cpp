@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Detects a marker in one image and prints its reference points p1..p4, in pixels and as the
 // vpFeaturePoints (x, y, Z) a vpServo task takes. Exits with 1 when the marker is not found.
 //

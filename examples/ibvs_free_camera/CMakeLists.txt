@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Builds ibvs_free_camera against an installed vservo (<prefix>/share/vservo/examples/ibvs_free_camera):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build && build/ibvs_free_camera
 cmake_minimum_required(VERSION 3.22)

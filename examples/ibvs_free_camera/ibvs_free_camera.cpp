@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Image-based visual servoing of a free-flying camera on a rendered marker. Each iteration
 // renders what the camera (ViSP's vpSimulatorCamera) sees, the colour-marker detector finds the
 // marker's four points, they become vpFeaturePoints, and a vpServo task gives the camera

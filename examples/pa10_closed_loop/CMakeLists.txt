@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Builds pa10_closed_loop against an installed vservo (<prefix>/share/vservo/examples/pa10_closed_loop):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build && build/pa10_closed_loop
 cmake_minimum_required(VERSION 3.22)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The PA10 closed loop: the arm's camera sees the rendered marker move along a motion file, the
 // marker's detector finds its points, and a vpServo task moves the seven joints to keep them
 // where the first frame saw them. Prints the true tracking error (exact projections against

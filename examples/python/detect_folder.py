@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Detect a marker in every image of a folder with vservo's Python package and plot the found
 reference points over the first image in which the marker was found.
 

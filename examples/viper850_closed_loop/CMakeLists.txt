@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Builds viper850_closed_loop against an installed vservo (<prefix>/share/vservo/examples/viper850_closed_loop):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build && build/viper850_closed_loop MOTION_FILE
 cmake_minimum_required(VERSION 3.22)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The closed loop on ViSP's simulated Viper 850, through the adapter that drives any vpRobot:
 // the arm is vpSimulatorViper850 (headless, stepped by vservo::SynchronousSimulator so that each
 // command moves it by exactly its duration), planned on its own vpViper850 model. Its camera

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # The commands' shared parts (windows, plots, progress); not a module of the library.
 add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp CameraArguments.cpp LoopChoices.cpp
                               DetectionWindow.cpp DisplayWindow.cpp ShareDirectory.cpp CsvReference.cpp

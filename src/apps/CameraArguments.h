@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // --calibration FILE.xml and --calibration-name NAME (older names --camera-params and
 // --camera-name), the camera options `vservo detect`, `servo`, `track` and `sweep` share

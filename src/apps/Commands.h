@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The vservo subcommands. Each takes its arguments after the command name and
 // returns the process exit code; errors are thrown and reported by main.

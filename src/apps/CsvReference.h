@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Every CSV file the commands write, with its columns as the writers declare them: what
 // `vservo --csv-columns` prints, docs/cli.md's generated tables.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // `vservo servo --desired FILE.csv`: the desired features from a detections CSV that
 // `vservo detect` wrote while the marker was held where it should be. The first row with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The window of `vservo detect --display`: each frame with the marker's points, their order,
 // the centre, the marker's axes when its pose is known and the frame's detection time, drawn

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The command-line options that set single detector parameters (`--reference IMG` for the
 // texture marker, `--family`, `--tag-id`, ... for AprilTag), shared by `vservo detect` and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Opening a ViSP window for `--display`: vpDisplayX, with vpDisplayOpenCV (highgui, which
 // also reaches a Wayland session) as the fallback.

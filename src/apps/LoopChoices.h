@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The command-line names of the servo loop's choices that `vservo servo` takes: --depth and --model.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Runs vservo's matplotlib scripts (tools/) with Debian's /usr/bin/python3.
 

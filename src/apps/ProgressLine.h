@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Progress of a long run on stderr: a line every two seconds and one at the end, so that a run
 // of minutes is never silent; a run shorter than two seconds prints nothing.

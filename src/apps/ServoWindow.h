@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The window of `vservo servo --display`: the camera view with the detected points and their
 // targets drawn (loop/LoopVideo.h), and, when the run commands a camera velocity without

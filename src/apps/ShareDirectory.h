@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Where the binaries find vservo's data (detector configs, motions, sequence specs, plot
 // scripts) without a path compiled in: beside the running executable.

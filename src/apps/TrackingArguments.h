@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The options `vservo track` and `vservo sweep` share, and the words of --robot (servo's too).
 

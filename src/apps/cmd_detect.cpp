@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo detect: runs a marker detector on images, directories of images, videos or a live
 // camera and writes one CSV row per frame (frame,found,ms,cx,cy,p1x..p4y,inside,reason).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo eval: compares a detections CSV with a ground-truth CSV.
 
 #include <cmath>

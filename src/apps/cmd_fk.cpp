@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo fk Q1..Q7: the camera frame in world for one joint configuration.
 
 #include <cmath>

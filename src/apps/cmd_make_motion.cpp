@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo make-motion: the project's own motion files, from its path generator.
 
 #include <filesystem>

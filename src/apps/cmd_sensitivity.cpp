@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo sensitivity: one factor at a time from the nominal view, for one marker or all,
 // with the success rate, point errors and runtime per setting, plots and the "stops
 // working at" table.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo servo: closed-loop visual servoing in simulation — render, detect, servo, repeat.
 
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo sweep: maximum tracking error against the time step dt.
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo synth: renders a synthetic marker sequence from a spec (data/sequences/*.yml) with
 // its exact ground truth in the format of the real sequences.
 

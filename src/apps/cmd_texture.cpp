@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo texture --marker M --out FILE.png: writes a marker's artwork (or the default
 // background) as the renderer uses it; --print FILE.pdf writes it to print at true size.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo track: one image-Jacobian tracking run along a motion file.
 
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo-demo-<marker>: the closed loop for one marker on the project's fast motion, with
 // tau measured on this machine and dt chosen from it (`vservo servo --dt auto --tau auto`),
 // the feed-forward delay compensation, a video, and a ViSP window when there is a display

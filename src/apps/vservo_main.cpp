@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo: the command line of the visual-servoing toolkit. One subcommand per job.
 
 #include <csignal>

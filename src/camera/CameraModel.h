@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A camera as the simulation uses it: its intrinsics and the size of its images. Whoever
 // chooses the camera (a command's option, a test) hands one in; nothing reads a default.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A calibrated camera read from ViSP's camera XML file (vpXmlParserCamera), the format ViSP's
 // calibration example writes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The pinhole camera's geometry, in one place: its matrix K, a camera-frame point's pixel and
 // back, and the conversion between pixels and normalised image coordinates (x, y) = (X / Z, Y / Z).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The strict reading of ViSP's camera XML that vpXmlParserCamera does not do: ViSP reads each
 // number with strtod (so "800,5" is 800, "0x10" is 16, "nan" is NaN), takes the first of two

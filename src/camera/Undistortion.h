@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A pixel with the lens distortion removed: where the distortion-free camera with the same px,
 // py, u0, v0 would see it. The pose code and the undistorted columns of

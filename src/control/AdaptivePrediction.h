@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // `--predict adaptive`: where the servoed points will be one image period ahead, adapting to
 // the motion as it goes. Two extrapolations of the point set's rigid motion run side by side:

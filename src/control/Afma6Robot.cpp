@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #include <vservo/control/Afma6Robot.h>
 
 #include <visp3/robot/vpAfma6.h>

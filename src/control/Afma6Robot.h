@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // ViSP's simulated Afma6 gantry as a ServoRobot: vpSimulatorAfma6 (headless, constant sampling
 // time, stepped by SynchronousSimulator) driven through the generic VpRobotActuator, planned on

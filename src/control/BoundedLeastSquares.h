@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The step a servo iteration takes: least squares within per-degree-of-freedom bounds, least
 // weighted norm among the minimisers, damped near singular Jacobians.

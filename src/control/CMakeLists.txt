@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # The servo task and the robots it drives: vpServo point-feature tasks, the PA10 and a free
 # camera behind one interface, delay prediction. Knows nothing of images, detectors or the scene.
 vservo_add_module(control LAYER 2 DEPENDS core robot

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A free-flying camera that moves: ViSP's vpSimulatorCamera, without limits. The reference
 // that shows what the arm's kinematics and limits cost; its model is FreeCameraModel.

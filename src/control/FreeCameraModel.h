@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A free-flying camera as a RobotModel: its configuration is its pose, it takes its own twist
 // (vpServo::EYEINHAND_CAMERA) and has no joints and no limits.

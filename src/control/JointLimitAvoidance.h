@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Joint-limit avoidance as a secondary task in activation zones: a joint feels nothing until it
 // comes within `zone` of its range's end, then it is pulled back toward the zone's edge, in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // How the servo step shares a motion among the joints (`--joint-weights`).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The PA10 with its camera as a RobotModel: the project's DH model (robot/Pa10Model), joint
 // velocities, the course's velocity and position limits.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // An image-based visual-servoing task on point features, held by ViSP's vpServo: the error
 // e = s - s*, the interaction matrix L and the task Jacobian J = L cVe eJe all come from it.

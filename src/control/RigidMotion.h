@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The rigid motion between two sets of the same points (least squares, Umeyama, no scale), for
 // the predictors that extrapolate a point set's motion as a whole.

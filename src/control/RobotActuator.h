@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The robot that moves, in ViSP's vpRobot vocabulary: it takes a velocity and reports where it
 // is. It can be neither copied nor compared; the steps are planned on its RobotModel.

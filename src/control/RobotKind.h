@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Which robot carries the camera: `--robot pa10|camera|viper850|afma6|none`.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The planning side of a robot: its kinematics at any configuration. A model holds no state,
 // so a planner tries configurations on it without moving anything; the robot that moves is a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // One servo step: from where the servoed points will be (world frame) to the robot velocity
 // that brings them to their desired image positions by the end of the move.

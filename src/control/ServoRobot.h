@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // What a visual-servoing loop drives: the actuator that moves and the kinematic model of it
 // that the steps are planned on. The loop and the controller never know which robot it is.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A simulated robot that moves exactly as its kinematic model says (the PA10 of the project's
 // simulation): an actuator whose motion is RobotModel::moved.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // One of ViSP's simulated arms (vpSimulatorViper850, vpSimulatorAfma6) as a ServoRobot: the
 // simulator stepped by SynchronousSimulator, driven through the generic VpRobotActuator and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The camera of a dry run (`vservo servo --robot none`): no robot carries it, so nothing moves.
 // It takes the camera twists the task commands, reports each as executed (the loop logs and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // One of ViSP's threaded arm simulators (vpSimulatorViper850, vpSimulatorAfma6: a
 // vpRobotWireFrameSimulator) stepped deterministically: headless, in constant sampling time

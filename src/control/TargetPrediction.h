@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Where the servoed points will be when the next image is taken: the delay compensation.
 // The points are kept in the world frame, so the arm's own motion between two images does not

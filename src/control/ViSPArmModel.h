@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A ViSP robot's own kinematic model as a RobotModel: vpViper850, vpViper650 or vpAfma6 (any
 // class with their get_fMc, get_fMe, get_cVe, get_eJe and getJointMin/Max), placed in the

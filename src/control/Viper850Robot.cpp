@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #include <vservo/control/Viper850Robot.h>
 
 #include <visp3/robot/vpSimulatorViper850.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // ViSP's simulated Viper 850 as a ServoRobot: vpSimulatorViper850 (headless, constant sampling
 // time, stepped by SynchronousSimulator) driven through the generic VpRobotActuator, planned on

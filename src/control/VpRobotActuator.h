@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Any ViSP vpRobot as a RobotActuator, controlled in joint velocity: vpRobotViper850,
 // vpRobotAfma6, vpRobotFranka, ... or ViSP's simulators of them. The robot is not owned.

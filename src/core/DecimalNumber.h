@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The one reader of numbers written as text, for every command-line option and every input
 // file: plain decimal notation only. strtod and cv::FileStorage also accept hexadecimal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Applying a plane homography to a point: shared by every detector and the renderer's ground truth.
 

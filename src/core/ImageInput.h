@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Reading one image file (a frame, a marker artwork, a background, a texture reference) the
 // same way everywhere: a directory, an empty file, a file that is not the format its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // What an input path is, before anything opens it: opening a FIFO blocks until a writer comes,
 // a device can be read forever, and a loop of symbolic links reads as "no such file". Every

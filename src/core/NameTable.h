@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The names of an enum's values, as the command line takes them and the CSVs write them: one
 // table of {value, name} pairs gives a value's name, a name's value and the list of names.

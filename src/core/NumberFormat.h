@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // How result files write a number: the shortest text that reads back as the same double
 // (std::to_chars), so that a file carries no digits beyond what identifies the value

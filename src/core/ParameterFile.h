@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Reading a detector's plain parameter struct from a YAML file (cv::FileStorage) and from
 // command-line overrides ("key" -> "text"), through one list of (name, field) pairs that the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Keeps third-party libraries' own console output from reaching the user unfiltered.
 //

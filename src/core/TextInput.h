@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Reading a text input file (motion file, CSV, YAML) the same way everywhere: a directory, a
 // missing file or an absurdly large one is refused with a message naming it, and a UTF-8

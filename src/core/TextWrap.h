@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Word wrapping for help texts: paragraphs broken at spaces to a width, with a hanging indent,
 // so that `--help` reads well in an 80-column terminal and in a pipe.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The valid range of every physical quantity a user gives (option, spec file, motion file,
 // CSV), in one place, so that the same quantity has the same rule wherever it appears: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The flat YAML files of the project (detector parameters, synthetic sequence specs: one
 // `key: value` or `key: [a, b]` per line), read with cv::FileStorage after a check of the text

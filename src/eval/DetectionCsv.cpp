@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #include <algorithm>
 #include <cctype>
 #include <vservo/eval/DetectionCsv.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The detections CSV: frame,found,ms,cx,cy,p1x,p1y,p2x,p2y,p3x,p3y,p4x,p4y. `found` is 1, 0 or
 // `unreadable`; the other cells are empty when nothing was found. With a calibrated camera

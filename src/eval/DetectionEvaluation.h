@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Detections compared with ground truth: the figures of `vservo eval` and `vservo_bench`.
 

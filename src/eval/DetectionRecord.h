@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // One frame's detection as `vservo detect` writes it and `vservo eval` reads it.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A detection record with the lens distortion removed from its points (camera/Undistortion.h),
 // for the undistorted columns of `vservo detect --calibration`.

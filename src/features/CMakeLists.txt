@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Marker detectors: an image in, the ordered reference points out (MarkerDetection,
 # vpFeaturePoint). The shared interface sits here; each detector, its parameters and its marker
 # layout in a folder of its own (color/, linegrid/, texture/, apriltag/); gathered from those

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The interface every marker detector implements: image in, MarkerDetection out.
 

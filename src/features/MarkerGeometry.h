@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Where each marker's reference points lie on its artwork, gathered from the detectors' own
 // layouts (color/ColorMarkerLayout.h, linegrid/LineGridMarker.h, texture/TextureMarkerLayout.h,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The markers the project detects and draws, by their command-line names: the one list of them.
 

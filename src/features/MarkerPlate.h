@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A plate carrying an artwork: where an artwork point lies on the plate. With the marker's
 // reference points (MarkerGeometry.h) this places them in the marker frame, in metres.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The marker's 6-D pose from a detection (its four reference points and the plate geometry):
 // the feature depths of `--depth pose` and the points the closed loop plans on (`--model pose`).

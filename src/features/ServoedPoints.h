@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The points of the marker a servo task holds in the image: where they lie on the marker, their
 // names in the logs, and which of a detection's points they are.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Frames from a live camera (`vservo detect --camera N|/dev/videoN`), through cv::VideoCapture.
 // A video file given instead of a camera goes through the same code: the camera path is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A small command-line parser for the vservo subcommands: declared options,
 // --help, and one-line errors that say what was wrong and what is expected.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Cell-level helpers shared by the CSV writers and the strict CSV readers (ground truth,
 // detections): RFC 4180 cells, quoted when needed, read back the same way.

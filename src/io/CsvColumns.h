@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A CSV file's columns, declared once by the code that writes it: each column's name, unit and
 // meaning. The writer writes its header line from the declaration, and `vservo --csv-columns`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Ground-truth CSV files of marker sequences (format: docs/ground_truth.md).
 // The real sequences' files and the synthetic generator's are read and written by these

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Reading the colour images the simulator puts on its planes (marker artwork, background).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Ctrl-C as a request to stop: while an InterruptRequest lives, SIGINT only sets a flag that
 // the command's frame loop checks, so the loop ends after the frame in progress. The flag

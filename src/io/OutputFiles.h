@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Writing results so that no run ever replaces a file it did not write, and a failed or
 // interrupted run (even by SIGKILL) leaves the previous complete set of results or the new

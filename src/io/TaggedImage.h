@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Images that vservo writes carry a tag saying so (PNG: a tEXt chunk "Software: vservo"; PPM: a
 // "# vservo" comment; JPEG: a COM segment "vservo"), the same tag matplotlib writes into the

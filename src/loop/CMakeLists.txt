@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # The servo loop and its two configurations, the closed loop and the tracking experiment: the
 # servo task driven by detections of the rendered scene or by exact projections, delay
 # handling, logs and videos.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A live camera or a video file as the servo loop's image source (`vservo servo --camera
 // N|PATH`): the frames of io/CameraFrameSource, one per step, without ground truth. The robot's

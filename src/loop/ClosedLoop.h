@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Closed-loop visual servoing in simulation (`vservo servo`): the servo loop (ServoLoop.h) on
 // the rendered scene. The robot's camera sees the rendered marker, the detector finds its

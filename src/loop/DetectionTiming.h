@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // How long the detector takes in the servo loop: a detection timed as the loop times it, the
 // `--tau auto` estimate and the `--dt auto` rule.

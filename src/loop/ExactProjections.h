@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Exact projections as the servo loop's image source: no image and no detector, the servoed
 // points' exact image coordinates through the true camera, optionally with pixel noise and

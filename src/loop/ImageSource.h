@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // What the servo loop sees, one frame per step: the image source plugged into it (ServoLoop.h).
 // A source gives an image for a detector (the rendered scene, a video, a live camera) or the

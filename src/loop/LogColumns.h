@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The columns of the loop's CSV logs (ClosedLoopLog.h, TrackingLog.h, TargetLog.h): name, unit
 // and meaning of each, from which the logs write their headers.

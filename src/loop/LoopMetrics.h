@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The summary of a servo-loop run, accumulated step by step: worst and RMS true error, lost
 // frames, whether the marker stayed tracked (LostRule), saturated steps, the velocity ratio, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The camera view of the closed loop with the detected points and their targets drawn, and
 // a video file of it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The rendered scene as the servo loop's image source: the marker follows a motion file and the
 // renderer draws what the robot's camera sees from where it is, with the scene's truth.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The servo loop, one for every robot and every image source. Each step runs the stages in
 // order: acquire (an image, or the points' exact projections) -> detect -> vpFeaturePoint ->

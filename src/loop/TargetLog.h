@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // targets.csv of `vservo servo` and `vservo track`: the desired features in pixels, as the
 // first frame gave them, beside the exact projections of the same points through the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The "tracking points with the image Jacobian" experiment (`vservo track`): the marker follows
 // a motion file, the robot follows the marker with one servo-task step per pose. The servo loop

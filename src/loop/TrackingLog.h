@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // CSV logs of the tracking experiment (the column contracts of `vservo track` / `sweep`).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The parts of the Python module `vservo._vservo`, one function per concern, each adding its
 // functions and classes to the module.

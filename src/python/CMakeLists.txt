@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # The Python package `vservo` (pybind11): the compiled module _vservo beside vservo/__init__.py,
 # put together in <build>/python/vservo so that PYTHONPATH=<build>/python imports it, and
 # installed into <prefix>/lib/python3/dist-packages/vservo. Not a module of the library: like

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo.detect and vservo.Detector: the marker detectors on NumPy images, with the GIL
 // released while they work so that threads detect at once.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The compiled part of the Python package `vservo` (vservo/__init__.py re-exports it).
 
 #include "Bindings.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Images between NumPy and OpenCV: the HxWx3 uint8 BGR arrays of OpenCV's Python bindings (or
 // HxW grey) seen as a cv::Mat without a copy, and rendered views handed back as arrays.

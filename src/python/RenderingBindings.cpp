@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo.render: the simulated camera's view of a marker, for synthetic experiments in Python.
 
 #include <optional>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // vservo.Pa10: the arm's forward kinematics, tool Jacobian and limits for NumPy.
 
 #include <array>

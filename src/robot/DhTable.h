@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The PA10 as a standard Denavit-Hartenberg table, equivalent to the chain of Pa10Model.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Forward kinematics and the geometric Jacobian of the PA10's camera.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The constant description of the Mitsubishi PA10-7C carrying the camera:
 // kinematic chain, camera mount and joint limits. Algorithms on it are free

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Conversions between homogeneous matrices and the project's pose notation
 // `x y z roll pitch yaw`, where RPY(r, p, y) means R = Rz(r) * Ry(p) * Rx(y).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The limits of a robot, per degree of freedom: the PA10's joints (Pa10Model) and any robot a
 // servo loop drives (control/ServoRobot.h) use this one description.

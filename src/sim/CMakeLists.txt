@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # The simulated world: scene poses, the marker plate and its textures, backgrounds, the renderer
 # and its image degradations, motion files and the project's motion generator.
 # The AprilTag marker artwork is drawn from the apriltag library's tag36h11 family.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A cluttered background for the hard synthetic sequences: what a lab wall behind a marker
 // looks like to a detector. Unlike draw_default_background() it has straight edges, lines,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Image degradations for testing the loop under hard conditions. A plain parameter struct:
 // the defaults leave the image untouched.

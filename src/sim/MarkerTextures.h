@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The artwork of every marker the project detects, drawn by the project's own code from each
 // marker's definition in src/features (MarkerGeometry.h and the detectors' layouts), with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #include <vservo/sim/MotionFile.h>
 
 #include <algorithm>

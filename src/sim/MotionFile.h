@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Marker motion files: one pose per line, `X Y Z Roll Pitch Yaw` (whitespace-separated;
 // metres and radians, R = Rz(roll) Ry(pitch) Rx(yaw)), the marker frame in world.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The project's own marker motions: a path of translation and rotation segments,
 // sampled into a given number of poses (fewer poses = faster marker).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Exact geometry of a textured plate (features/MarkerPlate.h) seen by a camera: where a plate
 // point projects, and the artwork -> image homography. This is the ground truth the renderer,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A marker's artwork as a PDF page that prints at true size: the plate measures 250 mm when
 // printed at 100 % (no fit-to-page), on A3 paper (250 mm does not fit across A4 or Letter).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The fixed facts of the simulated scene: marker start pose, background pose, tracked points
 // (the camera is handed in: CameraModel.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The simulated camera's view: the marker plate, rendered with ViSP's vpImageSimulator, in
 // front of an unbounded background plane, by the camera handed in (a distortion-free pinhole,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The sensitivity study's outputs: sensitivity.csv and the "stops working at" table.
 

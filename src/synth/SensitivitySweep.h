@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The sensitivity study: one factor at a time varied from the nominal view (marker 0.5 m
 // ahead, fronto-parallel, centred, no degradation), several jittered samples per setting,

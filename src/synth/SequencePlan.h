@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A spec turned into frames: the view and imaging conditions of every frame of a synthetic
 // sequence. Deterministic: the same spec (and seed) always gives the same plan.

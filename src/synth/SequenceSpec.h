@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The spec of a synthetic sequence (data/sequences/*.yml): frame count, seed, the ranges
 // the marker's view and the imaging conditions move through, occlusion and out-of-view

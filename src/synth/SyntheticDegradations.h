@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The imaging conditions of a synthetic frame beyond ImageDegradation (gain, Gaussian blur,
 // noise): a linear illumination gradient across the marker, motion blur, the camera's

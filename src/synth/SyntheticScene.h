@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Renders synthetic frames of one marker with their exact ground truth: the scene renderer
 // (marker plate + background plane, vpImageSimulator) seen from a fixed camera, the marker

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #include <vservo/synth/SyntheticView.h>
 
 #include <visp3/core/vpMath.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Where the marker is in a synthetic frame, in the terms the sensitivity study varies: the
 // image position of its centre, its distance, in-plane rotation and out-of-plane tilts; and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The simulated camera of `vservo servo` and `vservo track --camera-params`: its targets and
 // errors follow the file's intrinsics, and a file it cannot use is refused in one line.
 

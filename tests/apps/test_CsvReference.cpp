@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The CSV columns as the writers declare them: every header as the contract fixes it, every
 // column with a meaning, and docs/cli.md's tables exactly what `vservo --csv-columns` prints.
 #include "apps/CsvReference.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo servo --desired FILE.csv` (apps/DesiredFeaturesFile): the first found row of a
 // detections CSV as `vservo detect` writes it, read back to the precision it was written with;
 // a missing file, a CSV that is not a detections CSV, one without a found row and points that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The window of `--display` under a private Xvfb server: what it draws is read back from the
 // window (vpDisplay::getImage) and the overlay's colours are where the points were detected;
 // without a display the commands fail with one line.

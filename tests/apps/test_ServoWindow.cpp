@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The window of `vservo servo --display` under a private Xvfb server: the camera twist of a dry
 // run is drawn as an arrow from the image centre along (vx, vy), read back from the window
 // (vpDisplay::getImage); without a twist the window shows the view as it is; and the dry run

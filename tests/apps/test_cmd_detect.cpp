@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo detect` end to end: unreadable frames recorded and named, real frames with tracking
 // and annotation, and bad command lines in one line.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo eval` end to end on the hand-made pair: the summary it prints, its CSV files and plots.
 
 #include <cstdlib>

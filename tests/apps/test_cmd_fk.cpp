@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo fk`: the camera pose of the given joint angles.
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo sensitivity`: a tiny sweep writes the contract files (header, values, table, plots),
 // and unknown factors and markers are refused.
 

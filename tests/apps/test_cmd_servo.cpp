@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo servo --robot none`, the dry run: on a recorded video (`--camera FILE.avi`, the stand-in
 // for a live camera) nothing moves, and steps.csv holds for every frame the camera twist that
 // vpServo commands on that frame's detection (checked against a vpServo task built here on the

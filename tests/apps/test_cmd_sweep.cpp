@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo sweep`: every dt of the sweep for each point count, the table and the plot.
 
 #include <filesystem>

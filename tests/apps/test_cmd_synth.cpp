@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo synth` end to end: its ground truth loads with the real sequences' loader and is the
 // project artwork's homography, the same spec and seed give the same files, the colour marker's
 // easy sequence detects and evaluates, and bad input is refused in one line.

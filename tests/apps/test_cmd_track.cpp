@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo track`: the contracted CSV files and plots, and bad arguments (of track, fk and the
 // command itself) in one line with a non-zero exit.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Every vservo command (as listed by `vservo --help`) has --help and rejects unknown
 // options with one line and a non-zero exit.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // ViSP's camera XML read with its distortion model and image size, the model without distortion
 // when that is the only one, and errors naming the file and the camera.
 

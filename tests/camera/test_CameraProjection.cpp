@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // camera/CameraProjection.h against the pinhole model written out here: the camera matrix, a
 // camera-frame point's pixel and back, and pixel <-> normalised coordinates, with and without
 // ViSP's radial distortion (u = u0 + px x (1 + kud r^2), x = (u - u0) (1 + kdu r'^2) / px).

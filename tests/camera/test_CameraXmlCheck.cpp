@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Every field of ViSP's camera XML bad in each way (a decimal comma, hexadecimal, a unit
 // suffix, nan, inf, out of range, missing, twice) gives one line naming the file, the line and
 // the field; a cut-off file, a file that is not XML and unknown elements say so; the commands

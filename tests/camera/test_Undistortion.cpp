@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // A pixel with the lens distortion removed, against ViSP's documented model written out.
 
 #include <gtest/gtest.h>

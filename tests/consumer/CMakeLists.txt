@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # A separate project that uses an installed vservo the way a user's would (ctest package_consumer,
 # driven by tests/PackageConsumer.cmake): find_package with components, one program linking only
 # vservo::features (a detector and the default camera), one linking the umbrella vservo::vservo.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The installed vservo's colour-marker detector, with the installed parameter file, on a marker
 // drawn here at a known place: exits 0 when it finds the four disc centres where they were drawn.
 // It also takes the default camera (module camera, which features brings along).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Links vservo::vservo only: the free-flying camera of module control, moved 0.1 m along its
 // optical axis (0.1 m/s for 1 s), must end exactly there; seen through its RobotActuator base it
 // must still be a FreeCamera (dynamic_cast across the library boundary, so a shared build's type

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The adaptive predictor against motions whose next image is known exactly: constant
 // acceleration of the twist (predicted to rounding), constant velocity with a jump (back to the
 // constant-velocity predictor's error within five images), noise (deterministic), and losses.

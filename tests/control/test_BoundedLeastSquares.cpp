@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The bounded least-squares solve of the servo step, against an exhaustive search over active
 // sets; the weighted least-norm closed form; the damping of singular directions.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The free camera: its twist integrated with ViSP's exponential map, without limits, and the
 // free camera's model planning the same move without moving it.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Joint-limit avoidance: a pull only inside the activation zones, outward and in the task's null
 // space; and a property test of servo steps in which no joint crosses its limit.
 

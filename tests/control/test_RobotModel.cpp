@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The planning model and the actuator are two things: the PA10's and the free camera's
 // kinematic models against the forward kinematics and ViSP's exponential map, a step planned
 // on the model moves nothing, and a planned step executed by the actuator lands where the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The servo law: the vpServo point-feature task and the servo step built on it, each against an
 // independent formulation (the course's pixel formula written out, vpServo's own control law,
 // exponential convergence, the arm's limits at singular postures).

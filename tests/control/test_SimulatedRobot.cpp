@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The simulated PA10 as the servo drives it: joint rates integrated within its limits, against
 // its forward kinematics; the free camera of make_robot starts where the arm's camera is.
 

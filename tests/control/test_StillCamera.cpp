@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The dry run's camera (`--robot none`): every twist it is given comes back as executed, the
 // camera stays where it was made, and what a camera cannot take is refused as FreeCamera
 // refuses it; make_robot puts it where the PA10's camera is.

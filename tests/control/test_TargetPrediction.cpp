@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The target prediction: exact on constant-velocity motions (a screw repeated each step).
 
 #include <vector>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The generic vpRobot adapter on ViSP's simulated Viper 850 and Afma6: each command moves the
 // joints by exactly velocity x duration (ViSP's integration, vpRobot's saturation), as the
 // robot's own ViSP model predicts, and the closed loop tracks with it as the PA10 does.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The enum<->name tables: core/NameTable.h itself, and every table built on it read back in
 // both directions, with the error text the command line shows for a name it does not know.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The number form of the result files: the shortest text that reads back as the same double,
 // rounding noise around zero as 0, non-finite values refused.
 #include <vservo/core/NumberFormat.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // core/Statistics.h against the sorted list: the median is its element n / 2, a percentile the
 // linear interpolation between its neighbours; an empty list is refused.
 

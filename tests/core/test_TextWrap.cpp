@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Word wrapping of help texts (src/core/TextWrap): every line within the width, every word
 // kept in order, indents as declared; checked against the words themselves.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The detections CSV: written rows read back, and errors naming the file and the line.
 
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Evaluation arithmetic on a tiny hand-made pair of detections and ground truth.
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The undistorted columns of `vservo detect --camera-params`: written after the raw ones by
 // ViSP's documented model, read by eval, refused for another image size.
 

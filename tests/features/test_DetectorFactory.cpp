@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The detector factory: one detector for every marker kind, under its own name.
 
 #include <stdexcept>

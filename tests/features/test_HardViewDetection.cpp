@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The colour and texture detectors on rendered views under one hard condition each (an
 // occluder, blur, the plate partly out of view), checked against the scene's exact ground
 // truth: found with every point near the truth where the detector is meant to cope, and never

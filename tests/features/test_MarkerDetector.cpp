@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Property tests: every registered detector, on random and adversarial images and on its
 // marker under stress (cut by the image border, tiny, steeply tilted, occluded, noisy), never
 // crashes and never reports a point that is non-finite or outside the image; and the stressed

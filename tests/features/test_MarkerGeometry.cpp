@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Every marker is defined once (src/features): the artwork the project draws from that
 // definition, rendered and detected, gives back the defined reference points. Each detected
 // point must be the defined one projected through the plate pose and the camera, by an exact

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The marker pose that `--depth pose` uses, against independent truth: the pose from exact
 // projections, and from the points a distorted camera sees.
 

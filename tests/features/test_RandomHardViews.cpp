@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Fuzz-style check of the markers' detectors: random hard views (any pose the hard sequences
 // have, blur, motion blur, light gain and gradient, gamma, noise, an occluder in some views,
 // the plate pushed onto the image border in others), rendered with their exact ground truth.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 # Fuzz targets. Each fuzz_<name>.cpp defines LLVMFuzzerTestOneInput and is built twice:
 #  - replay_<name>: with any compiler, driven by replay_main.cpp (a bounded, deterministic
 #    run over the corpus and its mutations); ctest runs it, so `make test` fuzzes a little;

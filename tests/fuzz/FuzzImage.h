@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The image a detector fuzz input stands for, shared by the fuzz target (fuzz_detectors.cpp)
 // and the test that checks its corpus (tests/features/test_MarkerDetector.cpp). Random bytes

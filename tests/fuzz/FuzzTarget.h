@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Shared by the fuzz targets: the libFuzzer entry point and a check that aborts, so a
 // violated invariant is a crash both under libFuzzer and under the replay driver.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Fuzz target: every registered detector, on an image made from the input bytes (raw pixels
 // or a marker under stress, FuzzImage.h), either reports "not found" with a reason or four
 // finite points, each inside the image exactly when its `inside` flag says so.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Fuzz target: the ground-truth CSV loader either rejects the file with an error or
 // returns rows whose numbers are all finite and whose flags are consistent.
 

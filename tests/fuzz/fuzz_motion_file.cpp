@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Fuzz target: the motion-file parser either rejects the input with an error or returns
 // only finite poses.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Fuzz target: the YAML reader (features/YamlFile.h, through the sequence-spec loader) either
 // rejects the file with an error or returns a spec whose every value lies in its valid range.
 

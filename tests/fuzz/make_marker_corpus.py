@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Writes the marker inputs of the detectors' fuzz corpus (tests/fuzz/corpus/detectors/marker_*):
 each marker under each kind of stress, in the input layout of tests/fuzz/FuzzImage.h.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // A deterministic stand-in for libFuzzer, so `make test` runs every fuzz target with any
 // compiler: each corpus file once, then a bounded number of mutations of them.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo detect --camera`: a missing camera is one line naming it; a video file given as the
 // camera goes through the camera's code and gives the rows detect writes for that video; the
 // run stops at --frames K, and Ctrl-C (SIGINT) ends it with a complete CSV.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The option parser every command and benchmark binary uses.
 #include <vservo/io/CommandLine.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Declared CSV columns: the header is their names in order, the Markdown table one row each.
 #include <vservo/io/CsvColumns.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Frame input: directories in sorted order, videos frame by frame, and every unreadable frame
 // reported by name.
 

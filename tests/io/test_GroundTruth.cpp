@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The ground-truth CSV reader: the format of ../shared/data/real/ground_truth/README.md, strictly.
 
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // A video file through the camera image source (`vservo servo --camera PATH`): its frames in
 // order whatever the robot's pose, no truth, its frame period from its frame rate, the end of
 // the video as the end of the run, and a frame of another size than the calibration's refused.

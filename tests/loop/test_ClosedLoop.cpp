@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The closed loop: deterministic for a fixed tau, lost-marker handling without jumps,
 // velocity and joint limits respected, the predictions against the plain loop, the free
 // camera, the per-frame delay and the tau measurement in tracking mode.

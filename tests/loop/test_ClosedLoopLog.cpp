@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The steps.csv of both commands: the closed loop's columns with the renderer's unpainted pixel
 // count, the tracking experiment's, and the executed camera twist at the end of both.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The one servo loop (src/loop/ServoLoop): `vservo servo` on it gives main's steps.csv of
 // commit 12698bc to 1e-9 for the PA10 and the free camera; the camera twist it logs is the
 // executed velocity's, against the arm's geometric Jacobian and the free camera's exponential

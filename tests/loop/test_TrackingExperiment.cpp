@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The tracking experiment: the course's figures, the free camera, a point passing behind the
 // camera, and the error against the time step.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Shared pieces of the Python package's tests: the vservo command they compare against, the
 course's real frames (skipped with a reason when absent, a failure when
 VSERVO_REQUIRE_SHARED_DATA=1, as the C++ tests do) and a scratch directory."""

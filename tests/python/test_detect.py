@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """vservo.detect and vservo.Detector against `vservo detect` on the course's real colour frames:
 the same points, from an array in memory instead of a file; tracking mode as `--track`; and
 clear errors for arrays that are no image."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """vservo.render and vservo.reference_points: each marker's rendered view is detected where the
 default camera's pinhole projection of its reference points says."""
 

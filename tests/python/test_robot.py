@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """vservo.Pa10 against `vservo fk` and against finite differences of its own forward
 kinematics."""
 

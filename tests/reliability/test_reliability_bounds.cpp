@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Requests of absurd size are refused before any work, in one line that names the count and
 // what to change: more than kMaxWorkItems sweep runs, sensitivity views or motion poses.
 

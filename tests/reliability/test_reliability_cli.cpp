@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Table-driven: every command `vservo --help` lists (and the demo and benchmark programs), run
 // with bad values for each of its numeric options: not a number, trailing junk, hexadecimal,
 // overflow, underflow, NaN, empty, below and above its valid range, and a missing value. Each

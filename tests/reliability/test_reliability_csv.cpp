@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // CSV cells are RFC 4180: a name with a comma, a quote, a line break or blanks at its ends is
 // written quoted and read back exactly, by the project's reader and by Python's csv module
 // (the plot and report scripts), and the frame names of one detect run are unique.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // A run that does not finish its whole set of files leaves the previous complete output exactly
 // as it was and exits non-zero: for every command that writes files, under each fault that can
 // cut a run short (Ctrl-C to the process group while it works or while its plot script runs, a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Inputs that could block or run unbounded are refused at once: a FIFO (whose open waits for a
 // writer), a device, a loop of symbolic links, given to every reader of input files; images
 // with data after their end marker are read as the image libraries read them, a corrupt one

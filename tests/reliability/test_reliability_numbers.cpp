@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The one decimal-number reader (core/DecimalNumber.h) that every option and file goes
 // through, class by class, and the command line's handling of ranges and missing values.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Valid option values take effect: for options of every command, a run with a non-default value
 // gives the result its meaning says, checked against an expectation the test computes on its
 // own: the library run with the value as its help defines it (px/rad divided by the focal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // No command replaces a file it did not write, and a run killed at any moment (SIGKILL) leaves
 // its output directory holding the previous complete set of results or the new complete set,
 // never a mix; a rerun into the same directory leaves no stale file of the earlier run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Every file reader of the project, fed what a careless or unlucky user gives it: a directory,
 // an empty file, a file starting with a UTF-8 byte-order mark (accepted), a hexadecimal number,
 // a value out of range and random bytes. Each bad input is refused with one line that names the

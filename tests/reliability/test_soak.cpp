@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Soak: the servo loop (ServoLoop) for 100,000 steps on a random smooth marker motion, on exact
 // projections with pixel noise and dropped frames (single drops and bursts). It must stay bounded,
 // within every limit, finite and deterministic. Under `make test-sanitize` the same run is

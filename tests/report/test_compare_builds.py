@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Tests of tools/report/compare_builds.py's comparison, on hand-made CSV files: the measured
 timing columns are blanked and nothing else, the first difference is named by row and column,
 and a timing-like column nobody decided on stops the script.

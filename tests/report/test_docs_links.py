@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """README.md is short and links every docs page; every relative link of the docs resolves.
 
 A link is `[text](target)` or `![alt](target)` outside code; a target without a scheme must

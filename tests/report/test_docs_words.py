@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """The docs speak to outside readers: no insider words in README.md or docs/.
 
 "issue 2" (an issue number of the project's tracker), "the mission" (the project's brief) and

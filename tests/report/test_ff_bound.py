@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Tests of tools/report/ff_bound.py: the pinhole camera it reads from a run's targets.csv and the
 ideal loops it computes, on hand-made geometry whose answers are known without the script.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Tests of tools/report/files_index.py (the generator of docs/FILES.md's file list) on a small
 git repository made here: descriptions are the first sentences of header comments and docstrings,
 and a source folder the generator does not know is an error, not a silent omission.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """README's layout block and docs/FILES.md follow the tree: the block names every module folder
 of src/ and every detector folder of src/features, and FILES.md's file index is what
 tools/report/files_index.py makes of the tracked files now. Run by ctest (`report_tools`) with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Tests of the report generator (tools/report/make_report.py) and checker (tools/report/check_report.py).
 
 Run by ctest (`report_tools`) with Debian's /usr/bin/python3. The generator is checked on a

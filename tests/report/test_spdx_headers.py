@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Tests of tools/report/spdx_headers.py on a scratch git repository: --check lists the source
 files without the licence line and fails, --apply adds it in each file's comment syntax after a
 shebang or a %YAML directive, leaves data, Markdown and images alone, and --check then passes.

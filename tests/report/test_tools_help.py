@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """The scripts of tools/: each answers --help, tools/plot is what the commands run, nothing is unused.
 
 Every script that runs as a command answers --help (exit status 0 and a usage line on standard

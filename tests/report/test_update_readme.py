@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Tests of tools/report/update_readme.py: the refreshed page replaces the old one whole, and a
 block whose command fails leaves the whole page as it was, with exit status 1."""
 

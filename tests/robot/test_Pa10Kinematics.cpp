@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // PA10 forward kinematics, DH equivalence and the geometric Jacobian.
 
 #include <random>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Poses as X Y Z roll pitch yaw: the rotation is Rz Ry Rx, and the conversion round-trips.
 
 #include <gtest/gtest.h>

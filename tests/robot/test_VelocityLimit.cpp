@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Velocity and position limits: property tests over random states and steps.
 
 #include <cmath>

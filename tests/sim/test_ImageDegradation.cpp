@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The camera degradations of a rendered view: gain, noise (repeatable from its seed), and a bad
 // value refused.
 

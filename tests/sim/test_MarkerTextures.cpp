@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The markers' artwork: the colour discs' area and centre, and the line markers' lines where
 // the ground truth puts them.
 

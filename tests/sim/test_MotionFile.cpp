@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Motion files: parsing, precise errors, and a written motion read back exactly.
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The project's generated motions: from the start pose to the path's end, the committed files
 // its output, their speeds comparable to the course's motions.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The plate's geometry: its homography agrees with projecting its points, and the artwork's
 // centre is the marker's origin.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // `vservo texture --print`: the PDF page prints the marker's 250 mm plate at true size. The
 // sizes are read back from the file as a PDF reader would: the page box, the matrix that
 // places the image (1 pt = 1/72 in) and the image's samples.

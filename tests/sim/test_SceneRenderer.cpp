@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The renderer puts the marker where the exact projection says. Checked against
 // render-independent truth: the exact centroid of each projected disc (integrated through
 // the homography), AprilTag corners found by ViSP's detector, and the colour detector.

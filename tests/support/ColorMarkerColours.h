@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The colours of the colour marker as the RoVi1 course's camera measures them, for the tests that paint
 // its plate and discs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A calibrated camera with a strong distortion, as ViSP's calibration writes its XML file, and
 // ViSP's documented model of it written out, for the tests of camera files and undistorted points.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A tiny hand-made pair of detections and ground truth whose evaluation figures are worked out
 // by hand (the evaluation tests and `vservo eval`'s).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Views of a line-grid marker for its tests: the plate seen through a known homography, rendered
 // by exact area sampling of its stripes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // What the live-use tests (camera, window, calibration) share: frames of the colour
 // marker, a video of them, a private Xvfb server, a window's screenshot written out, and vservo

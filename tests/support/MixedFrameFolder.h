@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A folder of frames good and bad for the frame-input tests: images read back in sorted order,
 // and files that look like images but cannot be read.

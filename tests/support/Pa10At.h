@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The PA10's kinematic model at one configuration, for tests that plan servo steps on it.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Random matrices and vectors of normal entries, from the caller's generator, for property tests
 // of the linear algebra of the servo step.

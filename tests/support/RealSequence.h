@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The real sequences of ../shared/data/real for the tests that use them: each sequence's
 // ground truth is checked against its frame folder, and a frame that cannot be read is an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Each test's own scratch folder, named after the test, so tests run at once (ctest -j) never
 // share a file; removed with the object unless the test failed, so what it wrote can be read.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Where the third-party data of ../shared lives, for tests that use it. When the folder is
 // absent those tests skip (GTEST_SKIP), so the suite runs without it; with

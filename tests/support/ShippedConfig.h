@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The shipped detector configs (data/config/*.yml) must spell out every parameter: a file that
 // equals the defaults only because the loader fills in what is left out says nothing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // What the renderer's and the plate geometry's tests look at: the PA10's camera at its start
 // configuration, and marker poses in its view.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Whole files as strings for tests: write one, read one back (or its lines), list what a folder holds.
 

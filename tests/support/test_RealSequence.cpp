@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // How the tests read the real sequences of ../shared/data (tests/support/RealSequence.h), on
 // small trees made in the test's scratch folder: ground truth and folder must list the same
 // frames, and a frame that cannot be read is an error naming it.

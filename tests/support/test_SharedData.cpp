@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Where the tests find ../shared/data (tests/support/SharedData.h): $VSERVO_SHARED_DATA when
 // set and not empty, and required only when $VSERVO_REQUIRE_SHARED_DATA is 1.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The sensitivity study's report on hand-made rows: the "stops working at" rule, its table, and
 // the CSV with empty cells for undefined figures.
 

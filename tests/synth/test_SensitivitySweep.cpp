@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The sensitivity study's factors and samples: the ranges with their nominal values,
 // and samples deterministic, jittered and setting the factor exactly.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // A sequence's plan: the hard spec's occluded and out-of-view frames are marked invisible.
 
 #include <vector>

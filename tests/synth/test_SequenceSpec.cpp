@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Sequence specs: every committed spec loads and each marker has an easy and a hard one; errors
 // name the file and the key.
 

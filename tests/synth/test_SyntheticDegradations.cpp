@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The synthetic degradations do what they say and keep the geometry: a normalised, centred
 // motion-blur kernel; gradient, gain, gamma and JPEG.
 

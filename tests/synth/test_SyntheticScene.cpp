@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The synthetic scene renders the marker where the ground truth says, and a frame with a point
 // outside the image is invisible.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // A synthetic view's ground truth: the exact projection of the reference points, a clockwise
 // roll and an upright nominal view.
 

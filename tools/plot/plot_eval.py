@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Plots of one `vservo eval` run: point error and runtime per frame.
 
 writes OUT_DIR/errors.png (e1..e4 per frame, log scale, tolerance line; frames without an

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Plots of a `vservo sensitivity` run: one figure per factor with every marker overlaid.
 
 usage: plot_sensitivity.py SENSITIVITY.csv OUT_DIR

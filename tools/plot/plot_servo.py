@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Plots of one `vservo servo` run: tracking error, joints scaled to their limits and joint
 velocities scaled to their limits, against time.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Maximum tracking error against the time step dt, one curve per motion and point count.
 
 Lost runs (a point left the image) are drawn as crosses at the top of the plot.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Plots of one `vservo track` run: joints, tool pose and tracking error against time.
 
 writes OUT_DIR/joints.png, OUT_DIR/tool_pose.png, OUT_DIR/error.png

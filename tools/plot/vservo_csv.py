@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Shared helpers of the plot scripts: reading vservo's CSV files with the standard library."""
 
 import csv

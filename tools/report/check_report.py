@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Checks a generated report: no placeholder left unfilled, every referenced figure present,
 no empty table cell, no value filled from the run that is "nan" or "inf", and every number either
 filled from the run or typed in the template line the report's line came from

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Markdown reference of the vservo command line, from the binary's own --help texts.
 
 """

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Prints a source file as a fenced Markdown code block, for a generated block of the docs.
 
 The language of the fence comes from the file's extension (cpp for .cpp and .h, cmake for

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """One CSV of several `vservo servo` runs: each run directory's summary.csv and limits.csv.
 
 Columns: run,marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,

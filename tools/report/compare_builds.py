@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Runs the same vservo commands with two builds and compares every CSV they wrote.
 
 usage: compare_builds.py --base BASE_VSERVO --new NEW_VSERVO --out DIR [--shared DIR]

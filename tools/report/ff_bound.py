@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """What delay compensation can reach at best on a motion file: the RMS tracking error of two
 ideal loops with a perfect arm (the camera lands exactly where it is sent) and perfect
 knowledge of the marker's past poses.

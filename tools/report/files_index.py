@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Markdown list of the project's files, each with the first sentence of its own header
 comment (C++, CMake) or docstring (Python); files without one are listed as such. A source
 folder missing from FOLDERS is an error, so that a new module is described, not left out.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """CSV of a GoogleTest run from its JSON output (--gtest_output=json:FILE).
 
 Columns: suite,test,result,time_ms (result: passed, failed or skipped). Exits 1 when a test

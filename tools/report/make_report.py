@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Fills the report templates with the figures and tables of one `make report` run.
 
 usage: make_report.py --data DIR --templates DIR --out FILE.md [--optional PATH ...] [--words MIN-MAX]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """One Markdown row per marker for README: real frames, hard synthetic sequence, closed loop.
 
 Reads what `make bench` and `make servo-matrix` wrote:

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """One figure of the per-frame point errors of every evaluated sequence.
 
 DETECTION_DIR holds one folder per sequence with its per_frame.csv (as vservo eval and

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Markdown table comparing the delay compensations of `vservo servo` at the same dt and tau,
 per motion, with the ideal loops of tools/report/ff_bound.py (its CSV, for the same servoed points).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Markdown table of `vservo servo` runs against the ideal loops of tools/report/ff_bound.py: one row per
 marker, motion and robot, from that combination's run with the default delay compensation and
 its run with --predict none (RUN_DIR/summary.csv, limits.csv; the ideal loops read servo_points.csv,

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Checks or adds the licence line `SPDX-License-Identifier: GPL-2.0-or-later` at the top of every
 source file git tracks, in the file's own comment syntax (`// ` for C++, `# ` for Python, CMake,
 Makefile, shell, YAML and the Dockerfile, `/* */` for the linker version script).

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Markdown table of max tracking error against dt from a `vservo sweep` CSV.
 
 One row per motion and point count; columns for a few dt values, the smallest dt still

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Markdown table of the detectors on the synthetic sequences, from `vservo eval` summaries.
 
 SYNTH_DIR holds one folder per sequence (<marker>_<easy|hard>/, <marker>_<condition>/) with

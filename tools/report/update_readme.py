@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-2.0-or-later
 """Refreshes the generated blocks of a Markdown file from the commands that make them.
 
 A block is

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """What the report tools read from vservo's output folders: the CSV helpers of the plot scripts
 (tools/plot/vservo_csv.py, installed with the commands, imported from there) and a servo run's
 summary."""

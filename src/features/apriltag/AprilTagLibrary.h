@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // AprilTag detection with the apriltag C library directly, for the tag families that ViSP
 // 3.5 as packaged by Debian 12 leaves out (it is built without its "big family" option:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The AprilTag fiducial as a marker: the corners and centre of one chosen tag.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The project's AprilTag marker: one tag of the 36h11 family filling the artwork, cell by
 // cell, and its reference points there.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Parameters of the AprilTag detector (the fiducial baseline). data/config/apriltag.yml
 // lists the defaults.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The colour marker's artwork (Marker1.ppm, 250x250) and the geometry that turns four disc
 // centroids into the ordered reference points of the ground-truth README.

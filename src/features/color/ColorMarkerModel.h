@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The colour marker's model fitted to fewer than four discs, and the checks of a fitted model
 // against the image: what lets a plate with a disc hidden or out of view still give all four

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Parameters of the colour-marker detector (marker 1: one red and three blue discs on a
 // green plate). The defaults work on every real sequence; data/config/color.yml lists them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The colour marker's green plate outline measured in the image, and the homography of the
 // plate refined with its corners: what fixes the perspective when a disc is hidden or out of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Bilinear grey-level samples of an 8-bit grey image at sub-pixel positions.
 

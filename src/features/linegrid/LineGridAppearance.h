@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The appearance test of a line-grid hypothesis: does the image, seen through the homography,
 // look like the marker's artwork? Every stripe must be dark with white plate on both sides, and

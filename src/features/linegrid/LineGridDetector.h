@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Detector of the line-grid markers (2a "thinline", 2b "thickline"): dark stripes on a white
 // plate whose reference points are crossings of stripe centrelines.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // How a stripe of the artwork appears in the image under a homography: the small geometric
 // helpers shared by the appearance test and the sub-pixel refinement.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The artwork of the line-grid markers: straight dark stripes on a white plate. One
 // description serves both markers (2a: five thin lines; 2b: a thick bar and three thin lines),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Parameters of the line-grid detector (markers 2a "thinline" and 2b "thickline"). The
 // compiled-in defaults serve every real sequence; data/config/thinline.yml and thickline.yml

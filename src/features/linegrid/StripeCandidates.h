@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Coarse search of the line-grid detector: long straight dark stripes (dark with brighter
 // image on both sides) in a downsampled frame.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // A stripe's cross-section measured by its ink rather than its edges: motion blur and defocus
 // spread a thin line's darkness over many pixels and lower its peak, but they keep its mass

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Quadrilaterals formed by two pairs of stripe candidates: the hypotheses for the marker's
 // reference rectangle.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Sub-pixel refinement of a line-grid stripe: cuts across the stripe's image at regular
 // intervals, locates both edges on each cut (the extrema of opposite sign of the profile's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Weighted first and second moments of 2-D points: the least-squares line through them is
 // their weighted mean along the scatter's principal axis.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Keypoint detectors/descriptors by name and exhaustive descriptor matching with Lowe's ratio test.
 

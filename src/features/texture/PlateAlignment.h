@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Sub-pixel homography of a planar reference picture in a frame, from an estimate a few
 // pixels off (RANSAC on keypoints, or the previous frame's answer when tracking).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Marker 3: a textured picture (any planar artwork) found by keypoints, a RANSAC homography
 // and a dense sub-pixel alignment.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // The textured marker's reference points: the corners and the centre of whatever picture the
 // plate carries.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Parameters of the textured-picture detector (marker 3). The defaults serve every real
 // sequence; data/config/texture.yml lists them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 // Affine-simulated views of a planar artwork (the idea of ASIFT): the artwork as a camera
 // tilted by acos(1/t) would see it, for keypoints that a tilt-sensitive detector (ORB) finds

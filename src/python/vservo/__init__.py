@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-2.0-or-later
 """vservo for Python: marker detectors on NumPy images, the PA10 model, the simulated camera's
 renderer, the same code and numbers as the `vservo` command.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The AprilTag detector against ViSP's own benchmark (visp-images-data AprilTag/benchmark:
 // corners and poses given there, every family) and against a tag warped through a known
 // homography (the pixel convention and the corner order).

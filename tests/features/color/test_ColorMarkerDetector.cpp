@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The colour-marker detector against independent truth: synthetic frames warped through a known
 // homography, and the real frames' ground truth.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The colour marker's reference order from the disc centres' geometry: clockwise from red, never mirrored.
 
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The colour marker's parameter file: the shipped one, bad files named with their key, and
 // command-line overrides.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // Colour classes of measured pixels, and the discs they make on the colour marker's plate.
 
 #include <vector>

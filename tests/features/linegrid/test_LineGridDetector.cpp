@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The line-grid detectors (markers 2a thinline, 2b thickline) against independent truth:
 // artwork rendered through a known homography by exact area sampling, hand-made images
 // without the marker, and the real frames' ground truth.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The line-grid detectors on hard rendered views (motion blur, defocus, occluders, a plate half
 // out of view) against the exact truth of the renderer: every point a detector reports lies
 // within 2 px of the exact projection, and (blur, occluders on 2a) enough views are found.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The line-grid markers' parameters: the shipped files, and bad files and values named.
 
 #include <stdexcept>

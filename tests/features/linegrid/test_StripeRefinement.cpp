@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // A stripe's centreline refined from the image against the homography it was rendered through:
 // thin lines and the bar, long views, a cable across a stripe; and two lines' intersection.
 

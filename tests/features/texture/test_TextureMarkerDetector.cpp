@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
 // The textured-picture detector against exact truth: the project's renderer (SyntheticScene:
 // the Klimt plate and a background plane, vpImageSimulator) at tilts to 60 degrees and
 // scales 0.3 to 3, frames without the marker, tracking from a neighbouring view, and the
