@@ -41,7 +41,7 @@
 namespace vservo {
 
 /// The depth Z each measured point's feature carries. fixed: the same Z for every point
-/// (`z`, 0.5 m as in the mission). pose: the marker's pose estimated from the detection and
+/// (`z`, 0.5 m as the project's brief fixes it). pose: the marker's pose estimated from the detection and
 /// the plate geometry. truth: the source's exact depth (a reference, not a method; a source
 /// without truth falls back to `z`).
 enum class DepthSource { fixed, pose, truth };
