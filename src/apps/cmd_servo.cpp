@@ -12,7 +12,7 @@
 #include "apps/CameraArguments.h"
 #include "apps/Commands.h"
 #include "apps/DesiredFeaturesFile.h"
-#include "apps/InterruptRequest.h"
+#include <vservo/io/InterruptRequest.h>
 #include "apps/LoopChoices.h"
 #include "apps/PlotScripts.h"
 #include "apps/ProgressLine.h"
