@@ -24,7 +24,7 @@ namespace {
 std::string detections_csv(const std::vector<DetectionRecord> &records)
 {
   std::ostringstream out;
-  out << detection_header() << '\n';
+  out << detection_csv_header(false) << '\n';
   for (const DetectionRecord &r : records)
     write_detection_row(out, r);
   return out.str();
@@ -92,7 +92,7 @@ TEST(DesiredFeaturesFile, BadFilesAreOneErrorNamingTheFile)
   std::string short_row = detections_csv({held});
   short_row.erase(short_row.rfind(','));
   const std::string cells = error_for(test::write_file(dir / "short.csv", short_row));
-  EXPECT_NE(cells.find("short.csv:2: expected 13 comma-separated cells"), std::string::npos) << cells;
+  EXPECT_NE(cells.find("short.csv:2: expected 15 comma-separated cells"), std::string::npos) << cells;
 
   // The same points in the mirrored order (p1, p4, p3, p2): the marker's back, which no camera
   // in front of the plate sees.

@@ -220,10 +220,10 @@ TEST(ServoDryRun, InputsThatDoNotFitAreOneLine)
   lost.frame = "away.png";
   lost.ms = 2.0;
   std::ostringstream no_found_row;
-  no_found_row << detection_header() << '\n';
+  no_found_row << detection_csv_header(false) << '\n';
   write_detection_row(no_found_row, lost);
   const fs::path none_found = test::write_file(dir / "none_found.csv", no_found_row.str());
-  const fs::path short_row = test::write_file(dir / "short.csv", detection_header() + "\nf.png,1,2,3,4\n");
+  const fs::path short_row = test::write_file(dir / "short.csv", detection_csv_header(false) + "\nf.png,1,2,3,4\n");
   const std::vector<Case> cases{
       {"servo --marker color --robot none --out " + out.path().string(), "give --motion FILE or --camera N|PATH"},
       {"servo --marker color" + camera, "--camera needs --robot none"},
@@ -233,7 +233,7 @@ TEST(ServoDryRun, InputsThatDoNotFitAreOneLine)
       {"servo --marker color --robot none --desired " + none_found.string() + camera,
        none_found.string() + ": no row with found = 1"},
       {"servo --marker color --robot none --desired " + short_row.string() + camera,
-       short_row.string() + ":2: expected 13 comma-separated cells"},
+       short_row.string() + ":2: expected 15 comma-separated cells"},
   };
   for (const Case &c : cases) {
     const test::CommandResult run = test::run_vservo(c.arguments);

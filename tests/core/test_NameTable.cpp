@@ -77,9 +77,10 @@ TEST(NameTable, ValueWithoutNameIsALogicError)
 
 TEST(NameTable, RobotKind)
 {
-  const std::vector<RobotKind> all{RobotKind::pa10, RobotKind::camera, RobotKind::viper850, RobotKind::none};
-  expect_table(robot_kind_names(), {"pa10", "camera", "viper850", "none"}, parse_robot_kind, all, "arm",
-               "unknown robot 'arm'; valid: pa10, camera, viper850, none");
+  const std::vector<RobotKind> all{RobotKind::pa10, RobotKind::camera, RobotKind::viper850, RobotKind::afma6,
+                                   RobotKind::none};
+  expect_table(robot_kind_names(), {"pa10", "camera", "viper850", "afma6", "none"}, parse_robot_kind, all, "arm",
+               "unknown robot 'arm'; valid: pa10, camera, viper850, afma6, none");
   for (const RobotKind kind : all)
     EXPECT_EQ(parse_robot_kind(robot_kind_name(kind)), kind);
 }
