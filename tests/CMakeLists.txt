@@ -51,7 +51,9 @@ gtest_discover_tests(vservo_tests TEST_LIST vservo_tests_cases DISCOVERY_TIMEOUT
 
 # Labels, by which the Makefile selects tests (ctest -L / -LE, never by name):
 #   slow           a minute or more on one core (Release)
-#   sanitize-skip  left out of `make test-sanitize`, to keep CI under 30 minutes: the soak (10^5
+#   sanitize-skip  left out of `make test-sanitize`, to keep CI under 30 minutes: the hard
+#                  rendered views of the detectors (their code runs sanitized in the detectors'
+#                  other tests; rendering the blurred, occluded views is what takes the time); the soak (10^5
 #                  closed-loop steps; over 5 minutes under the sanitizers, and no code the other
 #                  closed-loop tests do not reach) and the table of bad values for every numeric
 #                  option (some 250 runs of the commands; the parsers it reaches are run in-process
@@ -75,6 +77,7 @@ set(VSERVO_TEST_LABEL_RULES
   [[slow,sanitize-skip,reliability ^ReliabilityCli\.EveryNumericOption]]
   [[slow,sanitize-skip,reliability ^ReliabilityFaults\.AnIncompleteRunLeavesThePreviousOutputAndFails$]]
   [[slow,sanitize-skip,reliability ^ReliabilityOptions\.ServoOptionsTakeEffect$]]
+  [[sanitize-skip ^LineGrid/HardLineGridViews\.|^ColorAndTexture/HardView\.|^Markers/RandomHardViews\.]]
   [[reliability ^Reliability]]
   [[reliability ^DetectorRobustness\.]]
   [[reliability VelocityLimitProperty\.]]
