@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <vservo/features/MarkerDetection.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include <opencv2/imgproc.hpp>
 
 namespace vservo {
 
@@ -16,6 +19,17 @@ bool in_image(const cv::Point2d &p, const cv::Size &size)
 {
   return std::isfinite(p.x) && std::isfinite(p.y) && p.x >= 0 && p.y >= 0 && p.x <= size.width - 1 &&
          p.y <= size.height - 1;
+}
+
+double share_in_image(const std::vector<cv::Point2f> &corners, const cv::Size &size)
+{
+  const double area = cv::contourArea(corners);
+  if (!(area > 0.0))
+    return 0.0;
+  const std::vector<cv::Point2f> frame{{-0.5f, -0.5f}, {size.width - 0.5f, -0.5f},
+                                       {size.width - 0.5f, size.height - 0.5f}, {-0.5f, size.height - 0.5f}};
+  std::vector<cv::Point2f> common;
+  return std::clamp(static_cast<double>(cv::intersectConvexConvex(corners, frame, common)) / area, 0.0, 1.0);
 }
 
 MarkerDetection found_detection(const std::array<cv::Point2d, 4> &points, const cv::Point2d &centre,

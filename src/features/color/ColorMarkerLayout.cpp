@@ -106,11 +106,16 @@ std::optional<MarkerFit> fit_marker(const std::array<cv::Point2d, 4> &centroids,
   }
   if (!H)
     return std::nullopt;
+  return marker_fit(*H);
+}
+
+MarkerFit marker_fit(const cv::Matx33d &H)
+{
   MarkerFit fit;
-  fit.artwork_to_image = *H;
+  fit.artwork_to_image = H;
   for (int k = 0; k < 4; ++k)
-    fit.points[k] = apply(*H, kArtworkPoints[k]);
-  fit.centre = apply(*H, kArtworkCentre);
+    fit.points[k] = apply(H, kArtworkPoints[k]);
+  fit.centre = apply(H, kArtworkCentre);
   return fit;
 }
 

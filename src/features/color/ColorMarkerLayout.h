@@ -42,6 +42,9 @@ struct MarkerFit {
   cv::Matx33d artwork_to_image;
 };
 
+/// The reference points and the centre where the artwork-to-image homography `H` puts them.
+MarkerFit marker_fit(const cv::Matx33d &H);
+
 /// From the four measured disc centroids (ellipse centres) in reference order: the homography
 /// and the projected circle centres. With `correct_perspective`, each centroid is moved by the
 /// centroid-vs-centre offset that the current H predicts for its disc, and H is refitted

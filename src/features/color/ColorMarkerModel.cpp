@@ -8,6 +8,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <vservo/features/MarkerDetection.h>
 #include <vservo/features/color/ColorPlateEdges.h>
 
 namespace vservo::color_marker {
@@ -152,12 +153,7 @@ std::optional<MarkerFit> fit_three_discs(const std::array<DiscMatch, 3> &discs, 
   }
   if (!H)
     return std::nullopt;
-  MarkerFit fit;
-  fit.artwork_to_image = *H;
-  for (int k = 0; k < 4; ++k)
-    fit.points[k] = apply(*H, kArtworkPoints[k]);
-  fit.centre = apply(*H, kArtworkCentre);
-  return fit;
+  return marker_fit(*H);
 }
 
 double leave_one_out_residual(const std::array<DiscBlob, 4> &ordered, bool correct_perspective)
@@ -319,12 +315,7 @@ std::optional<MarkerFit> refine_with_plate_corners(const cv::Mat &image, const M
       return std::nullopt;
     H = *refined * (1.0 / (*refined)(2, 2));
   }
-  MarkerFit out;
-  out.artwork_to_image = H;
-  for (int k = 0; k < 4; ++k)
-    out.points[k] = apply(H, kArtworkPoints[k]);
-  out.centre = apply(H, kArtworkCentre);
-  return out;
+  return marker_fit(H);
 }
 
 double plate_fraction_in_view(const cv::Matx33d &H, const cv::Size &size)
@@ -338,13 +329,7 @@ double plate_fraction_in_view(const cv::Matx33d &H, const cv::Size &size)
       return 0.0;  // part of the plate behind the camera: not a view the detector reports
     plate.emplace_back(static_cast<float>(q[0] / q[2]), static_cast<float>(q[1] / q[2]));
   }
-  const double area = cv::contourArea(plate);
-  if (!(area > 0.0))
-    return 0.0;
-  const std::vector<cv::Point2f> frame{{-0.5f, -0.5f}, {size.width - 0.5f, -0.5f},
-                                       {size.width - 0.5f, size.height - 0.5f}, {-0.5f, size.height - 0.5f}};
-  std::vector<cv::Point2f> common;
-  return std::clamp(static_cast<double>(cv::intersectConvexConvex(plate, frame, common)) / area, 0.0, 1.0);
+  return share_in_image(plate, size);
 }
 
 }  // namespace vservo::color_marker

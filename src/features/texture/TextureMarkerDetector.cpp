@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <vservo/core/ImageInput.h>
+#include <vservo/features/MarkerDetection.h>
 #include <vservo/features/texture/TextureMarkerLayout.h>
 #include <vservo/features/texture/TiltedViews.h>
 
@@ -85,14 +86,7 @@ constexpr double kMinPlateInView = 0.5;
 /// Fraction of the quadrilateral p1..p4 (the reference's corners) inside an image of `size`.
 double plate_fraction_in_view(const std::array<cv::Point2d, 5> &points, const cv::Size &size)
 {
-  const std::vector<cv::Point2f> plate{points[0], points[1], points[2], points[3]};
-  const double area = cv::contourArea(plate);
-  if (!(area > 0.0))
-    return 0.0;
-  const std::vector<cv::Point2f> frame{{-0.5f, -0.5f}, {size.width - 0.5f, -0.5f},
-                                       {size.width - 0.5f, size.height - 0.5f}, {-0.5f, size.height - 0.5f}};
-  std::vector<cv::Point2f> common;
-  return std::clamp(static_cast<double>(cv::intersectConvexConvex(plate, frame, common)) / area, 0.0, 1.0);
+  return share_in_image({points[0], points[1], points[2], points[3]}, size);
 }
 
 std::array<cv::Point2d, 5> mapped(const cv::Matx33d &h, const cv::Size &reference_size)
