@@ -57,6 +57,10 @@ MarkerDetection found_detection(const std::array<cv::Point2d, 4> &points, const 
 /// Whether `p` is finite and lies in an image of `size` (pixel centres 0..size - 1).
 bool in_image(const cv::Point2d &p, const cv::Size &size);
 
+/// A plate is reported only with at least this share of its area in the image (the rest of its
+/// points then come from the fitted model).
+constexpr double kMinPlateShareInView = 0.5;
+
 /// The share (0..1) of the convex quadrilateral `corners` (image pixels, in order) that lies in
 /// an image of `size` (pixel edges -0.5..size - 0.5); 0 for a degenerate one.
 double share_in_image(const std::vector<cv::Point2f> &corners, const cv::Size &size);

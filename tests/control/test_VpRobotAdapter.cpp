@@ -26,6 +26,21 @@
 namespace vservo {
 namespace {
 
+// One 0.047 s command: the actuator lands where the model says, with the velocity it says it
+// executes. Returns where the arm is then.
+RobotConfiguration expect_moved_as_predicted(const RobotModel &model, RobotActuator &actuator,
+                                             const vpColVector &velocity)
+{
+  const RobotMotion predicted = model.moved(actuator.getPosition(), velocity, 0.047);
+  const vpColVector executed = actuator.setVelocity(vpRobot::JOINT_STATE, velocity, 0.047);
+  const RobotConfiguration after = actuator.getPosition();
+  for (unsigned int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(after.joints[i], predicted.to.joints[i], 1e-15) << "joint " << i + 1;
+    EXPECT_NEAR(executed[i], predicted.executed[i], 1e-12) << "joint " << i + 1;
+  }
+  return after;
+}
+
 TEST(VpRobotAdapter, EachCommandMovesTheSimulatedViperByExactlyItsDuration)
 {
   SynchronousSimulator<vpSimulatorViper850> viper;
@@ -36,14 +51,7 @@ TEST(VpRobotAdapter, EachCommandMovesTheSimulatedViperByExactlyItsDuration)
   const vpColVector slow({0.1, -0.05, 0.08, 0.2, -0.1, 0.3});
   const vpColVector fast({1.4, 0, 0.2, 0, 0, 0});  // twice the limit on joint 1
   for (const vpColVector &velocity : {slow, slow, fast, vpColVector(6, 0.0)}) {
-    const RobotConfiguration before = actuator.getPosition();
-    const RobotMotion predicted = model.moved(before, velocity, 0.047);
-    const vpColVector executed = actuator.setVelocity(vpRobot::JOINT_STATE, velocity, 0.047);
-    const RobotConfiguration after = actuator.getPosition();
-    for (unsigned int i = 0; i < 6; ++i) {
-      EXPECT_NEAR(after.joints[i], predicted.to.joints[i], 1e-15) << "joint " << i + 1;
-      EXPECT_NEAR(executed[i], predicted.executed[i], 1e-12) << "joint " << i + 1;
-    }
+    const RobotConfiguration after = expect_moved_as_predicted(model, actuator, velocity);
     // The camera pose the model gives there is the simulator's own (vpRobot::REFERENCE_FRAME).
     vpColVector pose;
     viper.getPosition(vpRobot::REFERENCE_FRAME, pose);
@@ -75,16 +83,8 @@ TEST(VpRobotAdapter, EachCommandMovesTheSimulatedAfma6ByExactlyItsDuration)
   actuator.setVelocity(vpRobot::JOINT_STATE, vpColVector({0, 0, 0, 0, 0.5, 0}), 0.5);
   const vpColVector slow({0.02, -0.01, 0.015, 0.2, -0.1, 0.3});
   const vpColVector fast_rotation({0.01, 0, 0, 0, 0, 2 * limits[5]});
-  for (const vpColVector &velocity : {slow, fast_rotation, vpColVector(6, 0.0)}) {
-    const RobotConfiguration before = actuator.getPosition();
-    const RobotMotion predicted = model.moved(before, velocity, 0.047);
-    const vpColVector executed = actuator.setVelocity(vpRobot::JOINT_STATE, velocity, 0.047);
-    const RobotConfiguration after = actuator.getPosition();
-    for (unsigned int i = 0; i < 6; ++i) {
-      EXPECT_NEAR(after.joints[i], predicted.to.joints[i], 1e-15) << "joint " << i + 1;
-      EXPECT_NEAR(executed[i], predicted.executed[i], 1e-12) << "joint " << i + 1;
-    }
-  }
+  for (const vpColVector &velocity : {slow, fast_rotation, vpColVector(6, 0.0)})
+    expect_moved_as_predicted(model, actuator, velocity);
   const RobotMotion rotation = model.moved(actuator.getPosition(), fast_rotation, 0.047);
   EXPECT_NEAR(rotation.executed[5], limits[5], 1e-15) << "scaled to the rotation limit";
   EXPECT_NEAR(rotation.executed[0], 0.005, 1e-15) << "the whole command scaled, not one joint";

@@ -34,8 +34,6 @@ constexpr double kMaxDiscDisagreement = 0.25;
 constexpr double kMinAgreement = 0.6;
 // Two fits that both pass and put a point this far (px) apart: the image does not decide.
 constexpr double kAmbiguousPx = 2.0;
-// The plate must have at least this fraction of its area in the image.
-constexpr double kMinPlateInView = 0.5;
 
 /// Coarse checks on four blobs before any full-resolution work: similar sizes, and the spacing
 /// of the discs relative to their size that the artwork has (2.97 radii), within the
@@ -150,7 +148,7 @@ std::vector<std::array<int, 3>> triple_assignments(const std::array<DiscBlob, 3>
 /// The fit as a detection, or "not found" when less than half of the plate is in view.
 MarkerDetection reported(const color_marker::MarkerFit &fit, const cv::Size &image_size)
 {
-  if (color_marker::plate_fraction_in_view(fit.artwork_to_image, image_size) < kMinPlateInView)
+  if (color_marker::plate_fraction_in_view(fit.artwork_to_image, image_size) < kMinPlateShareInView)
     return MarkerDetection::not_found(not_found_reason::kOutOfView);
   return found_detection(fit.points, fit.centre, fit.artwork_to_image, image_size);
 }

@@ -80,8 +80,6 @@ bool plausible_quadrilateral(const std::array<cv::Point2d, 5> &points, double mi
 constexpr double kBlurRetryScale = 0.3;
 /// Coarser reference levels tried when the alignment fails (a blurred frame).
 constexpr int kBlurRetryLevels = 2;
-/// The plate must have at least this fraction of its area in the image.
-constexpr double kMinPlateInView = 0.5;
 
 /// Fraction of the quadrilateral p1..p4 (the reference's corners) inside an image of `size`.
 double plate_fraction_in_view(const std::array<cv::Point2d, 5> &points, const cv::Size &size)
@@ -187,7 +185,7 @@ TextureMarkerDetector::Attempt TextureMarkerDetector::verified(const cv::Mat &gr
   const std::array<cv::Point2d, 5> points = mapped(alignment.artwork_to_image, reference_size_);
   if (!plausible_quadrilateral(points, params_.min_side_px, params_.min_angle_deg))
     return {MarkerDetection::not_found(not_found_reason::kModelResidual), false};
-  if (plate_fraction_in_view(points, grey.size()) < kMinPlateInView)
+  if (plate_fraction_in_view(points, grey.size()) < kMinPlateShareInView)
     return {MarkerDetection::not_found(not_found_reason::kOutOfView), true};
   return {found_detection({points[0], points[1], points[2], points[3]}, points[4], alignment.artwork_to_image,
                           grey.size()),
