@@ -37,8 +37,10 @@ deps:
 	  echo "all Debian packages present"; \
 	fi
 
+# Shared libraries here and static ones in test-sanitize: CI builds and tests both linkages, and
+# the ctest package_shared installs this build rather than compiling the libraries a third time.
 $(BUILD_DIR)/CMakeCache.txt:
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DVSERVO_PYTHON=ON
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DVSERVO_PYTHON=ON
 
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
@@ -51,9 +53,12 @@ MOTIONS := $(wildcard $(SHARED)/motions/MarkerMotionSlow.txt $(SHARED)/motions/M
              $(SHARED)/motions/MarkerMotionFast.txt) data/motions/slow.txt data/motions/medium.txt data/motions/fast.txt
 
 # The whole suite built with -fsanitize=address,undefined (its own build directory), except the
-# tests labelled sanitize-skip (tests/CMakeLists.txt says which and why).
+# tests labelled sanitize-skip (tests/CMakeLists.txt says which and why). -O1 -g1: the optimisation
+# AddressSanitizer's documentation advises, and line tables, all a report's stack needs; against
+# RelWithDebInfo's -O2 -g they halve the compile time of the instrumented build, CI's longest step.
 test-sanitize: deps
-	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF -DVSERVO_PYTHON=OFF
+	cmake -S . -B $(BUILD_DIR)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+	  -DVSERVO_SANITIZE=ON -DVSERVO_BENCHMARKS=OFF -DVSERVO_PYTHON=OFF
 	cmake --build $(BUILD_DIR)-sanitize -j $(JOBS)
 	cd $(BUILD_DIR)-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/cmake/lsan_suppressions.txt:print_suppressions=0 \

@@ -39,6 +39,14 @@ vservo_test_settings(vservo_verification)
 target_link_libraries(vservo_verification PRIVATE GTest::gtest_main)
 
 add_executable(vservo_tests ${VSERVO_TEST_SOURCES} $<TARGET_OBJECTS:vservo_verification_objects>)
+# Which of main's reference runs ServoLoop.StepsCsvIsMainsAt12698bc compares with.
+if(BUILD_SHARED_LIBS)
+  set(VSERVO_TEST_SHARED_LIBS 1)
+else()
+  set(VSERVO_TEST_SHARED_LIBS 0)
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/loop/test_ServoLoop.cpp PROPERTIES
+                            COMPILE_DEFINITIONS VSERVO_TEST_SHARED_LIBS=${VSERVO_TEST_SHARED_LIBS})
 vservo_test_settings(vservo_tests)
 target_link_libraries(vservo_tests PRIVATE GTest::gtest_main)
 # The tests' scratch files (std::filesystem::temp_directory_path(), Python's tempfile) go under
@@ -64,7 +72,12 @@ gtest_discover_tests(vservo_tests TEST_LIST vservo_tests_cases DISCOVERY_TIMEOUT
 #                  program linking the sanitized static libraries would need the sanitizer's
 #                  link flags, which the installed package does not carry; report_smoke and
 #                  compare_builds, which test the report tools on runs of commands the rest of
-#                  the suite covers
+#                  the suite covers; ServoLoop.StepsCsvIsMainsAt12698bc, whose reference is the
+#                  Release build's numbers to 1e-9 (the instrumented build rounds differently: a
+#                  1e-7 difference in the joint velocity at step 7 grows through the closed loop;
+#                  the loop's code runs sanitized in the other ServoLoop tests); SceneCoverage's
+#                  runs over every frame of every motion file (the renderer and the loop run
+#                  sanitized in the other SceneCoverage, SceneRenderer and ClosedLoop tests)
 #   gui            draws in a window: needs an X display (it starts an Xvfb server of its own)
 #   reliability    prints what it checked ("checked ..."), which `make reliability` collects
 #                  for docs/reliability.md
@@ -77,6 +90,7 @@ set(VSERVO_TEST_LABEL_RULES
   [[slow,sanitize-skip,reliability ^ReliabilityCli\.EveryNumericOption]]
   [[slow,sanitize-skip,reliability ^ReliabilityFaults\.AnIncompleteRunLeavesThePreviousOutputAndFails$]]
   [[slow,sanitize-skip,reliability ^ReliabilityOptions\.ServoOptionsTakeEffect$]]
+  [[sanitize-skip ^ServoLoop\.StepsCsvIsMainsAt12698bc$|^SceneCoverage\.EveryFrameOfThe]]
   [[sanitize-skip ^LineGrid/HardLineGridViews\.|^ColorAndTexture/HardView\.|^Markers/RandomHardViews\.]]
   [[reliability ^Reliability]]
   [[reliability ^DetectorRobustness\.]]
@@ -194,12 +208,14 @@ add_test(NAME demo_out_folder
 # The installed package (tests/PackageConsumer.cmake says what each part checks): package_consumer
 # installs this build into a scratch prefix and builds tests/consumer, a pkg-config command line
 # and the installed examples against it; package_headers compiles each installed header alone;
-# package_shared builds the libraries anew with BUILD_SHARED_LIBS=ON (two compile jobs, hence
-# PROCESSORS 2) and runs the consumer against them.
+# package_shared runs the consumer against shared libraries: this build's when it is shared (as
+# `make test` configures it), otherwise libraries built anew with BUILD_SHARED_LIBS=ON (two
+# compile jobs, hence PROCESSORS 2).
 find_program(VSERVO_PKG_CONFIG NAMES pkg-config pkgconf)
 foreach(part IN ITEMS consumer headers shared)
   add_test(NAME package_${part}
     COMMAND ${CMAKE_COMMAND} -DPART=${part} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DBUILD_IS_SHARED=$<BOOL:${BUILD_SHARED_LIBS}>
             -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${VSERVO_TEST_TMPDIR}/package_${part}
             -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
             -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
@@ -209,5 +225,7 @@ foreach(part IN ITEMS consumer headers shared)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageConsumer.cmake)
   set_tests_properties(package_${part} PROPERTIES TIMEOUT 600 LABELS sanitize-skip)
 endforeach()
-# Cold (no ccache, as in a fresh container) it compiles every module anew: allow it a long time.
-set_tests_properties(package_shared PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS "slow;sanitize-skip")
+if(NOT BUILD_SHARED_LIBS)
+  # Cold (no ccache, as in a fresh container) it compiles every module anew: allow it a long time.
+  set_tests_properties(package_shared PROPERTIES PROCESSORS 2 TIMEOUT 1800 LABELS "slow;sanitize-skip")
+endif()

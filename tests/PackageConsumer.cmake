@@ -2,7 +2,7 @@
 # cmake -DPART=<consumer|headers|shared> -DBUILD_DIR=<vservo build> -DSOURCE_DIR=<vservo source>
 #       -DCONSUMER_DIR=<tests/consumer> -DWORK_DIR=<scratch> -DGENERATOR=<generator> -DCXX_COMPILER=<c++>
 #       [-DCOMPILER_LAUNCHER=<ccache>] -DBUILD_TYPE=<type> [-DPKG_CONFIG=<pkg-config>] [-DJOBS=<n>]
-#       [-DEXAMPLE_RUNS=<build>/examples/installed_example_runs.txt] [-DPYTHON=<python3, when the Python package is built>]
+#       [-DBUILD_IS_SHARED=ON] [-DEXAMPLE_RUNS=<build>/examples/installed_example_runs.txt] [-DPYTHON=<python3, when the Python package is built>]
 #       -P PackageConsumer.cmake
 #
 # vservo installed and used the way a user would:
@@ -17,16 +17,18 @@
 #            built, the Python package imported from the prefix alone.
 #   headers  installs likewise; the installed headers must be exactly the public set listed in
 #            docs/library.md (and Version.h), and each must compile alone (one .cpp per header).
-#   shared   configures vservo anew with BUILD_SHARED_LIBS=ON, builds the libraries only (no
-#            commands, tests, benchmarks or examples), installs it, then builds and runs
-#            tests/consumer and the pkg-config program against it.
+#   shared   installs a shared build of vservo: BUILD_DIR itself when it was configured with
+#            BUILD_SHARED_LIBS=ON (-DBUILD_IS_SHARED=ON; `make test` builds so), otherwise one
+#            configured anew with BUILD_SHARED_LIBS=ON, the libraries only (no commands, tests,
+#            benchmarks or examples); checks that only shared libraries exporting namespace vservo
+#            were installed, then builds and runs tests/consumer and the pkg-config program against them.
 cmake_minimum_required(VERSION 3.22)
 include(${CMAKE_CURRENT_LIST_DIR}/RequireArguments.cmake)
 require_arguments(PART SOURCE_DIR CONSUMER_DIR WORK_DIR GENERATOR CXX_COMPILER BUILD_TYPE)
 if(NOT PART MATCHES "^(consumer|headers|shared)$")
   message(FATAL_ERROR "PackageConsumer: PART is consumer, headers or shared, not '${PART}'")
 endif()
-if(NOT PART STREQUAL "shared")
+if(NOT PART STREQUAL "shared" OR BUILD_IS_SHARED)
   require_arguments(BUILD_DIR)
 endif()
 if(NOT JOBS)
@@ -91,13 +93,17 @@ function(build_with_pkg_config)
 endfunction()
 
 if(PART STREQUAL "shared")
-  set(vservo_build ${WORK_DIR}/vservo-build)
-  # Debug: unoptimised code compiles faster, and the libraries' optimisation is not what this
-  # checks; nor are warnings (the main build's -Werror is), which -O0 reports differently.
-  run("configure vservo with BUILD_SHARED_LIBS=ON" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${vservo_build}
-      -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
-      -DVSERVO_WERROR=OFF -DBUILD_SHARED_LIBS=ON -DVSERVO_APPS=OFF -DVSERVO_TESTS=OFF -DVSERVO_BENCHMARKS=OFF -DVSERVO_EXAMPLES=OFF)
-  run("build the shared libraries" ${CMAKE_COMMAND} --build ${vservo_build} --parallel ${JOBS})
+  if(BUILD_IS_SHARED)
+    set(vservo_build ${BUILD_DIR})
+  else()
+    set(vservo_build ${WORK_DIR}/vservo-build)
+    # Debug: unoptimised code compiles faster, and the libraries' optimisation is not what this
+    # checks; nor are warnings (the main build's -Werror is), which -O0 reports differently.
+    run("configure vservo with BUILD_SHARED_LIBS=ON" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${vservo_build}
+        -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${launcher}
+        -DVSERVO_WERROR=OFF -DBUILD_SHARED_LIBS=ON -DVSERVO_APPS=OFF -DVSERVO_TESTS=OFF -DVSERVO_BENCHMARKS=OFF -DVSERVO_EXAMPLES=OFF)
+    run("build the shared libraries" ${CMAKE_COMMAND} --build ${vservo_build} --parallel ${JOBS})
+  endif()
   run("cmake --install (shared)" ${CMAKE_COMMAND} --install ${vservo_build} --prefix ${prefix})
   file(GLOB shared_libraries ${prefix}/lib/libvservo_*.so)
   file(GLOB static_libraries ${prefix}/lib/libvservo_*.a)

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -31,9 +30,10 @@ private:
 
 std::string frame_name(const std::string &prefix, int index)
 {
-  char number[16];
-  std::snprintf(number, sizeof number, "_%03d.png", index + 1);
-  return prefix + number;
+  std::string number = std::to_string(index + 1);
+  if (number.size() < 3)
+    number.insert(0, 3 - number.size(), '0');
+  return prefix + "_" + number + ".png";
 }
 
 // Moves the view's centre onto a random image border, a little either side of it.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The servo law: the vpServo point-feature task and the servo step built on it, each against an
 // independent formulation (the course's pixel formula written out, vpServo's own control law,
-// exponential convergence, the arm's limits at singular postures).
+// Gauss-Newton steps, the arm's limits at singular postures; exponential convergence is the loop's, in tests/loop).
 
 #include <cmath>
 #include <iostream>
@@ -148,36 +148,6 @@ TEST(ServoLaw, ArmTaskJacobianIsTheInteractionMatrixTimesTheCameraJacobian)
   for (unsigned int r = 0; r < J.getRows(); ++r)
     for (unsigned int c = 0; c < J.getCols(); ++c)
       EXPECT_NEAR(J[r][c], expected[r][c], 1e-12) << r << "," << c;
-}
-
-// A static target, the camera displaced a little: each step with gain lambda dt removes that
-// fraction of the feature error, so the error falls by 1 - lambda dt per step.
-TEST(ServoLaw, FreeCameraConvergesExponentiallyOnAStaticTarget)
-{
-  const double lambda = 4.0, dt = 0.05;
-  const vpHomogeneousMatrix start = Pa10At().camera_pose();
-  const std::vector<vpPoint> points = points_ahead(start, 4);
-  const std::vector<vpFeaturePoint> desired = project_points(points, start);
-  FreeCamera camera(start * vpExponentialMap::direct(vpColVector({0.002, -0.001, 0.003, 0.002, -0.003, 0.004}), 1.0));
-  const FreeCameraModel model;
-  ServoStepOptions options = one_classical_step();
-  options.gain = lambda * dt;
-  ServoController controller(desired, model.servo_type(), options);
-  PointServoTask error_of(desired, model.servo_type());
-  const auto error = [&] {
-    const RobotState state = model.state_at(camera.getPosition());
-    error_of.update(project_points(points, state.world_T_camera), state.cVe, state.eJe);
-    return norm(error_of.error());
-  };
-  double before = error();
-  ASSERT_GT(before, 1e-3);
-  for (int k = 0; k < 10; ++k) {
-    const ServoStep step = controller.step(model, model.state_at(camera.getPosition()), points, dt);
-    camera.setVelocity(vpRobot::CAMERA_FRAME, step.velocity, dt);
-    const double after = error();
-    EXPECT_NEAR(after / before, 1 - lambda * dt, 1e-3) << "step " << k;
-    before = after;
-  }
 }
 
 // Gauss-Newton iterations of the task on the model: with the true depths, one step with gain

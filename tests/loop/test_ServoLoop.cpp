@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The one servo loop (src/loop/ServoLoop): `vservo servo` on it gives main's steps.csv of
-// commit 12698bc to 1e-9 for the PA10 and the free camera; the camera twist it logs is the
+// commit 12698bc, built as this build is (static or shared libraries), to 1e-9 for the PA10 and
+// the free camera; the camera twist it logs is the
 // executed velocity's, against the arm's geometric Jacobian and the free camera's exponential
 // map; a source without truth whose frames run out sets the run's length; exact projections
-// with noise and drops repeat from their seed and never drop the first frame.
+// with noise and drops repeat from their seed and never drop the first frame; on a static
+// target the free camera's error falls exponentially, step by step of the loop.
 
 #include <cmath>
 #include <filesystem>
@@ -20,6 +22,8 @@
 #include "support/SharedData.h"
 #include "support/TestFiles.h"
 #include <vservo/camera/CameraProjection.h>
+#include <vservo/control/FreeCamera.h>
+#include <vservo/control/FreeCameraModel.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/io/CsvCells.h>
 #include <vservo/loop/ClosedLoop.h>
@@ -37,6 +41,15 @@ namespace {
 
 const std::filesystem::path kSmoothFast = test::source_dir() / "data" / "motions" / "smooth_fast.txt";
 
+// The references of main at 12698bc: its static and its shared build round differently (a
+// difference of 1e-7 in a joint velocity at step 6, which the closed loop carries on), so each
+// build is compared with main's build of its own kind (tests/CMakeLists.txt defines VSERVO_TEST_SHARED_LIBS).
+std::filesystem::path main_12698bc_steps(const std::string &robot)
+{
+  const char *const linkage = VSERVO_TEST_SHARED_LIBS ? "shared" : "static";
+  return test::source_dir() / "tests" / "data" / "servo_main_12698bc" / linkage / (robot + "_steps.csv");
+}
+
 std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path &path)
 {
   std::vector<std::vector<std::string>> rows;
@@ -53,8 +66,7 @@ TEST(ServoLoop, StepsCsvIsMainsAt12698bc)
     const test::CommandResult r = test::run_vservo("servo --marker color --motion " + kSmoothFast.string() +
                                                    " --dt 0.05 --tau 0.003 --robot " + robot + " --out " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto reference =
-        csv_rows(test::source_dir() / "tests" / "data" / "servo_main_12698bc" / (robot + "_steps.csv"));
+    const auto reference = csv_rows(main_12698bc_steps(robot));
     const auto now = csv_rows(out / "steps.csv");
     ASSERT_EQ(now.size(), reference.size()) << robot;
     const std::vector<std::string> &header = reference.front();
@@ -203,6 +215,64 @@ TEST(ServoLoop, DesiredFeaturesGivenNeedNoFirstFrame)
       EXPECT_NEAR(given.steps[k].camera_twist[i], first.steps[k].camera_twist[i], 1e-12) << "step " << k;
   options.desired.pop_back();
   EXPECT_THROW(run_closed_loop(motion, scene.artwork, scene.renderer, *detector, options), std::invalid_argument);
+}
+
+// A static marker, the free camera displaced a little from where its desired features were
+// seen: with the true depths, one task evaluation per step and gain lambda dt, each step of the
+// loop removes that fraction of the feature error, so it falls by 1 - lambda dt per step. The
+// error is measured independently, by projecting the points from the camera pose after each move.
+TEST(ServoLoop, FreeCameraConvergesExponentiallyOnAStaticTarget)
+{
+  const double lambda = 4.0, dt = 0.05;
+  MarkerMotion motion;
+  motion.name = "still";
+  motion.world_T_marker.assign(11, marker_start_pose());
+  ServoedPoints points;
+  points.in_marker = {vpColVector({0.05, 0.05, 0}), vpColVector({-0.05, 0.04, 0.01}),
+                      vpColVector({-0.04, -0.05, 0}), vpColVector({0.06, -0.05, -0.02})};
+  points.names = {"a", "b", "c", "d"};
+  const CameraModel camera = course_camera();
+  const vpHomogeneousMatrix start = world_T_camera(make_pa10_model(), pa10_start_configuration());
+  const auto normalised_at = [&](const vpHomogeneousMatrix &world_T_cam) {
+    return project_object_points(camera, world_T_cam.inverse() * marker_start_pose(), points.in_marker).normalised;
+  };
+  const auto desired = normalised_at(start);
+  const auto error_at = [&](const vpHomogeneousMatrix &world_T_cam) {
+    const auto now = normalised_at(world_T_cam);
+    double sum = 0;
+    for (std::size_t i = 0; i < now.size(); ++i)
+      sum += std::pow(now[i].x - desired[i].x, 2) + std::pow(now[i].y - desired[i].y, 2);
+    return std::sqrt(sum);
+  };
+
+  ServoLoopOptions options;
+  options.camera = camera;
+  options.dt = dt;
+  options.robot = RobotKind::camera;
+  options.predict = Prediction::none;
+  options.depth = DepthSource::truth;
+  options.model = PointModel::features;
+  options.step.iterations = 1;
+  options.step.gain = lambda * dt;
+  options.step.joint_limit_avoidance = false;
+  const double f = camera.parameters.get_px();
+  for (const auto &p : desired)
+    options.desired.emplace_back(camera.parameters.get_u0() + f * p.x, camera.parameters.get_v0() + f * p.y);
+
+  const vpHomogeneousMatrix displaced =
+      start * vpExponentialMap::direct(vpColVector({0.002, -0.001, 0.003, 0.002, -0.003, 0.004}), 1.0);
+  ServoRobot robot{std::make_shared<FreeCameraModel>(), std::make_unique<FreeCamera>(displaced)};
+  ExactProjections source(motion, camera, points);
+  ServoLoop loop(source, robot, points, options);
+  const LoopRun run = run_servo_loop(loop);
+  ASSERT_EQ(run.steps.size(), motion.world_T_marker.size());
+  double before = error_at(displaced);
+  ASSERT_GT(before, 1e-3);
+  for (const LoopStep &s : run.steps) {
+    const double after = error_at(pose_from_xyz_rpy(s.camera_after));
+    EXPECT_NEAR(after / before, 1 - lambda * dt, 1e-3) << "step " << s.step;
+    before = after;
+  }
 }
 
 TEST(ExactProjections, NoiseAndDropsRepeatFromTheSeedAndSpareTheFirstFrame)

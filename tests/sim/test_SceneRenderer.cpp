@@ -4,7 +4,7 @@
 // the homography), AprilTag corners found by ViSP's detector, and the colour detector.
 //
 // The rendered scene fills the camera's view: no pixel is left unpainted in any frame the
-// PA10's camera sees while it follows a motion, nor at any view within 52 degrees of the
+// PA10's camera sees while the servo loop follows a motion, nor at any view within 52 degrees of the
 // background's normal, nor past the background's horizon (its mirror image fills the view there).
 // The truth is independent of the renderer's count: the project's background and colour
 // marker have no pure black pixel, so a black pixel is one nothing painted.
@@ -29,9 +29,7 @@
 #include <vservo/core/Homography.h>
 #include <vservo/features/DetectorFactory.h>
 #include <vservo/features/color/ColorMarkerLayout.h>
-#include <vservo/loop/TrackingExperiment.h>
-#include <vservo/robot/Pa10Kinematics.h>
-#include <vservo/robot/Pa10Model.h>
+#include <vservo/loop/ClosedLoop.h>
 #include <vservo/robot/PoseConversion.h>
 #include <vservo/sim/BackgroundTexture.h>
 #include <vservo/sim/MarkerTextures.h>
@@ -277,39 +275,31 @@ std::vector<std::filesystem::path> motion_files(const std::filesystem::path &fol
   return files;
 }
 
-// The frames of a tracking run of each motion (3 points, dt 0.1 s: the arm follows every
-// motion of the project and the course): frame k shows the marker at pose k from the camera
-// where the arm's step k - 1 left it, the last frame the camera after the last step.
+// The frames the servo loop renders on each motion (the colour marker, the loop's defaults):
+// frame k shows the marker at pose k from where the arm's step k - 1 left the camera.
 void expect_every_frame_filled(const std::vector<std::filesystem::path> &files)
 {
   ASSERT_FALSE(files.empty());
-  const Pa10Model model = make_pa10_model();
-  SceneRenderer renderer(course_camera(), draw_color_marker(), draw_default_background());
+  const MarkerArtwork artwork = make_marker_artwork(MarkerKind::color);
+  SceneRenderer renderer(course_camera(), artwork.image, draw_default_background());
+  const auto detector = make_detector("color");
   for (const std::filesystem::path &file : files) {
     const MarkerMotion motion = load_motion_file(file);
-    TrackingOptions options;
+    ClosedLoopOptions options;
     options.camera = course_camera();
-    options.points = 3;
-    options.dt = 0.1;
-    const LoopRun run = run_tracking(motion, options);
-    ASSERT_EQ(run.steps.size(), motion.world_T_marker.size())
-        << file << ": the arm lost the marker at step " << run.steps.size() - 1 << "; later poses are not tested";
     int frames = 0, unpainted_frames = 0, black_frames = 0, worst_step = -1, worst_px = 0;
-    JointVector q = pa10_start_configuration();
-    for (std::size_t k = 0; k <= run.steps.size(); ++k) {
-      const std::size_t pose = std::min(k, motion.world_T_marker.size() - 1);
-      const cv::Mat view = renderer.render_bgr(world_T_camera(model, q), motion.world_T_marker[pose]);
-      const int unpainted = renderer.unpainted_pixels(), black = black_pixels(view);
+    const auto count = [&](const LoopFrame &frame) {
+      const int unpainted = frame.record.unpainted_px, black = black_pixels(frame.image);
       ++frames;
       unpainted_frames += unpainted > 0 ? 1 : 0;
       black_frames += black > 0 ? 1 : 0;
       if (std::max(unpainted, black) > worst_px) {
         worst_px = std::max(unpainted, black);
-        worst_step = static_cast<int>(k);
+        worst_step = frame.step;
       }
-      if (k < run.steps.size())
-        q = run.steps[k].q_after_move;
-    }
+    };
+    run_closed_loop(motion, artwork, renderer, *detector, options, count);
+    ASSERT_EQ(frames, static_cast<int>(motion.world_T_marker.size())) << file << ": one rendered frame per pose";
     EXPECT_EQ(unpainted_frames, 0) << file << ": " << unpainted_frames << " of " << frames
                                    << " frames with unpainted pixels reported, worst step " << worst_step << " ("
                                    << worst_px << " px)";
