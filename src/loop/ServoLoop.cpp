@@ -7,6 +7,7 @@
 
 #include <vservo/camera/CameraProjection.h>
 #include <vservo/control/JointLimitAvoidance.h>
+#include <vservo/core/NumberFormat.h>
 #include <vservo/features/FeatureAdapters.h>
 #include <vservo/features/MarkerPose.h>
 #include <vservo/loop/DetectionTiming.h>
@@ -261,10 +262,12 @@ void ServoLoop::State::record_move(const Acquisition &frame, const RobotState &a
 // LostRule::stop: why step k lost the tracking, or empty.
 std::string ServoLoop::State::lost_reason(std::size_t k, const LoopStep &step) const
 {
-  if (!step.in_view_after)
-    return "a tracked point is outside the image after the move at pose " + pose_number(k);
+  if (!step.in_view_after)  // with truth, the error after the move is not a number only behind the camera
+    return std::string(std::isnan(step.err_after_max_px) ? "a tracked point is behind the camera after the move"
+                                                          : "a tracked point is outside the image after the move") +
+           " at pose " + pose_number(k);
   if (step.err_max_px > options.lost_px)
-    return "the error before the move exceeded " + std::to_string(options.lost_px) + " px at pose " + pose_number(k);
+    return "the error before the move exceeded " + shortest_number(options.lost_px) + " px at pose " + pose_number(k);
   return {};
 }
 

@@ -51,6 +51,23 @@ TEST(TrackingExperiment, FreeCameraHasNoLimitsAndNoJoints)
     EXPECT_EQ(run.steps.back().tool_after[i], run.steps.back().camera_after[i]) << "the end effector is the camera";
 }
 
+// An error over the lost threshold stops the run, and the reason gives the threshold as it was
+// given (not "2.500000").
+TEST(TrackingExperiment, StopsWhenTheErrorExceedsTheThresholdAndSaysWhich)
+{
+  const vpHomogeneousMatrix camera = world_T_camera(make_pa10_model(), pa10_start_configuration());
+  MarkerMotion motion;
+  motion.name = "jump";
+  for (int k = 0; k < 4; ++k)  // still, then 2 cm sideways at pose 3: some 30 px at 0.5 m
+    motion.world_T_marker.push_back(camera * vpHomogeneousMatrix(k < 2 ? 0 : 0.02, 0, 0.5, M_PI, 0, 0));
+  TrackingOptions options;
+  options.camera = course_camera();
+  options.lost_px = 2.5;
+  const LoopRun run = run_tracking(motion, options);
+  EXPECT_FALSE(run.summary.tracked);
+  EXPECT_EQ(run.summary.lost_reason, "the error before the move exceeded 2.5 px at pose 3");
+}
+
 // The marker passing behind the camera: the run stops there with that reason, and the last
 // row holds the arm's true pose (not zeros).
 TEST(TrackingExperiment, StopsWithTheTrueReasonAndPoseWhenAPointGoesBehindTheCamera)
