@@ -2,7 +2,8 @@
 # The commands' shared parts (windows, plots, progress); not a module of the library.
 add_library(vservo_cli STATIC PlotScripts.cpp ProgressLine.cpp TrackingArguments.cpp CameraArguments.cpp LoopChoices.cpp
                               DetectionWindow.cpp DisplayWindow.cpp ShareDirectory.cpp CsvReference.cpp
-                              DesiredFeaturesFile.cpp ServoWindow.cpp)
+                              DesiredFeaturesFile.cpp ServoWindow.cpp ServoRequest.cpp
+                              ServoScene.cpp)
 target_include_directories(vservo_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vservo_cli PUBLIC vservo_loop vservo_eval vservo_synth)
 target_compile_definitions(vservo_cli PRIVATE VSERVO_PYTHON_EXECUTABLE="${VSERVO_PYTHON_EXECUTABLE}")

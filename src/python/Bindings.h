@@ -10,5 +10,6 @@ namespace vservo::python {
 void bind_detection(pybind11::module_ &module);
 void bind_robot(pybind11::module_ &module);
 void bind_rendering(pybind11::module_ &module);
+void bind_servo(pybind11::module_ &module);
 
 }  // namespace vservo::python

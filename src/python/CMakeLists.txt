@@ -4,7 +4,7 @@
 # installed into <prefix>/lib/python3/dist-packages/vservo. Not a module of the library: like
 # src/apps it sits on top of every module.
 pybind11_add_module(vservo_python MODULE Module.cpp NumpyImage.cpp DetectionBindings.cpp RobotBindings.cpp
-                                         RenderingBindings.cpp)
+                                         RenderingBindings.cpp ServoBindings.cpp)
 set_target_properties(vservo_python PROPERTIES OUTPUT_NAME _vservo
                                                LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/vservo)
 target_link_libraries(vservo_python PRIVATE vservo_cli)

@@ -5,8 +5,9 @@
 
 PYBIND11_MODULE(_vservo, module)
 {
-  module.doc() = "vservo's detectors, PA10 model and renderer (the compiled part).";
+  module.doc() = "vservo's detectors, PA10 model, renderer and closed loop (the compiled part).";
   vservo::python::bind_detection(module);
   vservo::python::bind_robot(module);
   vservo::python::bind_rendering(module);
+  vservo::python::bind_servo(module);
 }

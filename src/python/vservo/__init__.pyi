@@ -1,5 +1,6 @@
 # Type stubs of the package vservo (its compiled part, vservo._vservo, re-exported).
-from typing import Dict, List, Optional, Sequence
+import os
+from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -46,3 +47,16 @@ def render(marker: str, camera_T_marker: npt.ArrayLike, texture: Optional[str] =
 
 def reference_points(marker: str, texture: Optional[str] = None) -> npt.NDArray[np.float64]:
     """The marker's reference points p1..p4 in its plate frame (4x3, metres)."""
+
+class ServoRun(NamedTuple):
+    """One closed-loop run: steps.csv's columns as a structured float64 array (NaN where the CSV
+    cell is empty), summary.csv's and limits.csv's columns as a dict."""
+    steps: npt.NDArray[Any]
+    summary: Dict[str, Any]
+
+def servo(marker: Optional[str] = None, motion: Optional[Union[str, os.PathLike[str]]] = None,
+          dt: Optional[Union[str, float]] = None, tau: Optional[Union[str, float]] = None,
+          robot: Optional[str] = None, predict: Optional[str] = None, points: Optional[int] = None,
+          depth: Optional[str] = None, out: Optional[Union[str, os.PathLike[str]]] = None,
+          **options: Any) -> ServoRun:
+    """The closed loop of `vservo servo` with the same options (None: the command's default)."""
