@@ -141,6 +141,11 @@ if(VSERVO_PYTHON)
                    --out ${VSERVO_TEST_TMPDIR}/python_points.png \"\$frames\"")
   set_tests_properties(example_python_detect_folder PROPERTIES SKIP_RETURN_CODE 77
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  # examples/python: the closed loop from Python, each delay compensation on the shipped smooth_fast motion.
+  add_test(NAME example_python_servo_run
+    COMMAND ${VSERVO_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/servo_run.py
+            --out ${VSERVO_TEST_TMPDIR}/python_servo_error.png)
+  set_tests_properties(example_python_servo_run PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
 
 # make report on a small run: its experiments, templates, generator and checker fit together.
