@@ -18,5 +18,10 @@ endforeach()
 # Debian's layout for every interpreter version: <prefix>/lib/python3/dist-packages.
 set(VSERVO_PYTHON_INSTALL_DIR lib/python3/dist-packages/vservo)
 install(TARGETS vservo_python LIBRARY DESTINATION ${VSERVO_PYTHON_INSTALL_DIR})
+# Installed, the module of a shared build finds the libraries in <prefix>/<libdir>.
+if(BUILD_SHARED_LIBS)
+  file(RELATIVE_PATH python_to_lib /${VSERVO_PYTHON_INSTALL_DIR} /${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(vservo_python PROPERTIES INSTALL_RPATH "$ORIGIN/${python_to_lib}")
+endif()
 list(TRANSFORM VSERVO_PYTHON_FILES PREPEND vservo/)
 install(FILES ${VSERVO_PYTHON_FILES} DESTINATION ${VSERVO_PYTHON_INSTALL_DIR})

@@ -43,7 +43,7 @@ def _option_value(value):
     """An option's value as the command line gives it: text, a path, or a number (repr keeps
     every digit of a float)."""
     if isinstance(value, float):
-        return repr(value)
+        return repr(float(value))  # a NumPy float's own repr is not a number in NumPy 2
     return _os.fspath(value) if isinstance(value, _os.PathLike) else str(value)
 
 
