@@ -2,9 +2,12 @@
 // vservo servo: closed-loop visual servoing in simulation — render, detect, servo, repeat.
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include "apps/Commands.h"
 #include "apps/PlotScripts.h"
@@ -24,13 +27,26 @@ vpColVector twist_of(const LoopStep &step)
   return vpColVector(std::vector<double>(step.camera_twist.begin(), step.camera_twist.end()));
 }
 
+// The true error as a reader should see it: infinite when a servoed point went behind the
+// camera, not a number when the images have no truth (a camera or a video).
+std::string error_text(double px)
+{
+  if (std::isnan(px))
+    return "not known (the images have no truth)";
+  if (std::isinf(px))
+    return "unbounded (a point went behind the camera)";
+  std::ostringstream text;
+  text << px << " px";
+  return text.str();
+}
+
 void print_summary(const LoopRun &run, bool tau_per_frame)
 {
   const LoopSummary &s = run.summary;
   std::cout << s.marker << " marker, " << s.robot << ", motion " << s.motion << ", dt " << s.dt << " s, tau "
             << s.tau * 1e3 << " ms" << (tau_per_frame ? " (mean of the frames')" : "") << ", predict "
-            << s.predict << ", " << s.points << " point(s): max error " << s.max_err_px
-            << " px, rms " << s.rms_err_px << " px, lost frames " << s.lost_frames << "/" << run.steps.size() << ", "
+            << s.predict << ", " << s.points << " point(s): max error " << error_text(s.max_err_px)
+            << ", rms " << error_text(s.rms_err_px) << ", lost frames " << s.lost_frames << "/" << run.steps.size() << ", "
             << (s.tracked ? "tracked" : "NOT TRACKED") << "\n  max |qd|/limit " << s.max_velocity_ratio
             << ", smallest joint-limit margin " << s.min_joint_margin * 100 << " % of the range (joint "
             << s.min_margin_joint << "), joint-limit avoidance " << (s.joint_limit_avoidance ? "on" : "off")

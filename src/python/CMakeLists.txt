@@ -17,10 +17,6 @@ endforeach()
 
 # Debian's layout for every interpreter version: <prefix>/lib/python3/dist-packages.
 set(VSERVO_PYTHON_INSTALL_DIR lib/python3/dist-packages/vservo)
-if(BUILD_SHARED_LIBS)
-  # Installed, the module finds the shared vservo libraries in <prefix>/lib, three folders up.
-  set_target_properties(vservo_python PROPERTIES INSTALL_RPATH "$ORIGIN/../../..")
-endif()
 install(TARGETS vservo_python LIBRARY DESTINATION ${VSERVO_PYTHON_INSTALL_DIR})
 # Installed, the module of a shared build finds the libraries in <prefix>/<libdir>.
 if(BUILD_SHARED_LIBS)

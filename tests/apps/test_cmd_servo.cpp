@@ -149,6 +149,7 @@ TEST(ServoDryRun, EveryFramesTwistIsVpServosOnItsDetection)
   const fs::path video = recorded_video(dir);
   const test::CommandResult run = test::run_vservo(dry_run(video, out.path()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("max error not known (the images have no truth)"), std::string::npos) << run.output;
 
   const std::vector<MarkerDetection> detections = detections_of(video);
   ASSERT_EQ(detections.size(), static_cast<std::size_t>(kFrames));
