@@ -3,8 +3,9 @@
 """Prints a source file as a fenced Markdown code block, for a generated block of the docs.
 
 The language of the fence comes from the file's extension (cpp for .cpp and .h, cmake for
-CMakeLists.txt and .cmake, otherwise none). A missing or unreadable file is an error naming it,
-so `make readme` never shows a stale copy of code that is gone.
+CMakeLists.txt and .cmake, otherwise none). The file's licence line (its first line when that
+is the SPDX identifier) is left out: the page shows the code, LICENSE the terms. A missing or
+unreadable file is an error naming it, so `make readme` never shows a stale copy of code that is gone.
 """
 
 import argparse
@@ -12,6 +13,7 @@ import os
 import sys
 
 LANGUAGES = {".cpp": "cpp", ".h": "cpp", ".cmake": "cmake", ".py": "python", ".sh": "sh"}
+SPDX_MARK = "SPDX-License-Identifier:"
 
 
 def language(path):
@@ -32,6 +34,9 @@ def main():
             text = f.read()
     except (OSError, UnicodeDecodeError) as error:
         sys.exit(f"code_block: {path}: cannot be read as UTF-8 text: {error}")
+    first, _, rest = text.partition("\n")
+    if SPDX_MARK in first:
+        text = rest
     fence = "```"
     while fence in text:
         fence += "`"
