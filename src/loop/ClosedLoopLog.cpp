@@ -57,7 +57,9 @@ void write_servo_summary(std::ostream &out, const std::vector<LoopSummary> &summ
     csv::write_number(out, s.max_err_px);
     out << ',';
     csv::write_number(out, s.rms_err_px);
-    out << ',' << s.lost_frames << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << '\n';
+    out << ',' << s.lost_frames << ',' << (s.tracked ? 1 : 0) << ',' << s.robot << ',';
+    csv::write_number(out, s.rms_err_px_after_settling);
+    out << '\n';
   }
 }
 

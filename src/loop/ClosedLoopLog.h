@@ -23,7 +23,8 @@ void write_camera_twist(std::ostream &out, const std::array<double, 6> &twist);
 /// without truth), q and qd for the free camera.
 void write_servo_steps(std::ostream &out, const std::vector<LoopStep> &steps);
 
-/// summary.csv: marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot
+/// summary.csv: marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot,
+/// rms_err_px_after5 (LoopSummary::rms_err_px_after_settling; empty when not a number)
 void write_servo_summary(std::ostream &out, const std::vector<LoopSummary> &summaries);
 
 /// limits.csv: marker,motion,dt,tau,predict,points,joint_limit_avoidance,min_joint_margin,

@@ -74,7 +74,9 @@ CsvColumns servo_summary_columns()
                   {"lost_frames", "", "frames in which the detector did not find the marker"},
                   {"tracked", "", "1 when no frame was lost and every servoed point stayed in the image within "
                                   "the lost limit, else 0"},
-                  {"robot", "", robot_meaning()}});
+                  {"robot", "", robot_meaning()},
+                  {"rms_err_px_after5", "px", "root mean square of err_max_px over the steps after the first 5 "
+                                              "(empty for a run of 5 steps or fewer)"}});
   return columns;
 }
 

@@ -26,6 +26,10 @@ void LoopMetrics::add(const LoopStep &step)
     summary_.max_err_px = std::max(summary_.max_err_px, step.err_max_px);
     sum_squared_error_ += step.err_max_px * step.err_max_px;
     ++measured_;
+    if (step.step >= kSettlingSteps) {
+      sum_squared_error_settled_ += step.err_max_px * step.err_max_px;
+      ++measured_settled_;
+    }
   }
   if (std::isfinite(step.err_after_max_px))
     summary_.max_err_after_px = std::max(summary_.max_err_after_px, step.err_after_max_px);
@@ -48,10 +52,13 @@ LoopSummary LoopMetrics::summary() const
   LoopSummary s = summary_;
   const double n = static_cast<double>(steps_);
   s.rms_err_px = measured_ ? std::sqrt(sum_squared_error_ / measured_) : 0;
+  s.rms_err_px_after_settling = measured_settled_ ? std::sqrt(sum_squared_error_settled_ / measured_settled_)
+                                                  : std::numeric_limits<double>::quiet_NaN();
   s.mean_detect_ms = detect_ms_sum_ / n;
   s.tau = tau_sum_s_ / n;
   if (without_truth_)
-    s.max_err_px = s.rms_err_px = s.max_err_after_px = std::numeric_limits<double>::quiet_NaN();
+    s.max_err_px = s.rms_err_px = s.rms_err_px_after_settling = s.max_err_after_px =
+        std::numeric_limits<double>::quiet_NaN();
   return s;
 }
 

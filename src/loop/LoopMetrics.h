@@ -10,6 +10,9 @@
 
 namespace vservo {
 
+/// The first steps of a run that LoopSummary::rms_err_px_after_settling leaves out.
+inline constexpr int kSettlingSteps = 5;
+
 class LoopMetrics {
 public:
   /// `run`: the run's description (marker, motion, robot, dt, predict, points, joint-limit
@@ -25,7 +28,7 @@ public:
 
   /// The summary over the steps added so far: RMS error sqrt(sum e_k^2 / n) over the n steps
   /// whose error counts (every step under LostRule::watch, those with every point in front under
-  /// LostRule::stop), mean detection time and mean delay tau over all steps (seconds). Without
+  /// LostRule::stop), the same over those of them after the first kSettlingSteps, mean detection time and mean delay tau over all steps (seconds). Without
   /// truth (an error not a number) the error figures are not a number.
   LoopSummary summary() const;
 
@@ -36,6 +39,8 @@ private:
   bool without_truth_ = false;
   double sum_squared_error_ = 0;
   int measured_ = 0;
+  double sum_squared_error_settled_ = 0;
+  int measured_settled_ = 0;
   double detect_ms_sum_ = 0;
   double tau_sum_s_ = 0;
   int steps_ = 0;

@@ -141,6 +141,9 @@ struct LoopSummary {
   int points = 0;
   double max_err_px = 0;        ///< over the steps (not a number without truth)
   double rms_err_px = 0;        ///< sqrt(mean err_max_px^2) over the steps with every point in front
+  /// The same over the steps after the first kSettlingSteps (LoopMetrics.h: a start at full speed holds an error
+  /// that no prediction avoids); not a number for a run that has no such step.
+  double rms_err_px_after_settling = 0;
   double max_err_after_px = 0;  ///< over the steps where it is a number
   int lost_frames = 0;
   int saturated_steps = 0;

@@ -94,6 +94,7 @@ py::dict summary_dict(const LoopSummary &s)
       {"lost_frames", py::int_(s.lost_frames)},
       {"tracked", py::bool_(s.tracked)},
       {"robot", py::str(s.robot)},
+      {"rms_err_px_after5", py::float_(cell(s.rms_err_px_after_settling))},
       {"joint_limit_avoidance", py::str(s.joint_limit_avoidance ? "on" : "off")},
       {"min_joint_margin", py::float_(s.min_joint_margin)},
       {"min_margin_joint", py::int_(s.min_margin_joint)},

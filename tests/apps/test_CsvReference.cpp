@@ -34,7 +34,7 @@ TEST(CsvReference, EveryFileHasItsContractedHeader)
       "point,u_px,v_px,exact_u_px,exact_v_px",
       "motion,points,dt,max_err_px,rms_err_px,saturated_steps,tracked,robot",
       "step,t,found,detect_ms,err_max_px,det_err_max_px," + joints + ",qd1,qd2,qd3,qd4,qd5,qd6,qd7,tau_ms,unpainted_px,vx,vy,vz,wx,wy,wz",
-      "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot",
+      "marker,motion,dt,tau,predict,points,max_err_px,rms_err_px,lost_frames,tracked,robot,rms_err_px_after5",
       "marker,motion,dt,tau,predict,points,joint_limit_avoidance,min_joint_margin,min_margin_joint,"
       "max_velocity_ratio,mean_detect_ms",
       "joint,q_min,q_max,qd_max",

@@ -200,6 +200,29 @@ TEST(ServoLoop, ASourceWithoutTruthSetsTheRunLengthAndLeavesTheTrueErrorsOut)
   }
 }
 
+// The summary's RMS after settling is the RMS of the steps' own errors from step 5 on, and not a
+// number for a run that ends before.
+TEST(ServoLoop, TheRmsAfterSettlingLeavesTheFirstFiveStepsOut)
+{
+  Scene scene;
+  const auto detector = make_detector("color");
+  const MarkerMotion motion = first_poses(load_motion_file(kSmoothFast), 12);
+  const LoopRun run = run_closed_loop(motion, scene.artwork, scene.renderer, *detector, loop_options(RobotKind::pa10));
+  double sum = 0, sum_settled = 0;
+  for (const LoopStep &s : run.steps) {
+    sum += s.err_max_px * s.err_max_px;
+    if (s.step >= 5)
+      sum_settled += s.err_max_px * s.err_max_px;
+  }
+  EXPECT_NEAR(run.summary.rms_err_px, std::sqrt(sum / 12), 1e-12);
+  EXPECT_NEAR(run.summary.rms_err_px_after_settling, std::sqrt(sum_settled / 7), 1e-12);
+  EXPECT_GT(run.summary.rms_err_px, run.summary.rms_err_px_after_settling) << "the start at full speed counts most";
+
+  const LoopRun short_run =
+      run_closed_loop(first_poses(motion, 5), scene.artwork, scene.renderer, *detector, loop_options(RobotKind::pa10));
+  EXPECT_TRUE(std::isnan(short_run.summary.rms_err_px_after_settling));
+}
+
 TEST(ServoLoop, DesiredFeaturesGivenNeedNoFirstFrame)
 {
   Scene scene;
