@@ -256,15 +256,15 @@ TEST(ServoLoop, FreeCameraConvergesExponentiallyOnAStaticTarget)
   points.names = {"a", "b", "c", "d"};
   const CameraModel camera = course_camera();
   const vpHomogeneousMatrix start = world_T_camera(make_pa10_model(), pa10_start_configuration());
-  const auto normalised_at = [&](const vpHomogeneousMatrix &world_T_cam) {
-    return project_object_points(camera, world_T_cam.inverse() * marker_start_pose(), points.in_marker).normalised;
+  const auto seen_from = [&](const vpHomogeneousMatrix &world_T_cam) {
+    return project_object_points(camera, world_T_cam.inverse() * marker_start_pose(), points.in_marker);
   };
-  const auto desired = normalised_at(start);
+  const ExactProjection desired = seen_from(start);
   const auto error_at = [&](const vpHomogeneousMatrix &world_T_cam) {
-    const auto now = normalised_at(world_T_cam);
+    const std::vector<cv::Point2d> now = seen_from(world_T_cam).normalised;
     double sum = 0;
     for (std::size_t i = 0; i < now.size(); ++i)
-      sum += std::pow(now[i].x - desired[i].x, 2) + std::pow(now[i].y - desired[i].y, 2);
+      sum += std::pow(now[i].x - desired.normalised[i].x, 2) + std::pow(now[i].y - desired.normalised[i].y, 2);
     return std::sqrt(sum);
   };
 
@@ -278,9 +278,7 @@ TEST(ServoLoop, FreeCameraConvergesExponentiallyOnAStaticTarget)
   options.step.iterations = 1;
   options.step.gain = lambda * dt;
   options.step.joint_limit_avoidance = false;
-  const double f = camera.parameters.get_px();
-  for (const auto &p : desired)
-    options.desired.emplace_back(camera.parameters.get_u0() + f * p.x, camera.parameters.get_v0() + f * p.y);
+  options.desired = desired.pixels;
 
   const vpHomogeneousMatrix displaced =
       start * vpExponentialMap::direct(vpColVector({0.002, -0.001, 0.003, 0.002, -0.003, 0.004}), 1.0);
